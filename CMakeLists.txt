@@ -1,0 +1,21 @@
+cmake_minimum_required(VERSION 3.16)
+project(arap VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type (Release by default)." FORCE)
+endif()
+
+option(ARAP_BUILD_VIEWER "Build the interactive viewer (needs GLFW, GLM, Embree, ImGui, libepoxy)." ON)
+option(ARAP_BUILD_TESTS "Build the GoogleTest suite." ON)
+option(ARAP_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer." OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(ArapDependencies)
+include(ArapWarnings)
+
+add_subdirectory(src)
+
+if(ARAP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,38 @@
+# Finds every dependency and says which Debian package to install when one is missing.
+
+macro(arap_require_package name debian_package)
+  find_package(${name} ${ARGN} QUIET)
+  if(NOT ${name}_FOUND)
+    message(FATAL_ERROR "${name} was not found: install the Debian package ${debian_package} "
+                        "(sudo apt-get install ${debian_package}, or run .ci/install-deps.sh).")
+  endif()
+endmacro()
+
+arap_require_package(Eigen3 libeigen3-dev 3.3 NO_MODULE)
+# Debian's OpenMesh ships no version file, so no version is asked for.
+arap_require_package(OpenMesh libopenmesh-dev CONFIG)
+arap_require_package(CLI11 libcli11-dev CONFIG)
+arap_require_package(nlohmann_json nlohmann-json3-dev CONFIG)
+find_package(Threads REQUIRED)
+
+if(ARAP_BUILD_TESTS)
+  arap_require_package(GTest libgtest-dev CONFIG)
+endif()
+
+if(ARAP_BUILD_VIEWER)
+  # A pkg-config module, with the same message as arap_require_package when it is missing.
+  macro(arap_require_pkg_config prefix module debian_package)
+    pkg_check_modules(${prefix} QUIET IMPORTED_TARGET ${module})
+    if(NOT ${prefix}_FOUND)
+      message(FATAL_ERROR "${module} was not found by pkg-config: install the Debian package ${debian_package} "
+                          "(sudo apt-get install ${debian_package}), or configure with -DARAP_BUILD_VIEWER=OFF.")
+    endif()
+  endmacro()
+
+  arap_require_package(embree libembree-dev 3)
+  arap_require_package(glfw3 libglfw3-dev 3.3)
+  arap_require_package(glm libglm-dev)
+  arap_require_package(PkgConfig pkg-config)
+  arap_require_pkg_config(EPOXY epoxy libepoxy-dev)
+  arap_require_pkg_config(IMGUI imgui libimgui-dev)
+endif()

@@ -1,0 +1,58 @@
+#pragma once
+/// Positional constraints of an ARAP deformation: vertices that never move ("stable") and groups of handle
+/// vertices, each moved by one rigid motion of its rest positions.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "arap/mesh.h"
+
+namespace arap {
+
+/// A rotation about a centre followed by a translation: x -> linear * (x - center) + center + translation.
+/// `linear` is a rotation for motions made from a scene file; a deformation-survey `.def` file may give any
+/// 3 by 3 matrix, which is then applied as it is.
+struct HandleMotion {
+  Eigen::Matrix3d linear = Eigen::Matrix3d::Identity();  ///< Rotation (or the .def file's linear part).
+  std::optional<Eigen::Vector3d> center;                 ///< Centre of the rotation; unset = the group's rest centroid.
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();  ///< Applied after the rotation.
+
+  /// The rotation by `degrees` counter-clockwise about `axis` (need not be unit length; throws InputError when zero
+  /// or not finite).
+  static Eigen::Matrix3d rotationAboutAxis(const Eigen::Vector3d& axis, double degrees);
+};
+
+/// A group of handle vertices that move together.
+struct HandleGroup {
+  std::vector<int> vertices;  ///< Vertex indices, each in [0, #V).
+  HandleMotion motion;        ///< Where the group goes, relative to its rest positions.
+};
+
+/// The constraint set of a deformation.
+struct Constraints {
+  std::vector<int> stable;           ///< Vertices that keep their rest positions.
+  std::vector<HandleGroup> handles;  ///< Handle groups; a vertex is in at most one group.
+
+  /// True when no vertex is constrained.
+  bool empty() const;
+
+  /// Checks the constraints against a mesh of `vertexCount` vertices; throws InputError naming `source` (a file
+  /// name, or a description) and the offending id or group: an id out of range or negative, a vertex both stable
+  /// and handle (or in two handle groups), an empty handle group, a non-finite motion. A vertex repeated within one
+  /// list is harmless and accepted.
+  void validate(int vertexCount, const std::string& source) const;
+
+  /// Sorted, duplicate-free indices of every constrained vertex (stable and handle).
+  std::vector<int> constrainedVertices() const;
+
+  /// The target of every constrained vertex, in the order of constrainedVertices(): stable vertices at their rest
+  /// positions, handle vertices at their group's motion applied to their rest positions. `rest` is #V by 3.
+  Positions targets(const Positions& rest) const;
+};
+
+/// The rest centroid of a handle group (the default centre of its rotation). `rest` is #V by 3.
+Eigen::Vector3d restCentroid(const HandleGroup& group, const Positions& rest);
+
+}  // namespace arap

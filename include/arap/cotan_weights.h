@@ -1,0 +1,25 @@
+#pragma once
+/// Edge weights of the ARAP energy and the Laplacian they define.
+
+#include <Eigen/Sparse>
+
+#include "arap/mesh.h"
+#include "arap/solver_options.h"
+
+namespace arap {
+
+/// #F by 3 corner weights: entry (f, k) weights the edge of triangle f opposite its corner k (the edge from corner
+/// k+1 to corner k+2). For Weighting::Cotangent it is ½ cot of the angle at corner k, so that summing over the one
+/// or two triangles of an edge gives w_ij = ½(cot α_ij + cot β_ij); Clamped clamps each entry at 0; Uniform gives
+/// each edge a total weight of 1. Degenerate triangles stay finite: |cot| is capped at kMaxCotangent, and a corner
+/// with a zero-length side gets 0. `positions` is #V by 3, `triangles` #F by 3.
+Eigen::MatrixX3d cornerWeights(const Positions& positions, const Triangles& triangles, Weighting weighting);
+
+/// The cap on |cot| of one angle (an angle of about 1e-5 radians); dimensionless, so scaling a mesh changes nothing.
+inline constexpr double kMaxCotangent = 1e5;
+
+/// The #V by #V symmetric Laplacian of `corner` weights (#F by 3, as cornerWeights gives them): L_ij = −w_ij for
+/// each edge ij, L_ii = Σ_j w_ij, so L·1 = 0 and xᵀLx = Σ_edges w_ij |x_i − x_j|².
+Eigen::SparseMatrix<double> laplacian(const Triangles& triangles, const Eigen::MatrixX3d& corner, int vertexCount);
+
+}  // namespace arap

@@ -1,0 +1,106 @@
+#pragma once
+/// The scene file: a JSON document naming a mesh, its constraints and solver settings. `arap deform --scene` reads
+/// it; the viewer saves and loads it.
+///
+/// Format (every key is optional, except that each handle needs "vertices" or "group"; keys are case-sensitive):
+/// ```json
+/// { "mesh": "bar2.off",
+///   "selection": "bar2-selection.dmat",
+///   "fixed": [0, 1, 2],
+///   "handles": [ { "vertices": [330, 331, 332], "translate": [75, -90, 0],
+///                  "rotate": { "axis": [0, 0, 1], "degrees": 30, "center": [15, 150, -15] } },
+///                { "group": 1, "matrix": [[2, 0, 0], [0, 1, 0], [0, 0, 1]], "center": [0, 0, 0] } ],
+///   "solver": { "max_iterations": 100, "tolerance": 1e-4, "backend": "cholesky",
+///               "weights": "cotangent", "energy": "spokes" } }
+/// ```
+/// Rules:
+/// - "mesh": a non-empty string; a relative path is resolved against the scene file's folder. The CLI uses it only
+///   when no mesh is given on the command line.
+/// - "fixed": vertex ids (non-negative JSON integers) that keep their rest positions; empty when absent. An id
+///   listed twice in one list ("fixed" or a handle's "vertices") is refused by readScene.
+/// - "handles": an array of handle objects (empty when absent). Each has exactly one of
+///   - "vertices": a non-empty array of vertex ids, or
+///   - "group": a group number k >= 0 of the scene's "selection" (see below),
+///   and a motion x -> L·(x − c) + c + t where
+///   - "translate": t, three finite numbers (default 0);
+///   - "rotate": { "axis": three finite numbers, not all zero (need not be unit length), "degrees": a finite number
+///     (counter-clockwise about the axis), "center": c, three finite numbers (optional) }, giving
+///     L = HandleMotion::rotationAboutAxis(axis, degrees); or
+///   - "matrix": L written as three rows of three finite numbers, for a linear part that is not a rotation (such as
+///     a deformation-survey `.def` motion); "rotate" and "matrix" exclude each other. With "matrix", the centre is the
+///     handle-level key "center" (optional); "center" is refused at the handle level without "matrix".
+///   L is the identity when neither is given. When c is absent the centre is the group's rest centroid.
+/// - "selection": the path (relative to the scene file's folder) of a libigl ASCII `.dmat` vector with one entry per
+///   mesh vertex: −1 free, k >= 0 handle group k (readDmatSelection). With a selection:
+///   - a handle {"group": k} moves every vertex whose entry is k (in ascending id order); k must occur in the
+///     selection, and at most one handle may name a given group;
+///   - every group of the selection that no handle names becomes stable, as libigl's tutorial 405 constrains every
+///     vertex with S >= 0: its vertices are appended to "fixed" (ascending group, then ascending id; ids already in
+///     "fixed" are not repeated);
+///   - "fixed" and "vertices" lists may still be given; a vertex in two of the resulting lists (stable and a
+///     handle, or two handles) is refused by Scene::validate().
+///   A handle with "group" in a scene without "selection" is refused.
+/// - "solver": an object with the optional keys "max_iterations" (an integer >= 0), "tolerance" (a finite number
+///   >= 0), "backend" ("lu" or "cholesky"), "weights" ("cotangent", "clamped" or "uniform") and "energy" ("spokes"
+///   or "spokes-and-rims"); each key given overrides the corresponding SolverOptions field.
+/// - Any other key, anywhere, is refused with a message naming the key, where it is and the keys expected there;
+///   so is a key written twice in one object.
+
+#include <filesystem>
+#include <optional>
+
+#include "arap/constraints.h"
+#include "arap/solver_options.h"
+
+namespace arap {
+
+/// Solver settings given by a scene; unset fields leave the caller's SolverOptions as they are.
+struct SolverOverrides {
+  std::optional<int> maxIterations;  ///< "max_iterations", >= 0.
+  std::optional<double> tolerance;   ///< "tolerance", finite and >= 0.
+  std::optional<Backend> backend;    ///< "backend".
+  std::optional<Weighting> weights;  ///< "weights".
+  std::optional<Energy> energy;      ///< "energy".
+
+  /// Copies every set field into `options`.
+  void applyTo(SolverOptions& options) const;
+};
+
+/// The contents of a scene file, with paths resolved and selection groups expanded.
+struct Scene {
+  std::optional<std::filesystem::path> mesh;  ///< Resolved against the scene file's folder; unset when not given.
+  Constraints constraints;                    ///< Groups from a selection already expanded into vertex lists.
+  SolverOverrides solver;                     ///< Settings the scene overrides.
+  std::optional<int> selectionLength;         ///< Entries of the .dmat, when one was used (must equal #V).
+
+  /// Throws InputError naming `scenePath` when the scene does not fit a mesh of `vertexCount` vertices: a selection
+  /// whose length is not `vertexCount`, or constraints refused by Constraints::validate (ids out of range, a vertex
+  /// constrained twice, an empty group, a non-finite motion). Cost O(#constrained vertices).
+  void validate(int vertexCount, const std::filesystem::path& scenePath) const;
+};
+
+/// Reads and checks a scene file (the format above): JSON syntax, types, finite numbers, non-zero rotation axes,
+/// non-negative integer ids and groups, max_iterations >= 0, tolerance finite and >= 0, known backend, weights and
+/// energy names, no unknown or repeated keys, no id twice in one list; reads the "selection" file, if any, and
+/// expands its groups. Ids are not checked against a mesh here (see Scene::validate). Throws InputError naming the
+/// file and the JSON path of the problem
+/// (`bar.json: handles[1].rotate: unknown key "angle"; expected axis, degrees, center.`), or the line and column for
+/// malformed JSON; problems in the selection file are reported with that file's name and line, after the scene's.
+/// Not on the interactive path: O(file size + #selection entries).
+Scene readScene(const std::filesystem::path& path);
+
+/// Writes `scene` to `path` atomically (writeFileAtomically), in the format above, so that readScene gives back the
+/// same constraints (to 1e-12) and solver overrides:
+/// - "mesh" is written relative to the scene file's folder when the two share a folder below the root (/work/a.json
+///   and /work/meshes/bar.off give "meshes/bar.off"), absolute otherwise;
+/// - stable vertices are written as "fixed" and each handle as "vertices" (a selection is not written back, so
+///   `selectionLength` is dropped and the written scene does not depend on the .dmat file);
+/// - a handle's linear part is written as "rotate" (axis + degrees from Eigen::AngleAxisd, in the fewest digits,
+///   from 6 up, that still rebuild it; "center" when set) when rotationAboutAxis() rebuilds it to 1e-12, as "matrix"
+///   (with a handle-level "center" when set) otherwise, and not at all when it is exactly the identity and no centre
+///   is set; "translate" is written when it is not zero.
+/// Throws OutputError when the file cannot be written (see writeFileAtomically) or a number is not finite (JSON
+/// cannot hold it).
+void writeScene(const std::filesystem::path& path, const Scene& scene);
+
+}  // namespace arap

@@ -1,0 +1,121 @@
+#pragma once
+/// The As-Rigid-As-Possible surface deformation solver (Sorkine & Alexa 2007, "As-Rigid-As-Possible Surface
+/// Modeling"), as a stateful object that keeps its factorization: weights are computed once per mesh, the global
+/// matrix is factored once per constrained vertex set, and each iteration only fits rotations, forms the
+/// right-hand side and back-substitutes. It is not thread-safe: one thread at a time may call it (the viewer owns
+/// one on its solver thread).
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "arap/constraints.h"
+#include "arap/mesh.h"
+#include "arap/solver_options.h"
+
+namespace arap {
+
+/// What one local/global iteration did.
+struct IterationStats {
+  double energy = 0;    ///< ARAP energy of the new positions with this iteration's rotations.
+  double maxStep = 0;   ///< Largest distance a vertex moved in this iteration.
+  double localMs = 0;   ///< Time fitting rotations.
+  double rhsMs = 0;     ///< Time forming the right-hand side.
+  double globalMs = 0;  ///< Time back-substituting.
+};
+
+/// The outcome of solve(): running out of iterations is a result, not an error.
+struct SolveReport {
+  int iterations = 0;                        ///< Iterations run.
+  bool converged = false;                    ///< The step fell to the tolerance (or nothing was free to move).
+  std::vector<IterationStats> perIteration;  ///< One entry per iteration.
+  double solveMs = 0;                        ///< Wall time of all iterations together.
+};
+
+/// Wall-clock cost of the precomputation.
+struct PrecomputeTimings {
+  double weightsMs = 0;    ///< Cotangent weights and Laplacian assembly.
+  double factorMs = 0;     ///< The latest factorization (ordering included).
+  int factorizations = 0;  ///< How many times the free block has been factored.
+};
+
+/// Called after each iteration with its number (from 1), its statistics and the current positions (#V by 3);
+/// return false to stop the solve early (the viewer does when the user moves a handle again).
+using IterationCallback = std::function<bool(int iteration, const IterationStats& stats, const Positions& positions)>;
+
+/// Called with a short description of each stage of long work ("computing weights", "factoring 12345 unknowns").
+using ProgressCallback = std::function<void(const std::string& stage)>;
+
+/// ARAP deformation of one triangle mesh.
+class ArapSolver {
+ public:
+  /// Computes the edge weights of the mesh given by `rest` (#V by 3) and `triangles` (#F by 3 indices into
+  /// `rest`). Throws InputError for an index out of range. Cost: O(#F).
+  ArapSolver(Positions rest, Triangles triangles, SolverOptions options = {}, ProgressCallback progress = {});
+  ~ArapSolver();
+  ArapSolver(ArapSolver&&) noexcept;
+  ArapSolver& operator=(ArapSolver&&) noexcept;
+
+  /// Changes the settings; recomputes weights and refactors (at the next setConstraints or solve) only when the
+  /// weights, energy or backend changed.
+  void setOptions(const SolverOptions& options);
+  const SolverOptions& options() const { return options_; }
+
+  /// Sets the constraints (validated; throws InputError naming `source`). When the constrained vertex set differs
+  /// from the previous one the free block is refactored (throws NumericalError if that fails); otherwise only the
+  /// targets change. The constrained vertices of the current positions are moved to their targets. A connected
+  /// component with no constrained vertex is held rigidly where it is, and a warning says so.
+  void setConstraints(const Constraints& constraints, const std::string& source = "the constraints");
+
+  /// Runs local/global iterations from the current positions until converged or at the iteration cap.
+  /// Cost per iteration: O(#V) for rotations and right-hand side plus one back-substitution of 3 columns.
+  SolveReport solve(const IterationCallback& onIteration = {});
+
+  /// Current positions (#V by 3): the rest pose, then the result of the latest solve.
+  const Positions& positions() const { return positions_; }
+
+  /// Replaces the current positions (#V by 3), e.g. to warm-start from a previous result; constrained vertices are
+  /// placed at their targets. Throws std::invalid_argument on a shape mismatch.
+  void setPositions(const Positions& positions);
+
+  /// Returns to the rest pose (constrained vertices at their targets).
+  void resetToRest();
+
+  /// The rest positions (#V by 3) and triangles (#F by 3) the solver was built from.
+  const Positions& restPositions() const { return rest_; }
+  const Triangles& triangles() const { return triangles_; }
+
+  /// The ARAP energy of `positions` (#V by 3) with the rotations fitted to them (the minimum over rotations).
+  double energy(const Positions& positions) const;
+
+  /// Warnings from the latest setConstraints (unconstrained components held in place).
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+  /// Cost of weights and factorization so far.
+  const PrecomputeTimings& precomputeTimings() const { return timings_; }
+
+  /// Number of vertices the global step solves for (not constrained, not held in place).
+  int freeVertexCount() const;
+
+ private:
+  struct Impl;
+  /// Splits the Laplacian for the current eliminated set and factors its free block.
+  void refactor();
+
+  SolverOptions options_;
+  ProgressCallback progress_;
+  Positions rest_;
+  Triangles triangles_;
+  Positions positions_;
+  std::vector<std::string> warnings_;
+  PrecomputeTimings timings_;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// One call: deforms `rest` (#V by 3, triangles #F by 3) under `constraints` and returns the report; `result`
+/// receives the deformed positions. Throws InputError for invalid constraints and NumericalError on failure.
+SolveReport deform(const Positions& rest, const Triangles& triangles, const Constraints& constraints,
+                   const SolverOptions& options, Positions& result);
+
+}  // namespace arap

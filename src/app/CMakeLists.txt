@@ -1,0 +1,7 @@
+add_executable(arap
+  main.cpp
+  deform_command.cpp
+)
+target_link_libraries(arap PRIVATE arap_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+arap_target_settings(arap)
+

@@ -1,0 +1,24 @@
+#pragma once
+/// The subcommands of the `arap` executable. Each registers its options on the parsed application and returns the
+/// function that runs it once parsing succeeded; that function returns the process exit code.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace arap::app {
+
+/// What a registered subcommand hands back to main().
+struct Command {
+  CLI::App* subcommand = nullptr;  ///< The CLI11 subcommand, to ask whether it was chosen.
+  std::function<int()> run;        ///< Runs it; returns the exit code. May throw; main() catches once.
+};
+
+/// `arap deform`: batch deformation from a scene or .sel/.def files.
+Command addDeformCommand(CLI::App& app);
+
+#ifdef ARAP_WITH_VIEWER
+/// `arap view`: the interactive viewer.
+Command addViewCommand(CLI::App& app);
+#endif
+
+}  // namespace arap::app

@@ -1,0 +1,44 @@
+// The `arap` executable: parses the command line, runs one subcommand, and catches errors once.
+// Exit codes: 0 done, 1 usage error, 2 bad input or output, 3 numerical failure.
+
+#include <exception>
+#include <iostream>
+#include <vector>
+
+#include "arap/errors.h"
+#include "commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"arap: As-Rigid-As-Possible surface deformation (Sorkine & Alexa 2007).", "arap"};
+  app.require_subcommand(1);
+  std::vector<arap::app::Command> commands;
+  commands.push_back(arap::app::addDeformCommand(app));
+#ifdef ARAP_WITH_VIEWER
+  commands.push_back(arap::app::addViewCommand(app));
+#endif
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    return app.exit(error) == 0 ? 0 : 1;
+  }
+
+  try {
+    for (const auto& command : commands) {
+      if (command.subcommand->parsed()) return command.run();
+    }
+  } catch (const arap::InputError& error) {
+    std::cerr << "arap: " << error.what() << "\n";
+    return 2;
+  } catch (const arap::OutputError& error) {
+    std::cerr << "arap: " << error.what() << "\n";
+    return 2;
+  } catch (const arap::NumericalError& error) {
+    std::cerr << "arap: " << error.what() << "\n";
+    return 3;
+  } catch (const std::exception& error) {
+    std::cerr << "arap: internal error: " << error.what() << "\n";
+    return 3;
+  }
+  return 1;
+}

@@ -1,0 +1,29 @@
+# The ARAP core: Eigen and OpenMesh only. No GL, windowing or Embree header may be included here
+# (tests/core_include_check.cmake enforces it).
+add_library(arap_core
+  # mesh and its files
+  atomic_file.cpp
+  mesh.cpp
+  mesh_builder.cpp
+  mesh_io.cpp
+  obj_reader.cpp
+  off_reader.cpp
+  openmesh_reader.cpp
+  primitive_meshes.cpp
+  text_file.cpp
+  # scene and selection files
+  scene.cpp
+  selection_io.cpp
+  # solver
+  constraints.cpp
+  linear_backend.cpp
+  cotan_weights.cpp
+  rotations.cpp
+  solver_options.cpp
+  solver.cpp
+)
+target_include_directories(arap_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(arap_core PUBLIC Eigen3::Eigen OpenMeshCore PRIVATE nlohmann_json::nlohmann_json)
+# OpenMesh's headers use M_PI and friends.
+target_compile_definitions(arap_core PUBLIC _USE_MATH_DEFINES)
+arap_target_settings(arap_core)

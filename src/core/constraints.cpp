@@ -1,0 +1,96 @@
+#include "arap/constraints.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "arap/errors.h"
+
+namespace arap {
+namespace {
+
+// Where a vertex was first listed, for messages: -1 = stable, k >= 0 = handle group k.
+std::string describeOwner(int owner) {
+  return owner < 0 ? std::string("the stable set") : "handle group " + std::to_string(owner);
+}
+
+void checkId(int id, int vertexCount, const std::string& source, const std::string& list) {
+  if (id < 0 || id >= vertexCount) {
+    throw InputError(source + ": " + list + " lists vertex " + std::to_string(id) + ", but the mesh has " +
+                     std::to_string(vertexCount) + " vertices (valid ids are 0 to " + std::to_string(vertexCount - 1) +
+                     ").");
+  }
+}
+
+}  // namespace
+
+Eigen::Matrix3d HandleMotion::rotationAboutAxis(const Eigen::Vector3d& axis, double degrees) {
+  if (!axis.allFinite() || !std::isfinite(degrees)) {
+    throw InputError("A rotation needs a finite axis and angle.");
+  }
+  const double length = axis.norm();
+  if (!(length > 0)) throw InputError("A rotation axis must not be the zero vector.");
+  return Eigen::AngleAxisd(degrees * M_PI / 180.0, axis / length).toRotationMatrix();
+}
+
+bool Constraints::empty() const {
+  return stable.empty() && std::all_of(handles.begin(), handles.end(),
+                                       [](const HandleGroup& group) { return group.vertices.empty(); });
+}
+
+void Constraints::validate(int vertexCount, const std::string& source) const {
+  std::unordered_map<int, int> owner;
+  auto claim = [&](int id, int group, const std::string& list) {
+    checkId(id, vertexCount, source, list);
+    const auto [it, inserted] = owner.emplace(id, group);
+    if (!inserted && it->second != group) {
+      throw InputError(source + ": vertex " + std::to_string(id) + " is in both " + describeOwner(it->second) +
+                       " and " + describeOwner(group) + "; a vertex can be constrained only once.");
+    }
+  };
+  for (const int id : stable) claim(id, -1, "the stable set");
+  for (std::size_t k = 0; k < handles.size(); ++k) {
+    const auto& group = handles[k];
+    const std::string name = "handle group " + std::to_string(k);
+    if (group.vertices.empty()) throw InputError(source + ": " + name + " has no vertices.");
+    for (const int id : group.vertices) claim(id, static_cast<int>(k), name);
+    const auto& motion = group.motion;
+    if (!motion.linear.allFinite() || !motion.translation.allFinite() ||
+        (motion.center && !motion.center->allFinite())) {
+      throw InputError(source + ": the motion of " + name + " has a number that is not finite.");
+    }
+  }
+}
+
+std::vector<int> Constraints::constrainedVertices() const {
+  std::vector<int> ids(stable.begin(), stable.end());
+  for (const auto& group : handles) ids.insert(ids.end(), group.vertices.begin(), group.vertices.end());
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  return ids;
+}
+
+Eigen::Vector3d restCentroid(const HandleGroup& group, const Positions& rest) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const int id : group.vertices) sum += rest.row(id).transpose();
+  return group.vertices.empty() ? sum : Eigen::Vector3d(sum / static_cast<double>(group.vertices.size()));
+}
+
+Positions Constraints::targets(const Positions& rest) const {
+  std::unordered_map<int, Eigen::Vector3d> target;
+  for (const int id : stable) target[id] = rest.row(id).transpose();
+  for (const auto& group : handles) {
+    const Eigen::Vector3d center = group.motion.center ? *group.motion.center : restCentroid(group, rest);
+    for (const int id : group.vertices) {
+      const Eigen::Vector3d p = rest.row(id).transpose();
+      target[id] = group.motion.linear * (p - center) + center + group.motion.translation;
+    }
+  }
+  const auto ids = constrainedVertices();
+  Positions result(static_cast<Eigen::Index>(ids.size()), 3);
+  for (std::size_t k = 0; k < ids.size(); ++k) result.row(static_cast<Eigen::Index>(k)) = target.at(ids[k]).transpose();
+  return result;
+}
+
+}  // namespace arap

@@ -1,0 +1,24 @@
+#pragma once
+// A factored sparse symmetric positive definite matrix that solves for several right-hand sides at once.
+
+#include <Eigen/Sparse>
+#include <memory>
+
+#include "arap/solver_options.h"
+
+namespace arap {
+
+/// A sparse factorization kept between solves.
+class LinearBackend {
+ public:
+  virtual ~LinearBackend() = default;
+  /// Factors `A` (n by n); returns false when the factorization breaks down.
+  virtual bool factor(const Eigen::SparseMatrix<double>& A) = 0;
+  /// Solves A·x = rhs for the n by 3 `rhs`, writing n by 3 `x`.
+  virtual void solve(const Eigen::MatrixX3d& rhs, Eigen::MatrixX3d& x) = 0;
+};
+
+/// The backend for `backend`: Eigen's SparseLU (COLAMD ordering) or its simplicial LDLᵀ (AMD ordering).
+std::unique_ptr<LinearBackend> makeLinearBackend(Backend backend);
+
+}  // namespace arap

@@ -1,0 +1,572 @@
+#include "arap/scene.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cerrno>
+#include <climits>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <initializer_list>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "arap/atomic_file.h"
+#include "arap/errors.h"
+#include "arap/selection_io.h"
+
+namespace arap {
+namespace {
+
+using Json = nlohmann::json;
+using OrderedJson = nlohmann::ordered_json;
+
+/// How close rotationAboutAxis(axis, degrees) must rebuild a handle's linear part for it to be written as "rotate":
+/// the round-trip promise of writeScene.
+constexpr double kRotationRoundTrip = 1e-12;
+
+/// Flat arrays are wrapped once a line is this long, so that long vertex lists stay readable.
+constexpr std::size_t kWrapColumn = 100;
+
+std::string quoted(const std::string& text) { return Json(text).dump(); }
+
+/// A JSON value as a message names it: "the string \"x\"", "an array", "the number 1.5".
+std::string describe(const Json& value) {
+  switch (value.type()) {
+    case Json::value_t::null: return "null";
+    case Json::value_t::boolean: return value.get<bool>() ? "true" : "false";
+    case Json::value_t::string: return "the string " + value.dump();
+    case Json::value_t::array:
+      return "an array of " + std::to_string(value.size()) + (value.size() == 1 ? " element" : " elements");
+    case Json::value_t::object: return "an object";
+    default: return "the number " + value.dump();
+  }
+}
+
+std::string join(std::initializer_list<const char*> words) {
+  std::string text;
+  for (const char* word : words) text += (text.empty() ? "" : ", ") + std::string(word);
+  return text;
+}
+
+/// Reads the parts of a scene; every message names the scene file and the JSON path of the problem.
+class SceneReader {
+ public:
+  explicit SceneReader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const std::string& path, const std::string& problem) const {
+    throw InputError(file_ + ": " + (path.empty() ? std::string("top level") : path) + ": " + problem);
+  }
+
+  void requireObject(const Json& value, const std::string& path, const char* what) const {
+    if (!value.is_object()) {
+      fail(path, std::string("expected ") + what + " (a JSON object), found " + describe(value) + ".");
+    }
+  }
+
+  void checkKeys(const Json& object, const std::string& path, std::initializer_list<const char*> allowed) const {
+    for (const auto& item : object.items()) {
+      const bool known =
+          std::any_of(allowed.begin(), allowed.end(), [&](const char* key) { return item.key() == key; });
+      if (!known) fail(path, "unknown key " + quoted(item.key()) + "; expected " + join(allowed) + ".");
+    }
+  }
+
+  double finiteNumber(const Json& value, const std::string& path) const {
+    if (!value.is_number()) fail(path, "expected a number, found " + describe(value) + ".");
+    const double number = value.get<double>();
+    if (!std::isfinite(number)) fail(path, "the number " + value.dump() + " is not finite.");
+    return number;
+  }
+
+  Eigen::Vector3d vector3(const Json& value, const std::string& path) const {
+    if (!value.is_array() || value.size() != 3) {
+      fail(path, "expected an array of 3 numbers, found " + describe(value) + ".");
+    }
+    Eigen::Vector3d result;
+    for (std::size_t i = 0; i < 3; ++i) {
+      result[static_cast<Eigen::Index>(i)] = finiteNumber(value[i], path + "[" + std::to_string(i) + "]");
+    }
+    return result;
+  }
+
+  /// A vertex id or group number: a JSON integer in [0, INT_MAX].
+  int nonNegativeInteger(const Json& value, const std::string& path, const char* what) const {
+    if (value.is_number_unsigned()) {
+      const auto number = value.get<std::uint64_t>();
+      if (number > static_cast<std::uint64_t>(INT_MAX)) {
+        fail(path, std::string(what) + " " + value.dump() + " is too large (the largest is " + std::to_string(INT_MAX) +
+                       ").");
+      }
+      return static_cast<int>(number);
+    }
+    if (value.is_number_integer()) {
+      fail(path, std::string(what) + " " + value.dump() + " is negative; expected an integer >= 0.");
+    }
+    fail(path, std::string("expected ") + what + " (an integer >= 0), found " + describe(value) + ".");
+  }
+
+  /// An array of distinct vertex ids.
+  std::vector<int> idList(const Json& value, const std::string& path) const {
+    if (!value.is_array()) fail(path, "expected an array of vertex ids, found " + describe(value) + ".");
+    std::vector<int> ids;
+    std::map<int, std::size_t> firstAt;
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      const std::string place = path + "[" + std::to_string(i) + "]";
+      const int id = nonNegativeInteger(value[i], place, "a vertex id");
+      const auto [it, inserted] = firstAt.emplace(id, i);
+      if (!inserted) {
+        fail(place, "vertex " + std::to_string(id) + " is listed twice (also at " + path + "[" +
+                        std::to_string(it->second) + "]).");
+      }
+      ids.push_back(id);
+    }
+    return ids;
+  }
+
+  std::string nonEmptyString(const Json& value, const std::string& path, const char* what) const {
+    if (!value.is_string() || value.get<std::string>().empty()) {
+      fail(path, std::string("expected ") + what + " (a non-empty string), found " + describe(value) + ".");
+    }
+    return value.get<std::string>();
+  }
+
+  Eigen::Matrix3d matrix3(const Json& value, const std::string& path) const {
+    if (!value.is_array() || value.size() != 3) {
+      fail(path, "expected 3 rows of 3 numbers ([[a, b, c], [d, e, f], [g, h, i]]), found " + describe(value) + ".");
+    }
+    Eigen::Matrix3d result;
+    for (std::size_t row = 0; row < 3; ++row) {
+      const Eigen::Vector3d entries = vector3(value[row], path + "[" + std::to_string(row) + "]");
+      result.row(static_cast<Eigen::Index>(row)) = entries.transpose();
+    }
+    return result;
+  }
+
+  SolverOverrides solver(const Json& value, const std::string& path) const {
+    requireObject(value, path, "the solver settings");
+    checkKeys(value, path, {"max_iterations", "tolerance", "backend", "weights", "energy"});
+    SolverOverrides overrides;
+    if (value.contains("max_iterations")) {
+      const Json& item = value["max_iterations"];
+      const std::string place = path + ".max_iterations";
+      if (item.is_number_integer() && !item.is_number_unsigned()) {
+        fail(place, "max_iterations is " + item.dump() + "; expected an integer >= 0.");
+      }
+      overrides.maxIterations = nonNegativeInteger(item, place, "an iteration count");
+    }
+    if (value.contains("tolerance")) {
+      const double tolerance = finiteNumber(value["tolerance"], path + ".tolerance");
+      if (tolerance < 0) {
+        fail(path + ".tolerance", "tolerance is " + value["tolerance"].dump() + "; expected a number >= 0.");
+      }
+      overrides.tolerance = tolerance;
+    }
+    if (value.contains("backend")) {
+      const auto name = nonEmptyString(value["backend"], path + ".backend", "a backend name");
+      overrides.backend = parseBackend(name);
+      if (!overrides.backend) fail(path + ".backend", "unknown backend " + quoted(name) + "; expected lu or cholesky.");
+    }
+    if (value.contains("weights")) {
+      const auto name = nonEmptyString(value["weights"], path + ".weights", "a weighting name");
+      overrides.weights = parseWeighting(name);
+      if (!overrides.weights) {
+        fail(path + ".weights", "unknown weights " + quoted(name) + "; expected cotangent, clamped or uniform.");
+      }
+    }
+    if (value.contains("energy")) {
+      const auto name = nonEmptyString(value["energy"], path + ".energy", "an energy name");
+      overrides.energy = parseEnergy(name);
+      if (!overrides.energy) {
+        fail(path + ".energy", "unknown energy " + quoted(name) + "; expected spokes or spokes-and-rims.");
+      }
+    }
+    return overrides;
+  }
+
+  /// The motion keys of a handle ("translate", "rotate", "matrix", "center").
+  HandleMotion motion(const Json& handle, const std::string& path) const {
+    HandleMotion motion;
+    if (handle.contains("translate")) motion.translation = vector3(handle["translate"], path + ".translate");
+    const bool rotates = handle.contains("rotate");
+    const bool hasMatrix = handle.contains("matrix");
+    if (rotates && hasMatrix) fail(path, "give either \"rotate\" or \"matrix\", not both.");
+    if (handle.contains("center") && !hasMatrix) {
+      fail(path + ".center", "a handle-level \"center\" goes with \"matrix\"; the centre of a rotation goes inside "
+                             "\"rotate\".");
+    }
+    if (rotates) {
+      const Json& rotate = handle["rotate"];
+      const std::string place = path + ".rotate";
+      requireObject(rotate, place, "a rotation");
+      checkKeys(rotate, place, {"axis", "degrees", "center"});
+      if (!rotate.contains("axis")) fail(place, "the rotation has no \"axis\"; give three numbers, e.g. [0, 0, 1].");
+      if (!rotate.contains("degrees")) fail(place, "the rotation has no \"degrees\"; give its angle in degrees.");
+      const Eigen::Vector3d axis = vector3(rotate["axis"], place + ".axis");
+      if (axis.isZero(0)) fail(place + ".axis", "the rotation axis is the zero vector; give a non-zero direction.");
+      const double degrees = finiteNumber(rotate["degrees"], place + ".degrees");
+      motion.linear = HandleMotion::rotationAboutAxis(axis, degrees);
+      if (rotate.contains("center")) motion.center = vector3(rotate["center"], place + ".center");
+    }
+    if (hasMatrix) {
+      motion.linear = matrix3(handle["matrix"], path + ".matrix");
+      if (handle.contains("center")) motion.center = vector3(handle["center"], path + ".center");
+    }
+    return motion;
+  }
+
+ private:
+  std::string file_;
+};
+
+std::string readSceneText(const std::filesystem::path& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    throw InputError(path.string() + ": this is a folder, not a scene file.");
+  }
+  std::ifstream stream(path, std::ios::binary);
+  if (!stream) {
+    throw InputError(path.string() + ": cannot open the scene file (" + std::strerror(errno) + "); check the path.");
+  }
+  std::ostringstream text;
+  text << stream.rdbuf();
+  if (stream.bad()) throw InputError(path.string() + ": reading the scene file failed.");
+  return text.str();
+}
+
+/// Parses `text`, refusing a key written twice in one object (nlohmann::json would silently keep the last one).
+Json parseSceneJson(const std::string& text, const std::string& file) {
+  // One frame per open object or array: the keys seen so far, and the key or index being read, to name the path.
+  struct Frame {
+    bool isArray = false;
+    std::set<std::string> keys;
+    std::string key;
+    long index = -1;
+  };
+  std::vector<Frame> open;
+  // The path of the innermost open object or array (`frames` = open.size() - 1), or of the value being read in it
+  // (`frames` = open.size(), counting an array's next element).
+  auto pathOf = [&open](std::size_t frames, bool nextElement) {
+    std::string path;
+    for (std::size_t i = 0; i < frames && i < open.size(); ++i) {
+      const long index = open[i].index + (nextElement && i + 1 == open.size() ? 1 : 0);
+      path += open[i].isArray ? "[" + std::to_string(index) + "]" : (path.empty() ? "" : ".") + open[i].key;
+    }
+    return path.empty() ? std::string("top level") : path;
+  };
+  const Json::parser_callback_t callback = [&](int, Json::parse_event_t event, Json& parsed) {
+    switch (event) {
+      case Json::parse_event_t::object_start:
+      case Json::parse_event_t::array_start:
+        if (!open.empty() && open.back().isArray) ++open.back().index;
+        open.push_back(Frame{event == Json::parse_event_t::array_start, {}, {}, -1});
+        break;
+      case Json::parse_event_t::object_end:
+      case Json::parse_event_t::array_end:
+        if (!open.empty()) open.pop_back();
+        break;
+      case Json::parse_event_t::key: {
+        const std::string key = parsed.get<std::string>();
+        if (!open.back().keys.insert(key).second) {
+          throw InputError(file + ": " + pathOf(open.size() - 1, false) + ": the key " + quoted(key) +
+                           " is written twice; keep one.");
+        }
+        open.back().key = key;
+        break;
+      }
+      case Json::parse_event_t::value:
+        if (!open.empty() && open.back().isArray) ++open.back().index;
+        break;
+    }
+    return true;
+  };
+  try {
+    return Json::parse(text, callback);
+  } catch (const Json::parse_error& error) {
+    // nlohmann's message reads "[json.exception.parse_error.101] parse error at line 3, column 14: syntax error ...";
+    // keep the part from "line" on.
+    std::string detail = error.what();
+    const auto at = detail.find("at line ");
+    detail = at == std::string::npos ? detail : detail.substr(at + 3);
+    throw InputError(file + ": " + detail + " (the scene file is not valid JSON).");
+  } catch (const Json::out_of_range& error) {
+    // nlohmann refuses a number too large for a double ("1e999") without a position; the open frames know the path.
+    std::string detail = error.what();
+    const auto first = detail.find('\''), last = detail.rfind('\'');
+    const std::string number = first < last ? detail.substr(first + 1, last - first - 1) : detail;
+    throw InputError(file + ": " + pathOf(open.size(), true) + ": the number " + number +
+                     " is too large to be finite.");
+  }
+}
+
+std::filesystem::path resolveAgainst(const std::filesystem::path& folder, const std::string& path) {
+  const std::filesystem::path given(path);
+  return given.is_absolute() ? given : (folder / given).lexically_normal();
+}
+
+/// Writes `value` as indented JSON, with arrays that hold no objects on one (wrapped) line.
+void emit(std::ostream& out, const OrderedJson& value, int indent, std::size_t& column) {
+  const auto text = [&out, &column](const std::string& piece) {
+    out << piece;
+    const auto newline = piece.rfind('\n');
+    column = newline == std::string::npos ? column + piece.size() : piece.size() - newline - 1;
+  };
+  const std::string pad(static_cast<std::size_t>(indent), ' ');
+  const std::string inner(static_cast<std::size_t>(indent) + 2, ' ');
+  if (value.is_object()) {
+    if (value.empty()) return text("{}");
+    text("{\n");
+    std::size_t i = 0;
+    for (const auto& item : value.items()) {
+      text(inner + quoted(item.key()) + ": ");
+      emit(out, item.value(), indent + 2, column);
+      text(++i < value.size() ? ",\n" : "\n");
+    }
+    return text(pad + "}");
+  }
+  if (value.is_array()) {
+    const bool flat =
+        std::none_of(value.begin(), value.end(), [](const OrderedJson& item) { return item.is_object(); });
+    if (!flat) {
+      text("[\n");
+      for (std::size_t i = 0; i < value.size(); ++i) {
+        text(inner);
+        emit(out, value[i], indent + 2, column);
+        text(i + 1 < value.size() ? ",\n" : "\n");
+      }
+      return text(pad + "]");
+    }
+    text("[");
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      if (i > 0) text(column >= kWrapColumn ? ",\n" + inner : ", ");
+      emit(out, value[i], indent + 2, column);
+    }
+    return text("]");
+  }
+  text(value.dump());
+}
+
+void requireFinite(bool finite, const std::filesystem::path& path, const std::string& what) {
+  if (!finite) {
+    throw OutputError("Could not write " + path.string() + ": " + what +
+                      " is not finite, and JSON cannot hold it; no file was changed.");
+  }
+}
+
+OrderedJson vectorJson(const Eigen::Vector3d& v) { return OrderedJson::array({v.x(), v.y(), v.z()}); }
+
+/// `value` rounded to `digits` significant decimal digits.
+double roundToDigits(double value, int digits) {
+  std::ostringstream text;
+  text.precision(digits);
+  text << value;
+  return std::stod(text.str());
+}
+
+/// The handle's linear part as axis and degrees, when rotationAboutAxis rebuilds it to kRotationRoundTrip.
+std::optional<std::pair<Eigen::Vector3d, double>> asRotation(const Eigen::Matrix3d& linear) {
+  // A rotation has orthonormal columns; anything else (a scale, a shear, a reflection) is left to "matrix".
+  if (!(linear.transpose() * linear).isIdentity(1e-9) || linear.determinant() < 0) return std::nullopt;
+  const Eigen::AngleAxisd angleAxis(linear);
+  if (!angleAxis.axis().allFinite() || !std::isfinite(angleAxis.angle())) return std::nullopt;
+  // AngleAxis gives 29.999999999999993 for a rotation read as 30 degrees; write the shortest decimals that still
+  // rebuild the matrix to kRotationRoundTrip, so that a person reading the file sees 30. At 17 digits the values are
+  // AngleAxis's own.
+  for (int digits = 6; digits <= 17; ++digits) {
+    Eigen::Vector3d axis;
+    for (int i = 0; i < 3; ++i) axis[i] = roundToDigits(angleAxis.axis()[i], digits);
+    const double degrees = roundToDigits(angleAxis.angle() * 180.0 / M_PI, digits);
+    if (axis.isZero(0)) continue;
+    const Eigen::Matrix3d rebuilt = HandleMotion::rotationAboutAxis(axis, degrees);
+    if ((rebuilt - linear).cwiseAbs().maxCoeff() <= kRotationRoundTrip) return std::make_pair(axis, degrees);
+  }
+  return std::nullopt;
+}
+
+/// The mesh path as the scene file writes it: relative to the scene's folder when the two share a folder below the
+/// root, absolute otherwise (a path up to the root and down again helps nobody).
+std::string meshPathForScene(const std::filesystem::path& mesh, const std::filesystem::path& scenePath) {
+  const auto folder = std::filesystem::absolute(scenePath).parent_path().lexically_normal();
+  const auto absolute = std::filesystem::absolute(mesh).lexically_normal();
+  auto f = folder.begin();
+  auto m = absolute.begin();
+  int shared = 0;
+  for (; f != folder.end() && m != absolute.end() && *f == *m; ++f, ++m) ++shared;
+  const auto relative = absolute.lexically_relative(folder);
+  // `shared` counts the root ("/") too.
+  return (shared >= 2 && !relative.empty() ? relative : absolute).generic_string();
+}
+
+}  // namespace
+
+void SolverOverrides::applyTo(SolverOptions& options) const {
+  if (maxIterations) options.maxIterations = *maxIterations;
+  if (tolerance) options.tolerance = *tolerance;
+  if (backend) options.backend = *backend;
+  if (weights) options.weights = *weights;
+  if (energy) options.energy = *energy;
+}
+
+void Scene::validate(int vertexCount, const std::filesystem::path& scenePath) const {
+  if (selectionLength && *selectionLength != vertexCount) {
+    throw InputError(scenePath.string() + ": selection: the selection file has " + std::to_string(*selectionLength) +
+                     " entries, but the mesh has " + std::to_string(vertexCount) +
+                     " vertices; it needs one entry per vertex (is it the selection of another mesh?).");
+  }
+  constraints.validate(vertexCount, scenePath.string());
+}
+
+Scene readScene(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  const Json root = parseSceneJson(readSceneText(path), file);
+  const SceneReader reader(file);
+  reader.requireObject(root, "", "a scene");
+  reader.checkKeys(root, "", {"mesh", "selection", "fixed", "handles", "solver"});
+  const std::filesystem::path folder = path.parent_path();
+
+  Scene scene;
+  if (root.contains("mesh")) {
+    scene.mesh = resolveAgainst(folder, reader.nonEmptyString(root["mesh"], "mesh", "a mesh path"));
+  }
+
+  std::vector<int> selection;
+  std::string selectionName;
+  if (root.contains("selection")) {
+    const auto selectionPath =
+        resolveAgainst(folder, reader.nonEmptyString(root["selection"], "selection", "a .dmat path"));
+    selectionName = selectionPath.string();
+    try {
+      selection = readDmatSelection(selectionPath);
+    } catch (const InputError& error) {
+      reader.fail("selection", error.what());
+    }
+    scene.selectionLength = static_cast<int>(selection.size());
+  }
+
+  if (root.contains("fixed")) scene.constraints.stable = reader.idList(root["fixed"], "fixed");
+
+  std::map<int, std::size_t> groupOwner;  // selection group -> index of the handle that moves it
+  if (root.contains("handles")) {
+    const Json& handles = root["handles"];
+    if (!handles.is_array()) {
+      reader.fail("handles", "expected an array of handle objects, found " + describe(handles) + ".");
+    }
+    for (std::size_t i = 0; i < handles.size(); ++i) {
+      const Json& handle = handles[i];
+      const std::string place = "handles[" + std::to_string(i) + "]";
+      reader.requireObject(handle, place, "a handle");
+      reader.checkKeys(handle, place, {"vertices", "group", "translate", "rotate", "matrix", "center"});
+      const bool listed = handle.contains("vertices");
+      const bool grouped = handle.contains("group");
+      if (listed == grouped) {
+        reader.fail(place, listed ? "give either \"vertices\" or \"group\", not both."
+                                  : "a handle needs \"vertices\" (a list of vertex ids) or \"group\" (a group number "
+                                    "of the scene's selection).");
+      }
+      HandleGroup group;
+      if (listed) {
+        group.vertices = reader.idList(handle["vertices"], place + ".vertices");
+        if (group.vertices.empty()) {
+          reader.fail(place + ".vertices", "the list is empty; a handle needs at least one vertex.");
+        }
+      } else {
+        const int k = reader.nonNegativeInteger(handle["group"], place + ".group", "a group number");
+        if (!scene.selectionLength) {
+          reader.fail(place + ".group", "the scene has no \"selection\" to take group " + std::to_string(k) +
+                                            " from; add \"selection\": \"file.dmat\" or list the \"vertices\".");
+        }
+        const auto [owner, inserted] = groupOwner.emplace(k, i);
+        if (!inserted) {
+          reader.fail(place + ".group", "group " + std::to_string(k) + " is already moved by handles[" +
+                                            std::to_string(owner->second) + "]; a group belongs to one handle only.");
+        }
+        for (std::size_t v = 0; v < selection.size(); ++v) {
+          if (selection[v] == k) group.vertices.push_back(static_cast<int>(v));
+        }
+        if (group.vertices.empty()) {
+          reader.fail(place + ".group", "the selection " + selectionName + " has no vertex in group " +
+                                            std::to_string(k) + ".");
+        }
+      }
+      group.motion = reader.motion(handle, place);
+      scene.constraints.handles.push_back(std::move(group));
+    }
+  }
+
+  // Every selection group no handle moves stays where it is (libigl's tutorial 405 constrains every S >= 0).
+  if (!selection.empty()) {
+    std::set<int> stable(scene.constraints.stable.begin(), scene.constraints.stable.end());
+    std::map<int, std::vector<int>> unmoved;
+    for (std::size_t v = 0; v < selection.size(); ++v) {
+      const int k = selection[v];
+      const int vertex = static_cast<int>(v);
+      if (k >= 0 && !groupOwner.count(k) && !stable.count(vertex)) unmoved[k].push_back(vertex);
+    }
+    for (const auto& [k, vertices] : unmoved) {
+      scene.constraints.stable.insert(scene.constraints.stable.end(), vertices.begin(), vertices.end());
+    }
+  }
+
+  if (root.contains("solver")) scene.solver = reader.solver(root["solver"], "solver");
+  return scene;
+}
+
+void writeScene(const std::filesystem::path& path, const Scene& scene) {
+  OrderedJson root = OrderedJson::object();
+  if (scene.mesh) {
+    root["mesh"] = meshPathForScene(*scene.mesh, path);
+  }
+  root["fixed"] = scene.constraints.stable;
+  OrderedJson handles = OrderedJson::array();
+  for (std::size_t i = 0; i < scene.constraints.handles.size(); ++i) {
+    const HandleGroup& group = scene.constraints.handles[i];
+    const HandleMotion& motion = group.motion;
+    const std::string name = "the motion of handle " + std::to_string(i);
+    requireFinite(motion.linear.allFinite() && motion.translation.allFinite() &&
+                      (!motion.center || motion.center->allFinite()),
+                  path, name);
+    OrderedJson handle = OrderedJson::object();
+    handle["vertices"] = group.vertices;
+    if (!motion.translation.isZero(0)) handle["translate"] = vectorJson(motion.translation);
+    if (motion.linear != Eigen::Matrix3d::Identity() || motion.center) {
+      if (const auto rotation = asRotation(motion.linear)) {
+        OrderedJson rotate = OrderedJson::object();
+        rotate["axis"] = vectorJson(rotation->first);
+        rotate["degrees"] = rotation->second;
+        if (motion.center) rotate["center"] = vectorJson(*motion.center);
+        handle["rotate"] = std::move(rotate);
+      } else {
+        OrderedJson matrix = OrderedJson::array();
+        for (int row = 0; row < 3; ++row) matrix.push_back(vectorJson(motion.linear.row(row).transpose()));
+        handle["matrix"] = std::move(matrix);
+        if (motion.center) handle["center"] = vectorJson(*motion.center);
+      }
+    }
+    handles.push_back(std::move(handle));
+  }
+  root["handles"] = std::move(handles);
+
+  const SolverOverrides& solver = scene.solver;
+  OrderedJson settings = OrderedJson::object();
+  if (solver.maxIterations) settings["max_iterations"] = *solver.maxIterations;
+  if (solver.tolerance) {
+    requireFinite(std::isfinite(*solver.tolerance), path, "the solver tolerance");
+    settings["tolerance"] = *solver.tolerance;
+  }
+  if (solver.backend) settings["backend"] = std::string(toString(*solver.backend));
+  if (solver.weights) settings["weights"] = std::string(toString(*solver.weights));
+  if (solver.energy) settings["energy"] = std::string(toString(*solver.energy));
+  if (!settings.empty()) root["solver"] = std::move(settings);
+
+  writeFileAtomically(path, [&root](std::ostream& out) {
+    std::size_t column = 0;
+    emit(out, root, 0, column);
+    out << "\n";
+  });
+}
+
+}  // namespace arap

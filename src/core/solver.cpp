@@ -1,0 +1,474 @@
+#include "arap/solver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include "arap/cotan_weights.h"
+#include "arap/errors.h"
+#include "arap/rotations.h"
+#include "linear_backend.h"
+
+namespace arap {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// Compressed rows: the items of row r are items[offsets[r] .. offsets[r+1]).
+struct CompressedRows {
+  std::vector<int> offsets;
+  std::vector<int> items;
+};
+
+// Connected components of the triangle graph; an unreferenced vertex is a component of its own.
+std::vector<int> connectedComponents(const Triangles& triangles, int vertexCount, int& componentCount) {
+  std::vector<int> parent(static_cast<std::size_t>(vertexCount));
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f) {
+    for (int k = 1; k < 3; ++k) {
+      const int a = find(triangles(f, 0));
+      const int b = find(triangles(f, k));
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+  std::vector<int> component(static_cast<std::size_t>(vertexCount), -1);
+  componentCount = 0;
+  for (int v = 0; v < vertexCount; ++v) {
+    const int root = find(v);
+    if (component[root] < 0) component[root] = componentCount++;
+    component[v] = component[root];
+  }
+  return component;
+}
+
+CompressedRows incidentFaces(const Triangles& triangles, int vertexCount) {
+  CompressedRows rows;
+  rows.offsets.assign(static_cast<std::size_t>(vertexCount) + 1, 0);
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f) {
+    for (int k = 0; k < 3; ++k) ++rows.offsets[triangles(f, k) + 1];
+  }
+  std::partial_sum(rows.offsets.begin(), rows.offsets.end(), rows.offsets.begin());
+  rows.items.resize(static_cast<std::size_t>(rows.offsets.back()));
+  std::vector<int> next(rows.offsets.begin(), rows.offsets.end() - 1);
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f) {
+    for (int k = 0; k < 3; ++k) rows.items[next[triangles(f, k)]++] = static_cast<int>(f);
+  }
+  return rows;
+}
+
+void checkOptions(const SolverOptions& options) {
+  if (options.maxIterations < 0) {
+    throw InputError("The iteration cap must not be negative; found " + std::to_string(options.maxIterations) + ".");
+  }
+  if (!(options.tolerance >= 0) || !std::isfinite(options.tolerance)) {
+    throw InputError("The tolerance must be a finite number that is not negative; found " +
+                     std::to_string(options.tolerance) + ".");
+  }
+}
+
+}  // namespace
+
+struct ArapSolver::Impl {
+  // Weights (recomputed when the weighting changes).
+  Eigen::MatrixX3d corner;            // #F by 3 corner weights (cornerWeights).
+  Eigen::SparseMatrix<double> L;      // #V by #V Laplacian of the corner weights.
+  CompressedRows neighbours;          // Spokes: the neighbours j of each vertex i ...
+  std::vector<double> neighbourWeights;  // ... and w_ij, aligned with neighbours.items.
+  CompressedRows faces;               // Spokes-and-rims: the triangles incident to each vertex.
+
+  // Topology.
+  std::vector<int> component;  // #V component ids.
+  std::vector<bool> componentHasFaces;
+  double diagonal = 0;  // Rest bounding-box diagonal: the unit of the tolerance.
+
+  // The constrained set of the current factorization.
+  bool factorValid = false;
+  std::vector<int> eliminated;   // Sorted: constrained vertices and vertices of unconstrained components.
+  std::vector<int> freeIndex;    // #V: row in the free block, or -1.
+  std::vector<int> freeVertices;  // The free vertices in row order.
+  Eigen::SparseMatrix<double> Lfc;  // Free rows, eliminated columns of L.
+  std::unique_ptr<LinearBackend> backend;
+
+  // Per constraint targets.
+  Eigen::MatrixX3d eliminatedTargets;  // Rows aligned with `eliminated`.
+  Eigen::MatrixX3d rhsConstant;        // Lfc · eliminatedTargets (#free by 3).
+
+  // Per-iteration work buffers, allocated once per factorization.
+  std::vector<Eigen::Matrix3d> rotations;       // #V fitted rotations R_i.
+  std::vector<Eigen::Matrix3d> faceCovariance;  // #F per-triangle covariances (spokes-and-rims only).
+  Eigen::MatrixX3d rhs, solution;               // #free by 3.
+
+  void computeWeights(const Positions& rest, const Triangles& triangles, Weighting weighting) {
+    const int vertexCount = static_cast<int>(rest.rows());
+    corner = cornerWeights(rest, triangles, weighting);
+    L = laplacian(triangles, corner, vertexCount);
+    neighbours.offsets.assign(static_cast<std::size_t>(vertexCount) + 1, 0);
+    neighbours.items.clear();
+    neighbourWeights.clear();
+    neighbours.items.reserve(static_cast<std::size_t>(L.nonZeros()));
+    neighbourWeights.reserve(static_cast<std::size_t>(L.nonZeros()));
+    // L is symmetric, so column i holds the neighbours of vertex i.
+    for (int i = 0; i < vertexCount; ++i) {
+      for (Eigen::SparseMatrix<double>::InnerIterator it(L, i); it; ++it) {
+        if (it.row() == i) continue;
+        neighbours.items.push_back(static_cast<int>(it.row()));
+        neighbourWeights.push_back(-it.value());
+      }
+      neighbours.offsets[static_cast<std::size_t>(i) + 1] = static_cast<int>(neighbours.items.size());
+    }
+  }
+
+  Eigen::Matrix3d spokesCovariance(int i, const Positions& rest, const Positions& current) const {
+    Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+    for (int k = neighbours.offsets[i]; k < neighbours.offsets[i + 1]; ++k) {
+      const int j = neighbours.items[k];
+      const Eigen::Vector3d e = (rest.row(i) - rest.row(j)).transpose();
+      const Eigen::Vector3d eDeformed = (current.row(i) - current.row(j)).transpose();
+      S.noalias() += neighbourWeights[k] * e * eDeformed.transpose();
+    }
+    return S;
+  }
+
+  // Σ_k c_k e_k e'_kᵀ over the three edges of triangle f (edge k is opposite corner k).
+  Eigen::Matrix3d triangleCovariance(Eigen::Index f, const Triangles& T, const Positions& rest,
+                                     const Positions& current) const {
+    Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+    for (int k = 0; k < 3; ++k) {
+      const int a = T(f, (k + 1) % 3);
+      const int b = T(f, (k + 2) % 3);
+      const Eigen::Vector3d e = (rest.row(a) - rest.row(b)).transpose();
+      const Eigen::Vector3d eDeformed = (current.row(a) - current.row(b)).transpose();
+      S.noalias() += corner(f, k) * e * eDeformed.transpose();
+    }
+    return S;
+  }
+
+  // Local step: R_i for every vertex from the current positions, into `R` (#V).
+  void fitRotations(Energy energy, const Triangles& T, const Positions& rest, const Positions& current,
+                    std::vector<Eigen::Matrix3d>& R, std::vector<Eigen::Matrix3d>& triangleS) const {
+    const int vertexCount = static_cast<int>(rest.rows());
+    if (energy == Energy::Spokes) {
+      for (int i = 0; i < vertexCount; ++i) R[i] = fitRotation(spokesCovariance(i, rest, current));
+      return;
+    }
+    triangleS.resize(static_cast<std::size_t>(T.rows()));
+    for (Eigen::Index f = 0; f < T.rows(); ++f) triangleS[f] = triangleCovariance(f, T, rest, current);
+    for (int i = 0; i < vertexCount; ++i) {
+      Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+      for (int k = faces.offsets[i]; k < faces.offsets[i + 1]; ++k) S += triangleS[faces.items[k]];
+      R[i] = fitRotation(S);
+    }
+  }
+
+  // b_i for the free vertices, minus the eliminated columns (rhsConstant).
+  void formRightHandSide(Energy energy, const Triangles& T, const Positions& rest) {
+    const int freeCount = static_cast<int>(freeVertices.size());
+    for (int r = 0; r < freeCount; ++r) {
+      const int i = freeVertices[r];
+      Eigen::Vector3d b = Eigen::Vector3d::Zero();
+      if (energy == Energy::Spokes) {
+        // b_i = Σ_j ½ w_ij (R_i + R_j)(p_i − p_j)   (Sorkine & Alexa 2007, eq. 8)
+        for (int k = neighbours.offsets[i]; k < neighbours.offsets[i + 1]; ++k) {
+          const int j = neighbours.items[k];
+          b.noalias() += 0.5 * neighbourWeights[k] * (rotations[i] + rotations[j]) *
+                         (rest.row(i) - rest.row(j)).transpose();
+        }
+      } else {
+        // Each edge ij of a triangle (i, j, m) is fitted by all three of its vertices' rotations:
+        // b_i = Σ_f Σ_j (c^f_ij / 3)(R_i + R_j + R_m)(p_i − p_j).
+        for (int k = faces.offsets[i]; k < faces.offsets[i + 1]; ++k) {
+          const int f = faces.items[k];
+          const Eigen::Matrix3d Rsum = rotations[T(f, 0)] + rotations[T(f, 1)] + rotations[T(f, 2)];
+          int cornerOfI = 0;
+          while (T(f, cornerOfI) != i) ++cornerOfI;
+          for (int side = 1; side <= 2; ++side) {
+            const int j = T(f, (cornerOfI + side) % 3);
+            const int opposite = (cornerOfI + 3 - side) % 3;  // The corner facing edge ij.
+            b.noalias() += (corner(f, opposite) / 3.0) * Rsum * (rest.row(i) - rest.row(j)).transpose();
+          }
+        }
+      }
+      rhs.row(r) = b.transpose();
+    }
+    rhs -= rhsConstant;
+  }
+
+  double energyOf(Energy energy, const Triangles& T, const Positions& rest, const Positions& current,
+                  const std::vector<Eigen::Matrix3d>& R) const {
+    double total = 0;
+    if (energy == Energy::Spokes) {
+      const int vertexCount = static_cast<int>(rest.rows());
+      for (int i = 0; i < vertexCount; ++i) {
+        for (int k = neighbours.offsets[i]; k < neighbours.offsets[i + 1]; ++k) {
+          const int j = neighbours.items[k];
+          const Eigen::Vector3d e = (rest.row(i) - rest.row(j)).transpose();
+          const Eigen::Vector3d eDeformed = (current.row(i) - current.row(j)).transpose();
+          total += neighbourWeights[k] * (eDeformed - R[i] * e).squaredNorm();
+        }
+      }
+      return total;
+    }
+    for (Eigen::Index f = 0; f < T.rows(); ++f) {
+      for (int k = 0; k < 3; ++k) {
+        const int a = T(f, (k + 1) % 3);
+        const int b = T(f, (k + 2) % 3);
+        const Eigen::Vector3d e = (rest.row(a) - rest.row(b)).transpose();
+        const Eigen::Vector3d eDeformed = (current.row(a) - current.row(b)).transpose();
+        for (int m = 0; m < 3; ++m) total += corner(f, k) * (eDeformed - R[T(f, m)] * e).squaredNorm();
+      }
+    }
+    return total;
+  }
+};
+
+ArapSolver::ArapSolver(Positions rest, Triangles triangles, SolverOptions options, ProgressCallback progress)
+    : options_(options),
+      rest_(std::move(rest)),
+      triangles_(std::move(triangles)),
+      positions_(rest_),
+      impl_(std::make_unique<Impl>()) {
+  checkOptions(options_);
+  const int vertexCount = static_cast<int>(rest_.rows());
+  for (Eigen::Index f = 0; f < triangles_.rows(); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      if (triangles_(f, k) < 0 || triangles_(f, k) >= vertexCount) {
+        throw InputError("Triangle " + std::to_string(f) + " refers to vertex " + std::to_string(triangles_(f, k)) +
+                         ", but the mesh has " + std::to_string(vertexCount) + " vertices.");
+      }
+    }
+  }
+  if (!rest_.allFinite()) throw InputError("The mesh has a vertex position that is not a finite number.");
+  if (progress) progress("computing weights for " + std::to_string(vertexCount) + " vertices");
+  const auto start = Clock::now();
+  impl_->computeWeights(rest_, triangles_, options_.weights);
+  impl_->faces = incidentFaces(triangles_, vertexCount);
+  int componentCount = 0;
+  impl_->component = connectedComponents(triangles_, vertexCount, componentCount);
+  impl_->componentHasFaces.assign(static_cast<std::size_t>(componentCount), false);
+  for (Eigen::Index f = 0; f < triangles_.rows(); ++f) impl_->componentHasFaces[impl_->component[triangles_(f, 0)]] = true;
+  impl_->diagonal = boundingBoxDiagonal(rest_);
+  impl_->rotations.assign(static_cast<std::size_t>(vertexCount), Eigen::Matrix3d::Identity());
+  impl_->freeIndex.assign(static_cast<std::size_t>(vertexCount), -1);
+  timings_.weightsMs = millisecondsSince(start);
+  progress_ = std::move(progress);
+}
+
+ArapSolver::~ArapSolver() = default;
+ArapSolver::ArapSolver(ArapSolver&&) noexcept = default;
+ArapSolver& ArapSolver::operator=(ArapSolver&&) noexcept = default;
+
+void ArapSolver::setOptions(const SolverOptions& options) {
+  checkOptions(options);
+  const bool weightsChanged = options.weights != options_.weights;
+  const bool backendChanged = options.backend != options_.backend;
+  options_ = options;
+  if (weightsChanged) {
+    const auto start = Clock::now();
+    impl_->computeWeights(rest_, triangles_, options_.weights);
+    timings_.weightsMs = millisecondsSince(start);
+  }
+  if (weightsChanged || backendChanged) impl_->factorValid = false;
+  if (!impl_->factorValid && !impl_->eliminated.empty()) refactor();
+}
+
+void ArapSolver::setConstraints(const Constraints& constraints, const std::string& source) {
+  const int vertexCount = static_cast<int>(rest_.rows());
+  constraints.validate(vertexCount, source);
+  const std::vector<int> constrained = constraints.constrainedVertices();
+  const Positions targets = constraints.targets(rest_);
+
+  // Components without a constrained vertex are held where they are, so the free block stays definite.
+  std::vector<bool> anchored(impl_->componentHasFaces.size(), false);
+  for (const int v : constrained) anchored[impl_->component[v]] = true;
+  std::vector<std::string> warnings;
+  std::vector<int> componentSize(anchored.size(), 0);
+  std::vector<int> componentExample(anchored.size(), -1);
+  std::vector<int> eliminated = constrained;
+  for (int v = 0; v < vertexCount; ++v) {
+    const int c = impl_->component[v];
+    if (anchored[c]) continue;
+    eliminated.push_back(v);
+    if (componentExample[c] < 0) componentExample[c] = v;
+    ++componentSize[c];
+  }
+  std::sort(eliminated.begin(), eliminated.end());
+  if (!constrained.empty()) {
+    for (std::size_t c = 0; c < anchored.size(); ++c) {
+      if (anchored[c] || !impl_->componentHasFaces[c]) continue;
+      warnings.push_back("The connected component of vertex " + std::to_string(componentExample[c]) + " (" +
+                         std::to_string(componentSize[c]) +
+                         " vertices) has no constrained vertex; it is held rigidly where it is.");
+    }
+  }
+
+  if (!impl_->factorValid || eliminated != impl_->eliminated) {
+    impl_->eliminated = std::move(eliminated);
+    refactor();
+  }
+
+  // Targets: constrained vertices from the constraints, held components at their current positions.
+  auto& E = impl_->eliminatedTargets;
+  E.resize(static_cast<Eigen::Index>(impl_->eliminated.size()), 3);
+  std::size_t next = 0;
+  for (std::size_t r = 0; r < impl_->eliminated.size(); ++r) {
+    const int v = impl_->eliminated[r];
+    const auto row = static_cast<Eigen::Index>(r);
+    if (next < constrained.size() && constrained[next] == v) {
+      E.row(row) = targets.row(static_cast<Eigen::Index>(next++));
+    } else {
+      E.row(row) = positions_.row(v);
+    }
+    positions_.row(v) = E.row(row);
+  }
+  impl_->rhsConstant = impl_->Lfc * E;
+  warnings_ = std::move(warnings);
+}
+
+void ArapSolver::refactor() {
+  auto& impl = *impl_;
+  const int vertexCount = static_cast<int>(rest_.rows());
+  std::vector<int> eliminatedIndex(static_cast<std::size_t>(vertexCount), -1);
+  for (std::size_t r = 0; r < impl.eliminated.size(); ++r) eliminatedIndex[impl.eliminated[r]] = static_cast<int>(r);
+  impl.freeVertices.clear();
+  for (int v = 0; v < vertexCount; ++v) {
+    impl.freeIndex[v] = eliminatedIndex[v] < 0 ? static_cast<int>(impl.freeVertices.size()) : -1;
+    if (eliminatedIndex[v] < 0) impl.freeVertices.push_back(v);
+  }
+  const auto freeCount = static_cast<Eigen::Index>(impl.freeVertices.size());
+  const auto eliminatedCount = static_cast<Eigen::Index>(impl.eliminated.size());
+
+  // Split L into the free block Lff and the coupling Lfc (L p' = b  ⇒  Lff p_f = b_f − Lfc p_c).
+  std::vector<Eigen::Triplet<double>> freeEntries, couplingEntries;
+  freeEntries.reserve(static_cast<std::size_t>(impl.L.nonZeros()));
+  for (int column = 0; column < vertexCount; ++column) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(impl.L, column); it; ++it) {
+      const int row = impl.freeIndex[it.row()];
+      if (row < 0) continue;
+      if (impl.freeIndex[column] >= 0) {
+        freeEntries.emplace_back(row, impl.freeIndex[column], it.value());
+      } else {
+        couplingEntries.emplace_back(row, eliminatedIndex[column], it.value());
+      }
+    }
+  }
+  Eigen::SparseMatrix<double> Lff(freeCount, freeCount);
+  Lff.setFromTriplets(freeEntries.begin(), freeEntries.end());
+  impl.Lfc.resize(freeCount, eliminatedCount);
+  impl.Lfc.setFromTriplets(couplingEntries.begin(), couplingEntries.end());
+
+  if (progress_) progress_("factoring " + std::to_string(freeCount) + " unknowns");
+  const auto start = Clock::now();
+  impl.backend = makeLinearBackend(options_.backend);
+  if (freeCount > 0 && !impl.backend->factor(Lff)) {
+    impl.factorValid = false;
+    throw NumericalError("Factoring the " + std::to_string(freeCount) + " by " + std::to_string(freeCount) +
+                         " free block of the Laplacian with the " + std::string(toString(options_.backend)) +
+                         " backend failed; the weights may be degenerate (try --weights clamped or uniform).");
+  }
+  timings_.factorMs = millisecondsSince(start);
+  ++timings_.factorizations;
+  impl.factorValid = true;
+  impl.rhs.resize(freeCount, 3);
+  impl.solution.resize(freeCount, 3);
+}
+
+SolveReport ArapSolver::solve(const IterationCallback& onIteration) {
+  auto& impl = *impl_;
+  SolveReport report;
+  const auto solveStart = Clock::now();
+  if (!impl.factorValid) {
+    if (impl.eliminated.empty()) {
+      // Never constrained: every component is held, which gives back the input.
+      setConstraints(Constraints{});
+    } else {
+      refactor();
+    }
+  }
+  if (impl.freeVertices.empty()) {
+    report.converged = true;
+    report.solveMs = millisecondsSince(solveStart);
+    return report;
+  }
+  const double stepLimit = options_.tolerance * impl.diagonal;
+  for (int iteration = 1; iteration <= options_.maxIterations; ++iteration) {
+    IterationStats stats;
+    auto start = Clock::now();
+    impl.fitRotations(options_.energy, triangles_, rest_, positions_, impl.rotations, impl.faceCovariance);
+    stats.localMs = millisecondsSince(start);
+
+    start = Clock::now();
+    impl.formRightHandSide(options_.energy, triangles_, rest_);
+    stats.rhsMs = millisecondsSince(start);
+
+    start = Clock::now();
+    impl.backend->solve(impl.rhs, impl.solution);
+    stats.globalMs = millisecondsSince(start);
+    if (!impl.solution.allFinite()) {
+      throw NumericalError("The global step produced a position that is not a finite number in iteration " +
+                           std::to_string(iteration) + "; the factorization is unusable for these weights.");
+    }
+
+    double maxStepSquared = 0;
+    for (std::size_t r = 0; r < impl.freeVertices.size(); ++r) {
+      const auto row = static_cast<Eigen::Index>(r);
+      const int v = impl.freeVertices[r];
+      maxStepSquared = std::max(maxStepSquared, (impl.solution.row(row) - positions_.row(v)).squaredNorm());
+      positions_.row(v) = impl.solution.row(row);
+    }
+    stats.maxStep = std::sqrt(maxStepSquared);
+    stats.energy = impl.energyOf(options_.energy, triangles_, rest_, positions_, impl.rotations);
+    report.perIteration.push_back(stats);
+    report.iterations = iteration;
+    const bool keepGoing = !onIteration || onIteration(iteration, stats, positions_);
+    if (options_.tolerance > 0 && stats.maxStep <= stepLimit) {
+      report.converged = true;
+      break;
+    }
+    if (!keepGoing) break;
+  }
+  report.solveMs = millisecondsSince(solveStart);
+  return report;
+}
+
+void ArapSolver::setPositions(const Positions& positions) {
+  if (positions.rows() != rest_.rows()) {
+    throw std::invalid_argument("ArapSolver::setPositions: expected " + std::to_string(rest_.rows()) +
+                                " rows, found " + std::to_string(positions.rows()) + ".");
+  }
+  positions_ = positions;
+  for (std::size_t r = 0; r < impl_->eliminated.size(); ++r) {
+    positions_.row(impl_->eliminated[r]) = impl_->eliminatedTargets.row(static_cast<Eigen::Index>(r));
+  }
+}
+
+void ArapSolver::resetToRest() { setPositions(rest_); }
+
+double ArapSolver::energy(const Positions& positions) const {
+  std::vector<Eigen::Matrix3d> rotations(static_cast<std::size_t>(rest_.rows()));
+  std::vector<Eigen::Matrix3d> triangleCovariances;
+  impl_->fitRotations(options_.energy, triangles_, rest_, positions, rotations, triangleCovariances);
+  return impl_->energyOf(options_.energy, triangles_, rest_, positions, rotations);
+}
+
+int ArapSolver::freeVertexCount() const { return static_cast<int>(impl_->freeVertices.size()); }
+
+SolveReport deform(const Positions& rest, const Triangles& triangles, const Constraints& constraints,
+                   const SolverOptions& options, Positions& result) {
+  ArapSolver solver(rest, triangles, options);
+  solver.setConstraints(constraints);
+  SolveReport report = solver.solve();
+  result = solver.positions();
+  return report;
+}
+
+}  // namespace arap

@@ -1,0 +1,48 @@
+# One test executable per library; CTest runs them all (gtest_discover_tests gives one CTest test per TEST).
+include(GoogleTest)
+
+add_executable(arap_core_tests
+  # scene and selection files
+  scene_test.cpp
+  selection_io_test.cpp
+  # mesh io
+  atomic_file_test.cpp
+  mesh_io_obj_test.cpp
+  mesh_io_off_test.cpp
+  mesh_io_openmesh_test.cpp
+  mesh_io_shared_test.cpp
+  mesh_io_write_test.cpp
+  # solver
+  constraints_test.cpp
+  cotan_weights_test.cpp
+  rotations_test.cpp
+  solver_test.cpp
+)
+target_link_libraries(arap_core_tests PRIVATE arap_core GTest::gtest_main)
+target_compile_definitions(arap_core_tests PRIVATE
+  ARAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  ARAP_SHARED_MESHES_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
+arap_target_settings(arap_core_tests)
+gtest_discover_tests(arap_core_tests DISCOVERY_TIMEOUT 60)
+
+# The `arap` executable, run as a user runs it.
+add_executable(arap_cli_tests cli_test.cpp)
+target_link_libraries(arap_cli_tests PRIVATE arap_core GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(arap_cli_tests PRIVATE
+  ARAP_EXECUTABLE="$<TARGET_FILE:arap>"
+  ARAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  ARAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  ARAP_SHARED_MESHES_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
+add_dependencies(arap_cli_tests arap)
+arap_target_settings(arap_cli_tests)
+gtest_discover_tests(arap_cli_tests DISCOVERY_TIMEOUT 60)
+
+# The meshes and scenes in data/ are exactly what the generator writes.
+add_test(NAME DemoDataIsReproducible
+         COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:arap_make_demo_meshes> -DDATA=${PROJECT_SOURCE_DIR}/data
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/demo_data -P ${CMAKE_CURRENT_SOURCE_DIR}/demo_data_check.cmake)
+
+# The core must know nothing of GL, windowing, Embree or ImGui.
+add_test(NAME CoreIncludesNoGuiHeaders
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/core_include_check.cmake)
+

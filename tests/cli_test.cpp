@@ -1,0 +1,224 @@
+// Runs the `arap` executable as a user would and checks exit codes, messages, output files and reports.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "arap/mesh_io.h"
+#include "arap/scene.h"
+#include "test_support.h"
+
+namespace arap {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+  int exitCode = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string readText(const fs::path& path) {
+  std::ifstream stream(path, std::ios::binary);
+  std::stringstream text;
+  text << stream.rdbuf();
+  return text.str();
+}
+
+// A fresh folder per test, removed afterwards.
+class ArapCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    folder_ = fs::temp_directory_path() / ("arap_cli_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    fs::remove_all(folder_);
+    fs::create_directories(folder_);
+  }
+  void TearDown() override { fs::remove_all(folder_); }
+
+  RunResult run(const std::string& arguments) const {
+    const auto out = folder_ / "stdout.txt";
+    const auto err = folder_ / "stderr.txt";
+    const std::string command = std::string(ARAP_EXECUTABLE) + " " + arguments + " > \"" + out.string() + "\" 2> \"" +
+                                err.string() + "\" < /dev/null";
+    const int status = std::system(command.c_str());
+    RunResult result;
+    result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.out = readText(out);
+    result.err = readText(err);
+    return result;
+  }
+
+  fs::path path(const std::string& name) const { return folder_ / name; }
+
+  void write(const std::string& name, const std::string& text) const { std::ofstream(path(name)) << text; }
+
+  fs::path folder_;
+};
+
+const fs::path kDemoBar = fs::path(ARAP_DATA_DIR) / "bar.off";
+const fs::path kDemoBarScene = fs::path(ARAP_DATA_DIR) / "bar.json";
+
+TEST_F(ArapCli, HelpListsTheSubcommandsAndExitsZero) {
+  const RunResult result = run("--help");
+  EXPECT_EQ(result.exitCode, 0);
+  EXPECT_NE(result.out.find("deform"), std::string::npos) << result.out;
+  const RunResult deformHelp = run("deform --help");
+  EXPECT_EQ(deformHelp.exitCode, 0);
+  for (const char* option : {"--scene", "--sel", "--def", "--max-iterations", "--tolerance", "--solver", "--weights",
+                             "--energy", "--report", "--quiet", "--force"}) {
+    EXPECT_NE(deformHelp.out.find(option), std::string::npos) << option;
+  }
+}
+
+TEST_F(ArapCli, DeformsTheDemoBarAndWritesTheResultAndReport) {
+  const RunResult result = run("deform " + kDemoBar.string() + " --scene " + kDemoBarScene.string() + " -o " +
+                               path("bar_out.off").string() + " --report " + path("report.json").string());
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const LoadedMesh rest = readMesh(kDemoBar);
+  const LoadedMesh deformed = readMesh(path("bar_out.off"));
+  ASSERT_EQ(deformed.mesh.n_vertices(), rest.mesh.n_vertices());
+  const Scene scene = readScene(kDemoBarScene);
+  const Positions before = vertexPositions(rest.mesh);
+  const Positions after = vertexPositions(deformed.mesh);
+  for (const int v : scene.constraints.stable) EXPECT_EQ(after.row(v), before.row(v)) << "stable vertex " << v;
+  const Positions targets = scene.constraints.targets(before);
+  const auto ids = scene.constraints.constrainedVertices();
+  for (std::size_t r = 0; r < ids.size(); ++r) {
+    EXPECT_EQ(after.row(ids[r]), targets.row(static_cast<Eigen::Index>(r))) << "constrained vertex " << ids[r];
+  }
+  EXPECT_TRUE(after.allFinite());
+
+  const auto report = nlohmann::json::parse(readText(path("report.json")));
+  EXPECT_EQ(report["vertices"], rest.mesh.n_vertices());
+  EXPECT_EQ(report["faces"], rest.mesh.n_faces());
+  const auto& energy = report["energy"];
+  ASSERT_EQ(energy.size(), report["iterations"].get<std::size_t>());
+  for (std::size_t k = 1; k < energy.size(); ++k) EXPECT_LE(energy[k].get<double>(), energy[k - 1].get<double>());
+  for (const char* key : {"load", "precompute", "solve"}) EXPECT_GE(report["timings_ms"][key].get<double>(), 0) << key;
+  EXPECT_TRUE(report["converged"].is_boolean());
+}
+
+TEST_F(ArapCli, QuietPrintsNothingOnSuccess) {
+  const RunResult result = run("deform --scene " + kDemoBarScene.string() + " -o " + path("out.obj").string() + " -q");
+  EXPECT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_EQ(result.out, "");
+  EXPECT_EQ(result.err, "");
+  EXPECT_TRUE(fs::exists(path("out.obj")));
+}
+
+TEST_F(ArapCli, UsageErrorsExitWithOne) {
+  EXPECT_EQ(run("deform " + kDemoBar.string() + " --scene " + kDemoBarScene.string()).exitCode, 1);  // No -o.
+  EXPECT_EQ(run("deform " + kDemoBar.string() + " -o " + path("x.off").string()).exitCode, 1);  // No constraints.
+  const RunResult badSolver = run("deform --scene " + kDemoBarScene.string() + " -o " + path("x.off").string() +
+                                  " --solver qr");
+  EXPECT_EQ(badSolver.exitCode, 1);
+  EXPECT_NE(badSolver.err.find("qr"), std::string::npos) << badSolver.err;
+  EXPECT_EQ(run("frobnicate").exitCode, 1);
+  EXPECT_FALSE(fs::exists(path("x.off")));
+}
+
+TEST_F(ArapCli, ABadMeshExitsWithTwoNamingTheFileAndCreatesNoOutput) {
+  write("broken.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
+  const RunResult result = run("deform " + path("broken.off").string() + " --scene " + kDemoBarScene.string() +
+                               " -o " + path("out.off").string());
+  EXPECT_EQ(result.exitCode, 2);
+  EXPECT_NE(result.err.find("broken.off"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("line 6"), std::string::npos) << result.err;
+  EXPECT_FALSE(fs::exists(path("out.off")));
+}
+
+TEST_F(ArapCli, ABadSceneExitsWithTwoAndLeavesAnExistingOutputUntouched) {
+  write("scene.json", R"({ "fixed": [0, 1], "handles": [ { "vertices": [100000], "translate": [1, 0, 0] } ] })");
+  write("out.off", "previous result");
+  const RunResult result = run("deform " + kDemoBar.string() + " --scene " + path("scene.json").string() + " -o " +
+                               path("out.off").string());
+  EXPECT_EQ(result.exitCode, 2);
+  EXPECT_NE(result.err.find("scene.json"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("100000"), std::string::npos) << result.err;
+  EXPECT_EQ(readText(path("out.off")), "previous result");
+}
+
+TEST_F(ArapCli, RefusesToOverwriteTheInputUnlessForced) {
+  fs::copy_file(kDemoBar, path("bar.off"));
+  const std::string original = readText(path("bar.off"));
+  const std::string arguments =
+      "deform " + path("bar.off").string() + " --scene " + kDemoBarScene.string() + " -o " + path("bar.off").string();
+  const RunResult refused = run(arguments);
+  EXPECT_EQ(refused.exitCode, 2);
+  EXPECT_NE(refused.err.find("--force"), std::string::npos) << refused.err;
+  EXPECT_EQ(readText(path("bar.off")), original);
+  EXPECT_EQ(run(arguments + " --force -q").exitCode, 0);
+  EXPECT_NE(readText(path("bar.off")), original);
+}
+
+TEST_F(ArapCli, AnUnwritableOutputExitsWithTwo) {
+  const RunResult result = run("deform --scene " + kDemoBarScene.string() + " -o " +
+                               path("no/such/folder/out.off").string() + " -q");
+  EXPECT_EQ(result.exitCode, 2);
+  EXPECT_NE(result.err.find("out.off"), std::string::npos) << result.err;
+}
+
+TEST_F(ArapCli, OptionsOverrideTheSceneSolverSettings) {
+  const RunResult result = run("deform --scene " + kDemoBarScene.string() + " -o " + path("out.off").string() +
+                               " --max-iterations 3 --tolerance 0 --solver lu --weights uniform --energy "
+                               "spokes-and-rims -q --report " + path("report.json").string());
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const auto report = nlohmann::json::parse(readText(path("report.json")));
+  EXPECT_EQ(report["iterations"], 3);
+  EXPECT_EQ(report["solver"]["backend"], "lu");
+  EXPECT_EQ(report["solver"]["weights"], "uniform");
+  EXPECT_EQ(report["solver"]["energy"], "spokes-and-rims");
+}
+
+TEST_F(ArapCli, BendsThePapersBarWithEnergyNeverRisingAndHandlesLandingExactly) {
+  ARAP_REQUIRE_SHARED_MESH(bar, "bar2.off");
+  const Positions rest = vertexPositions(readMesh(bar).mesh);
+  Scene scene;
+  HandleGroup handle;
+  for (int v = 0; v < rest.rows(); ++v) {
+    if (rest(v, 1) < 8) scene.constraints.stable.push_back(v);
+    if (rest(v, 1) > 140) handle.vertices.push_back(v);
+  }
+  handle.motion.translation = Eigen::Vector3d(75, -90, 0);
+  scene.constraints.handles.push_back(handle);
+  writeScene(path("bar2.json"), scene);
+  const RunResult result = run("deform " + bar + " --scene " + path("bar2.json").string() + " -o " +
+                               path("out.off").string() + " --tolerance 0 --max-iterations 50 -q --report " +
+                               path("report.json").string());
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const auto report = nlohmann::json::parse(readText(path("report.json")));
+  const auto& energy = report["energy"];
+  ASSERT_EQ(energy.size(), 50u);
+  for (std::size_t k = 1; k < energy.size(); ++k) EXPECT_LE(energy[k].get<double>(), energy[k - 1].get<double>());
+  const Positions after = vertexPositions(readMesh(path("out.off")).mesh);
+  for (const int v : handle.vertices) {
+    EXPECT_EQ(after.row(v), rest.row(v) + Eigen::RowVector3d(75, -90, 0)) << "handle vertex " << v;
+  }
+  for (const int v : scene.constraints.stable) EXPECT_EQ(after.row(v), rest.row(v)) << "stable vertex " << v;
+}
+
+TEST_F(ArapCli, SolvesTheFourSurveyBenchmarksWithNoNaN) {
+  for (const std::string name : {"bar", "cactus", "cylinder", "plane"}) {
+    ARAP_REQUIRE_SHARED_MESH(mesh, "survey_" + name + ".off");
+    const std::string base = mesh.substr(0, mesh.size() - 4);
+    const RunResult result = run("deform " + mesh + " --sel " + base + ".sel --def " + base + ".def -o " +
+                                 path(name + ".off").string() + " -q --tolerance 1e-3 --max-iterations 200 --report " +
+                                 path(name + ".json").string());
+    ASSERT_EQ(result.exitCode, 0) << name << ": " << result.err;
+    const auto report = nlohmann::json::parse(readText(path(name + ".json")));
+    EXPECT_TRUE(report["converged"].get<bool>()) << name;
+    for (const auto& e : report["energy"]) EXPECT_TRUE(std::isfinite(e.get<double>())) << name;
+    EXPECT_TRUE(vertexPositions(readMesh(path(name + ".off")).mesh).allFinite()) << name;
+  }
+}
+
+}  // namespace
+}  // namespace arap

@@ -1,0 +1,78 @@
+#include "arap/rotations.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <random>
+
+namespace arap {
+namespace {
+
+// A fitted rotation is orthonormal to round-off of 3 by 3 SVD arithmetic.
+constexpr double kOrthonormality = 1e-12;
+
+void expectRotation(const Eigen::Matrix3d& R, const std::string& what) {
+  EXPECT_LT((R.transpose() * R - Eigen::Matrix3d::Identity()).norm(), kOrthonormality) << what;
+  EXPECT_NEAR(R.determinant(), 1.0, kOrthonormality) << what;
+}
+
+Eigen::Matrix3d randomRotation(std::mt19937& random) {
+  std::normal_distribution<double> normal;
+  const Eigen::Quaterniond q(normal(random), normal(random), normal(random), normal(random));
+  return q.normalized().toRotationMatrix();
+}
+
+// Covariance Σ w e (R e)ᵀ of `count` random edges (flat ones when `flat`).
+Eigen::Matrix3d covarianceOf(const Eigen::Matrix3d& R, int count, bool flat, std::mt19937& random) {
+  std::normal_distribution<double> normal;
+  Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+  for (int k = 0; k < count; ++k) {
+    const Eigen::Vector3d e(normal(random), normal(random), flat ? 0.0 : normal(random));
+    S += (0.5 + k % 3) * e * (R * e).transpose();
+  }
+  return S;
+}
+
+TEST(FitRotation, RecoversAKnownRotation) {
+  std::mt19937 random(7);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Eigen::Matrix3d R = randomRotation(random);
+    const Eigen::Matrix3d fitted = fitRotation(covarianceOf(R, 6, false, random));
+    EXPECT_LT((fitted - R).norm(), 1e-10) << "trial " << trial;
+  }
+}
+
+TEST(FitRotation, RecoversARotationFromAFlatOneRing) {
+  std::mt19937 random(11);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Eigen::Matrix3d R = randomRotation(random);
+    const Eigen::Matrix3d fitted = fitRotation(covarianceOf(R, 5, true, random));
+    expectRotation(fitted, "flat trial " + std::to_string(trial));
+    EXPECT_LT((fitted - R).norm(), 1e-8) << "trial " << trial;
+  }
+}
+
+TEST(FitRotation, NeverReturnsAReflection) {
+  std::mt19937 random(3);
+  std::normal_distribution<double> normal;
+  for (int trial = 0; trial < 200; ++trial) {
+    Eigen::Matrix3d S;
+    for (int k = 0; k < 9; ++k) S(k / 3, k % 3) = normal(random);
+    if (trial % 2 == 0 && S.determinant() > 0) S.col(0) = -S.col(0);  // Half of them reflect.
+    expectRotation(fitRotation(S), "trial " + std::to_string(trial));
+  }
+  expectRotation(fitRotation(Eigen::Matrix3d::Zero()), "a zero covariance");
+  expectRotation(fitRotation(Eigen::Vector3d(1, 0, 0) * Eigen::Vector3d(0, 1, 0).transpose()), "rank one");
+}
+
+TEST(FitRotation, IsScaleInvariant) {
+  std::mt19937 random(5);
+  const Eigen::Matrix3d R = randomRotation(random);
+  const Eigen::Matrix3d S = covarianceOf(R, 6, false, random);
+  for (const double scale : {1e-12, 1e12}) {
+    EXPECT_LT((fitRotation(scale * S) - fitRotation(S)).norm(), 1e-10) << "scale " << scale;
+  }
+}
+
+}  // namespace
+}  // namespace arap
