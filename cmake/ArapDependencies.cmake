@@ -14,6 +14,7 @@ arap_require_package(OpenMesh libopenmesh-dev CONFIG)
 arap_require_package(CLI11 libcli11-dev CONFIG)
 arap_require_package(nlohmann_json nlohmann-json3-dev CONFIG)
 find_package(Threads REQUIRED)
+find_package(OpenMP COMPONENTS CXX)
 
 if(ARAP_BUILD_TESTS)
   arap_require_package(GTest libgtest-dev CONFIG)

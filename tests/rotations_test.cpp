@@ -74,5 +74,24 @@ TEST(FitRotation, IsScaleInvariant) {
   }
 }
 
+// The textbook solution R = V·diag(1, 1, det(V·Uᵀ))·Uᵀ, computed independently of fitRotation.
+Eigen::Matrix3d svdRotation(const Eigen::Matrix3d& S) {
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(S, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
+  D(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant();
+  return svd.matrixV() * D * svd.matrixU().transpose();
+}
+
+TEST(FitRotation, AgreesWithTheSvdSolutionFromWellToBadlyConditionedCovariances) {
+  std::mt19937 random(13);
+  for (const double smallest : {1.0, 1e-2, 1e-4, 1e-6, 1e-9}) {
+    for (int trial = 0; trial < 50; ++trial) {
+      const Eigen::Matrix3d S = randomRotation(random) * Eigen::Vector3d(2.0, 1.0, smallest).asDiagonal() *
+                                randomRotation(random);
+      EXPECT_LT((fitRotation(S) - svdRotation(S)).norm(), 1e-9) << "smallest singular value " << smallest;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace arap

@@ -26,4 +26,8 @@ target_include_directories(arap_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(arap_core PUBLIC Eigen3::Eigen OpenMeshCore PRIVATE nlohmann_json::nlohmann_json)
 # OpenMesh's headers use M_PI and friends.
 target_compile_definitions(arap_core PUBLIC _USE_MATH_DEFINES)
+# The local step and the right-hand side run in parallel when the compiler has OpenMP; results do not depend on it.
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(arap_core PRIVATE OpenMP::OpenMP_CXX)
+endif()
 arap_target_settings(arap_core)

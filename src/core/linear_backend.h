@@ -18,7 +18,8 @@ class LinearBackend {
   virtual void solve(const Eigen::MatrixX3d& rhs, Eigen::MatrixX3d& x) = 0;
 };
 
-/// The backend for `backend`: Eigen's SparseLU (COLAMD ordering) or its simplicial LDLᵀ (AMD ordering).
+/// The backend for `backend`: Eigen's SparseLU (COLAMD ordering), or its simplicial LDLᵀ (AMD ordering) with a
+/// three-column substitution of our own.
 std::unique_ptr<LinearBackend> makeLinearBackend(Backend backend);
 
 }  // namespace arap

@@ -158,11 +158,15 @@ struct ArapSolver::Impl {
                     std::vector<Eigen::Matrix3d>& R, std::vector<Eigen::Matrix3d>& triangleS) const {
     const int vertexCount = static_cast<int>(rest.rows());
     if (energy == Energy::Spokes) {
+#pragma omp parallel for schedule(static)
       for (int i = 0; i < vertexCount; ++i) R[i] = fitRotation(spokesCovariance(i, rest, current));
       return;
     }
     triangleS.resize(static_cast<std::size_t>(T.rows()));
-    for (Eigen::Index f = 0; f < T.rows(); ++f) triangleS[f] = triangleCovariance(f, T, rest, current);
+    const auto faceCount = static_cast<int>(T.rows());
+#pragma omp parallel for schedule(static)
+    for (int f = 0; f < faceCount; ++f) triangleS[f] = triangleCovariance(f, T, rest, current);
+#pragma omp parallel for schedule(static)
     for (int i = 0; i < vertexCount; ++i) {
       Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
       for (int k = faces.offsets[i]; k < faces.offsets[i + 1]; ++k) S += triangleS[faces.items[k]];
@@ -173,6 +177,7 @@ struct ArapSolver::Impl {
   // b_i for the free vertices, minus the eliminated columns (rhsConstant).
   void formRightHandSide(Energy energy, const Triangles& T, const Positions& rest) {
     const int freeCount = static_cast<int>(freeVertices.size());
+#pragma omp parallel for schedule(static)
     for (int r = 0; r < freeCount; ++r) {
       const int i = freeVertices[r];
       Eigen::Vector3d b = Eigen::Vector3d::Zero();
@@ -208,6 +213,7 @@ struct ArapSolver::Impl {
     double total = 0;
     if (energy == Energy::Spokes) {
       const int vertexCount = static_cast<int>(rest.rows());
+#pragma omp parallel for schedule(static) reduction(+ : total)
       for (int i = 0; i < vertexCount; ++i) {
         for (int k = neighbours.offsets[i]; k < neighbours.offsets[i + 1]; ++k) {
           const int j = neighbours.items[k];
@@ -218,7 +224,9 @@ struct ArapSolver::Impl {
       }
       return total;
     }
-    for (Eigen::Index f = 0; f < T.rows(); ++f) {
+    const auto faceCount = static_cast<int>(T.rows());
+#pragma omp parallel for schedule(static) reduction(+ : total)
+    for (int f = 0; f < faceCount; ++f) {
       for (int k = 0; k < 3; ++k) {
         const int a = T(f, (k + 1) % 3);
         const int b = T(f, (k + 2) % 3);
@@ -419,7 +427,9 @@ SolveReport ArapSolver::solve(const IterationCallback& onIteration) {
     }
 
     double maxStepSquared = 0;
-    for (std::size_t r = 0; r < impl.freeVertices.size(); ++r) {
+    const auto freeCount = static_cast<int>(impl.freeVertices.size());
+#pragma omp parallel for schedule(static) reduction(max : maxStepSquared)
+    for (int r = 0; r < freeCount; ++r) {
       const auto row = static_cast<Eigen::Index>(r);
       const int v = impl.freeVertices[r];
       maxStepSquared = std::max(maxStepSquared, (impl.solution.row(row) - positions_.row(v)).squaredNorm());
