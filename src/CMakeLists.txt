@@ -1,3 +1,7 @@
 add_subdirectory(core)
 add_subdirectory(tools)
+if(ARAP_BUILD_VIEWER)
+  add_subdirectory(pick)
+  add_subdirectory(viewer)
+endif()
 add_subdirectory(app)

@@ -46,3 +46,35 @@ add_test(NAME DemoDataIsReproducible
 add_test(NAME CoreIncludesNoGuiHeaders
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/core_include_check.cmake)
 
+# viewer
+if(ARAP_BUILD_VIEWER)
+  # GL-free viewer logic and the Embree picker: no display needed.
+  add_executable(arap_viewer_tests
+    viewer/camera_test.cpp
+    viewer/handle_drag_test.cpp
+    viewer/interaction_state_test.cpp
+    viewer/picker_test.cpp
+    viewer/shader_library_test.cpp
+    viewer/solver_worker_test.cpp
+    viewer/vertex_selection_test.cpp
+  )
+  target_link_libraries(arap_viewer_tests PRIVATE arap_viewer_logic arap_pick GTest::gtest_main)
+  target_compile_definitions(arap_viewer_tests PRIVATE ARAP_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders")
+  arap_target_settings(arap_viewer_tests)
+  gtest_discover_tests(arap_viewer_tests DISCOVERY_TIMEOUT 60)
+
+  # `arap view` driven by xdotool under Xvfb; exits 77 (skipped) when Xvfb or xdotool is missing.
+  add_test(NAME ViewerEndToEnd
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_e2e.sh $<TARGET_FILE:arap>
+                   ${CMAKE_CURRENT_BINARY_DIR}/viewer_e2e)
+  set_tests_properties(ViewerEndToEnd PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 RUN_SERIAL TRUE)
+
+  # Without a display `arap view` says so and exits 4.
+  add_test(NAME ViewerWithoutDisplayExplains
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/no_display_check.sh $<TARGET_FILE:arap>
+                   ${CMAKE_CURRENT_BINARY_DIR}/viewer_no_display)
+
+  # Embree only in src/pick; GL, GLFW and ImGui only in src/viewer, and not in its GL-free logic.
+  add_test(NAME ViewerLayering
+           COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer/layering_check.cmake)
+endif()

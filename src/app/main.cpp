@@ -1,5 +1,6 @@
 // The `arap` executable: parses the command line, runs one subcommand, and catches errors once.
-// Exit codes: 0 done, 1 usage error, 2 bad input or output, 3 numerical failure.
+// Exit codes: 0 done, 1 usage error, 2 bad input or output, 3 numerical failure, 4 the viewer cannot run here
+// (no display, no OpenGL 3.3, unusable shaders).
 
 #include <exception>
 #include <iostream>

@@ -16,6 +16,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Loops over fewer items than this run on one thread: below it, waking the OpenMP team costs more than it saves,
+// and in the viewer the team would compete with the render thread for the cores.
+constexpr int kParallelThreshold = 20000;
+
 double millisecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
@@ -158,15 +162,15 @@ struct ArapSolver::Impl {
                     std::vector<Eigen::Matrix3d>& R, std::vector<Eigen::Matrix3d>& triangleS) const {
     const int vertexCount = static_cast<int>(rest.rows());
     if (energy == Energy::Spokes) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (vertexCount >= kParallelThreshold)
       for (int i = 0; i < vertexCount; ++i) R[i] = fitRotation(spokesCovariance(i, rest, current));
       return;
     }
     triangleS.resize(static_cast<std::size_t>(T.rows()));
     const auto faceCount = static_cast<int>(T.rows());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (faceCount >= kParallelThreshold)
     for (int f = 0; f < faceCount; ++f) triangleS[f] = triangleCovariance(f, T, rest, current);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (vertexCount >= kParallelThreshold)
     for (int i = 0; i < vertexCount; ++i) {
       Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
       for (int k = faces.offsets[i]; k < faces.offsets[i + 1]; ++k) S += triangleS[faces.items[k]];
@@ -177,7 +181,7 @@ struct ArapSolver::Impl {
   // b_i for the free vertices, minus the eliminated columns (rhsConstant).
   void formRightHandSide(Energy energy, const Triangles& T, const Positions& rest) {
     const int freeCount = static_cast<int>(freeVertices.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (freeCount >= kParallelThreshold)
     for (int r = 0; r < freeCount; ++r) {
       const int i = freeVertices[r];
       Eigen::Vector3d b = Eigen::Vector3d::Zero();
@@ -213,7 +217,7 @@ struct ArapSolver::Impl {
     double total = 0;
     if (energy == Energy::Spokes) {
       const int vertexCount = static_cast<int>(rest.rows());
-#pragma omp parallel for schedule(static) reduction(+ : total)
+#pragma omp parallel for schedule(static) reduction(+ : total) if (vertexCount >= kParallelThreshold)
       for (int i = 0; i < vertexCount; ++i) {
         for (int k = neighbours.offsets[i]; k < neighbours.offsets[i + 1]; ++k) {
           const int j = neighbours.items[k];
@@ -225,7 +229,7 @@ struct ArapSolver::Impl {
       return total;
     }
     const auto faceCount = static_cast<int>(T.rows());
-#pragma omp parallel for schedule(static) reduction(+ : total)
+#pragma omp parallel for schedule(static) reduction(+ : total) if (faceCount >= kParallelThreshold)
     for (int f = 0; f < faceCount; ++f) {
       for (int k = 0; k < 3; ++k) {
         const int a = T(f, (k + 1) % 3);
@@ -428,7 +432,7 @@ SolveReport ArapSolver::solve(const IterationCallback& onIteration) {
 
     double maxStepSquared = 0;
     const auto freeCount = static_cast<int>(impl.freeVertices.size());
-#pragma omp parallel for schedule(static) reduction(max : maxStepSquared)
+#pragma omp parallel for schedule(static) reduction(max : maxStepSquared) if (freeCount >= kParallelThreshold)
     for (int r = 0; r < freeCount; ++r) {
       const auto row = static_cast<Eigen::Index>(r);
       const int v = impl.freeVertices[r];

@@ -1,0 +1,24 @@
+#version 330 core
+// Blinn-Phong with a headlight and a dim fill light; back faces are lit too, in a darker tint.
+in vec3 v_eyePosition;
+in vec3 v_eyeNormal;
+
+uniform vec3 u_color;
+
+out vec4 fragColor;
+
+void main() {
+  vec3 n = normalize(v_eyeNormal);
+  vec3 toEye = normalize(-v_eyePosition);
+  vec3 base = u_color;
+  if (!gl_FrontFacing) {
+    n = -n;
+    base *= 0.6;
+  }
+  vec3 key = normalize(vec3(0.3, 0.5, 1.0));
+  vec3 fill = normalize(vec3(-0.6, -0.2, 0.4));
+  float diffuse = max(dot(n, key), 0.0) + 0.3 * max(dot(n, fill), 0.0);
+  float specular = pow(max(dot(n, normalize(key + toEye)), 0.0), 48.0);
+  vec3 color = base * (0.18 + 0.82 * diffuse) + vec3(0.25 * specular);
+  fragColor = vec4(color, 1.0);
+}

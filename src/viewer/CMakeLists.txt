@@ -1,0 +1,40 @@
+# The viewer, in two libraries: arap_viewer_logic is GL-free (camera, selections, drags, interaction state, solver
+# thread, embedded shader sources) so it is unit-tested without a display; arap_viewer holds every GL, GLFW and ImGui
+# call.
+
+# shaders/*.{vert,frag} become string literals in embedded_shaders.cpp, regenerated when a shader changes.
+file(GLOB ARAP_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag)
+set(ARAP_EMBEDDED_SHADERS ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
+add_custom_command(
+  OUTPUT ${ARAP_EMBEDDED_SHADERS}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${ARAP_EMBEDDED_SHADERS} "-DSHADERS=${ARAP_SHADER_FILES}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  DEPENDS ${ARAP_SHADER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  COMMENT "Embedding the viewer's shaders"
+  VERBATIM)
+
+add_library(arap_viewer_logic
+  camera.cpp
+  handle_drag.cpp
+  interaction_state.cpp
+  shader_library.cpp
+  solver_worker.cpp
+  vertex_selection.cpp
+  ${ARAP_EMBEDDED_SHADERS}
+)
+target_include_directories(arap_viewer_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(arap_viewer_logic PUBLIC arap_core glm::glm Threads::Threads)
+arap_target_settings(arap_viewer_logic)
+
+add_library(arap_viewer
+  gl_program.cpp
+  mesh_renderer.cpp
+  screenshot.cpp
+  side_panel.cpp
+  viewer_app.cpp
+)
+target_include_directories(arap_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(arap_viewer
+  PUBLIC arap_viewer_logic arap_core
+  PRIVATE arap_pick glfw PkgConfig::EPOXY PkgConfig::IMGUI ${CMAKE_DL_LIBS})
+arap_target_settings(arap_viewer)

@@ -1,0 +1,96 @@
+// Orbit camera. The orientation is a quaternion so repeated orbits do not drift the frame out of orthonormality.
+
+#include "camera.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace arap::viewer {
+
+namespace {
+constexpr double kRadiansPerPixel = 0.008;
+constexpr double kZoomPerStep = 0.85;     // Distance factor of one scroll step towards the scene.
+constexpr double kFramingMargin = 1.15;   // Leaves a little space around a framed box.
+}  // namespace
+
+void Camera::setViewport(int width, int height) {
+  width_ = std::max(width, 1);
+  height_ = std::max(height, 1);
+}
+
+void Camera::frame(const glm::dvec3& lo, const glm::dvec3& hi) {
+  target_ = 0.5 * (lo + hi);
+  sceneRadius_ = std::max(0.5 * glm::length(hi - lo), 1e-12);
+  // The bounding sphere must fit the narrower of the two fields of view.
+  const double aspect = static_cast<double>(width_) / height_;
+  const double halfVertical = 0.5 * kFieldOfView;
+  const double halfHorizontal = std::atan(std::tan(halfVertical) * aspect);
+  const double half = std::min(halfVertical, halfHorizontal);
+  distance_ = kFramingMargin * sceneRadius_ / std::sin(half);
+}
+
+void Camera::resetOrientation() { orientation_ = glm::dquat(1.0, 0.0, 0.0, 0.0); }
+
+void Camera::orbit(double dx, double dy) {
+  const glm::dquat yaw = glm::angleAxis(-dx * kRadiansPerPixel, glm::dvec3(0, 1, 0));
+  const glm::dquat pitch = glm::angleAxis(-dy * kRadiansPerPixel, glm::dvec3(1, 0, 0));
+  orientation_ = glm::normalize(yaw * orientation_ * pitch);
+}
+
+void Camera::pan(double dx, double dy) {
+  const double scale = worldPerPixelAt(target_);
+  target_ += (-dx * scale) * right() + (dy * scale) * up();
+}
+
+void Camera::zoomTowards(const glm::dvec2& pixel, double steps) {
+  const double factor = std::pow(kZoomPerStep, steps);
+  // A homothety about a point on the cursor's ray keeps that point under the cursor.
+  const Ray ray = rayThroughPixel(pixel);
+  const double along = distance_ / glm::dot(ray.direction, forward());
+  const glm::dvec3 fixedPoint = ray.origin + along * ray.direction;
+  target_ = fixedPoint + factor * (target_ - fixedPoint);
+  distance_ *= factor;
+}
+
+glm::dvec3 Camera::right() const { return orientation_ * glm::dvec3(1, 0, 0); }
+glm::dvec3 Camera::up() const { return orientation_ * glm::dvec3(0, 1, 0); }
+glm::dvec3 Camera::forward() const { return orientation_ * glm::dvec3(0, 0, -1); }
+glm::dvec3 Camera::eye() const { return target_ - distance_ * forward(); }
+
+glm::dmat4 Camera::viewMatrix() const { return glm::lookAt(eye(), target_, up()); }
+
+glm::dmat4 Camera::projectionMatrix() const {
+  // Near and far planes hug the scene's bounding sphere, with a floor so the eye may enter it.
+  const double zNear = std::max(distance_ - 2.0 * sceneRadius_, 1e-3 * distance_);
+  const double zFar = distance_ + 2.0 * sceneRadius_;
+  return glm::perspective(kFieldOfView, static_cast<double>(width_) / height_, zNear, zFar);
+}
+
+Ray Camera::rayThroughPixel(const glm::dvec2& pixel) const {
+  const glm::dvec3 onFar = unproject(glm::dvec3(pixel, 1.0));
+  Ray ray;
+  ray.origin = eye();
+  ray.direction = glm::normalize(onFar - ray.origin);
+  return ray;
+}
+
+glm::dvec3 Camera::project(const glm::dvec3& point) const {
+  const glm::dvec4 clip = projectionMatrix() * viewMatrix() * glm::dvec4(point, 1.0);
+  const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
+  return {0.5 * (ndc.x + 1.0) * width_, 0.5 * (1.0 - ndc.y) * height_, 0.5 * (ndc.z + 1.0)};
+}
+
+glm::dvec3 Camera::unproject(const glm::dvec3& pixelAndDepth) const {
+  const glm::dvec4 ndc(2.0 * pixelAndDepth.x / width_ - 1.0, 1.0 - 2.0 * pixelAndDepth.y / height_,
+                       2.0 * pixelAndDepth.z - 1.0, 1.0);
+  const glm::dvec4 world = glm::inverse(projectionMatrix() * viewMatrix()) * ndc;
+  return glm::dvec3(world) / world.w;
+}
+
+double Camera::worldPerPixelAt(const glm::dvec3& point) const {
+  const double depth = std::max(glm::dot(point - eye(), forward()), 1e-12);
+  return 2.0 * depth * std::tan(0.5 * kFieldOfView) / height_;
+}
+
+}  // namespace arap::viewer

@@ -1,0 +1,74 @@
+#pragma once
+/// An orbiting perspective camera for the viewer, in mesh coordinates. GL-free (GLM only) so it is unit-tested.
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+namespace arap::viewer {
+
+/// A ray in mesh coordinates; `direction` has unit length.
+struct Ray {
+  glm::dvec3 origin{0.0};     ///< The eye.
+  glm::dvec3 direction{0.0};  ///< Unit direction through the pixel.
+};
+
+/// A perspective camera orbiting a target point. Pixels are window coordinates: x to the right, y down, (0, 0) at
+/// the top-left corner of the viewport, as GLFW reports the cursor.
+class Camera {
+ public:
+  /// Sets the viewport size in pixels (both at least 1).
+  void setViewport(int width, int height);
+  /// The viewport size in pixels.
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+  /// Frames the axis-aligned box [lo, hi] so all of it is visible, keeping the viewing direction.
+  void frame(const glm::dvec3& lo, const glm::dvec3& hi);
+  /// Looks along −Z with +Y up (the first view).
+  void resetOrientation();
+
+  /// Turntable orbit about the target by a cursor motion of (dx, dy) pixels: yaw about world +Y, pitch about the
+  /// camera's right axis.
+  void orbit(double dx, double dy);
+  /// Moves the target and eye in the view plane so the point under the cursor follows a motion of (dx, dy) pixels.
+  void pan(double dx, double dy);
+  /// Zooms by `steps` scroll steps (positive = closer), keeping the point under `pixel` fixed on screen.
+  void zoomTowards(const glm::dvec2& pixel, double steps);
+
+  /// World-to-eye and eye-to-clip matrices (OpenGL conventions).
+  glm::dmat4 viewMatrix() const;
+  glm::dmat4 projectionMatrix() const;
+
+  /// The eye, the target and the camera frame: unit right, up, and forward (the viewing direction), in mesh
+  /// coordinates.
+  glm::dvec3 eye() const;
+  const glm::dvec3& target() const { return target_; }
+  glm::dvec3 right() const;
+  glm::dvec3 up() const;
+  glm::dvec3 forward() const;
+  /// Distance from the eye to the target, in mesh units.
+  double distance() const { return distance_; }
+
+  /// The ray from the eye through `pixel`.
+  Ray rayThroughPixel(const glm::dvec2& pixel) const;
+  /// The pixel of a point and its window depth in [0, 1] (0 at the near plane); depth outside [0, 1] means the
+  /// point is clipped.
+  glm::dvec3 project(const glm::dvec3& point) const;
+  /// The inverse of project(): the point at window depth `pixelAndDepth.z` under pixel (x, y).
+  glm::dvec3 unproject(const glm::dvec3& pixelAndDepth) const;
+  /// Mesh units per pixel at the depth of `point` (for sizing on-screen circles and drags).
+  double worldPerPixelAt(const glm::dvec3& point) const;
+
+  /// Vertical field of view in radians.
+  static constexpr double kFieldOfView = 0.7853981633974483;  // 45°
+
+ private:
+  glm::dvec3 target_{0.0};
+  double distance_ = 3.0;
+  double sceneRadius_ = 1.0;
+  glm::dquat orientation_{1.0, 0.0, 0.0, 0.0};  // Camera-to-world rotation; identity looks along −Z.
+  int width_ = 1;
+  int height_ = 1;
+};
+
+}  // namespace arap::viewer

@@ -1,0 +1,44 @@
+#pragma once
+/// A linked GLSL program made from one vertex and one fragment shader file, with uniform setters. Needs a current
+/// OpenGL 3.3 context.
+
+#include <epoxy/gl.h>
+
+#include <glm/glm.hpp>
+#include <string>
+#include <unordered_map>
+
+namespace arap::viewer {
+
+/// An OpenGL program object; moves, never copies.
+class GlProgram {
+ public:
+  GlProgram() = default;
+  /// Compiles `vertexFile` and `fragmentFile` (names in shaders/, see shaderSource()) and links them. Throws
+  /// std::runtime_error with the file name and the driver's log when compiling or linking fails.
+  GlProgram(const std::string& vertexFile, const std::string& fragmentFile);
+  ~GlProgram();
+  GlProgram(GlProgram&& other) noexcept;
+  GlProgram& operator=(GlProgram&& other) noexcept;
+  GlProgram(const GlProgram&) = delete;
+  GlProgram& operator=(const GlProgram&) = delete;
+
+  /// True when a program has been linked.
+  bool valid() const { return id_ != 0; }
+  /// Binds the program.
+  void use() const;
+
+  /// Sets a uniform of the bound program; a name the program does not use is ignored.
+  void set(const char* name, float value);
+  void set(const char* name, const glm::vec3& value);
+  void set(const char* name, const glm::vec4& value);
+  void set(const char* name, const glm::mat3& value);
+  void set(const char* name, const glm::mat4& value);
+
+ private:
+  GLint location(const char* name);
+  GLuint id_ = 0;
+  std::unordered_map<std::string, GLint> locations_;
+};
+
+}  // namespace arap::viewer

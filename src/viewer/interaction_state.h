@@ -1,0 +1,140 @@
+#pragma once
+/// What the user has selected and how the handles have been moved: the mode, the stable vertices, the handle groups
+/// and their motions, the undo history and the key-step logic. GL-free so it is unit-tested; the viewer turns
+/// events into calls on it and sends constraints() to the solver whenever revision() changes.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "arap/constraints.h"
+#include "arap/mesh.h"
+
+namespace arap::viewer {
+
+/// What a left click does.
+enum class Mode {
+  Camera,  ///< Clicks orbit the camera.
+  Pin,     ///< Clicks add stable vertices.
+  Grab,    ///< Clicks add handle vertices to the current group; dragging a handle vertex moves its group.
+};
+
+/// A fixed-size move of the current handle group, bound to a key.
+enum class StepKey {
+  Up,         ///< W: by one step along the view's up direction.
+  Left,       ///< A: along −right.
+  Down,       ///< S: along −up.
+  Right,      ///< D: along right.
+  RotateCcw,  ///< Q: counter-clockwise on screen about the group's current centroid.
+  RotateCw,   ///< E: clockwise.
+};
+
+/// The camera frame a step is taken in: unit vectors in mesh coordinates.
+struct ScreenFrame {
+  Eigen::Vector3d right = Eigen::Vector3d::UnitX();     ///< Screen right.
+  Eigen::Vector3d up = Eigen::Vector3d::UnitY();        ///< Screen up.
+  Eigen::Vector3d towardsViewer = Eigen::Vector3d::UnitZ();  ///< Out of the screen (the rotation axis).
+};
+
+/// The editable constraint state of a viewer session.
+class InteractionState {
+ public:
+  /// `rest` is the #V by 3 rest pose: it gives the groups' rest centroids and the default translation step
+  /// (1% of its bounding-box diagonal).
+  explicit InteractionState(Positions rest);
+
+  /// What a left click does now (default: camera).
+  Mode mode() const { return mode_; }
+  void setMode(Mode mode) { mode_ = mode; }
+
+  /// Makes `vertices` stable (taking them out of any handle group). Recorded for undo. Cost: O(#V).
+  void addStable(const std::vector<int>& vertices);
+  /// Adds `vertices` to the current handle group (taking them out of the stable set and of other groups). When the
+  /// current group has already been moved, a new group is started first so the new vertices do not jump.
+  void addHandles(const std::vector<int>& vertices);
+  /// Removes `vertices` from every constraint. Recorded for undo.
+  void removeVertices(const std::vector<int>& vertices);
+  /// Starts a new, empty handle group and makes it current (does nothing when the current group is still empty).
+  void newGroup();
+  /// Makes the next group current, wrapping around.
+  void nextGroup();
+  /// Removes every constraint. Recorded for undo.
+  void clear();
+  /// Replaces the whole state with `constraints` (e.g. loaded from a scene); clears the history.
+  void load(const Constraints& constraints);
+
+  /// Moves the current group by one step; returns false when there is no non-empty current group. `large` is
+  /// Shift (a 3× larger rotation). Recorded for undo.
+  bool applyStep(StepKey key, const ScreenFrame& frame, bool large = false);
+  /// Translates the current group by `delta` (mesh units). Recorded for undo unless inside a drag.
+  bool translateCurrentGroup(const Eigen::Vector3d& delta);
+  /// Rotates the current group by `degrees` counter-clockwise about `axis` through its current centroid.
+  bool rotateCurrentGroup(const Eigen::Vector3d& axis, double degrees);
+
+  /// Starts dragging group `group` (made current); the whole drag is one undo step.
+  void beginDrag(int group);
+  /// Ends the drag started by beginDrag().
+  void endDrag();
+  /// True between beginDrag() and endDrag().
+  bool dragging() const { return dragging_; }
+
+  /// Undoes or redoes the latest change of selections or motions; returns false when there is nothing to do.
+  bool undo();
+  bool redo();
+  /// True when undo() or redo() would change something.
+  bool canUndo() const { return !undo_.empty(); }
+  bool canRedo() const { return !redo_.empty(); }
+
+  /// The constraints for the solver (empty groups left out, stable vertices sorted).
+  Constraints constraints() const;
+  /// Increases on every change, so a caller can tell when to resend constraints().
+  std::uint64_t revision() const { return revision_; }
+
+  /// The stable vertices, sorted.
+  const std::vector<int>& stable() const { return stable_; }
+  /// All groups, including an empty current one.
+  const std::vector<HandleGroup>& groups() const { return groups_; }
+  /// Index into groups() of the current group (-1 when there is none).
+  int currentGroup() const { return current_; }
+  /// The group a vertex belongs to, or -1. Cost: O(total handle vertices).
+  int groupOf(int vertex) const;
+  /// Where a group's rest centroid is now (the centre its next rotation turns about).
+  Eigen::Vector3d currentCentroid(int group) const;
+
+  /// Translation step in mesh units (default 1% of the bounding-box diagonal); `+`/`-` double and halve it.
+  double translationStep() const { return translationStep_; }
+  void setTranslationStep(double step);
+  /// Rotation step in degrees (default 5; Shift gives 3× this, i.e. 15°).
+  double rotationStepDegrees() const { return rotationStepDegrees_; }
+  void setRotationStepDegrees(double degrees);
+
+  /// The number of entries the undo history keeps.
+  static constexpr std::size_t kHistoryLimit = 500;
+
+ private:
+  struct Snapshot {
+    std::vector<int> stable;
+    std::vector<HandleGroup> groups;
+    int current = -1;
+  };
+  Snapshot snapshot() const;
+  void restore(Snapshot snapshot);
+  void record();  // Pushes the current state on the undo stack before a change and clears redo.
+  void changed() { ++revision_; }
+  void removeFromAll(const std::vector<char>& mask);
+  Eigen::Vector3d centerOf(const HandleGroup& group) const;
+
+  Positions rest_;
+  Mode mode_ = Mode::Camera;
+  std::vector<int> stable_;
+  std::vector<HandleGroup> groups_;
+  int current_ = -1;
+  bool dragging_ = false;
+  std::vector<Snapshot> undo_;
+  std::vector<Snapshot> redo_;
+  std::uint64_t revision_ = 0;
+  double translationStep_ = 0;
+  double rotationStepDegrees_ = 5.0;
+};
+
+}  // namespace arap::viewer

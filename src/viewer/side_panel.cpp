@@ -1,0 +1,183 @@
+// The ImGui panel and the help window.
+
+#include "side_panel.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+
+namespace arap::viewer {
+
+namespace {
+const char* const kKeyHelp[][2] = {
+    {"1", "pin mode: clicks add stable (red) vertices"},
+    {"2", "grab mode: clicks add handle (yellow) vertices"},
+    {"0 / Esc", "camera mode"},
+    {"left-drag on a handle", "grab mode: drag its group, keeping its depth"},
+    {"Shift + left-drag", "box-select every visible vertex inside"},
+    {"Ctrl + click / Ctrl + box", "remove vertices from the constraints"},
+    {"[  ]", "shrink / grow the brush radius (0 = one vertex)"},
+    {"G", "start a new handle group"},
+    {"Tab", "make the next handle group current"},
+    {"W A S D", "move the current group up / left / down / right on screen"},
+    {"Q  E", "rotate it counter-clockwise / clockwise (Shift: 15 deg)"},
+    {"+  -", "double / halve the translation step"},
+    {"Ctrl+Z", "undo"},
+    {"Ctrl+Y / Ctrl+Shift+Z", "redo"},
+    {"R", "reset the shape to the rest pose (keeps selections)"},
+    {"C", "clear all constraints"},
+    {"Ctrl+S", "save the deformed mesh"},
+    {"Ctrl+Shift+S", "save the scene (JSON)"},
+    {"P", "write a PNG screenshot"},
+    {"X", "toggle the wireframe"},
+    {"F", "frame the mesh"},
+    {"F5", "reload shaders from ARAP_SHADER_DIR"},
+    {"H / F1", "this help"},
+    {"right-drag", "orbit (also left-drag on empty space)"},
+    {"middle-drag / Shift+right-drag", "pan"},
+    {"scroll", "zoom towards the cursor"},
+};
+
+template <typename Enum, size_t N>
+bool enumCombo(const char* label, Enum& value, const Enum (&choices)[N]) {
+  bool changed = false;
+  const std::string current(toString(value));
+  if (ImGui::BeginCombo(label, current.c_str())) {
+    for (const Enum choice : choices) {
+      const std::string name(toString(choice));
+      if (ImGui::Selectable(name.c_str(), choice == value)) {
+        changed = choice != value;
+        value = choice;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  return changed;
+}
+}  // namespace
+
+PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, ViewSettings& view,
+                           const PanelStats& stats) {
+  PanelActions actions;
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(0, 0));
+  ImGui::SetNextWindowSize(ImVec2(kSidePanelWidth, io.DisplaySize.y));
+  ImGui::Begin("ARAP", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+
+  if (!stats.error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.f, 0.35f, 0.3f, 1.f));
+    ImGui::TextWrapped("%s", stats.error.c_str());
+    ImGui::PopStyleColor();
+    ImGui::Separator();
+  }
+
+  int mode = static_cast<int>(state.mode());
+  ImGui::TextUnformatted("Mode");
+  ImGui::RadioButton("camera (0)", &mode, static_cast<int>(Mode::Camera));
+  ImGui::SameLine();
+  ImGui::RadioButton("pin (1)", &mode, static_cast<int>(Mode::Pin));
+  ImGui::SameLine();
+  ImGui::RadioButton("grab (2)", &mode, static_cast<int>(Mode::Grab));
+  state.setMode(static_cast<Mode>(mode));
+
+  if (ImGui::CollapsingHeader("Selection and steps", ImGuiTreeNodeFlags_DefaultOpen)) {
+    float radius = static_cast<float>(view.brushRadius);
+    if (ImGui::SliderFloat("brush radius", &radius, 0.f, static_cast<float>(0.25 * stats.diagonal), "%.4g")) {
+      view.brushRadius = std::max(0.f, radius);
+    }
+    double step = state.translationStep();
+    if (ImGui::InputDouble("move step", &step, 0, 0, "%.4g")) state.setTranslationStep(step);
+    double angle = state.rotationStepDegrees();
+    if (ImGui::InputDouble("turn step (deg)", &angle, 0, 0, "%.3g")) state.setRotationStepDegrees(angle);
+    ImGui::Text("groups: %d, current: %d", static_cast<int>(state.groups().size()), state.currentGroup() + 1);
+    if (ImGui::Button("new group (G)")) state.newGroup();
+    ImGui::SameLine();
+    if (ImGui::Button("next group (Tab)")) state.nextGroup();
+  }
+
+  if (ImGui::CollapsingHeader("Solver", ImGuiTreeNodeFlags_DefaultOpen)) {
+    static constexpr Backend kBackends[] = {Backend::Cholesky, Backend::LU};
+    static constexpr Weighting kWeights[] = {Weighting::Cotangent, Weighting::Clamped, Weighting::Uniform};
+    static constexpr Energy kEnergies[] = {Energy::Spokes, Energy::SpokesAndRims};
+    actions.optionsChanged |= enumCombo("backend", options.backend, kBackends);
+    actions.optionsChanged |= enumCombo("weights", options.weights, kWeights);
+    actions.optionsChanged |= enumCombo("energy", options.energy, kEnergies);
+    double tolerance = options.tolerance;
+    if (ImGui::InputDouble("tolerance", &tolerance, 0, 0, "%.2e", ImGuiInputTextFlags_EnterReturnsTrue) &&
+        tolerance >= 0) {
+      options.tolerance = tolerance;
+      actions.optionsChanged = true;
+    }
+    int iterations = options.maxIterations;
+    if (ImGui::InputInt("max iterations", &iterations, 10, 100, ImGuiInputTextFlags_EnterReturnsTrue) &&
+        iterations >= 0) {
+      options.maxIterations = iterations;
+      actions.optionsChanged = true;
+    }
+  }
+
+  if (ImGui::CollapsingHeader("Statistics", ImGuiTreeNodeFlags_DefaultOpen)) {
+    const Constraints constraints = state.constraints();
+    int handleCount = 0;
+    for (const auto& group : constraints.handles) handleCount += static_cast<int>(group.vertices.size());
+    ImGui::Text("vertices %d, faces %d", stats.vertices, stats.faces);
+    ImGui::Text("stable %d, handles %d", static_cast<int>(constraints.stable.size()), handleCount);
+    ImGui::Text("solver: %s", stats.solver.stage.c_str());
+    ImGui::Text("iterations %d%s", stats.solver.iterations, stats.solver.converged ? " (converged)" : "");
+    ImGui::Text("energy %.6g", stats.solver.energy);
+    ImGui::Text("%.3f ms per iteration", stats.solver.msPerIteration);
+    ImGui::Text("factorizations %d (last %.1f ms)", stats.solver.factorizations, stats.solver.factorMs);
+    ImGui::Text("%.1f fps", stats.fps);
+    if (!stats.solver.error.empty()) {
+      ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.f, 0.35f, 0.3f, 1.f));
+      ImGui::TextWrapped("%s", stats.solver.error.c_str());
+      ImGui::PopStyleColor();
+    }
+    for (const auto& warning : stats.solver.warnings) ImGui::TextWrapped("%s", warning.c_str());
+  }
+
+  if (ImGui::CollapsingHeader("Actions", ImGuiTreeNodeFlags_DefaultOpen)) {
+    actions.undo = ImGui::Button("undo");
+    ImGui::SameLine();
+    actions.redo = ImGui::Button("redo");
+    ImGui::SameLine();
+    actions.reset = ImGui::Button("reset shape");
+    ImGui::SameLine();
+    actions.clear = ImGui::Button("clear");
+    actions.saveMesh = ImGui::Button("save mesh");
+    ImGui::SameLine();
+    actions.saveScene = ImGui::Button("save scene");
+    ImGui::SameLine();
+    actions.screenshot = ImGui::Button("screenshot");
+    actions.frame = ImGui::Button("frame (F)");
+    ImGui::SameLine();
+    ImGui::Checkbox("wireframe", &view.wireframe);
+    ImGui::SameLine();
+    if (ImGui::Button("help (H)")) view.showHelp = !view.showHelp;
+  }
+
+  if (ImGui::CollapsingHeader("Messages", ImGuiTreeNodeFlags_DefaultOpen)) {
+    for (const auto& line : stats.log) ImGui::TextWrapped("%s", line.c_str());
+  }
+  ImGui::End();
+  return actions;
+}
+
+void drawHelpWindow(ViewSettings& view) {
+  if (!view.showHelp) return;
+  ImGui::SetNextWindowPos(ImVec2(kSidePanelWidth + 20.f, 20.f), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Keys (H or F1 to close)", &view.showHelp, ImGuiWindowFlags_AlwaysAutoResize);
+  if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
+    for (const auto& entry : kKeyHelp) {
+      ImGui::TableNextRow();
+      ImGui::TableSetColumnIndex(0);
+      ImGui::TextUnformatted(entry[0]);
+      ImGui::TableSetColumnIndex(1);
+      ImGui::TextUnformatted(entry[1]);
+    }
+    ImGui::EndTable();
+  }
+  ImGui::End();
+}
+
+}  // namespace arap::viewer

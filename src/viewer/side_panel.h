@@ -1,0 +1,57 @@
+#pragma once
+/// The Dear ImGui side panel (mode, brush, steps, solver settings, statistics, actions) and the help window.
+/// Call between ImGui::NewFrame() and ImGui::Render().
+
+#include <string>
+#include <vector>
+
+#include "arap/solver_options.h"
+#include "interaction_state.h"
+#include "solver_worker.h"
+
+namespace arap::viewer {
+
+/// View settings the panel edits.
+struct ViewSettings {
+  double brushRadius = 0;   ///< Mesh units; 0 picks single vertices.
+  bool wireframe = false;   ///< Draw the triangle edges.
+  bool showHelp = false;    ///< Show the key reference.
+  float markerSize = 9.f;   ///< Marker diameter in pixels.
+};
+
+/// Read-only figures shown by the panel.
+struct PanelStats {
+  int vertices = 0;             ///< #V.
+  int faces = 0;                ///< #F.
+  double diagonal = 1;          ///< Bounding-box diagonal of the rest pose (scales the brush slider).
+  double fps = 0;               ///< Frames per second, smoothed.
+  SolverStatus solver;          ///< The solver thread's status.
+  std::vector<std::string> log;  ///< Recent messages, oldest first.
+  std::string error;            ///< A message to show in red (empty for none).
+};
+
+/// What the user asked for through the panel this frame.
+struct PanelActions {
+  bool saveMesh = false;        ///< Ctrl+S.
+  bool saveScene = false;       ///< Ctrl+Shift+S.
+  bool screenshot = false;      ///< P.
+  bool undo = false;            ///< Ctrl+Z.
+  bool redo = false;            ///< Ctrl+Y.
+  bool reset = false;           ///< R.
+  bool clear = false;           ///< C.
+  bool frame = false;           ///< F.
+  bool optionsChanged = false;  ///< The solver settings were edited.
+};
+
+/// Draws the side panel at the window's left edge; edits `state`, `options` and `view` in place. Cost: a few
+/// hundred ImGui calls per frame.
+PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, ViewSettings& view,
+                           const PanelStats& stats);
+
+/// Draws the help window listing every key and mouse action while `view.showHelp` is set.
+void drawHelpWindow(ViewSettings& view);
+
+/// The width of the side panel in pixels (the 3-D view still covers the whole window).
+constexpr float kSidePanelWidth = 320.f;
+
+}  // namespace arap::viewer

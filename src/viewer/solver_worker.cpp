@@ -1,0 +1,172 @@
+// The solver thread. Requests are merged (the newest constraints win), and the iteration callback stops a solve as
+// soon as a newer request arrives, so the shape follows a dragged handle without a backlog.
+
+#include "solver_worker.h"
+
+#include <chrono>
+#include <exception>
+
+#include "arap/solver.h"
+
+namespace arap::viewer {
+
+SolverWorker::SolverWorker(Positions rest, Triangles triangles, SolverOptions options) {
+  published_ = rest;
+  publishedVersion_ = 1;
+  status_.busy = true;
+  thread_ = std::thread(&SolverWorker::run, this, std::move(rest), std::move(triangles), options);
+}
+
+SolverWorker::~SolverWorker() {
+  {
+    std::lock_guard<std::mutex> lock(requestMutex_);
+    quit_ = true;
+    ++requestSerial_;
+  }
+  wake_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+void SolverWorker::submit(const Constraints& constraints) {
+  {
+    std::lock_guard<std::mutex> lock(requestMutex_);
+    pending_.constraints = constraints;
+    hasPending_ = true;
+    ++requestSerial_;
+  }
+  wake_.notify_one();
+}
+
+void SolverWorker::setOptions(const SolverOptions& options) {
+  {
+    std::lock_guard<std::mutex> lock(requestMutex_);
+    pending_.options = options;
+    hasPending_ = true;
+    ++requestSerial_;
+  }
+  wake_.notify_one();
+}
+
+void SolverWorker::resetToRest() {
+  {
+    std::lock_guard<std::mutex> lock(requestMutex_);
+    pending_.reset = true;
+    hasPending_ = true;
+    ++requestSerial_;
+  }
+  wake_.notify_one();
+}
+
+bool SolverWorker::takePositions(Positions& positions, std::uint64_t& version) {
+  std::unique_lock<std::mutex> lock(resultMutex_, std::try_to_lock);
+  if (!lock.owns_lock() || publishedVersion_ <= version) return false;
+  positions = published_;
+  version = publishedVersion_;
+  return true;
+}
+
+SolverStatus SolverWorker::status() const {
+  std::lock_guard<std::mutex> lock(resultMutex_);
+  return status_;
+}
+
+bool SolverWorker::idle() const {
+  std::lock_guard<std::mutex> requestLock(requestMutex_);
+  std::lock_guard<std::mutex> resultLock(resultMutex_);
+  return !hasPending_ && !status_.busy;
+}
+
+void SolverWorker::publish(const Positions& positions) {
+  std::lock_guard<std::mutex> lock(resultMutex_);
+  published_ = positions;
+  ++publishedVersion_;
+}
+
+void SolverWorker::setStage(const std::string& stage, bool busy) {
+  std::lock_guard<std::mutex> lock(resultMutex_);
+  status_.stage = stage;
+  status_.busy = busy;
+}
+
+void SolverWorker::run(Positions rest, Triangles triangles, SolverOptions options) {
+  std::unique_ptr<ArapSolver> solver;
+  try {
+    solver = std::make_unique<ArapSolver>(std::move(rest), std::move(triangles), options,
+                                          [this](const std::string& stage) { setStage(stage, true); });
+  } catch (const std::exception& error) {
+    std::lock_guard<std::mutex> lock(resultMutex_);
+    status_.error = std::string("The solver could not be set up: ") + error.what();
+    status_.busy = false;
+    status_.stage = "failed";
+    return;
+  }
+  setStage("idle", false);
+  bool haveConstraints = false;
+
+  for (;;) {
+    Request request;
+    {
+      std::unique_lock<std::mutex> lock(requestMutex_);
+      wake_.wait(lock, [this] { return quit_ || hasPending_; });
+      if (quit_) return;
+      request = std::move(pending_);
+      pending_ = Request{};
+      // hasPending_ stays true until the status says busy, so idle() never sees a gap between the two.
+      {
+        std::lock_guard<std::mutex> resultLock(resultMutex_);
+        status_.busy = true;
+      }
+      hasPending_ = false;
+    }
+    const std::uint64_t serial = requestSerial_.load();
+
+    try {
+      if (request.options) solver->setOptions(*request.options);
+      if (request.constraints) {
+        setStage("updating constraints", true);
+        solver->setConstraints(*request.constraints, "the viewer's selection");
+        haveConstraints = true;
+        std::lock_guard<std::mutex> lock(resultMutex_);
+        status_.warnings = solver->warnings();
+        status_.factorizations = solver->precomputeTimings().factorizations;
+        status_.factorMs = solver->precomputeTimings().factorMs;
+      }
+      if (request.reset) {
+        solver->resetToRest();
+        publish(solver->positions());
+      }
+      if (haveConstraints) {
+        setStage("iterating", true);
+        const auto start = std::chrono::steady_clock::now();
+        const SolveReport report =
+            solver->solve([this, serial, start](int iteration, const IterationStats& stats, const Positions& shape) {
+              publish(shape);
+              {
+                std::lock_guard<std::mutex> lock(resultMutex_);
+                status_.iterations = iteration;
+                status_.energy = stats.energy;
+                const double ms =
+                    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+                status_.msPerIteration = ms / iteration;
+              }
+              // Stop as soon as newer targets (or a quit) arrive; the next solve starts from this shape.
+              return requestSerial_.load() == serial;
+            });
+        publish(solver->positions());
+        std::lock_guard<std::mutex> lock(resultMutex_);
+        status_.converged = report.converged;
+        status_.iterations = report.iterations;
+        if (report.iterations > 0) status_.msPerIteration = report.solveMs / report.iterations;
+      }
+      std::lock_guard<std::mutex> lock(resultMutex_);
+      status_.error.clear();
+    } catch (const std::exception& error) {
+      // The previous shape stays on screen; the next request tries again.
+      std::lock_guard<std::mutex> lock(resultMutex_);
+      status_.error = error.what();
+    }
+    setStage("idle", false);
+  }
+}
+
+}  // namespace arap::viewer

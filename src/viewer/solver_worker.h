@@ -1,0 +1,88 @@
+#pragma once
+/// The solver thread: owns the ArapSolver and solves the newest constraints in the background, publishing the shape
+/// after every iteration. Nothing here blocks the caller: requests are queued, results are taken with a try-lock.
+/// GL-free.
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "arap/constraints.h"
+#include "arap/mesh.h"
+#include "arap/solver_options.h"
+
+namespace arap::viewer {
+
+/// What the solver thread is doing and what it last did, for the statistics panel.
+struct SolverStatus {
+  bool busy = false;                  ///< Working (weights, factorization or iterations) rather than idle.
+  std::string stage = "starting";     ///< The latest progress message ("factoring 1234 unknowns", "iterating").
+  int iterations = 0;                 ///< Iterations of the latest solve so far.
+  double energy = 0;                  ///< ARAP energy after the latest iteration.
+  double msPerIteration = 0;          ///< Mean wall time per iteration of the latest solve.
+  bool converged = false;             ///< The latest solve reached the tolerance.
+  int factorizations = 0;             ///< Factorizations so far.
+  double factorMs = 0;                ///< Wall time of the latest factorization.
+  std::string error;                  ///< The latest failure as a sentence (empty after a success).
+  std::vector<std::string> warnings;  ///< Warnings of the latest setConstraints.
+};
+
+/// Runs an ArapSolver on its own thread.
+class SolverWorker {
+ public:
+  /// Starts the thread, which builds the solver over `rest` (#V by 3) and `triangles` (#F by 3).
+  SolverWorker(Positions rest, Triangles triangles, SolverOptions options);
+  /// Asks the thread to stop (an iteration in progress finishes first) and joins it.
+  ~SolverWorker();
+  SolverWorker(const SolverWorker&) = delete;
+  SolverWorker& operator=(const SolverWorker&) = delete;
+
+  /// Queues new constraints; a solve in progress stops after its current iteration and the thread solves these,
+  /// warm-started from the current shape. Refactors only when the constrained set changed. Cost: a copy.
+  void submit(const Constraints& constraints);
+  /// Queues new solver settings (applied before the next solve, which then runs).
+  void setOptions(const SolverOptions& options);
+  /// Queues a return to the rest pose (constraints kept; the shape is re-solved from rest).
+  void resetToRest();
+
+  /// Copies the newest published positions (#V by 3) into `positions` when they are newer than `version`, which is
+  /// updated. Returns false (and leaves both alone) when nothing is newer or the thread holds the lock right now.
+  /// Never blocks. Cost: one #V by 3 copy when there is something new.
+  bool takePositions(Positions& positions, std::uint64_t& version);
+  /// A copy of the status (blocks only for the length of a short copy).
+  SolverStatus status() const;
+  /// True when no request is waiting and the thread is idle.
+  bool idle() const;
+
+ private:
+  struct Request {
+    std::optional<Constraints> constraints;
+    std::optional<SolverOptions> options;
+    bool reset = false;
+  };
+  void run(Positions rest, Triangles triangles, SolverOptions options);
+  void publish(const Positions& positions);
+  void setStage(const std::string& stage, bool busy);
+
+  mutable std::mutex requestMutex_;
+  std::condition_variable wake_;
+  Request pending_;
+  bool hasPending_ = false;
+  bool quit_ = false;
+  std::atomic<std::uint64_t> requestSerial_{0};
+
+  mutable std::mutex resultMutex_;
+  Positions published_;
+  std::uint64_t publishedVersion_ = 0;
+  SolverStatus status_;
+
+  std::thread thread_;
+};
+
+}  // namespace arap::viewer

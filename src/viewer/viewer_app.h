@@ -1,0 +1,39 @@
+#pragma once
+/// The interactive viewer: a GLFW window with OpenGL 3.3, the side panel, picking and the solver thread.
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "arap/constraints.h"
+#include "arap/mesh.h"
+#include "arap/solver_options.h"
+
+namespace arap::viewer {
+
+/// The viewer cannot run here: no display, no OpenGL 3.3 core context, or no usable shaders. `arap view` prints
+/// the sentence and exits with code 4.
+class ViewerError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Everything a viewer session starts from.
+struct ViewerSession {
+  std::filesystem::path input;          ///< The mesh file (for the window title and refusing to overwrite it).
+  Positions rest;                       ///< #V by 3 rest positions, in the input's coordinates.
+  Triangles triangles;                  ///< #F by 3.
+  std::filesystem::path meshOutput;     ///< Where Ctrl+S writes the deformed mesh.
+  std::filesystem::path sceneOutput;    ///< Where Ctrl+Shift+S writes the scene.
+  bool overwriteInput = false;          ///< --force: a save may replace the input file.
+  Constraints constraints;              ///< Initial constraints (from --scene), already validated.
+  SolverOptions options;                ///< Initial solver settings.
+  std::vector<std::string> messages;    ///< Loader warnings and notices to show in the panel.
+};
+
+/// Opens the window and runs until it is closed. Returns the exit code (0, or 4 when the window opened but the
+/// shaders could not be built, after showing why). Throws ViewerError when no window can be opened.
+int runViewer(const ViewerSession& session);
+
+}  // namespace arap::viewer

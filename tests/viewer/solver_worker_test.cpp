@@ -1,0 +1,74 @@
+// The solver thread: constraints submitted without blocking are solved in the background and published.
+
+#include "solver_worker.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "arap/primitive_meshes.h"
+
+namespace arap::viewer {
+namespace {
+
+constexpr double kTargetTolerance = 1e-9;  // Constrained rows land on their targets exactly up to rounding.
+
+bool waitUntilIdle(const SolverWorker& worker) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (!worker.idle()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
+TEST(SolverWorker, PublishesTheSolvedShapeOfTheNewestConstraints) {
+  const MeshData bar = makeBox({1, 4, 1}, {2, 8, 2});
+  SolverWorker worker(bar.positions, bar.triangles, SolverOptions{});
+  Constraints constraints;
+  HandleGroup top;
+  for (int v = 0; v < bar.positions.rows(); ++v) {
+    if (bar.positions(v, 1) <= 0.0) constraints.stable.push_back(v);
+    if (bar.positions(v, 1) >= 4.0) top.vertices.push_back(v);
+  }
+  constraints.handles.push_back(top);
+  // Several submissions in a row: only the last one matters.
+  for (int i = 1; i <= 5; ++i) {
+    constraints.handles[0].motion.translation = Eigen::Vector3d(0.2 * i, 0, 0);
+    worker.submit(constraints);
+  }
+  ASSERT_TRUE(waitUntilIdle(worker));
+  Positions positions;
+  std::uint64_t version = 0;
+  ASSERT_TRUE(worker.takePositions(positions, version));
+  EXPECT_FALSE(worker.takePositions(positions, version));  // Nothing newer.
+  ASSERT_EQ(positions.rows(), bar.positions.rows());
+  EXPECT_TRUE(positions.allFinite());
+  for (const int v : constraints.stable) {
+    EXPECT_LT((positions.row(v) - bar.positions.row(v)).norm(), kTargetTolerance);
+  }
+  for (const int v : top.vertices) {
+    EXPECT_NEAR(positions(v, 0), bar.positions(v, 0) + 1.0, kTargetTolerance);
+  }
+  const SolverStatus status = worker.status();
+  EXPECT_TRUE(status.error.empty()) << status.error;
+  EXPECT_GT(status.iterations, 0);
+}
+
+TEST(SolverWorker, ResetReturnsToTheRestPoseUnderTheSameConstraints) {
+  const MeshData bar = makeBox({1, 4, 1}, {1, 4, 1});
+  SolverWorker worker(bar.positions, bar.triangles, SolverOptions{});
+  Constraints constraints;
+  for (int v = 0; v < bar.positions.rows(); ++v) constraints.stable.push_back(v);
+  worker.submit(constraints);
+  worker.resetToRest();
+  ASSERT_TRUE(waitUntilIdle(worker));
+  Positions positions;
+  std::uint64_t version = 0;
+  ASSERT_TRUE(worker.takePositions(positions, version));
+  EXPECT_LT((positions - bar.positions).norm(), kTargetTolerance);
+}
+
+}  // namespace
+}  // namespace arap::viewer
