@@ -72,6 +72,22 @@ TEST(Constraints, AcceptAVertexRepeatedWithinOneList) {
   EXPECT_EQ(c.constrainedVertices(), (std::vector<int>{1, 2, 3}));
 }
 
+TEST(Constraints, HoldStableVerticesAtTheirGivenPositions) {
+  Positions rest(3, 3);
+  rest << 0, 0, 0, 1, 0, 0, 0, 1, 0;
+  Constraints c;
+  c.stable = {2, 0};
+  c.stablePositions = {Eigen::Vector3d(5, 5, 5), Eigen::Vector3d(-1, 0, 0)};
+  EXPECT_EQ(refusal(c, 3), "");
+  const Positions targets = c.targets(rest);  // Rows for vertices 0 and 2.
+  EXPECT_EQ(targets.row(0), Eigen::RowVector3d(-1, 0, 0));
+  EXPECT_EQ(targets.row(1), Eigen::RowVector3d(5, 5, 5));
+  c.stablePositions.pop_back();
+  EXPECT_NE(refusal(c, 3).find("1 positions are given for 2 stable vertices"), std::string::npos) << refusal(c, 3);
+  c.stablePositions = {Eigen::Vector3d(5, 5, 5), Eigen::Vector3d(0, std::nan(""), 0)};
+  EXPECT_NE(refusal(c, 3).find("stable vertex 0"), std::string::npos) << refusal(c, 3);
+}
+
 TEST(HandleMotion, RotationAboutAxisIsCounterClockwiseAndRefusesAZeroAxis) {
   const Eigen::Matrix3d R = HandleMotion::rotationAboutAxis({0, 0, 2}, 90);
   EXPECT_LT((R * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), kRoundOff);

@@ -172,7 +172,7 @@ TEST(ReadScene, NamesTheKnightGroupsAsLibiglsTutorial405Does) {
 TEST(ReadScene, RefusesEachBrokenFixtureNamingTheFileAndTheJsonPath) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"unknown_key_rotate.json", ": handles[1].rotate: unknown key \"angle\"; expected axis, degrees, center."},
-      {"unknown_top_key.json", ": top level: unknown key \"handle\"; expected mesh, selection, fixed, handles, solver"},
+      {"unknown_top_key.json", ": top level: unknown key \"handle\"; expected mesh, selection, fixed, fixed_positions, handles, solver"},
       {"unknown_solver_key.json", ": solver: unknown key \"iterations\"; expected max_iterations, tolerance,"},
       {"malformed.json", ": line 2, column 34: syntax error"},
       {"duplicate_key.json", ": handles[0]: the key \"translate\" is written twice"},
@@ -207,6 +207,8 @@ TEST(ReadScene, RefusesEachBrokenFixtureNamingTheFileAndTheJsonPath) {
       {"not_object.json", ": top level: expected a scene (a JSON object), found an array of 1 element."},
       {"mesh_not_string.json", ": mesh: expected a mesh path (a non-empty string), found the number 42."},
       {"no_such_scene.json", ": cannot open the scene file"},
+      {"fixed_positions_wrong_length.json", ": fixed_positions: expected an array of 2 points, one per \"fixed\""},
+      {"fixed_positions_with_selection.json", ": fixed_positions: cannot be combined with a \"selection\""},
   };
   for (const auto& [name, expected] : cases) {
     SCOPED_TRACE(name);
@@ -319,6 +321,18 @@ TEST(WriteScene, RoundTripsEveryKindOfMotionTo1e12) {
   EXPECT_EQ(read.solver.backend, arap::Backend::LU);
   EXPECT_EQ(read.solver.weights, arap::Weighting::Clamped);
   EXPECT_FALSE(read.solver.energy);
+}
+
+TEST(WriteScene, RoundTripsFixedPositionsExactly) {
+  ScratchFolder folder;
+  arap::Scene written;
+  written.constraints.stable = {4, 1};
+  written.constraints.stablePositions = {Eigen::Vector3d(0.1, -2.5e-7, 3e8), Eigen::Vector3d(1.0 / 3, 0, -0.0)};
+  const auto path = folder.path() / "pinned.json";
+  arap::writeScene(path, written);
+  const arap::Scene read = arap::readScene(path);
+  EXPECT_EQ(read.constraints.stable, written.constraints.stable);
+  EXPECT_EQ(read.constraints.stablePositions, written.constraints.stablePositions);
 }
 
 TEST(WriteScene, WritesRotationsAsAxisAndDegreesAndOtherLinearPartsAsMatrices) {

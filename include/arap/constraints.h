@@ -32,7 +32,10 @@ struct HandleGroup {
 
 /// The constraint set of a deformation.
 struct Constraints {
-  std::vector<int> stable;           ///< Vertices that keep their rest positions.
+  std::vector<int> stable;           ///< Vertices that never move.
+  /// Where the stable vertices are held, aligned with `stable`; empty = at their rest positions (the paper's
+  /// convention). The viewer pins a vertex where it is on screen, which after a deformation is not its rest position.
+  std::vector<Eigen::Vector3d> stablePositions;
   std::vector<HandleGroup> handles;  ///< Handle groups; a vertex is in at most one group.
 
   /// True when no vertex is constrained.
@@ -40,15 +43,15 @@ struct Constraints {
 
   /// Checks the constraints against a mesh of `vertexCount` vertices; throws InputError naming `source` (a file
   /// name, or a description) and the offending id or group: an id out of range or negative, a vertex both stable
-  /// and handle (or in two handle groups), an empty handle group, a non-finite motion. A vertex repeated within one
-  /// list is harmless and accepted.
+  /// and handle (or in two handle groups), an empty handle group, a non-finite motion, stablePositions neither empty
+  /// nor one per stable vertex, or not finite. A vertex repeated within one list is harmless and accepted.
   void validate(int vertexCount, const std::string& source) const;
 
   /// Sorted, duplicate-free indices of every constrained vertex (stable and handle).
   std::vector<int> constrainedVertices() const;
 
-  /// The target of every constrained vertex, in the order of constrainedVertices(): stable vertices at their rest
-  /// positions, handle vertices at their group's motion applied to their rest positions. `rest` is #V by 3.
+  /// The target of every constrained vertex, in the order of constrainedVertices(): stable vertices at their
+  /// stablePositions (or rest positions), handle vertices at their group's motion applied to their rest positions. `rest` is #V by 3.
   Positions targets(const Positions& rest) const;
 };
 

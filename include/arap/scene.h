@@ -16,7 +16,10 @@
 /// Rules:
 /// - "mesh": a non-empty string; a relative path is resolved against the scene file's folder. The CLI uses it only
 ///   when no mesh is given on the command line.
-/// - "fixed": vertex ids (non-negative JSON integers) that keep their rest positions; empty when absent. An id
+/// - "fixed": vertex ids (non-negative JSON integers) that keep their rest positions; empty when absent.
+/// - "fixed_positions": optional, one point [x, y, z] per "fixed" vertex, in the same order: where those vertices are
+///   held instead of their rest positions (the viewer writes it for vertices pinned after a deformation). It cannot
+///   be combined with "selection". An id
 ///   listed twice in one list ("fixed" or a handle's "vertices") is refused by readScene.
 /// - "handles": an array of handle objects (empty when absent). Each has exactly one of
 ///   - "vertices": a non-empty array of vertex ids, or

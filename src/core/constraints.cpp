@@ -50,6 +50,18 @@ void Constraints::validate(int vertexCount, const std::string& source) const {
     }
   };
   for (const int id : stable) claim(id, -1, "the stable set");
+  if (!stablePositions.empty()) {
+    if (stablePositions.size() != stable.size()) {
+      throw InputError(source + ": " + std::to_string(stablePositions.size()) + " positions are given for " +
+                       std::to_string(stable.size()) + " stable vertices; give one per stable vertex, or none.");
+    }
+    for (std::size_t k = 0; k < stablePositions.size(); ++k) {
+      if (!stablePositions[k].allFinite()) {
+        throw InputError(source + ": the position of stable vertex " + std::to_string(stable[k]) +
+                         " has a number that is not finite.");
+      }
+    }
+  }
   for (std::size_t k = 0; k < handles.size(); ++k) {
     const auto& group = handles[k];
     const std::string name = "handle group " + std::to_string(k);
@@ -79,7 +91,9 @@ Eigen::Vector3d restCentroid(const HandleGroup& group, const Positions& rest) {
 
 Positions Constraints::targets(const Positions& rest) const {
   std::unordered_map<int, Eigen::Vector3d> target;
-  for (const int id : stable) target[id] = rest.row(id).transpose();
+  for (std::size_t k = 0; k < stable.size(); ++k) {
+    target[stable[k]] = stablePositions.empty() ? Eigen::Vector3d(rest.row(stable[k]).transpose()) : stablePositions[k];
+  }
   for (const auto& group : handles) {
     const Eigen::Vector3d center = group.motion.center ? *group.motion.center : restCentroid(group, rest);
     for (const int id : group.vertices) {

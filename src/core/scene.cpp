@@ -425,7 +425,7 @@ Scene readScene(const std::filesystem::path& path) {
   const Json root = parseSceneJson(readSceneText(path), file);
   const SceneReader reader(file);
   reader.requireObject(root, "", "a scene");
-  reader.checkKeys(root, "", {"mesh", "selection", "fixed", "handles", "solver"});
+  reader.checkKeys(root, "", {"mesh", "selection", "fixed", "fixed_positions", "handles", "solver"});
   const std::filesystem::path folder = path.parent_path();
 
   Scene scene;
@@ -448,6 +448,20 @@ Scene readScene(const std::filesystem::path& path) {
   }
 
   if (root.contains("fixed")) scene.constraints.stable = reader.idList(root["fixed"], "fixed");
+  if (root.contains("fixed_positions")) {
+    const Json& positions = root["fixed_positions"];
+    if (!positions.is_array() || positions.size() != scene.constraints.stable.size()) {
+      reader.fail("fixed_positions", "expected an array of " + std::to_string(scene.constraints.stable.size()) +
+                                         " points, one per \"fixed\" vertex, found " + describe(positions) + ".");
+    }
+    if (root.contains("selection")) {
+      reader.fail("fixed_positions", "cannot be combined with a \"selection\", whose unmoved groups stay at rest.");
+    }
+    for (std::size_t k = 0; k < positions.size(); ++k) {
+      scene.constraints.stablePositions.push_back(
+          reader.vector3(positions[k], "fixed_positions[" + std::to_string(k) + "]"));
+    }
+  }
 
   std::map<int, std::size_t> groupOwner;  // selection group -> index of the handle that moves it
   if (root.contains("handles")) {
@@ -521,6 +535,14 @@ void writeScene(const std::filesystem::path& path, const Scene& scene) {
     root["mesh"] = meshPathForScene(*scene.mesh, path);
   }
   root["fixed"] = scene.constraints.stable;
+  if (!scene.constraints.stablePositions.empty()) {
+    OrderedJson positions = OrderedJson::array();
+    for (const auto& p : scene.constraints.stablePositions) {
+      requireFinite(p.allFinite(), path, "a fixed position");
+      positions.push_back(vectorJson(p));
+    }
+    root["fixed_positions"] = std::move(positions);
+  }
   OrderedJson handles = OrderedJson::array();
   for (std::size_t i = 0; i < scene.constraints.handles.size(); ++i) {
     const HandleGroup& group = scene.constraints.handles[i];
