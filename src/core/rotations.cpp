@@ -14,6 +14,8 @@ constexpr double kMinNormalizedDeterminant = 1e-6;
 // Scaled Newton converges quadratically; 12 iterations reach round-off for condition numbers far beyond this cut-off.
 constexpr int kMaxNewtonIterations = 12;
 constexpr double kNewtonConverged = 1e-14;
+constexpr double kLastStep = 1e-7;
+constexpr double kStopScaling = 1e-2;
 
 Eigen::Matrix3d rotationFromSvd(const Eigen::Matrix3d& covariance) {
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(covariance, Eigen::ComputeFullU | Eigen::ComputeFullV);
@@ -37,17 +39,27 @@ Eigen::Matrix3d fitRotation(const Eigen::Matrix3d& covariance) {
   // determinant-scaled Newton iteration X ← ½(ζX + ζ⁻¹X⁻ᵀ) (Higham 1986) finds it without an SVD.
   Eigen::Matrix3d X = covariance.transpose() / norm;
   if (X.determinant() > kMinNormalizedDeterminant) {
+    bool scaled = true;
     for (int iteration = 0; iteration < kMaxNewtonIterations; ++iteration) {
       Eigen::Matrix3d cofactor;  // det(X)·X⁻ᵀ
       cofactor.col(0) = X.col(1).cross(X.col(2));
       cofactor.col(1) = X.col(2).cross(X.col(0));
       cofactor.col(2) = X.col(0).cross(X.col(1));
       const double determinant = X.col(0).dot(cofactor.col(0));
-      const double zeta = 1.0 / std::cbrt(determinant);
+      // Scaling speeds up the first steps only; near convergence ζ → 1 and its cube root is wasted work.
+      const double zeta = scaled ? 1.0 / std::cbrt(determinant) : 1.0;
       const Eigen::Matrix3d next = 0.5 * (zeta * X + cofactor / (zeta * determinant));
       const double change = (next - X).squaredNorm();
       X = next;
+      // Quadratic convergence: once a step is below 1e-7 the next one is at round-off, so it is the last.
       if (change < kNewtonConverged * kNewtonConverged) return X;
+      if (change < kLastStep * kLastStep) {
+        cofactor.col(0) = X.col(1).cross(X.col(2));
+        cofactor.col(1) = X.col(2).cross(X.col(0));
+        cofactor.col(2) = X.col(0).cross(X.col(1));
+        return 0.5 * (X + cofactor / X.col(0).dot(cofactor.col(0)));
+      }
+      scaled = change > kStopScaling * kStopScaling;
     }
   }
   return rotationFromSvd(covariance);
