@@ -166,6 +166,21 @@ TEST_F(ArapCli, AnUnwritableOutputExitsWithTwo) {
   EXPECT_NE(result.err.find("out.off"), std::string::npos) << result.err;
 }
 
+TEST_F(ArapCli, AnOutputFormatItCannotWriteIsRefusedBeforeAnyWork) {
+  const RunResult result = run("deform --scene " + kDemoBarScene.string() + " -o " + path("out.xyz").string());
+  EXPECT_EQ(result.exitCode, 2);
+  EXPECT_NE(result.err.find("out.xyz"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find(".off, .obj or .ply"), std::string::npos) << result.err;
+  EXPECT_EQ(result.err.find("Loading"), std::string::npos) << "the mesh was loaded before the output was checked";
+}
+
+TEST_F(ArapCli, ADirectoryAsInputIsNamedAsADirectory) {
+  const RunResult result = run("deform " + folder_.string() + " --scene " + kDemoBarScene.string() + " -o " +
+                               path("out.off").string());
+  EXPECT_EQ(result.exitCode, 2);
+  EXPECT_NE(result.err.find("directory"), std::string::npos) << result.err;
+}
+
 TEST_F(ArapCli, OptionsOverrideTheSceneSolverSettings) {
   const RunResult result = run("deform --scene " + kDemoBarScene.string() + " -o " + path("out.off").string() +
                                " --max-iterations 3 --tolerance 0 --solver lu --weights uniform --energy "

@@ -22,6 +22,10 @@ struct LoadedMesh {
 /// through OpenMesh; every mesh is validated after loading. Throws InputError.
 LoadedMesh readMesh(const std::filesystem::path& path);
 
+/// Throws OutputError when writeMesh could not write `path` whatever the mesh: an extension other than .off, .obj
+/// or .ply, a directory in the way, or a missing folder. Lets a command refuse a bad output before long work.
+void checkMeshOutputPath(const std::filesystem::path& path);
+
 /// Writes .off, .obj or .ply (by extension) with enough digits that reading back gives the same doubles, atomically
 /// (writeFileAtomically). Throws OutputError (unknown extension included).
 void writeMesh(const std::filesystem::path& path, const Positions& positions, const Triangles& triangles);

@@ -122,6 +122,7 @@ int runDeform(const DeformArguments& args) {
   }
   const fs::path output = args.output;
   refuseToOverwriteInput(output, input, args.force);
+  checkMeshOutputPath(output);  // Before any long work.
 
   say("Loading " + input.string() + " ...");
   const auto loadStart = Clock::now();

@@ -39,6 +39,7 @@ int runView(const ViewArguments& args) {
   session.sceneOutput = besideInput(session.input, "_scene.json");
   session.overwriteInput = args.force;
   refuseToOverwriteInput(session.meshOutput, session.input, args.force);  // Throws OutputError before any work.
+  checkMeshOutputPath(session.meshOutput);
 
   if (!args.scene.empty()) {
     const Scene scene = readScene(args.scene);

@@ -13,6 +13,7 @@
 #include "obj_reader.h"
 #include "off_reader.h"
 #include "openmesh_reader.h"
+#include "text_file.h"
 
 // OFF and OBJ are parsed here rather than by OpenMesh 9.0, whose read_mesh returns true for almost any broken OFF
 // (it duplicates vertices at non-manifold edges, invents faces, reads faces as vertices) and stores float points.
@@ -108,9 +109,22 @@ void checkWritable(const std::filesystem::path& path, const Positions& positions
   }
 }
 
+using MeshFormatter = std::string (*)(const Positions&, const Triangles&);
+
+// The writer for the path's extension; refuses, before anything is computed, a path no writer can take.
+MeshFormatter formatterFor(const std::filesystem::path& path) {
+  const std::string extension = lowercaseExtension(path);
+  if (extension == ".off") return offText;
+  if (extension == ".obj") return objText;
+  if (extension == ".ply") return plyText;
+  refuseToWrite(path, "the extension '" + path.extension().string() +
+                          "' is not a format this tool writes; use .off, .obj or .ply");
+}
+
 }  // namespace
 
 LoadedMesh readMesh(const std::filesystem::path& path) {
+  checkedFileSize(path);  // A missing file or a directory is named as such, whatever its extension.
   const std::string extension = lowercaseExtension(path);
   if (extension == ".off") return buildMesh(parseOff(path));
   if (extension == ".obj") return buildMesh(parseObj(path));
@@ -119,16 +133,18 @@ LoadedMesh readMesh(const std::filesystem::path& path) {
                    "' is not a mesh format this tool reads; use .off, .obj, .ply or .stl.");
 }
 
-void writeMesh(const std::filesystem::path& path, const Positions& positions, const Triangles& triangles) {
-  const std::string extension = lowercaseExtension(path);
-  std::string (*format)(const Positions&, const Triangles&) = nullptr;
-  if (extension == ".off") format = offText;
-  if (extension == ".obj") format = objText;
-  if (extension == ".ply") format = plyText;
-  if (!format) {
-    refuseToWrite(path, "the extension '" + path.extension().string() +
-                            "' is not a format this tool writes; use .off, .obj or .ply");
+void checkMeshOutputPath(const std::filesystem::path& path) {
+  formatterFor(path);
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) refuseToWrite(path, "it is a directory");
+  const auto folder = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
+  if (!std::filesystem::is_directory(folder, error)) {
+    refuseToWrite(path, "the folder " + folder.string() + " does not exist");
   }
+}
+
+void writeMesh(const std::filesystem::path& path, const Positions& positions, const Triangles& triangles) {
+  const MeshFormatter format = formatterFor(path);
   checkWritable(path, positions, triangles);
   const std::string text = format(positions, triangles);
   writeFileAtomically(path, [&](std::ostream& stream) {
