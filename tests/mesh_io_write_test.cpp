@@ -14,24 +14,7 @@
 namespace arap {
 namespace {
 
-/// A fresh folder under the system's temporary directory, removed with everything in it at the end of the test.
-class TemporaryFolder {
- public:
-  TemporaryFolder() {
-    std::random_device device;
-    path_ = std::filesystem::temp_directory_path() /
-            ("arap_mesh_io_" + std::to_string(::getpid()) + "_" + std::to_string(device()));
-    std::filesystem::create_directories(path_);
-  }
-  ~TemporaryFolder() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
+using test::TemporaryFolder;
 
 /// A closed triangulated box: an n by n grid on each of its 6 sides would be more, one side's grid is enough to give
 /// many vertices; this grid is an open disk of (n+1)^2 vertices and 2n^2 consistently oriented triangles.

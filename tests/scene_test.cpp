@@ -19,6 +19,7 @@ namespace {
 
 using arap::InputError;
 using arap::test::fixturePath;
+using arap::test::inputErrorOf;
 
 /// writeScene promises that reading back gives the same constraints to this.
 constexpr double kRoundTrip = 1e-12;
@@ -27,37 +28,6 @@ constexpr double kRoundTrip = 1e-12;
 constexpr double kRotationRebuild = 1e-14;
 
 std::string sceneFixture(const std::string& name) { return fixturePath("scenes/" + name); }
-
-/// A fresh, empty folder for files a test writes, removed when the test ends.
-class ScratchFolder {
- public:
-  ScratchFolder() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::temp_directory_path() /
-            ("arap-scene-test-" + std::string(info->name()) + "-" + std::to_string(std::random_device{}()));
-    std::filesystem::create_directories(path_);
-  }
-  ~ScratchFolder() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
-
-/// The message of the InputError `read` throws; fails the test when it throws nothing.
-template <typename Read>
-std::string inputErrorOf(Read read) {
-  try {
-    read();
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return {};
-}
 
 std::string fileText(const std::filesystem::path& path) {
   std::ifstream stream(path);
@@ -154,7 +124,7 @@ TEST(ReadScene, ExpandsSelectionGroupsAndMakesUnnamedGroupsStable) {
 
 TEST(ReadScene, NamesTheKnightGroupsAsLibiglsTutorial405Does) {
   ARAP_REQUIRE_SHARED_MESH(selection, "decimated-knight-selection.dmat");
-  ScratchFolder folder;
+  arap::test::TemporaryFolder folder;
   const auto path = folder.path() / "knight.json";
   std::ofstream(path) << "{ \"selection\": \"" << std::filesystem::path(selection).generic_string()
                       << "\", \"handles\": [\n"
@@ -290,7 +260,7 @@ arap::Scene sceneWithEveryKindOfMotion(const std::filesystem::path& meshPath) {
 }
 
 TEST(WriteScene, RoundTripsEveryKindOfMotionTo1e12) {
-  ScratchFolder folder;
+  arap::test::TemporaryFolder folder;
   std::filesystem::create_directories(folder.path() / "meshes");
   const auto meshPath = folder.path() / "meshes" / "bar.off";
   const auto scenePath = folder.path() / "scenes" / "bar.json";
@@ -324,7 +294,7 @@ TEST(WriteScene, RoundTripsEveryKindOfMotionTo1e12) {
 }
 
 TEST(WriteScene, RoundTripsFixedPositionsExactly) {
-  ScratchFolder folder;
+  arap::test::TemporaryFolder folder;
   arap::Scene written;
   written.constraints.stable = {4, 1};
   written.constraints.stablePositions = {Eigen::Vector3d(0.1, -2.5e-7, 3e8), Eigen::Vector3d(1.0 / 3, 0, -0.0)};
@@ -336,7 +306,7 @@ TEST(WriteScene, RoundTripsFixedPositionsExactly) {
 }
 
 TEST(WriteScene, WritesRotationsAsAxisAndDegreesAndOtherLinearPartsAsMatrices) {
-  ScratchFolder folder;
+  arap::test::TemporaryFolder folder;
   const auto scenePath = folder.path() / "motions.json";
   arap::writeScene(scenePath, sceneWithEveryKindOfMotion(folder.path() / "bar.off"));
   const std::string text = fileText(scenePath);
@@ -354,7 +324,7 @@ TEST(WriteScene, WritesRotationsAsAxisAndDegreesAndOtherLinearPartsAsMatrices) {
 }
 
 TEST(WriteScene, WritesAFarMeshAbsoluteAndNoSolverOrRotationKeysWhenNoneAreSet) {
-  ScratchFolder folder;
+  arap::test::TemporaryFolder folder;
   arap::Scene scene;
   scene.mesh = "/nonexistent-root-for-test/mesh.off";
   scene.constraints.handles.push_back({{0}, {}});
@@ -372,7 +342,7 @@ TEST(WriteScene, WritesAFarMeshAbsoluteAndNoSolverOrRotationKeysWhenNoneAreSet) 
 }
 
 TEST(WriteScene, WrapsLongVertexListsAndReadsThemBack) {
-  ScratchFolder folder;
+  arap::test::TemporaryFolder folder;
   arap::Scene scene;
   for (int v = 0; v < 2000; ++v) scene.constraints.stable.push_back(v);
   scene.constraints.handles.push_back({{2000, 2001}, {}});
@@ -386,7 +356,7 @@ TEST(WriteScene, WrapsLongVertexListsAndReadsThemBack) {
 }
 
 TEST(WriteScene, RefusesANonFiniteMotionAndLeavesThePreviousFile) {
-  ScratchFolder folder;
+  arap::test::TemporaryFolder folder;
   const auto scenePath = folder.path() / "kept.json";
   std::ofstream(scenePath) << "{}";
   arap::Scene scene;

@@ -14,6 +14,7 @@ namespace {
 
 using arap::InputError;
 using arap::test::fixturePath;
+using arap::test::inputErrorOf;
 
 /// The survey .def files print 6 decimals, and SOURCES.md measured the laplacian files' handles at M·p to 5e-6.
 constexpr double kSurveyPrintedPrecision = 1e-5;
@@ -22,18 +23,6 @@ std::string selectionFixture(const std::string& name) { return fixturePath("sele
 
 /// The rest positions of a mesh file, #V by 3, through the project's reader.
 arap::Positions readPositions(const std::string& path) { return arap::vertexPositions(arap::readMesh(path).mesh); }
-
-/// The message of the InputError `read` throws; fails the test when it throws nothing.
-template <typename Read>
-std::string inputErrorOf(Read read) {
-  try {
-    read();
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return {};
-}
 
 std::map<int, int> countValues(const std::vector<int>& values) {
   std::map<int, int> counts;
