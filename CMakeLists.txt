@@ -8,6 +8,8 @@ endif()
 option(ARAP_BUILD_VIEWER "Build the interactive viewer (needs GLFW, GLM, Embree, ImGui, libepoxy)." ON)
 option(ARAP_BUILD_TESTS "Build the GoogleTest suite." ON)
 option(ARAP_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer." OFF)
+option(ARAP_BUILD_BENCH "Build the benchmark harness." ON)
+option(ARAP_BUILD_CGAL_PEER "Build the CGAL peer of the benchmark (slow to compile; needs libcgal-dev)." OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(ArapDependencies)

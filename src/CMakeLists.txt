@@ -1,5 +1,8 @@
 add_subdirectory(core)
 add_subdirectory(tools)
+if(ARAP_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
 if(ARAP_BUILD_VIEWER)
   add_subdirectory(pick)
   add_subdirectory(viewer)

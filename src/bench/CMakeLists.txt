@@ -1,0 +1,32 @@
+# The benchmark harness: our solver timed case by case (arap_bench), and the CGAL peer (arap_bench_cgal, optional
+# because its translation unit takes ~40 s to compile). The libigl peer is peers/libigl_arap.py; run.sh runs all.
+# Not a test: nothing here is added to CTest.
+
+# What the harness and the CGAL peer share: the case files handed to the peers, peak memory, medians.
+add_library(arap_bench_support STATIC
+  bench_case.cpp
+  case_files.cpp
+  peak_memory.cpp
+)
+target_include_directories(arap_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(arap_bench_support PUBLIC arap_core)
+arap_target_settings(arap_bench_support)
+
+add_executable(arap_bench arap_bench.cpp)
+target_link_libraries(arap_bench PRIVATE arap_bench_support CLI11::CLI11 nlohmann_json::nlohmann_json)
+arap_target_settings(arap_bench)
+
+if(ARAP_BUILD_CGAL_PEER)
+  # CONFIG: CGAL's find modules would otherwise shadow the plain find_package(OpenMesh/Eigen3) calls.
+  find_package(CGAL CONFIG QUIET)
+  if(NOT CGAL_FOUND)
+    message(FATAL_ERROR "CGAL was not found: install the Debian package libcgal-dev "
+                        "(sudo apt-get install libcgal-dev), or configure with -DARAP_BUILD_CGAL_PEER=OFF.")
+  endif()
+  add_executable(arap_bench_cgal peers/cgal_arap.cpp)
+  target_link_libraries(arap_bench_cgal PRIVATE arap_bench_support CGAL::CGAL CLI11::CLI11
+                                                nlohmann_json::nlohmann_json)
+  # Surface_mesh_deformation's default solver (SparseLU) and closest-rotation traits need Eigen enabled.
+  target_compile_definitions(arap_bench_cgal PRIVATE CGAL_EIGEN3_ENABLED)
+  arap_target_settings(arap_bench_cgal)
+endif()

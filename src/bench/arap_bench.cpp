@@ -1,0 +1,227 @@
+// arap_bench: times our ARAP solver on one case per process (so that peak memory is that case's), and writes the
+// files through which the peers (peers/libigl_arap.py, arap_bench_cgal) get the same case and check their results
+// against ours. run.sh drives it; see README.md beside this file.
+//
+//   arap_bench time CASE [--iterations K] [--repeats R] [--weights W] [--json FILE]
+//   arap_bench export CASE --dir DIR [--iterations K]
+//
+// CASE is bar:CELLS or a mesh path (bench_case.h).
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "arap/atomic_file.h"
+#include "arap/errors.h"
+#include "arap/mesh_io.h"
+#include "arap/solver.h"
+#include "bench_case.h"
+#include "case_files.h"
+#include "median.h"
+#include "peak_memory.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using arap::bench::median;
+
+double millisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+arap::Weighting weightingNamed(const std::string& name) {
+  const auto weights = arap::parseWeighting(name);
+  if (!weights) throw arap::InputError("Unknown weighting '" + name + "'; expected cotangent, clamped or uniform.");
+  return *weights;
+}
+
+double mean(const std::vector<double>& values) {
+  double total = 0;
+  for (const double v : values) total += v;
+  return values.empty() ? 0 : total / static_cast<double>(values.size());
+}
+
+struct TimeSettings {
+  std::string spec;
+  int iterations = 10;
+  int repeats = 3;
+  std::string weights = "cotangent";
+  std::string jsonPath;
+};
+
+// Each repeat starts from nothing: load, weights, factorization, then exactly `iterations` iterations.
+void runTime(const TimeSettings& settings) {
+  arap::SolverOptions options;
+  options.maxIterations = settings.iterations;
+  options.tolerance = 0;  // Exactly the iteration count, as the peers run.
+  options.weights = weightingNamed(settings.weights);
+
+  nlohmann::json raw = nlohmann::json::array();
+  std::vector<double> load, weights, factor, precompute, iteration, local, rhs, global, other;
+  std::string name, source;
+  long vertices = 0, faces = 0, freeVertices = 0;
+  double finalEnergy = 0;
+  for (int repeat = 0; repeat < settings.repeats; ++repeat) {
+    arap::bench::BenchCase benchCase = arap::bench::loadBenchCase(settings.spec);
+    name = benchCase.name;
+    source = benchCase.source;
+    vertices = static_cast<long>(benchCase.rest.rows());
+    faces = static_cast<long>(benchCase.triangles.rows());
+
+    auto start = Clock::now();
+    arap::ArapSolver solver(std::move(benchCase.rest), std::move(benchCase.triangles), options);
+    const double constructorMs = millisecondsSince(start);
+    start = Clock::now();
+    solver.setConstraints(benchCase.constraints, benchCase.name);
+    const double setConstraintsMs = millisecondsSince(start);
+    const arap::SolveReport report = solver.solve();
+    if (report.iterations != settings.iterations) {
+      throw arap::NumericalError(benchCase.name + ": the solver ran " + std::to_string(report.iterations) +
+                                 " iterations instead of the " + std::to_string(settings.iterations) + " asked for.");
+    }
+    freeVertices = solver.freeVertexCount();
+
+    std::vector<double> localMs, rhsMs, globalMs, energy;
+    for (const arap::IterationStats& stats : report.perIteration) {
+      localMs.push_back(stats.localMs);
+      rhsMs.push_back(stats.rhsMs);
+      globalMs.push_back(stats.globalMs);
+      energy.push_back(stats.energy);
+    }
+    finalEnergy = energy.empty() ? 0 : energy.back();
+    const arap::PrecomputeTimings& timings = solver.precomputeTimings();
+    const double perIteration = report.solveMs / settings.iterations;
+    load.push_back(benchCase.loadMs);
+    weights.push_back(timings.weightsMs);
+    factor.push_back(timings.factorMs);
+    precompute.push_back(constructorMs + setConstraintsMs);
+    iteration.push_back(perIteration);
+    local.push_back(mean(localMs));
+    rhs.push_back(mean(rhsMs));
+    global.push_back(mean(globalMs));
+    // What solve() spends beyond the three phases: the energy and step of each iteration, copying positions.
+    other.push_back(perIteration - local.back() - rhs.back() - global.back());
+    raw.push_back({{"load_ms", benchCase.loadMs},
+                   {"constructor_ms", constructorMs},
+                   {"weights_ms", timings.weightsMs},
+                   {"set_constraints_ms", setConstraintsMs},
+                   {"factor_ms", timings.factorMs},
+                   {"solve_ms", report.solveMs},
+                   {"local_ms", localMs},
+                   {"rhs_ms", rhsMs},
+                   {"global_ms", globalMs},
+                   {"energy", energy}});
+  }
+
+  const double peakMb = arap::bench::peakResidentMegabytes();
+  const nlohmann::json result = {{"tool", "ours"},
+                                 {"case", name},
+                                 {"source", source},
+                                 {"vertices", vertices},
+                                 {"faces", faces},
+                                 {"free_vertices", freeVertices},
+                                 {"iterations", settings.iterations},
+                                 {"repeats", settings.repeats},
+                                 {"weights", settings.weights},
+                                 {"backend", std::string(arap::toString(options.backend))},
+                                 {"final_energy", finalEnergy},
+                                 {"peak_mb", peakMb},
+                                 {"median_ms",
+                                  {{"load", median(load)},
+                                   {"weights", median(weights)},
+                                   {"factor", median(factor)},
+                                   {"precompute", median(precompute)},
+                                   {"iteration", median(iteration)},
+                                   {"local", median(local)},
+                                   {"rhs", median(rhs)},
+                                   {"global", median(global)},
+                                   {"other", median(other)}}},
+                                 {"raw", raw}};
+  std::printf(
+      "ours  %-14s %8ld vertices  load %9.1f ms  precompute %9.1f ms (weights %.1f, factor %.1f)  per iteration "
+      "%8.2f ms (local %.2f, rhs %.2f, global %.2f, other %.2f)  peak %7.1f MB  [median of %d]\n",
+      name.c_str(), vertices, median(load), median(precompute), median(weights), median(factor), median(iteration),
+      median(local), median(rhs), median(global), median(other), peakMb, settings.repeats);
+  if (!settings.jsonPath.empty()) {
+    arap::writeFileAtomically(settings.jsonPath, [&](std::ostream& out) { out << result.dump(1) << '\n'; });
+  }
+}
+
+struct ExportSettings {
+  std::string spec;
+  std::string directory;
+  int iterations = 10;
+};
+
+// The case for the peers, and our results after exactly `iterations` iterations with each peer's weights.
+void runExport(const ExportSettings& settings) {
+  const std::filesystem::path directory(settings.directory);
+  std::filesystem::create_directories(directory);
+  const arap::bench::BenchCase benchCase = arap::bench::loadBenchCase(settings.spec);
+  arap::writeMesh(directory / "mesh.off", benchCase.rest, benchCase.triangles);
+  benchCase.constraints.validate(static_cast<int>(benchCase.rest.rows()), benchCase.name);
+  arap::bench::ConstraintTargets targets{benchCase.constraints.constrainedVertices(),
+                                         benchCase.constraints.targets(benchCase.rest)};
+  arap::bench::writeConstraintTargets(directory / "constraints.txt", targets);
+
+  nlohmann::json description = {{"case", benchCase.name},
+                                {"source", benchCase.source},
+                                {"vertices", benchCase.rest.rows()},
+                                {"faces", benchCase.triangles.rows()},
+                                {"constrained", targets.ids.size()},
+                                {"iterations", settings.iterations},
+                                {"diagonal", arap::boundingBoxDiagonal(benchCase.rest)}};
+  for (const char* weights : {"cotangent", "clamped"}) {
+    arap::SolverOptions options;
+    options.maxIterations = settings.iterations;
+    options.tolerance = 0;
+    options.weights = weightingNamed(weights);
+    arap::Positions result;
+    const arap::SolveReport report =
+        arap::deform(benchCase.rest, benchCase.triangles, benchCase.constraints, options, result);
+    arap::bench::writePositions(directory / ("ours_" + std::string(weights) + ".txt"), result);
+    description["energy_" + std::string(weights)] =
+        report.perIteration.empty() ? 0.0 : report.perIteration.back().energy;
+  }
+  arap::writeFileAtomically(directory / "case.json", [&](std::ostream& out) { out << description.dump(1) << '\n'; });
+  std::printf("exported %s (%ld vertices, %zu constrained) to %s\n", benchCase.name.c_str(),
+              static_cast<long>(benchCase.rest.rows()), targets.ids.size(), directory.string().c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Times the ARAP solver on one benchmark case, or exports a case for the peers."};
+  app.require_subcommand(1);
+
+  TimeSettings time;
+  CLI::App* timeCommand = app.add_subcommand("time", "Time load, precompute and iterations of our solver.");
+  timeCommand->add_option("case", time.spec, "bar:CELLS or a mesh file")->required();
+  timeCommand->add_option("-k,--iterations", time.iterations, "Iterations per repeat")->check(CLI::PositiveNumber);
+  timeCommand->add_option("-r,--repeats", time.repeats, "Repeats (medians are reported)")->check(CLI::PositiveNumber);
+  timeCommand->add_option("--weights", time.weights, "cotangent, clamped or uniform");
+  timeCommand->add_option("--json", time.jsonPath, "Where to write every raw number");
+
+  ExportSettings exported;
+  CLI::App* exportCommand = app.add_subcommand("export", "Write the case and our reference results for the peers.");
+  exportCommand->add_option("case", exported.spec, "bar:CELLS or a mesh file")->required();
+  exportCommand->add_option("--dir", exported.directory, "Folder to write into")->required();
+  exportCommand->add_option("-k,--iterations", exported.iterations, "Iterations of the reference results")
+      ->check(CLI::PositiveNumber);
+
+  try {
+    app.parse(argc, argv);
+    if (*timeCommand) runTime(time);
+    if (*exportCommand) runExport(exported);
+  } catch (const CLI::ParseError& error) {
+    return app.exit(error);
+  } catch (const std::exception& error) {
+    std::cerr << "arap_bench: " << error.what() << '\n';
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,31 @@
+#pragma once
+/// A benchmark case: a mesh and the deformation timed on it, built the same way for our solver and for the peers.
+
+#include <string>
+
+#include "arap/constraints.h"
+#include "arap/mesh.h"
+
+namespace arap::bench {
+
+/// One mesh with its constraints.
+struct BenchCase {
+  std::string name;         ///< Short label for tables: "bar-10k", "armadillo_43k".
+  std::string source;       ///< Where the mesh came from: the makeBox call or the file path.
+  Positions rest;           ///< #V by 3 rest positions.
+  Triangles triangles;      ///< #F by 3 vertex indices.
+  Constraints constraints;  ///< One stable set and one rigidly moved handle group.
+  double loadMs = 0;        ///< Reading (or generating) the mesh and converting it to matrices.
+};
+
+/// Builds a case from `spec`:
+/// - `bar:CELLS`: the closed box [0,1] × [0,5] × [0,1] of makeBox with CELLS × 5·CELLS × CELLS cells
+///   (22·CELLS² + 2 vertices: 22 → 10,650, 48 → 50,690, 96 → 202,754, 213 → 998,120); the bottom cap (y = 0) is
+///   fixed and the top cap (y = 5) is turned 45° about the bar's axis and shifted by 1.5 along x.
+/// - a mesh path (read with readMesh): the lowest 10 % of the vertices along the longest bounding-box axis are fixed
+///   and the highest 10 % are turned 30° about the next axis (about their centroid) and shifted by 15 % of the
+///   longest extent along the third axis.
+/// Throws InputError for a malformed spec or an unreadable mesh.
+BenchCase loadBenchCase(const std::string& spec);
+
+}  // namespace arap::bench

@@ -1,0 +1,121 @@
+#!/usr/bin/env python3
+"""Prints the benchmark's markdown tables from the JSON files run.sh collects: one folder per case holding
+ours.json, libigl.json and cgal.json (a peer that did not run has no file). Standard library only."""
+
+import argparse
+import json
+import os
+
+
+def load(folder, tool):
+    path = os.path.join(folder, tool + ".json")
+    if not os.path.exists(path):
+        return None
+    with open(path) as stream:
+        return json.load(stream)
+
+
+def duration(ms):
+    if ms is None:
+        return "–"
+    if ms >= 1000:
+        return f"{ms / 1000:.2f} s"
+    if ms >= 100:
+        return f"{ms:.0f} ms"
+    if ms >= 10:
+        return f"{ms:.1f} ms"
+    return f"{ms:.2f} ms"
+
+
+def ratio(peer, ours):
+    if peer is None or ours is None or ours <= 0:
+        return "–"
+    return f"{peer / ours:.2f}×"
+
+
+def megabytes(result):
+    return "–" if result is None else f"{result['peak_mb']:.0f}"
+
+
+def peer_cells(peer, ours):
+    """Precompute, per iteration, peak MB, and the two ratios peer/ours; a peer that disagrees is flagged."""
+    if peer is None:
+        return ["not run"] + ["–"] * 4
+    agrees = peer["agreement"]["agrees"]
+    flag = "" if agrees else " ⚠"
+    m = peer["median_ms"]
+    return [duration(m["precompute"]) + flag, duration(m["iteration"]) + flag, megabytes(peer),
+            ratio(m["precompute"], ours["median_ms"]["precompute"]) + flag,
+            ratio(m["iteration"], ours["median_ms"]["iteration"]) + flag]
+
+
+def agreement_text(name, peer):
+    if peer is None:
+        return None
+    a = peer["agreement"]
+    text = f"{name} {a['max_relative_distance']:.1e}" + ("" if a["agrees"] else " DISAGREES ⚠")
+    return text
+
+
+def row(cells):
+    return "| " + " | ".join(cells) + " |"
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("results", help="folder with one sub-folder per case")
+    parser.add_argument("cases", nargs="+", help="the case sub-folders, in table order")
+    args = parser.parse_args()
+
+    summary = [row(["case", "vertices", "ours load", "ours precompute", "ours per iter (local+rhs+global)",
+                    "ours peak MB", "libigl precompute", "libigl per iter", "libigl peak MB",
+                    "precompute libigl/ours", "per iter libigl/ours", "CGAL precompute", "CGAL per iter",
+                    "CGAL peak MB", "precompute CGAL/ours", "per iter CGAL/ours", "agreement (max dist / bbox diag)"]),
+               row(["---"] * 2 + ["---:"] * 14 + ["---"])]
+    phases = [row(["case", "vertices", "free", "load", "weights", "factor", "precompute", "local", "rhs", "global",
+                   "other (energy, step, copy)", "per iter", "peak MB"]),
+              row(["---"] + ["---:"] * 12)]
+    notes = []
+    flagged = False
+    for case in args.cases:
+        folder = os.path.join(args.results, case)
+        ours = load(folder, "ours")
+        if ours is None:
+            summary.append(row([case, "ours failed or did not run"] + [""] * 15))
+            continue
+        libigl = load(folder, "libigl")
+        cgal = load(folder, "cgal")
+        flagged |= any(peer is not None and not peer["agreement"]["agrees"] for peer in (libigl, cgal))
+        m = ours["median_ms"]
+        per_iteration = (f"{duration(m['iteration'])} ({m['local']:.1f}+{m['rhs']:.1f}+{m['global']:.1f})")
+        agreement = "; ".join(t for t in (agreement_text("libigl", libigl), agreement_text("CGAL", cgal)) if t)
+        summary.append(row([ours["case"], f"{ours['vertices']:,}", duration(m["load"]), duration(m["precompute"]),
+                            per_iteration, megabytes(ours)] + peer_cells(libigl, ours) + peer_cells(cgal, ours)
+                           + [agreement or "–"]))
+        phases.append(row([ours["case"], f"{ours['vertices']:,}", f"{ours['free_vertices']:,}", duration(m["load"]),
+                           duration(m["weights"]), duration(m["factor"]), duration(m["precompute"]),
+                           duration(m["local"]), duration(m["rhs"]), duration(m["global"]), duration(m["other"]),
+                           duration(m["iteration"]), megabytes(ours)]))
+        if cgal is not None:
+            native = cgal["agreement"]["native_convention_max_relative_distance"]
+            notes.append(f"{ours['case']}: CGAL run in its own convention (global step first, rotations from the "
+                         f"identity) differs from ours after {cgal['iterations']} iterations by {native:.1e}.")
+
+    print("\n".join(summary))
+    print()
+    print("Our solver, phase by phase (medians; per iter = solve() wall time / K, 'other' = per iter minus "
+          "local, rhs and global):")
+    print()
+    print("\n".join(phases))
+    if flagged:
+        print()
+        print("⚠: the peer's result is further than 1e-4 of the bounding-box diagonal from ours. For libigl on meshes with "
+              "uneven triangles this is its single-precision rotation fit (peers/libigl_rotation_check.py shows it); "
+              "its times are those of the same algorithm, but its results are not ours.")
+    if notes:
+        print()
+        print("\n".join(notes))
+
+
+if __name__ == "__main__":
+    main()

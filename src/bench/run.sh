@@ -1,0 +1,120 @@
+#!/usr/bin/env bash
+# The ARAP benchmark in one command: builds arap_bench (Release, in build-bench/ beside src/), creates the libigl
+# virtualenv (build-bench/venv) if needed, runs every case in processes of its own (ours, then the peers on the same
+# mesh, constraints and iteration count, each checked against ours first) and prints the tables.
+#
+#   src/bench/run.sh [--quick] [--with-cgal] [--peers-at-1m] [--iterations K] [--repeats R] [--threads N]
+#
+#   --quick        only the 10K and 50K bars
+#   --with-cgal    also build (≈40 s more) and run the CGAL peer
+#   --peers-at-1m  also run the peers on the 1M-vertex bar (minutes each)
+#   --iterations   iterations per run (default 10); --repeats: runs per case (default 3), medians reported
+#   --threads      OMP_NUM_THREADS for our solver (default: unset, OpenMP uses every core); the peers are serial
+#
+# Results (every raw number, JSON) go to build-bench/bench-results/<case>/{ours,libigl,cgal}.json.
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+build="$root/build-bench"
+meshes="$root/../shared/data/meshes"
+quick=0 with_cgal=0 peers_at_1m=0 iterations=10 repeats=3 threads=
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --quick) quick=1 ;;
+    --with-cgal) with_cgal=1 ;;
+    --peers-at-1m) peers_at_1m=1 ;;
+    --iterations) iterations="$2"; shift ;;
+    --repeats) repeats="$2"; shift ;;
+    --threads) threads="$2"; shift ;;
+    -h|--help) sed -n '2,15p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "run.sh: unknown option '$1' (see --help)." >&2; exit 1 ;;
+  esac
+  shift
+done
+
+cores=$(nproc)  # Before OMP_NUM_THREADS is set: GNU nproc honours it.
+cgal_flag=OFF
+[[ $with_cgal == 1 ]] && cgal_flag=ON
+targets=(arap_bench)
+[[ $with_cgal == 1 ]] && targets+=(arap_bench_cgal)
+echo "== building ${targets[*]} (Release) in $build"
+mkdir -p "$build"
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DARAP_BUILD_VIEWER=OFF -DARAP_BUILD_TESTS=OFF \
+  -DARAP_BUILD_BENCH=ON -DARAP_BUILD_CGAL_PEER=$cgal_flag > "$build/bench-configure.log" 2>&1 ||
+  { cat "$build/bench-configure.log" >&2; exit 2; }
+cmake --build "$build" --target "${targets[@]}" -j "$cores" > "$build/bench-build.log" 2>&1 ||
+  { tail -40 "$build/bench-build.log" >&2; exit 2; }
+if [[ -n $threads ]]; then
+  export OMP_NUM_THREADS="$threads"
+fi
+bench="$build/src/bench/arap_bench"
+cgal="$build/src/bench/arap_bench_cgal"
+
+venv="$build/venv"
+if ! "$venv/bin/python" -c "import igl, numpy, scipy" > /dev/null 2>&1; then
+  echo "== creating the libigl virtualenv in $venv"
+  python3 -m venv "$venv"
+  "$venv/bin/pip" install --quiet libigl==2.6.3 numpy scipy
+fi
+
+# folder:spec:peers — peers=0 runs ours only.
+cases=("bar-10k:bar:22:1" "bar-50k:bar:48:1")
+if [[ $quick == 0 ]]; then
+  cases+=("bar-200k:bar:96:1" "bar-1m:bar:213:$peers_at_1m")
+  for mesh in armadillo_43k.obj koala_50k.obj igea_134k.off; do
+    if [[ -f "$meshes/$mesh" ]]; then
+      cases+=("${mesh%.*}:$meshes/$mesh:1")
+    else
+      echo "== skipping $mesh: $meshes/$mesh does not exist (the shared meshes folder is not beside the checkout)"
+    fi
+  done
+fi
+
+results="$build/bench-results"
+mkdir -p "$results"
+folders=()
+started=$(date +%s)
+load_at_start=$(cut -d' ' -f1-3 /proc/loadavg)
+for entry in "${cases[@]}"; do
+  folder=${entry%%:*}
+  rest=${entry#*:}
+  peers=${rest##*:}
+  spec=${rest%:*}
+  out="$results/$folder"
+  mkdir -p "$out"
+  rm -f "$out"/{ours,libigl,cgal}.json
+  folders+=("$folder")
+  echo "== $folder ($spec), load average $(cut -d' ' -f1-3 /proc/loadavg)"
+  # Ours first, in a process of its own so that its peak memory is this case's alone.
+  "$bench" time "$spec" --iterations "$iterations" --repeats "$repeats" --json "$out/ours.json" ||
+    echo "   ours failed on $folder (exit $?)"
+  if [[ $peers == 1 ]]; then
+    "$bench" export "$spec" --dir "$out" --iterations "$iterations" > /dev/null
+    "$venv/bin/python" "$root/src/bench/peers/libigl_arap.py" "$out" --iterations "$iterations" \
+      --repeats "$repeats" --json "$out/libigl.json" || echo "   the libigl peer failed on $folder (exit $?)"
+    if [[ $with_cgal == 1 ]]; then
+      "$cgal" "$out" --iterations "$iterations" --repeats "$repeats" --json "$out/cgal.json" ||
+        echo "   the CGAL peer failed on $folder (exit $?)"
+    fi
+    rm -f "$out/mesh.off" "$out"/ours_*.txt "$out/constraints.txt"  # Large, and rewritten on every run.
+  fi
+done
+
+echo
+echo "## ARAP benchmark: $(date -u '+%Y-%m-%d %H:%M UTC'), commit $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo '?')"
+echo
+echo "Machine: $cores cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')), $(free -g | awk '/^Mem:/ {print $2}') GB RAM;"
+echo "our solver ran with OMP_NUM_THREADS=${OMP_NUM_THREADS:-unset (every core)}, libigl and CGAL are single-threaded."
+echo "Every figure is the median of $repeats runs of $iterations iterations each (tolerance 0); each case and each tool"
+echo "ran in a process of its own, peak MB is that process's peak RSS. Spokes energy. Ours is timed with cotangent"
+echo "weights (libigl's); CGAL's clamped weights cost the same (same sparsity), and its agreement is checked against ours"
+echo "run with clamped weights. libigl 2.6.3 (PyPI), CGAL $(dpkg-query -W -f '${Version}' libcgal-dev 2>/dev/null || echo '?')."
+echo "Precompute = weights + ordering + factorization (ours: constructor + setConstraints; libigl: arap_precomputation;"
+echo "CGAL: constructor + preprocess). Per iter = total solve time / $iterations. Ratios > 1 mean we are faster; ⚠ marks a"
+echo "peer whose result disagrees with ours by more than 1e-4 of the bounding-box diagonal (see the note below the table)."
+echo "Load average at the start: $load_at_start; at the end: $(cut -d' ' -f1-3 /proc/loadavg) (above 0 means other work"
+echo "shared the cores and the figures are noisy)."
+echo
+python3 "$root/src/bench/make_table.py" "$results" "${folders[@]}"
+echo
+echo "Total benchmark time: $(( $(date +%s) - started )) s. Raw numbers: $results/<case>/*.json"
