@@ -4,12 +4,19 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace arap::viewer {
 
 namespace {
 constexpr double kDefaultStepFraction = 0.01;  // Of the bounding-box diagonal.
 constexpr double kLargeRotationFactor = 3.0;   // Shift+Q/E: 15° from the default 5°.
+// × diagonal: a vertex pinned this close to its rest position is pinned at rest. The solver reproduces an
+// undeformed shape only up to round-off (~1e-16 relative); snapping keeps a scene saved from an undeformed session
+// free of "fixed_positions", and is far below anything that can be seen or picked.
+constexpr double kRestSnapFraction = 1e-9;
 
 bool isIdentityMotion(const HandleMotion& motion) {
   return motion.linear.isIdentity(0.0) && motion.translation.isZero(0.0);
@@ -25,14 +32,15 @@ std::vector<char> maskOf(const std::vector<int>& vertices, Eigen::Index vertexCo
 }  // namespace
 
 InteractionState::InteractionState(Positions rest) : rest_(std::move(rest)) {
-  const double diagonal = boundingBoxDiagonal(rest_);
-  translationStep_ = diagonal > 0 ? kDefaultStepFraction * diagonal : kDefaultStepFraction;
+  diagonal_ = boundingBoxDiagonal(rest_);
+  translationStep_ = diagonal_ > 0 ? kDefaultStepFraction * diagonal_ : kDefaultStepFraction;
 }
 
-InteractionState::Snapshot InteractionState::snapshot() const { return {stable_, groups_, current_}; }
+InteractionState::Snapshot InteractionState::snapshot() const { return {stable_, stablePositions_, groups_, current_}; }
 
 void InteractionState::restore(Snapshot snapshot) {
   stable_ = std::move(snapshot.stable);
+  stablePositions_ = std::move(snapshot.stablePositions);
   groups_ = std::move(snapshot.groups);
   current_ = snapshot.current;
   changed();
@@ -47,21 +55,52 @@ void InteractionState::record() {
 
 void InteractionState::removeFromAll(const std::vector<char>& mask) {
   const auto masked = [&](int v) { return mask[v] != 0; };
-  stable_.erase(std::remove_if(stable_.begin(), stable_.end(), masked), stable_.end());
+  size_t kept = 0;
+  for (size_t k = 0; k < stable_.size(); ++k) {
+    if (masked(stable_[k])) continue;
+    stable_[kept] = stable_[k];
+    stablePositions_[kept] = stablePositions_[k];
+    ++kept;
+  }
+  stable_.resize(kept);
+  stablePositions_.resize(kept);
   for (auto& group : groups_) {
     group.vertices.erase(std::remove_if(group.vertices.begin(), group.vertices.end(), masked), group.vertices.end());
   }
 }
 
-void InteractionState::addStable(const std::vector<int>& vertices) {
+void InteractionState::addStable(const std::vector<int>& vertices, const Positions& current) {
+  if (current.rows() != rest_.rows() || current.cols() != 3) {
+    throw std::invalid_argument("InteractionState::addStable: the current positions are " +
+                                std::to_string(current.rows()) + " by " + std::to_string(current.cols()) +
+                                ", expected " + std::to_string(rest_.rows()) + " by 3.");
+  }
   if (vertices.empty()) return;
   record();
-  const auto mask = maskOf(vertices, rest_.rows());
+  auto mask = maskOf(vertices, rest_.rows());
+  for (const int v : stable_) mask[v] = 0;  // Already stable: keeps where it is held.
   removeFromAll(mask);
+  // Merge the new vertices into the sorted stable list, each held where it is on screen now.
+  std::vector<int> stable;
+  std::vector<Eigen::Vector3d> positions;
+  stable.reserve(stable_.size() + vertices.size());
+  positions.reserve(stable.capacity());
+  size_t k = 0;
+  const double snap = kRestSnapFraction * diagonal_;
   for (Eigen::Index v = 0; v < rest_.rows(); ++v) {
-    if (mask[v]) stable_.push_back(static_cast<int>(v));
+    if (k < stable_.size() && stable_[k] == v) {
+      stable.push_back(stable_[k]);
+      positions.push_back(stablePositions_[k]);
+      ++k;
+    } else if (mask[v]) {
+      const Eigen::Vector3d restPosition = rest_.row(v).transpose();
+      const Eigen::Vector3d now = current.row(v).transpose();
+      stable.push_back(static_cast<int>(v));
+      positions.push_back((now - restPosition).norm() <= snap ? restPosition : now);
+    }
   }
-  std::sort(stable_.begin(), stable_.end());
+  stable_ = std::move(stable);
+  stablePositions_ = std::move(positions);
   changed();
 }
 
@@ -109,20 +148,54 @@ void InteractionState::clear() {
   if (stable_.empty() && groups_.empty()) return;
   record();
   stable_.clear();
+  stablePositions_.clear();
   groups_.clear();
   current_ = -1;
   changed();
 }
 
 void InteractionState::load(const Constraints& constraints) {
-  stable_ = constraints.stable;
-  std::sort(stable_.begin(), stable_.end());
+  // Sort the stable vertices together with their positions; a repeated vertex keeps its first position.
+  std::vector<std::pair<int, Eigen::Vector3d>> pins;
+  pins.reserve(constraints.stable.size());
+  for (size_t k = 0; k < constraints.stable.size(); ++k) {
+    const int v = constraints.stable[k];
+    pins.emplace_back(v, constraints.stablePositions.empty() ? Eigen::Vector3d(rest_.row(v).transpose())
+                                                             : constraints.stablePositions[k]);
+  }
+  std::stable_sort(pins.begin(), pins.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  pins.erase(std::unique(pins.begin(), pins.end(), [](const auto& a, const auto& b) { return a.first == b.first; }),
+             pins.end());
+  stable_.clear();
+  stablePositions_.clear();
+  for (const auto& [v, position] : pins) {
+    stable_.push_back(v);
+    stablePositions_.push_back(position);
+  }
   groups_ = constraints.handles;
   for (auto& group : groups_) std::sort(group.vertices.begin(), group.vertices.end());
   current_ = groups_.empty() ? -1 : 0;
   undo_.clear();
   redo_.clear();
   changed();
+}
+
+bool InteractionState::resetPose() {
+  bool atRest = true;
+  for (size_t k = 0; k < stable_.size() && atRest; ++k) {
+    atRest = stablePositions_[k] == Eigen::Vector3d(rest_.row(stable_[k]).transpose());
+  }
+  for (const auto& group : groups_) atRest = atRest && isIdentityMotion(group.motion);
+  if (atRest) return false;
+  record();
+  for (size_t k = 0; k < stable_.size(); ++k) stablePositions_[k] = rest_.row(stable_[k]).transpose();
+  for (auto& group : groups_) {
+    // The centre is kept: with the identity it does not move anything, and later rotations stay about it.
+    group.motion.linear.setIdentity();
+    group.motion.translation.setZero();
+  }
+  changed();
+  return true;
 }
 
 Eigen::Vector3d InteractionState::centerOf(const HandleGroup& group) const {
@@ -202,6 +275,12 @@ bool InteractionState::redo() {
 Constraints InteractionState::constraints() const {
   Constraints constraints;
   constraints.stable = stable_;
+  for (size_t k = 0; k < stable_.size(); ++k) {
+    if (stablePositions_[k] != Eigen::Vector3d(rest_.row(stable_[k]).transpose())) {
+      constraints.stablePositions = stablePositions_;
+      break;
+    }
+  }
   for (const auto& group : groups_) {
     if (!group.vertices.empty()) constraints.handles.push_back(group);
   }

@@ -1,7 +1,7 @@
 #pragma once
-/// What the user has selected and how the handles have been moved: the mode, the stable vertices, the handle groups
-/// and their motions, the undo history and the key-step logic. GL-free so it is unit-tested; the viewer turns
-/// events into calls on it and sends constraints() to the solver whenever revision() changes.
+/// What the user has selected and how the handles have been moved: the mode, the stable vertices and where each is
+/// held, the handle groups and their motions, the undo history and the key-step logic. GL-free so it is unit-tested;
+/// the viewer turns events into calls on it and sends constraints() to the solver whenever revision() changes.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -47,8 +47,11 @@ class InteractionState {
   Mode mode() const { return mode_; }
   void setMode(Mode mode) { mode_ = mode; }
 
-  /// Makes `vertices` stable (taking them out of any handle group). Recorded for undo. Cost: O(#V).
-  void addStable(const std::vector<int>& vertices);
+  /// Makes `vertices` stable (taking them out of any handle group), each held where `current` (#V by 3, the shape on
+  /// screen) has it now, so pinning after a deformation pins in place; a vertex that is already stable keeps its
+  /// position. A position within round-off of the rest position is taken as the rest position. Recorded for undo.
+  /// Throws std::invalid_argument when `current` does not have #V rows. Cost: O(#V).
+  void addStable(const std::vector<int>& vertices, const Positions& current);
   /// Adds `vertices` to the current handle group (taking them out of the stable set and of other groups). When the
   /// current group has already been moved, a new group is started first so the new vertices do not jump.
   void addHandles(const std::vector<int>& vertices);
@@ -60,8 +63,13 @@ class InteractionState {
   void nextGroup();
   /// Removes every constraint. Recorded for undo.
   void clear();
-  /// Replaces the whole state with `constraints` (e.g. loaded from a scene); clears the history.
+  /// Replaces the whole state with `constraints` (e.g. loaded from a scene, with its stablePositions when given);
+  /// clears the history.
   void load(const Constraints& constraints);
+  /// Returns to the rest pose without losing any selection: every group's motion becomes the identity and every
+  /// stable vertex is held at its rest position; the stable set, the groups and the current group stay. Recorded
+  /// for undo; returns false (and records nothing) when the state is already at rest.
+  bool resetPose();
 
   /// Moves the current group by one step; returns false when there is no non-empty current group. `large` is
   /// Shift (a 3× larger rotation). Recorded for undo.
@@ -85,13 +93,16 @@ class InteractionState {
   bool canUndo() const { return !undo_.empty(); }
   bool canRedo() const { return !redo_.empty(); }
 
-  /// The constraints for the solver (empty groups left out, stable vertices sorted).
+  /// The constraints for the solver (empty groups left out, stable vertices sorted). stablePositions is left empty
+  /// when every stable vertex is held at its rest position, so a scene saved from a fresh session stays minimal.
   Constraints constraints() const;
   /// Increases on every change, so a caller can tell when to resend constraints().
   std::uint64_t revision() const { return revision_; }
 
   /// The stable vertices, sorted.
   const std::vector<int>& stable() const { return stable_; }
+  /// Where each stable vertex is held (mesh coordinates), aligned with stable().
+  const std::vector<Eigen::Vector3d>& stablePositions() const { return stablePositions_; }
   /// All groups, including an empty current one.
   const std::vector<HandleGroup>& groups() const { return groups_; }
   /// Index into groups() of the current group (-1 when there is none).
@@ -114,6 +125,7 @@ class InteractionState {
  private:
   struct Snapshot {
     std::vector<int> stable;
+    std::vector<Eigen::Vector3d> stablePositions;
     std::vector<HandleGroup> groups;
     int current = -1;
   };
@@ -125,8 +137,10 @@ class InteractionState {
   Eigen::Vector3d centerOf(const HandleGroup& group) const;
 
   Positions rest_;
+  double diagonal_ = 0;
   Mode mode_ = Mode::Camera;
-  std::vector<int> stable_;
+  std::vector<int> stable_;                       // Sorted.
+  std::vector<Eigen::Vector3d> stablePositions_;  // Aligned with stable_.
   std::vector<HandleGroup> groups_;
   int current_ = -1;
   bool dragging_ = false;

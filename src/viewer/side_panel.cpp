@@ -10,7 +10,7 @@ namespace arap::viewer {
 
 namespace {
 const char* const kKeyHelp[][2] = {
-    {"1", "pin mode: clicks add stable (red) vertices"},
+    {"1", "pin mode: clicks add stable (red) vertices, held where they are on screen"},
     {"2", "grab mode: clicks add handle (yellow) vertices"},
     {"0 / Esc", "camera mode"},
     {"left-drag on a handle", "grab mode: drag its group, keeping its depth"},
@@ -24,7 +24,7 @@ const char* const kKeyHelp[][2] = {
     {"+  -", "double / halve the translation step"},
     {"Ctrl+Z", "undo"},
     {"Ctrl+Y / Ctrl+Shift+Z", "redo"},
-    {"R", "reset the shape to the rest pose (keeps selections)"},
+    {"R", "reset: handles to their rest places, pins to rest (keeps selections; undoable)"},
     {"C", "clear all constraints"},
     {"Ctrl+S", "save the deformed mesh"},
     {"Ctrl+Shift+S", "save the scene (JSON)"},
@@ -32,7 +32,7 @@ const char* const kKeyHelp[][2] = {
     {"X", "toggle the wireframe"},
     {"F", "frame the mesh"},
     {"F5", "reload shaders from ARAP_SHADER_DIR"},
-    {"H / F1", "this help"},
+    {"H / F1", "show / hide this key list"},
     {"right-drag", "orbit (also left-drag on empty space)"},
     {"middle-drag / Shift+right-drag", "pan"},
     {"scroll", "zoom towards the cursor"},
@@ -127,7 +127,7 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
     ImGui::Text("energy %.6g", stats.solver.energy);
     ImGui::Text("%.3f ms per iteration", stats.solver.msPerIteration);
     ImGui::Text("factorizations %d (last %.1f ms)", stats.solver.factorizations, stats.solver.factorMs);
-    ImGui::Text("%.1f fps", stats.fps);
+    ImGui::Text("%.1f fps, last frame %.0f ms", stats.fps, stats.frameMs);
     if (!stats.solver.error.empty()) {
       ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.f, 0.35f, 0.3f, 1.f));
       ImGui::TextWrapped("%s", stats.solver.error.c_str());

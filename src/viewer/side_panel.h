@@ -24,7 +24,9 @@ struct PanelStats {
   int vertices = 0;             ///< #V.
   int faces = 0;                ///< #F.
   double diagonal = 1;          ///< Bounding-box diagonal of the rest pose (scales the brush slider).
-  double fps = 0;               ///< Frames per second, smoothed.
+  double fps = 0;               ///< Frames drawn per second over the latest half second that drew any (frames
+                                ///< are drawn only when something changes).
+  double frameMs = 0;           ///< Wall time of the latest frame drawn, in milliseconds.
   SolverStatus solver;          ///< The solver thread's status.
   std::vector<std::string> log;  ///< Recent messages, oldest first.
   std::string error;            ///< A message to show in red (empty for none).

@@ -27,10 +27,11 @@ SolverWorker::~SolverWorker() {
   if (thread_.joinable()) thread_.join();
 }
 
-void SolverWorker::submit(const Constraints& constraints) {
+void SolverWorker::submit(const Constraints& constraints, bool fromRest) {
   {
     std::lock_guard<std::mutex> lock(requestMutex_);
     pending_.constraints = constraints;
+    pending_.reset = pending_.reset || fromRest;
     hasPending_ = true;
     ++requestSerial_;
   }
@@ -59,9 +60,9 @@ void SolverWorker::resetToRest() {
 
 bool SolverWorker::takePositions(Positions& positions, std::uint64_t& version) {
   std::unique_lock<std::mutex> lock(resultMutex_, std::try_to_lock);
-  if (!lock.owns_lock() || publishedVersion_ <= version) return false;
-  positions = published_;
-  version = publishedVersion_;
+  if (!lock.owns_lock() || publishedVersion_.load() <= version) return false;
+  positions.swap(published_);
+  version = publishedVersion_.load();
   return true;
 }
 
@@ -77,8 +78,9 @@ bool SolverWorker::idle() const {
 }
 
 void SolverWorker::publish(const Positions& positions) {
+  spare_ = positions;  // Reuses the buffer the frame loop handed back, when it has the same size.
   std::lock_guard<std::mutex> lock(resultMutex_);
-  published_ = positions;
+  published_.swap(spare_);
   ++publishedVersion_;
 }
 

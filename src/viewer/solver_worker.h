@@ -44,17 +44,21 @@ class SolverWorker {
   SolverWorker& operator=(const SolverWorker&) = delete;
 
   /// Queues new constraints; a solve in progress stops after its current iteration and the thread solves these,
-  /// warm-started from the current shape. Refactors only when the constrained set changed. Cost: a copy.
-  void submit(const Constraints& constraints);
+  /// warm-started from the current shape, or from the rest pose when `fromRest` (as the viewer's reset does, so a
+  /// shape brought back to rest does not have to unwind a large deformation). Refactors only when the constrained
+  /// set changed. Cost: a copy.
+  void submit(const Constraints& constraints, bool fromRest = false);
   /// Queues new solver settings (applied before the next solve, which then runs).
   void setOptions(const SolverOptions& options);
   /// Queues a return to the rest pose (constraints kept; the shape is re-solved from rest).
   void resetToRest();
 
-  /// Copies the newest published positions (#V by 3) into `positions` when they are newer than `version`, which is
-  /// updated. Returns false (and leaves both alone) when nothing is newer or the thread holds the lock right now.
-  /// Never blocks. Cost: one #V by 3 copy when there is something new.
+  /// Hands the newest published positions (#V by 3) over to `positions` when they are newer than `version`, which
+  /// is updated. Returns false (and leaves both alone) when nothing is newer or the thread holds the lock right now.
+  /// Never blocks. Cost: O(1), a buffer swap (the buffer `positions` held goes back to the thread for reuse).
   bool takePositions(Positions& positions, std::uint64_t& version);
+  /// The version of the newest published positions (compare with takePositions' `version`). Lock-free.
+  std::uint64_t publishedVersion() const { return publishedVersion_.load(); }
   /// A copy of the status (blocks only for the length of a short copy).
   SolverStatus status() const;
   /// True when no request is waiting and the thread is idle.
@@ -77,9 +81,12 @@ class SolverWorker {
   bool quit_ = false;
   std::atomic<std::uint64_t> requestSerial_{0};
 
+  // The frame loop takes resultMutex_ every frame (status(), idle()), so nothing of size #V is copied under it:
+  // the solver thread fills spare_ without the lock and swaps it with published_ under it.
   mutable std::mutex resultMutex_;
   Positions published_;
-  std::uint64_t publishedVersion_ = 0;
+  std::atomic<std::uint64_t> publishedVersion_{0};
+  Positions spare_;  // The solver thread's only.
   SolverStatus status_;
 
   std::thread thread_;

@@ -39,6 +39,8 @@ namespace {
 
 constexpr double kFrameSeconds = 1.0 / 60.0;   // Frame cap, so the render loop leaves the cores to the solver.
 constexpr double kIdleWaitSeconds = 0.1;       // Event wait when nothing moves.
+constexpr double kBusyRedrawSeconds = 0.25;    // Panel refresh while the solver works and nothing else changes.
+constexpr double kFpsWindowSeconds = 0.5;      // Frames drawn are counted over this window.
 constexpr double kBrushGrowth = 1.5;           // Factor of one `]` press.
 constexpr double kFirstBrushFraction = 0.02;   // `]` from radius 0 gives 2% of the diagonal.
 constexpr double kOcclusionSlack = 1e-3;       // × diagonal: how far before a vertex a box-select ray may stop.
@@ -98,28 +100,43 @@ class ViewerApp {
       return std::chrono::duration<double>(Clock::now() - t).count();
     };
     auto lastFrame = Clock::now();
+    auto lastDraw = lastFrame;
+    bool solvingWhenDrawn = false;  // So the frame after the solver goes idle shows its final status.
     auto fpsWindowStart = lastFrame;
     int framesInWindow = 0;
     while (!glfwWindowShouldClose(window_)) {
-      // Idle: sleep until an event (or a slow heartbeat). Busy: a frame every kFrameSeconds. Either way events that
-      // arrive early do not make frames come faster than that, so drawing leaves the cores to the solver.
-      const bool busy = !worker_->idle() || state_.revision() != sentRevision_ || gesture_ != Gesture::None;
-      glfwWaitEventsTimeout(std::max(0.0, (busy ? kFrameSeconds : kIdleWaitSeconds) - secondsSince(lastFrame)));
+      // Idle: sleep until an event (or a slow heartbeat). Solving or interacting: wake every kFrameSeconds. Either
+      // way events that arrive early do not make frames come faster than that, so drawing leaves the cores to the
+      // solver.
+      const bool solving = !worker_->idle();
+      const bool wasInteracting = state_.revision() != sentRevision_ || gesture_ != Gesture::None;
+      glfwWaitEventsTimeout(
+          std::max(0.0, (solving || wasInteracting ? kFrameSeconds : kIdleWaitSeconds) - secondsSince(lastFrame)));
       for (double since = secondsSince(lastFrame); since < kFrameSeconds; since = secondsSince(lastFrame)) {
         glfwWaitEventsTimeout(kFrameSeconds - since);
       }
       lastFrame = Clock::now();
-      ++framesInWindow;
+      // Draw only when something changed: an event, an edit, a new shape from the solver, or (while it works) a
+      // slow heartbeat for the panel's progress. A frame of a big mesh costs hundreds of milliseconds in software
+      // GL, and every frame drawn for nothing is taken from the solver's cores.
+      const bool interacting = state_.revision() != sentRevision_ || gesture_ != Gesture::None;
+      const bool newShape = worker_->publishedVersion() > positionsVersion_;
+      const bool heartbeat = solving && secondsSince(lastDraw) >= kBusyRedrawSeconds;
+      if (interacting || newShape || heartbeat || solving != solvingWhenDrawn || framesToDraw_ > 0) {
+        if (framesToDraw_ > 0) --framesToDraw_;
+        solvingWhenDrawn = solving;
+        const auto start = Clock::now();
+        frame();
+        lastDraw = Clock::now();
+        frameMs_ = 1000.0 * secondsSince(start);
+        ++framesInWindow;
+      }
       const double window = secondsSince(fpsWindowStart);
-      if (window >= 0.5) {
-        fps_ = framesInWindow / window;
+      if (window >= kFpsWindowSeconds) {
+        // A window without frames keeps the previous figure: an idle viewer draws nothing, which is not 0 fps.
+        if (framesInWindow > 0) fps_ = framesInWindow / window;
         framesInWindow = 0;
         fpsWindowStart = Clock::now();
-      }
-      // An idle window with nothing new is not redrawn: software GL costs tens of milliseconds per frame.
-      if (busy || framesToDraw_ > 0) {
-        if (framesToDraw_ > 0) --framesToDraw_;
-        frame();
       }
     }
     return exitCode_;
@@ -252,7 +269,7 @@ class ViewerApp {
     if (remove) {
       state_.removeVertices(vertices);
     } else if (state_.mode() == Mode::Pin) {
-      state_.addStable(vertices);
+      state_.addStable(vertices, positions_);  // Held where it is on screen, not at its rest position.
     } else if (state_.mode() == Mode::Grab) {
       state_.addHandles(vertices);
     }
@@ -424,10 +441,15 @@ class ViewerApp {
     return {hi.x(), hi.y(), hi.z()};
   }
 
+  // Every motion back to the identity and every pin back to rest, selections kept (one undo step). The solve starts
+  // from the rest pose, which these constraints hold exactly, instead of unwinding the deformation iteratively.
+  // With the constraints already at rest the solve is still restarted from rest: a shape warm-started back from a
+  // deformation (e.g. after undoing every move) stops at the tolerance, a little away from the rest pose.
   void resetShape() {
-    worker_->resetToRest();
-    sentRevision_ = 0;  // Re-send the constraints so the rest pose is solved again under them.
-    log("Reset the shape to the rest pose.");
+    const bool changed = state_.resetPose();
+    worker_->submit(state_.constraints(), /*fromRest=*/true);
+    sentRevision_ = state_.revision();
+    log(changed ? "Reset the shape to the rest pose (Ctrl+Z undoes it)." : "Re-solved from the rest pose.");
   }
 
   void saveMesh() {
@@ -479,7 +501,6 @@ class ViewerApp {
       sentRevision_ = state_.revision();
     }
     if (worker_->takePositions(positions_, positionsVersion_)) {
-      framesToDraw_ = kFramesAfterEvent;
       if (renderer_) renderer_->updatePositions(positions_);
       picker_->refit(positions_);  // Picking follows the deformed surface.
     }
@@ -540,6 +561,7 @@ class ViewerApp {
     stats.faces = static_cast<int>(session_.triangles.rows());
     stats.diagonal = diagonal_;
     stats.fps = fps_;
+    stats.frameMs = frameMs_;
     stats.solver = worker_->status();
     stats.log.assign(log_.begin(), log_.end());
     stats.error = error_;
@@ -632,6 +654,7 @@ class ViewerApp {
   std::optional<HandleDrag> drag_;
   bool screenshotRequested_ = false;
   double fps_ = 0;
+  double frameMs_ = 0;  // Wall time of the latest frame drawn.
   int framesToDraw_ = kFramesAfterEvent;
   std::deque<std::string> log_;
   std::string error_;

@@ -5,14 +5,19 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <filesystem>
 
 #include "arap/primitive_meshes.h"
+#include "arap/scene.h"
+#include "arap/solver.h"
 #include "camera.h"
 
 namespace arap::viewer {
 namespace {
 
-constexpr double kTolerance = 1e-12;  // Motions compose exactly up to rounding.
+constexpr double kTolerance = 1e-12;      // Motions compose exactly up to rounding.
+constexpr double kSolveTolerance = 1e-9;  // Constrained rows land on their targets up to the solver's round-off.
+constexpr double kRestTolerance = 1e-6;   // × diagonal: a converged solve under rest targets is back at rest.
 
 ScreenFrame frameOf(const Camera& camera) {
   const auto e = [](const glm::dvec3& v) { return Eigen::Vector3d(v.x, v.y, v.z); };
@@ -27,15 +32,18 @@ class InteractionStateTest : public ::testing::Test {
  protected:
   MeshData bar = makeBox({1, 4, 1}, {2, 8, 2});
   InteractionState state{bar.positions};
-  std::vector<int> top, bottom;
+  std::vector<int> top, bottom, middle;  // middle: the right-hand side's vertices halfway up the bar.
 
   void SetUp() override {
     for (int v = 0; v < bar.positions.rows(); ++v) {
       if (bar.positions(v, 1) >= 4.0) top.push_back(v);
       if (bar.positions(v, 1) <= 0.0) bottom.push_back(v);
     }
+    for (int v = 0; v < bar.positions.rows(); ++v) {
+      if (bar.positions(v, 1) == 2.0 && bar.positions(v, 0) == 1.0) middle.push_back(v);
+    }
     state.setMode(Mode::Pin);
-    state.addStable(bottom);
+    state.addStable(bottom, bar.positions);
     state.setMode(Mode::Grab);
     state.addHandles(top);
   }
@@ -171,6 +179,158 @@ TEST_F(InteractionStateTest, NothingMovesWithoutAHandleGroup) {
   InteractionState empty(bar.positions);
   EXPECT_FALSE(empty.applyStep(StepKey::Up, ScreenFrame{}));
   EXPECT_FALSE(empty.canUndo());
+}
+
+// Solves `state`'s constraints on the bar from `start` and returns the shape.
+Positions solveFrom(const MeshData& bar, const InteractionState& state, const Positions& start) {
+  ArapSolver solver(bar.positions, bar.triangles);
+  solver.setConstraints(state.constraints(), "the test");
+  solver.setPositions(start);
+  solver.solve();
+  return solver.positions();
+}
+
+// Index of `vertex` in a sorted stable list.
+size_t indexIn(const std::vector<int>& stable, int vertex) {
+  return static_cast<size_t>(std::lower_bound(stable.begin(), stable.end(), vertex) - stable.begin());
+}
+
+TEST_F(InteractionStateTest, AFreshSessionPinsAtRestAndSavesNoPositions) {
+  ASSERT_EQ(state.stablePositions().size(), bottom.size());
+  EXPECT_TRUE(state.constraints().stablePositions.empty());
+  // A shape that differs from rest only by round-off pins at rest too.
+  Positions roundOff = bar.positions;
+  roundOff.array() += 1e-14;
+  state.addStable(middle, roundOff);
+  EXPECT_TRUE(state.constraints().stablePositions.empty());
+  EXPECT_THROW(state.addStable(middle, Positions(3, 3)), std::invalid_argument);
+}
+
+TEST_F(InteractionStateTest, PinningAfterAMoveHoldsTheVertexWhereItIsOnScreen) {
+  for (int i = 0; i < 10; ++i) state.applyStep(StepKey::Right, ScreenFrame{});
+  const Positions bent = solveFrom(bar, state, bar.positions);
+  const int v = middle.front();
+  ASSERT_GT((bent.row(v) - bar.positions.row(v)).norm(), 0.05) << "the test needs the middle to have moved";
+
+  state.setMode(Mode::Pin);
+  state.addStable(middle, bent);
+  const Constraints pinned = state.constraints();
+  ASSERT_EQ(pinned.stablePositions.size(), pinned.stable.size());
+  EXPECT_EQ(pinned.stablePositions[indexIn(pinned.stable, v)], Eigen::Vector3d(bent.row(v).transpose()));
+  // The bottom stays at rest.
+  EXPECT_EQ(pinned.stablePositions[indexIn(pinned.stable, bottom[0])],
+            Eigen::Vector3d(bar.positions.row(bottom[0]).transpose()));
+
+  // The solver holds it there, also after the handle moves on: it does not snap back to its rest position.
+  for (int i = 0; i < 5; ++i) state.applyStep(StepKey::Up, ScreenFrame{});
+  const Positions after = solveFrom(bar, state, bent);
+  for (const int m : middle) EXPECT_LT((after.row(m) - bent.row(m)).norm(), kSolveTolerance) << "vertex " << m;
+  // Pinning it again (already stable) keeps where it was first pinned.
+  state.addStable({v}, after + Positions::Constant(after.rows(), 3, 1.0));
+  EXPECT_EQ(state.constraints().stablePositions[indexIn(pinned.stable, v)], Eigen::Vector3d(bent.row(v).transpose()));
+}
+
+TEST_F(InteractionStateTest, UndoRedoRemoveAndLoadKeepPinPositions) {
+  state.applyStep(StepKey::Right, ScreenFrame{});
+  Positions shape = bar.positions;
+  shape.rowwise() += Eigen::RowVector3d(0.25, 0, 0);  // Any shape on screen.
+  state.addStable(middle, shape);
+  const Constraints pinned = state.constraints();
+  ASSERT_FALSE(pinned.stablePositions.empty());
+
+  ASSERT_TRUE(state.undo());
+  EXPECT_TRUE(state.constraints().stablePositions.empty());
+  EXPECT_EQ(state.constraints().stable, bottom);
+  ASSERT_TRUE(state.redo());
+  EXPECT_EQ(state.constraints().stable, pinned.stable);
+  EXPECT_EQ(state.constraints().stablePositions, pinned.stablePositions);
+
+  // Removing one pin keeps the others where they are held; undo brings it back at its position.
+  state.removeVertices({middle[0]});
+  const Constraints removed = state.constraints();
+  ASSERT_EQ(removed.stablePositions.size(), removed.stable.size());
+  for (size_t k = 0; k < removed.stable.size(); ++k) {
+    EXPECT_EQ(removed.stablePositions[k], pinned.stablePositions[indexIn(pinned.stable, removed.stable[k])]);
+  }
+  ASSERT_TRUE(state.undo());
+  EXPECT_EQ(state.constraints().stablePositions, pinned.stablePositions);
+
+  // Loading constraints (as from a scene with fixed_positions) keeps them, unsorted input included.
+  Constraints shuffled = pinned;
+  std::reverse(shuffled.stable.begin(), shuffled.stable.end());
+  std::reverse(shuffled.stablePositions.begin(), shuffled.stablePositions.end());
+  InteractionState loaded(bar.positions);
+  loaded.load(shuffled);
+  EXPECT_EQ(loaded.constraints().stable, pinned.stable);
+  EXPECT_EQ(loaded.constraints().stablePositions, pinned.stablePositions);
+  // Without positions, a loaded scene pins at rest.
+  Constraints atRest = pinned;
+  atRest.stablePositions.clear();
+  loaded.load(atRest);
+  EXPECT_TRUE(loaded.constraints().stablePositions.empty());
+}
+
+TEST_F(InteractionStateTest, ASavedSceneReplaysWithThePinsInPlace) {
+  for (int i = 0; i < 10; ++i) state.applyStep(StepKey::Right, ScreenFrame{});
+  const Positions bent = solveFrom(bar, state, bar.positions);
+  state.addStable(middle, bent);
+
+  // What Ctrl+Shift+S writes and `arap deform --scene` reads.
+  const auto path = std::filesystem::temp_directory_path() / "arap_interaction_state_scene.json";
+  Scene scene;
+  scene.constraints = state.constraints();
+  writeScene(path, scene);
+  const Scene read = readScene(path);
+  std::filesystem::remove(path);
+  ASSERT_EQ(read.constraints.stable, scene.constraints.stable);
+  ASSERT_EQ(read.constraints.stablePositions.size(), scene.constraints.stable.size());
+
+  Positions replay;
+  deform(bar.positions, bar.triangles, read.constraints, SolverOptions{}, replay);
+  for (const int m : middle) EXPECT_LT((replay.row(m) - bent.row(m)).norm(), kSolveTolerance) << "vertex " << m;
+  for (const int b : bottom) EXPECT_LT((replay.row(b) - bar.positions.row(b)).norm(), kSolveTolerance);
+}
+
+TEST_F(InteractionStateTest, ResetPoseReturnsToRestKeepingTheSelections) {
+  for (int i = 0; i < 10; ++i) state.applyStep(StepKey::Right, ScreenFrame{});
+  state.applyStep(StepKey::RotateCcw, ScreenFrame{});
+  const Positions bent = solveFrom(bar, state, bar.positions);
+  state.addStable(middle, bent);
+  state.newGroup();
+  state.addHandles({middle.back() + 1});  // A second, unmoved group.
+  state.nextGroup();
+  const Constraints before = state.constraints();
+  const int current = state.currentGroup();
+
+  ASSERT_TRUE(state.resetPose());
+  const Constraints reset = state.constraints();
+  EXPECT_EQ(reset.stable, before.stable);
+  EXPECT_TRUE(reset.stablePositions.empty());  // Every pin at rest.
+  ASSERT_EQ(reset.handles.size(), before.handles.size());
+  for (size_t g = 0; g < reset.handles.size(); ++g) {
+    EXPECT_EQ(reset.handles[g].vertices, before.handles[g].vertices);
+    EXPECT_TRUE(reset.handles[g].motion.linear.isIdentity(0.0));
+    EXPECT_TRUE(reset.handles[g].motion.translation.isZero(0.0));
+  }
+  EXPECT_EQ(state.currentGroup(), current);
+  EXPECT_FALSE(state.resetPose());  // Already at rest: nothing recorded.
+
+  // Every target is its rest position, so the solver brings the shape back to rest. The viewer starts that solve
+  // from rest (SolverWorker::submit with fromRest): warm-started from the bent shape, iterations stop at the
+  // tolerance some 1e-4 of the diagonal away from it.
+  const Positions targets = reset.targets(bar.positions);
+  const std::vector<int> constrained = reset.constrainedVertices();
+  for (size_t k = 0; k < constrained.size(); ++k) {
+    EXPECT_EQ(targets.row(static_cast<Eigen::Index>(k)), bar.positions.row(constrained[k]));
+  }
+  const Positions back = solveFrom(bar, state, bar.positions);
+  EXPECT_LT((back - bar.positions).rowwise().norm().maxCoeff(), kRestTolerance * boundingBoxDiagonal(bar.positions));
+
+  // One undo step restores the motions and the pin positions.
+  ASSERT_TRUE(state.undo());
+  EXPECT_EQ(state.constraints().stablePositions, before.stablePositions);
+  EXPECT_EQ(state.constraints().handles[0].motion.translation, before.handles[0].motion.translation);
+  EXPECT_EQ(state.constraints().handles[0].motion.linear, before.handles[0].motion.linear);
 }
 
 }  // namespace

@@ -70,5 +70,32 @@ TEST(SolverWorker, ResetReturnsToTheRestPoseUnderTheSameConstraints) {
   EXPECT_LT((positions - bar.positions).norm(), kTargetTolerance);
 }
 
+TEST(SolverWorker, ASubmissionFromRestStartsTheSolveAtTheRestPose) {
+  const MeshData bar = makeBox({1, 4, 1}, {2, 8, 2});
+  SolverOptions options;
+  options.maxIterations = 1;  // One iteration: from a bent start it could not get back to rest.
+  SolverWorker worker(bar.positions, bar.triangles, options);
+  Constraints constraints;
+  HandleGroup top;
+  for (int v = 0; v < bar.positions.rows(); ++v) {
+    if (bar.positions(v, 1) <= 0.0) constraints.stable.push_back(v);
+    if (bar.positions(v, 1) >= 4.0) top.vertices.push_back(v);
+  }
+  top.motion.translation = Eigen::Vector3d(2, 0, 0);
+  constraints.handles.push_back(top);
+  worker.submit(constraints);
+  ASSERT_TRUE(waitUntilIdle(worker));
+  Positions positions;
+  std::uint64_t version = 0;
+  ASSERT_TRUE(worker.takePositions(positions, version));
+  ASSERT_GT((positions - bar.positions).norm(), 1.0);
+
+  constraints.handles[0].motion = HandleMotion{};
+  worker.submit(constraints, /*fromRest=*/true);
+  ASSERT_TRUE(waitUntilIdle(worker));
+  ASSERT_TRUE(worker.takePositions(positions, version));
+  EXPECT_LT((positions - bar.positions).rowwise().norm().maxCoeff(), kTargetTolerance);
+}
+
 }  // namespace
 }  // namespace arap::viewer

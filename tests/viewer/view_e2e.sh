@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
-# End-to-end test of `arap view` under Xvfb, driven by xdotool: pins the bottom of a bar, grabs its top, moves and
-# turns the handle with W and Q, saves mesh, scene and a screenshot, then checks them.
-# Usage: view_e2e.sh ARAP_EXECUTABLE WORK_DIR. Exits 77 (CTest: skipped) when Xvfb, xdotool, ImageMagick or
-# python3 is missing.
+# End-to-end test of `arap view` under Xvfb, driven by xdotool, on the demo bar data/bar.off (30 x 150 x 30): pins
+# the bottom, grabs the top, moves and turns the handle with W and Q, drags it, pins one more vertex halfway up the
+# bent bar, saves mesh, scene and a screenshot, resets the shape with R and saves again, then checks all of it.
+# Usage: view_e2e.sh ARAP_EXECUTABLE WORK_DIR [MESH]; MESH defaults to this checkout's data/bar.off. Exits 77
+# (CTest: skipped) when Xvfb, xdotool, ImageMagick or python3 is missing.
 set -euo pipefail
 
-arap=$1
-work=$2
+arap=$(realpath "$1")
+work=$(realpath -m "$2")
+mesh=$(realpath "${3:-$(dirname "$0")/../../data/bar.off}")
 for tool in Xvfb xdotool convert python3; do
   if ! command -v "$tool" >/dev/null 2>&1; then
     echo "SKIP: $tool is not installed, so the viewer cannot be driven under a virtual display."
@@ -17,6 +19,8 @@ done
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
+# The viewer saves its scene beside its input (<stem>_scene.json): a link in the work folder keeps data/ clean.
+ln -s "$mesh" bar.off
 
 # A free display number: no socket and no lock file.
 display=""
@@ -39,59 +43,51 @@ xvfb_pid=$!
 for _ in $(seq 50); do [[ -e /tmp/.X11-unix/X$display ]] && break; sleep 0.1; done
 export DISPLAY=":$display"
 
-# A 1 x 4 x 1 bar, 3 x 12 x 3 cells, written as OFF, plus the pixel of a few of its points in the first view (the
-# same framing as Camera::frame: 45° vertical field of view, 15% margin, view right of the 320-pixel side panel).
-python3 - <<'PY'
-import math, json
-nx, ny, nz = 3, 12, 3
-size = (1.0, 4.0, 1.0)
-index, verts, faces = {}, [], []
-def vid(i, j, k):
-    if (i, j, k) not in index:
-        index[(i, j, k)] = len(verts)
-        verts.append((size[0] * i / nx, size[1] * j / ny, size[2] * k / nz))
-    return index[(i, j, k)]
-def quad(a, b, c, d):
-    faces.extend([(a, b, c), (a, c, d)])
-for j in range(ny):
-    for k in range(nz):
-        quad(vid(0, j, k), vid(0, j, k + 1), vid(0, j + 1, k + 1), vid(0, j + 1, k))
-        quad(vid(nx, j, k), vid(nx, j + 1, k), vid(nx, j + 1, k + 1), vid(nx, j, k + 1))
-for i in range(nx):
-    for k in range(nz):
-        quad(vid(i, 0, k), vid(i + 1, 0, k), vid(i + 1, 0, k + 1), vid(i, 0, k + 1))
-        quad(vid(i, ny, k), vid(i, ny, k + 1), vid(i + 1, ny, k + 1), vid(i + 1, ny, k))
-for i in range(nx):
-    for j in range(ny):
-        quad(vid(i, j, 0), vid(i, j + 1, 0), vid(i + 1, j + 1, 0), vid(i + 1, j, 0))
-        quad(vid(i, j, nz), vid(i + 1, j, nz), vid(i + 1, j + 1, nz), vid(i, j + 1, nz))
-with open("bar.off", "w") as f:
-    f.write("OFF\n%d %d 0\n" % (len(verts), len(faces)))
-    for v in verts:
-        f.write("%.17g %.17g %.17g\n" % v)
-    for t in faces:
-        f.write("3 %d %d %d\n" % t)
-
+# Shared by the python steps: the mesh, its box, and the pixel of a point in the first view (the same framing as
+# Camera::frame: 45° vertical field of view, 15% margin, view right of the 320-pixel side panel, looking down -z).
+cat >common.py <<'EOF'
+import math
+def read_off(path):
+    words = open(path).read().split()
+    assert words[0] == "OFF", path
+    nv, nf = int(words[1]), int(words[2])
+    return [tuple(float(w) for w in words[4 + 3 * i: 7 + 3 * i]) for i in range(nv)], nf
+rest, rest_faces = read_off("bar.off")
+lo = [min(p[a] for p in rest) for a in range(3)]
+hi = [max(p[a] for p in rest) for a in range(3)]
+size = [h - l for l, h in zip(lo, hi)]
+diagonal = math.sqrt(sum(s * s for s in size))
+step = 0.01 * diagonal  # The default W step.
 width, height, panel = 1280 - 320, 800, 320
 fov = math.pi / 4
-radius = 0.5 * math.sqrt(sum(s * s for s in size))
 half = min(fov / 2, math.atan(math.tan(fov / 2) * width / height))
-distance = 1.15 * radius / math.sin(half)
-center = [s / 2 for s in size]
+distance = 1.15 * 0.5 * diagonal / math.sin(half)
+center = [(l + h) / 2 for l, h in zip(lo, hi)]
 def pixel(p):
     depth = distance - (p[2] - center[2])
     f = 1 / math.tan(fov / 2)
     x = f * (p[0] - center[0]) / depth / (width / height)
     y = f * (p[1] - center[1]) / depth
     return [round(panel + (x + 1) / 2 * width), round((1 - y) / 2 * height)]
-points = {"bottom": [pixel((x, 0.03, 1.0)) for x in (0.17, 0.5, 0.83)],
-          "top": [pixel((x, 3.97, 1.0)) for x in (0.17, 0.5, 0.83)],
-          "box": [pixel((-0.2, -0.1, 1.0)), pixel((1.2, 0.4, 1.0))],
-          # Just below the top front edge once W has lifted it by 5 steps of 1% of the diagonal.
-          "grip": [pixel((0.5, 4.0 + 5 * 0.01 * math.sqrt(18) - 0.06, 1.0))]}
-for name, pixels in points.items():
-    open(name + ".txt", "w").write(" ".join("%d %d" % tuple(p) for p in pixels) + "\n")
-PY
+def world_per_pixel(z):
+    return 2 * (distance - (z - center[2])) * math.tan(fov / 2) / height
+def at(fx, fy, fz):  # A point given as fractions of the box.
+    return [l + f * s for l, f, s in zip(lo, (fx, fy, fz), size)]
+# The front (+z) vertex nearest the middle of the bar: pinned once the bar is bent.
+middle = min((v for v in range(len(rest)) if rest[v][2] == hi[2]),
+             key=lambda v: sum((a - b) ** 2 for a, b in zip(rest[v], at(0.5, 0.5, 1.0))))
+def write_pixels(name, points):
+    open(name + ".txt", "w").write(" ".join("%d %d" % tuple(p) for p in points) + "\n")
+EOF
+
+python3 - <<'EOF'
+exec(open("common.py").read())
+write_pixels("bottom", [pixel(at(fx, 0.007, 1.0)) for fx in (0.17, 0.5, 0.83)])
+write_pixels("top", [pixel(at(fx, 0.993, 1.0)) for fx in (0.17, 0.5, 0.83)])
+write_pixels("box", [pixel(at(-0.2, -0.03, 1.0)), pixel(at(1.2, 0.07, 1.0))])
+# Just below the top front edge once W has lifted it by 5 steps.
+write_pixels("grip", [pixel((center[0], hi[1] + 5 * step - 0.015 * size[1], hi[2]))])
+EOF
 read -r -a bottom <bottom.txt
 read -r -a top <top.txt
 read -r -a box <box.txt
@@ -104,8 +100,17 @@ xdotool windowfocus --sync "$window" 2>/dev/null || xdotool windowfocus "$window
 sleep 0.5
 
 click() { xdotool mousemove --window "$window" "$1" "$2"; sleep 0.1; xdotool click 1; sleep 0.15; }
+away() { xdotool mousemove --window "$window" 700 780; }  # Off the mesh: no brush circle in a screenshot.
+# Waits until viewer.out has $2 lines matching $1.
+wait_for() {
+  for _ in $(seq 100); do
+    (( $(grep -c "$1" viewer.out 2>/dev/null || true) >= $2 )) && return 0
+    sleep 0.1
+  done
+  echo "FAIL: the viewer did not print \"$1\" $2 times."; cat viewer.out viewer.err; exit 1
+}
 
-# Pin mode: three clicks along the bottom with a small brush, then a box over the bottom rows.
+# Pin mode: three clicks along the bottom with a brush, then a box over the bottom rows.
 xdotool key 1 bracketright bracketright bracketright bracketright
 for i in 0 2 4; do click "${bottom[i]}" "${bottom[i+1]}"; done
 xdotool mousemove --window "$window" "${box[0]}" "${box[1]}"
@@ -118,7 +123,7 @@ xdotool keyup shift
 # Grab mode: three clicks along the top; then five steps up and one counter-clockwise turn.
 xdotool key 2
 for i in 0 2 4; do click "${top[i]}" "${top[i+1]}"; done
-xdotool mousemove --window "$window" 700 780  # Off the mesh, so the brush circle is not in the screenshot's way.
+away
 for _ in 1 2 3 4 5; do xdotool key w; sleep 0.1; done
 xdotool key q
 sleep 1
@@ -127,73 +132,123 @@ xdotool mousemove --window "$window" "${grip[0]}" "${grip[1]}"; sleep 0.2
 xdotool mousedown 1; sleep 0.1
 for i in 1 2 3 4 5 6; do xdotool mousemove --window "$window" "$(( grip[0] + 10 * i ))" "${grip[1]}"; sleep 0.05; done
 xdotool mouseup 1
-xdotool mousemove --window "$window" 700 780
-sleep 2
+away
+sleep 1.5
+
+# The bent shape on screen, saved; then one more pin, a single vertex (brush 0) halfway up, where it is now.
+xdotool key ctrl+s
+wait_for "saved the deformed mesh" 1
+cp bar_out.off bent.off
+python3 - <<'EOF'
+exec(open("common.py").read())
+bent, _ = read_off("bent.off")
+write_pixels("middle", [pixel(bent[middle])])
+EOF
+read -r -a middle <middle.txt
+xdotool key 1 bracketleft bracketleft bracketleft bracketleft bracketleft bracketleft bracketleft bracketleft
+click "${middle[0]}" "${middle[1]}"
+away
+sleep 1
 xdotool key ctrl+s
 xdotool key ctrl+shift+s
 xdotool key p
-for _ in $(seq 50); do
-  grep -q "wrote screenshot" viewer.out 2>/dev/null && grep -q "saved the scene" viewer.out 2>/dev/null && break
-  sleep 0.1
-done
+wait_for "saved the deformed mesh" 2
+wait_for "saved the scene" 1
+wait_for "wrote screenshot" 1
+cp bar_out.off pinned.off
+cp bar_scene.json pinned_scene.json
+
+# R: back to the rest pose with every selection kept; saved again, mesh and scene.
+xdotool key r
+sleep 1
+xdotool key ctrl+s
+xdotool key ctrl+shift+s
+wait_for "saved the deformed mesh" 3
+wait_for "saved the scene" 2
+cp bar_out.off reset.off
 cat viewer.out viewer.err
 
 shot=$(sed -n 's/^arap view: wrote screenshot //p' viewer.out | head -n 1)
-[[ -f bar_out.off ]] || { echo "FAIL: Ctrl+S did not write bar_out.off."; exit 1; }
-[[ -f bar_scene.json ]] || { echo "FAIL: Ctrl+Shift+S did not write bar_scene.json."; exit 1; }
 [[ -n $shot && -f $shot ]] || { echo "FAIL: P did not write a screenshot."; exit 1; }
 convert "$shot" -depth 8 rgb:shot.rgb
 # The saved scene replays in batch: `arap deform --scene` puts pins and handles where the viewer put them.
-"$arap" deform --scene bar_scene.json -o replay.off -q
+"$arap" deform --scene pinned_scene.json -o replay.off -q
 
-python3 - "$shot" <<'PY'
-import json, math, sys
-def read_off(path):
-    words = open(path).read().split()
-    assert words[0] == "OFF", path
-    nv, nf = int(words[1]), int(words[2])
-    return [tuple(float(w) for w in words[4 + 3 * i: 7 + 3 * i]) for i in range(nv)], nf
-rest, rest_faces = read_off("bar.off")
-out, out_faces = read_off("bar_out.off")
-scene = json.load(open("bar_scene.json"))
+python3 - "$shot" <<'EOF'
+import json, sys
+exec(open("common.py").read())
+out, out_faces = read_off("pinned.off")
+bent, _ = read_off("bent.off")
+reset, _ = read_off("reset.off")
+replay, _ = read_off("replay.off")
+scene = json.load(open("pinned_scene.json"))
 fixed = scene.get("fixed", [])
+fixed_positions = scene.get("fixed_positions", [])
 handles = [v for h in scene.get("handles", []) for v in h["vertices"]]
+bottom_pins = [v for v in fixed if v != middle]
 failures = []
+def far(p, q, tolerance):
+    return max(abs(a - b) for a, b in zip(p, q)) > tolerance
 if len(out) != len(rest) or out_faces != rest_faces:
     failures.append("the saved mesh has %d vertices and %d faces, expected %d and %d"
                     % (len(out), out_faces, len(rest), rest_faces))
-if any(not math.isfinite(c) for p in out for c in p):
-    failures.append("the saved mesh has a NaN or infinite coordinate")
-if len(fixed) < 6:
-    failures.append("only %d vertices were pinned" % len(fixed))
-if any(rest[v][1] > 0.5 for v in fixed):
-    failures.append("a pinned vertex is not at the bottom")
+if any(not math.isfinite(c) for p in out + reset for c in p):
+    failures.append("a saved mesh has a NaN or infinite coordinate")
+if len(bottom_pins) < 6:
+    failures.append("only %d vertices were pinned at the bottom" % len(bottom_pins))
+if any(rest[v][1] > lo[1] + 0.15 * size[1] for v in bottom_pins):
+    failures.append("a pinned vertex is neither at the bottom nor the middle one")
 if len(handles) < 3:
     failures.append("only %d handle vertices were grabbed" % len(handles))
-if any(rest[v][1] < 3.5 for v in handles):
+if any(rest[v][1] < lo[1] + 0.85 * size[1] for v in handles):
     failures.append("a handle vertex is not at the top")
-moved_pins = [v for v in fixed if out[v] != rest[v]]
+moved_pins = [v for v in bottom_pins if out[v] != rest[v]]
 if moved_pins:
     failures.append("pinned vertices moved: %s" % moved_pins[:5])
-step = 0.01 * math.sqrt(1 + 16 + 1)
 for v in handles:
     if out[v][1] - rest[v][1] < 3 * step:
         failures.append("handle vertex %d moved up by %.4f only" % (v, out[v][1] - rest[v][1]))
         break
 dragged = sum(out[v][0] - rest[v][0] for v in handles) / max(len(handles), 1)
-if dragged < 0.2:
+if dragged < 0.5 * 60 * world_per_pixel(hi[2]):
     failures.append("dragging the handle 60 pixels right moved it by %.4f only" % dragged)
 
-replay, _ = read_off("replay.off")
+# The vertex pinned on the bent bar stays where it was on screen when pinned, not at its rest position.
+bend = math.dist(bent[middle], rest[middle])
+if middle not in fixed:
+    failures.append("the click on the bent bar's middle did not pin vertex %d (pinned: %s)" % (middle, fixed))
+else:
+    if bend < 0.02 * diagonal:
+        failures.append("the middle moved by %.3f only, too little to tell a pin in place from one at rest" % bend)
+    if far(out[middle], bent[middle], 1e-9 * diagonal):
+        failures.append("the vertex pinned on the bent bar is at %s in the saved mesh, on screen it was at %s"
+                        % (out[middle], bent[middle]))
+    if len(fixed_positions) != len(fixed) or far(fixed_positions[fixed.index(middle)], bent[middle], 1e-9 * diagonal):
+        failures.append("the scene's fixed_positions do not hold vertex %d where it was pinned" % middle)
+print("vertex %d, pinned %.2f from its rest position: %.2e from where it was on screen"
+      % (middle, bend, math.dist(out[middle], bent[middle])))
+
 for v in fixed + handles:
-    if max(abs(a - b) for a, b in zip(replay[v], out[v])) > 1e-9:
+    if far(replay[v], out[v], 1e-9 * diagonal):
         failures.append("arap deform --scene put constrained vertex %d at %s, the viewer at %s"
                         % (v, replay[v], out[v]))
         break
-drift = max(max(abs(a - b) for a, b in zip(p, q)) for p, q in zip(replay, out))
-if drift > 0.05 * math.sqrt(18):
+drift = max(math.dist(p, q) for p, q in zip(replay, out))
+if drift > 0.05 * diagonal:
     failures.append("arap deform --scene differs from the viewer's shape by %.4f" % drift)
 print("replay of the saved scene: largest difference from the viewer's shape %.2e" % drift)
+
+# After R: the rest pose, with the selections kept and nothing moved in the scene.
+back = max(math.dist(p, q) for p, q in zip(reset, rest))
+print("after R: largest distance from the rest pose %.2e (diagonal %.1f)" % (back, diagonal))
+if back > 1e-6 * diagonal:
+    failures.append("R left the shape %.3g away from the rest pose" % back)
+after = json.load(open("bar_scene.json"))
+if after.get("fixed") != fixed or [h["vertices"] for h in after.get("handles", [])] != \
+        [h["vertices"] for h in scene.get("handles", [])]:
+    failures.append("R changed the selections")
+if "fixed_positions" in after or any("translate" in h or "rotate" in h for h in after.get("handles", [])):
+    failures.append("after R the scene still moves something: %s" % json.dumps(after)[:300])
 
 data = open("shot.rgb", "rb").read()
 w, h = 1280, 800
@@ -218,5 +273,5 @@ if len(shades) < 20: failures.append("the screenshot shows no lit surface")
 for f in failures:
     print("FAIL: " + f)
 sys.exit(1 if failures else 0)
-PY
-echo "PASS: arap view pinned, grabbed, moved, saved and drew the bar."
+EOF
+echo "PASS: arap view pinned, grabbed, moved, pinned in place, reset, saved and drew data/bar.off."
