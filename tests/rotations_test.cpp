@@ -93,5 +93,26 @@ TEST(FitRotation, AgreesWithTheSvdSolutionFromWellToBadlyConditionedCovariances)
   }
 }
 
+TEST(FitRotation, AgreesWithTheSvdSolutionOnFlatOneRingsDeformedOutOfTheirPlane) {
+  std::mt19937 random(17);
+  std::normal_distribution<double> normal;
+  for (int trial = 0; trial < 200; ++trial) {
+    // Rest edges in a plane; deformed edges rotated, bent out of the plane and, in every fourth trial, mirrored.
+    const Eigen::Matrix3d R = randomRotation(random);
+    const Eigen::Vector3d planeNormal = Eigen::Vector3d(normal(random), normal(random), normal(random)).normalized();
+    Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+    for (int k = 0; k < 6; ++k) {
+      Eigen::Vector3d e(normal(random), normal(random), normal(random));
+      e -= e.dot(planeNormal) * planeNormal;
+      Eigen::Vector3d deformed = R * e + 0.3 * Eigen::Vector3d(normal(random), normal(random), normal(random));
+      if (trial % 4 == 0) deformed.x() = -deformed.x();
+      S += (0.5 + k % 3) * e * deformed.transpose();
+    }
+    const Eigen::Matrix3d fitted = fitRotation(S);
+    expectRotation(fitted, "trial " + std::to_string(trial));
+    EXPECT_LT((fitted - svdRotation(S)).norm(), 1e-10) << "trial " << trial;
+  }
+}
+
 }  // namespace
 }  // namespace arap
