@@ -16,6 +16,20 @@ arap_require_package(nlohmann_json nlohmann-json3-dev CONFIG)
 find_package(Threads REQUIRED)
 find_package(OpenMP COMPONENTS CXX)
 
+# CHOLMOD (libsuitesparse-dev) factors the global step several times faster than Eigen's simplicial LDLT when an
+# optimized BLAS (libopenblas0-pthread) is the system's BLAS; without it the Cholesky backend uses Eigen's.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+find_library(CHOLMOD_LIBRARY cholmod)
+if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
+  add_library(arap_cholmod INTERFACE)
+  target_include_directories(arap_cholmod SYSTEM INTERFACE ${CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(arap_cholmod INTERFACE ${CHOLMOD_LIBRARY})
+  target_compile_definitions(arap_cholmod INTERFACE ARAP_WITH_CHOLMOD)
+  message(STATUS "Cholesky backend: CHOLMOD (${CHOLMOD_LIBRARY}).")
+else()
+  message(STATUS "Cholesky backend: Eigen's simplicial LDLT (install libsuitesparse-dev for CHOLMOD).")
+endif()
+
 if(ARAP_BUILD_TESTS)
   arap_require_package(GTest libgtest-dev CONFIG)
 endif()

@@ -18,8 +18,9 @@ class LinearBackend {
   virtual void solve(const Eigen::MatrixX3d& rhs, Eigen::MatrixX3d& x) = 0;
 };
 
-/// The backend for `backend`: Eigen's SparseLU (COLAMD ordering), or its simplicial LDLᵀ (AMD ordering) with a
-/// three-column substitution of our own.
+/// The backend for `backend`: Eigen's SparseLU (COLAMD ordering); for Cholesky, CHOLMOD's supernodal LLᵀ when the
+/// build found libsuitesparse-dev (ARAP_WITH_CHOLMOD), else Eigen's simplicial LDLᵀ (AMD ordering), both solved with
+/// a three-column substitution of our own.
 std::unique_ptr<LinearBackend> makeLinearBackend(Backend backend);
 
 }  // namespace arap
