@@ -24,6 +24,10 @@ double millisecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
+// Positions with each vertex's three coordinates together: the local step and the right-hand side gather a
+// vertex's neighbours, and one cache line per neighbour beats three.
+using PointRows = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+
 // Compressed rows: the items of row r are items[offsets[r] .. offsets[r+1]).
 struct CompressedRows {
   std::vector<int> offsets;
@@ -107,6 +111,9 @@ struct ArapSolver::Impl {
   Eigen::MatrixX3d eliminatedTargets;  // Rows aligned with `eliminated`.
   Eigen::MatrixX3d rhsConstant;        // Lfc · eliminatedTargets (#free by 3).
 
+  PointRows restRows;     // The rest positions, #V by 3.
+  PointRows currentRows;  // The current positions during a solve, #V by 3.
+
   // Per-iteration work buffers, allocated once per factorization.
   std::vector<Eigen::Matrix3d> rotations;       // #V fitted rotations R_i.
   std::vector<Eigen::Matrix3d> faceCovariance;  // #F per-triangle covariances (spokes-and-rims only).
@@ -132,7 +139,7 @@ struct ArapSolver::Impl {
     }
   }
 
-  Eigen::Matrix3d spokesCovariance(int i, const Positions& rest, const Positions& current) const {
+  Eigen::Matrix3d spokesCovariance(int i, const PointRows& rest, const PointRows& current) const {
     Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
     for (int k = neighbours.offsets[i]; k < neighbours.offsets[i + 1]; ++k) {
       const int j = neighbours.items[k];
@@ -144,8 +151,8 @@ struct ArapSolver::Impl {
   }
 
   // Σ_k c_k e_k e'_kᵀ over the three edges of triangle f (edge k is opposite corner k).
-  Eigen::Matrix3d triangleCovariance(Eigen::Index f, const Triangles& T, const Positions& rest,
-                                     const Positions& current) const {
+  Eigen::Matrix3d triangleCovariance(Eigen::Index f, const Triangles& T, const PointRows& rest,
+                                     const PointRows& current) const {
     Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
     for (int k = 0; k < 3; ++k) {
       const int a = T(f, (k + 1) % 3);
@@ -158,7 +165,7 @@ struct ArapSolver::Impl {
   }
 
   // Local step: R_i for every vertex from the current positions, into `R` (#V).
-  void fitRotations(Energy energy, const Triangles& T, const Positions& rest, const Positions& current,
+  void fitRotations(Energy energy, const Triangles& T, const PointRows& rest, const PointRows& current,
                     std::vector<Eigen::Matrix3d>& R, std::vector<Eigen::Matrix3d>& triangleS) const {
     const int vertexCount = static_cast<int>(rest.rows());
     if (energy == Energy::Spokes) {
@@ -179,7 +186,7 @@ struct ArapSolver::Impl {
   }
 
   // b_i for the free vertices, minus the eliminated columns (rhsConstant).
-  void formRightHandSide(Energy energy, const Triangles& T, const Positions& rest) {
+  void formRightHandSide(Energy energy, const Triangles& T, const PointRows& rest) {
     const int freeCount = static_cast<int>(freeVertices.size());
 #pragma omp parallel for schedule(static) if (freeCount >= kParallelThreshold)
     for (int r = 0; r < freeCount; ++r) {
@@ -212,7 +219,7 @@ struct ArapSolver::Impl {
     rhs -= rhsConstant;
   }
 
-  double energyOf(Energy energy, const Triangles& T, const Positions& rest, const Positions& current,
+  double energyOf(Energy energy, const Triangles& T, const PointRows& rest, const PointRows& current,
                   const std::vector<Eigen::Matrix3d>& R) const {
     double total = 0;
     if (energy == Energy::Spokes) {
@@ -269,6 +276,7 @@ ArapSolver::ArapSolver(Positions rest, Triangles triangles, SolverOptions option
   impl_->componentHasFaces.assign(static_cast<std::size_t>(componentCount), false);
   for (Eigen::Index f = 0; f < triangles_.rows(); ++f) impl_->componentHasFaces[impl_->component[triangles_(f, 0)]] = true;
   impl_->diagonal = boundingBoxDiagonal(rest_);
+  impl_->restRows = rest_;
   impl_->rotations.assign(static_cast<std::size_t>(vertexCount), Eigen::Matrix3d::Identity());
   impl_->freeIndex.assign(static_cast<std::size_t>(vertexCount), -1);
   timings_.weightsMs = millisecondsSince(start);
@@ -412,14 +420,16 @@ SolveReport ArapSolver::solve(const IterationCallback& onIteration) {
     return report;
   }
   const double stepLimit = options_.tolerance * impl.diagonal;
+  impl.currentRows = positions_;
   for (int iteration = 1; iteration <= options_.maxIterations; ++iteration) {
     IterationStats stats;
     auto start = Clock::now();
-    impl.fitRotations(options_.energy, triangles_, rest_, positions_, impl.rotations, impl.faceCovariance);
+    impl.fitRotations(options_.energy, triangles_, impl.restRows, impl.currentRows, impl.rotations,
+                      impl.faceCovariance);
     stats.localMs = millisecondsSince(start);
 
     start = Clock::now();
-    impl.formRightHandSide(options_.energy, triangles_, rest_);
+    impl.formRightHandSide(options_.energy, triangles_, impl.restRows);
     stats.rhsMs = millisecondsSince(start);
 
     start = Clock::now();
@@ -438,9 +448,10 @@ SolveReport ArapSolver::solve(const IterationCallback& onIteration) {
       const int v = impl.freeVertices[r];
       maxStepSquared = std::max(maxStepSquared, (impl.solution.row(row) - positions_.row(v)).squaredNorm());
       positions_.row(v) = impl.solution.row(row);
+      impl.currentRows.row(v) = impl.solution.row(row);
     }
     stats.maxStep = std::sqrt(maxStepSquared);
-    stats.energy = impl.energyOf(options_.energy, triangles_, rest_, positions_, impl.rotations);
+    stats.energy = impl.energyOf(options_.energy, triangles_, impl.restRows, impl.currentRows, impl.rotations);
     report.perIteration.push_back(stats);
     report.iterations = iteration;
     const bool keepGoing = !onIteration || onIteration(iteration, stats, positions_);
@@ -470,8 +481,9 @@ void ArapSolver::resetToRest() { setPositions(rest_); }
 double ArapSolver::energy(const Positions& positions) const {
   std::vector<Eigen::Matrix3d> rotations(static_cast<std::size_t>(rest_.rows()));
   std::vector<Eigen::Matrix3d> triangleCovariances;
-  impl_->fitRotations(options_.energy, triangles_, rest_, positions, rotations, triangleCovariances);
-  return impl_->energyOf(options_.energy, triangles_, rest_, positions, rotations);
+  const PointRows current = positions;
+  impl_->fitRotations(options_.energy, triangles_, impl_->restRows, current, rotations, triangleCovariances);
+  return impl_->energyOf(options_.energy, triangles_, impl_->restRows, current, rotations);
 }
 
 int ArapSolver::freeVertexCount() const { return static_cast<int>(impl_->freeVertices.size()); }
