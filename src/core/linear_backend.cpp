@@ -172,66 +172,73 @@ class CholmodBackend final : public LinearBackend {
             static_cast<const double*>(factor_->x) + px[s]};
   }
 
-  // L y = b, in place in work_.
+  // L y = b, in place in work_. The rows below a supernode's diagonal block are accumulated in three separate
+  // columns of below_ so that the inner loops vectorize.
   void forward() {
     double* y = work_.data();
-    double* t = below_.data();
+    double* t0 = below_.col(0).data();
+    double* t1 = below_.col(1).data();
+    double* t2 = below_.col(2).data();
     for (std::size_t s = 0; s < factor_->nsuper; ++s) {
       const Supernode node = supernode(s);
       const int extra = node.rows - node.columns;
-      std::fill(t, t + 3 * extra, 0.0);
+      std::fill(t0, t0 + extra, 0.0);
+      std::fill(t1, t1 + extra, 0.0);
+      std::fill(t2, t2 + extra, 0.0);
       for (int c = 0; c < node.columns; ++c) {
         const double* column = node.block + static_cast<std::ptrdiff_t>(c) * node.rows;
         double* yc = y + 3 * (node.first + c);
         const double inverse = 1.0 / column[c];
-        yc[0] *= inverse;
-        yc[1] *= inverse;
-        yc[2] *= inverse;
+        const double y0 = yc[0] *= inverse;
+        const double y1 = yc[1] *= inverse;
+        const double y2 = yc[2] *= inverse;
         for (int r = c + 1; r < node.columns; ++r) {
           double* yr = y + 3 * (node.first + r);
-          yr[0] -= column[r] * yc[0];
-          yr[1] -= column[r] * yc[1];
-          yr[2] -= column[r] * yc[2];
+          yr[0] -= column[r] * y0;
+          yr[1] -= column[r] * y1;
+          yr[2] -= column[r] * y2;
         }
+        const double* l = column + node.columns;
         for (int r = 0; r < extra; ++r) {
-          const double l = column[node.columns + r];
-          t[3 * r] += l * yc[0];
-          t[3 * r + 1] += l * yc[1];
-          t[3 * r + 2] += l * yc[2];
+          t0[r] += l[r] * y0;
+          t1[r] += l[r] * y1;
+          t2[r] += l[r] * y2;
         }
       }
       for (int r = 0; r < extra; ++r) {
         double* yr = y + 3 * node.rowIndex[node.columns + r];
-        yr[0] -= t[3 * r];
-        yr[1] -= t[3 * r + 1];
-        yr[2] -= t[3 * r + 2];
+        yr[0] -= t0[r];
+        yr[1] -= t1[r];
+        yr[2] -= t2[r];
       }
     }
   }
 
   // Lᵀ x = y, in place in work_.
   void backward() {
+    using ConstVector = Eigen::Map<const Eigen::VectorXd>;
     double* y = work_.data();
-    double* t = below_.data();
+    double* t0 = below_.col(0).data();
+    double* t1 = below_.col(1).data();
+    double* t2 = below_.col(2).data();
     for (std::size_t s = factor_->nsuper; s-- > 0;) {
       const Supernode node = supernode(s);
       const int extra = node.rows - node.columns;
       for (int r = 0; r < extra; ++r) {
         const double* yr = y + 3 * node.rowIndex[node.columns + r];
-        t[3 * r] = yr[0];
-        t[3 * r + 1] = yr[1];
-        t[3 * r + 2] = yr[2];
+        t0[r] = yr[0];
+        t1[r] = yr[1];
+        t2[r] = yr[2];
       }
+      const ConstVector b0(t0, extra), b1(t1, extra), b2(t2, extra);
       for (int c = node.columns - 1; c >= 0; --c) {
         const double* column = node.block + static_cast<std::ptrdiff_t>(c) * node.rows;
+        const ConstVector l(column + node.columns, extra);
         double* yc = y + 3 * (node.first + c);
-        double y0 = yc[0], y1 = yc[1], y2 = yc[2];
-        for (int r = 0; r < extra; ++r) {
-          const double l = column[node.columns + r];
-          y0 -= l * t[3 * r];
-          y1 -= l * t[3 * r + 1];
-          y2 -= l * t[3 * r + 2];
-        }
+        // Eigen's dot products are vectorized (the compiler may not reorder a plain loop's sum).
+        double y0 = yc[0] - l.dot(b0);
+        double y1 = yc[1] - l.dot(b1);
+        double y2 = yc[2] - l.dot(b2);
         for (int r = c + 1; r < node.columns; ++r) {
           const double* yr = y + 3 * (node.first + r);
           y0 -= column[r] * yr[0];
@@ -249,7 +256,7 @@ class CholmodBackend final : public LinearBackend {
   cholmod_common common_{};
   cholmod_factor* factor_ = nullptr;
   RowMajorX3 work_;   // The permuted right-hand side, then the solution, n by 3.
-  RowMajorX3 below_;  // One supernode's rows below its diagonal block, by 3.
+  Eigen::MatrixX3d below_;  // One supernode's rows below its diagonal block, by 3 (column-major).
 };
 #endif
 
