@@ -133,6 +133,21 @@ TEST(ArapSolver, BackendsAgree) {
   }
 }
 
+TEST(ArapSolver, BackendsAgreeOnAMeshLargeEnoughForTheParallelSolve) {
+  // Over 20,000 free vertices, so the Cholesky backend sweeps subtrees of its factor on several threads.
+  const MeshData bar = makeBox({1, 5, 1}, {36, 180, 36});
+  Positions results[2];
+  for (const Backend backend : {Backend::LU, Backend::Cholesky}) {
+    SolverOptions options;
+    options.backend = backend;
+    options.tolerance = 0;
+    options.maxIterations = 3;
+    deform(bar.positions, bar.triangles, bottomAndTop(bar.positions, 1, bend(45, {0.5, 0, 0}), 0.02), options,
+           results[backend == Backend::LU ? 0 : 1]);
+  }
+  EXPECT_LT((results[0] - results[1]).cwiseAbs().maxCoeff(), kSolverAgreement * scaleOf(bar));
+}
+
 // An independent, dense implementation of the paper's iteration, for comparison.
 class DenseReferenceArap {
  public:

@@ -23,4 +23,9 @@ class LinearBackend {
 /// a three-column substitution of our own.
 std::unique_ptr<LinearBackend> makeLinearBackend(Backend backend);
 
+#ifdef ARAP_WITH_CHOLMOD
+/// CHOLMOD's supernodal LLᵀ with the project's own three-column supernodal solve (cholmod_backend.cpp).
+std::unique_ptr<LinearBackend> makeCholmodBackend();
+#endif
+
 }  // namespace arap
