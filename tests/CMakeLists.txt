@@ -13,6 +13,7 @@ add_executable(arap_core_tests
   mesh_io_shared_test.cpp
   mesh_io_write_test.cpp
   # solver
+  hard_numerics_test.cpp
   constraints_test.cpp
   cotan_weights_test.cpp
   rotations_test.cpp
