@@ -12,8 +12,9 @@ using RowMajorX3 = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 class SparseLuBackend final : public LinearBackend {
  public:
   bool factor(const Eigen::SparseMatrix<double>& A) override {
+    // SparseLU's analyzePattern only orders the columns and sets no status: info() is defined after factorize only
+    // (before it, Eigen asserts, and under NDEBUG it reads an uninitialized member).
     solver_.analyzePattern(A);
-    if (solver_.info() != Eigen::Success) return false;
     solver_.factorize(A);
     return solver_.info() == Eigen::Success;
   }

@@ -95,8 +95,13 @@ read -r -a grip <grip.txt
 
 "$arap" view bar.off -o bar_out.off >viewer.out 2>viewer.err &
 viewer_pid=$!
-window=$(timeout 20 xdotool search --sync --name "arap view" | head -n 1)
-xdotool windowfocus --sync "$window" 2>/dev/null || xdotool windowfocus "$window"
+window=$(timeout 20 xdotool search --sync --onlyvisible --name "arap view" | head -n 1)
+# Under load the window can be found before it is mapped, and focusing it then fails with BadMatch: retry.
+for attempt in $(seq 20); do
+  if xdotool windowfocus --sync "$window" 2>/dev/null; then break; fi
+  [[ $attempt -eq 20 ]] && { echo "FAIL: could not focus the viewer window."; exit 1; }
+  sleep 0.25
+done
 sleep 0.5
 
 click() { xdotool mousemove --window "$window" "$1" "$2"; sleep 0.1; xdotool click 1; sleep 0.15; }

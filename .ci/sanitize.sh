@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# CI: the whole test suite built with AddressSanitizer and UndefinedBehaviorSanitizer (-DARAP_SANITIZE=ON).
+# Usage: .ci/sanitize.sh [BUILD_DIR]   (default build-asan; reused when it exists, so a rerun only rebuilds what changed)
+# Exits non-zero when the build or a test fails, or when any process the tests start wrote a sanitizer report, even
+# one whose exit status no test looks at (the viewer the end-to-end test kills, an `arap` a CLI test expects to fail).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=$(realpath -m "${1:-build-asan}")
+
+# RelWithDebInfo's flags with asserts kept (no -DNDEBUG): -O1 keeps Eigen fast enough and the stacks readable, and
+# Eigen's own index checks then run too. The benchmark is no test, so it is not built.
+cmake -S . -B "$build" -G Ninja -DARAP_SANITIZE=ON -DARAP_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g"
+
+# Every AddressSanitizer and LeakSanitizer report goes to $reports/report.<pid> (not to stderr, where a test that
+# captures stderr would hide it), is printed below, and fails the run. GCC's UBSan ignores log_path when it runs with
+# ASan: its reports go to stderr, and -fno-sanitize-recover ends the process. exitcode=86 so a report is never taken
+# for one of arap's own exit codes (1 usage, 2 bad input, 3 numerical, 4 no display). Exported before the build too:
+# gtest_discover_tests runs the test executables while building.
+reports="$build/sanitizer-reports"
+rm -rf "$reports"
+mkdir -p "$reports"
+export ASAN_OPTIONS="log_path=$reports/report:exitcode=86:halt_on_error=1:abort_on_error=0:detect_leaks=1:\
+detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1:detect_odr_violation=2:\
+strict_string_checks=1:print_summary=1"
+export UBSAN_OPTIONS="log_path=$reports/report:exitcode=86:halt_on_error=1:print_stacktrace=1:report_error_type=1"
+
+status=0
+cmake --build "$build" -j2 || status=$?
+if ((status == 0)); then
+  ctest --test-dir "$build" --output-on-failure -j2 || status=$?
+fi
+
+shopt -s nullglob
+found=("$reports"/report.*)
+if ((${#found[@]} > 0)); then
+  for report in "${found[@]}"; do
+    echo "=== sanitizer report $report ==="
+    cat "$report"
+  done
+  echo "FAIL: ${#found[@]} sanitizer report(s) above." >&2
+  ((status != 0)) || status=1
+fi
+echo "sanitizer stage: ${SECONDS} s (configure, build, tests)."
+if ((status == 0)); then
+  echo "PASS: the whole test suite under AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer."
+fi
+exit "$status"
