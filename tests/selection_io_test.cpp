@@ -181,3 +181,12 @@ TEST(ReadDmatSelection, RefusesEachBrokenFileNamingTheFileAndTheLine) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ReadDmatSelection, RefusesADeviceThatWouldNeverEnd) {
+  const std::string message = inputErrorOf([] { arap::readDmatSelection("/dev/zero"); });
+  EXPECT_NE(message.find("/dev/zero: this is not a regular file"), std::string::npos) << message;
+}
+
+}  // namespace

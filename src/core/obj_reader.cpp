@@ -100,7 +100,8 @@ PolygonSoup parseObj(const std::filesystem::path& path) {
         const bool relative = *index < 0;
         if (relative) {
           const auto defined = static_cast<std::int64_t>(soup.points.size());
-          if (-*index > defined) {
+          // Compared as index < -defined: negating the index itself overflows for INT64_MIN.
+          if (*index < -defined) {
             fail(line.number, "face " + std::to_string(faces.size() + 1) + " refers to vertex " +
                                   std::to_string(*index) + " (counting back), but only " + std::to_string(defined) +
                                   " vertices are defined before this line.");

@@ -18,6 +18,7 @@
 #include "arap/atomic_file.h"
 #include "arap/errors.h"
 #include "arap/selection_io.h"
+#include "text_file.h"
 
 namespace arap {
 namespace {
@@ -223,21 +224,6 @@ class SceneReader {
   std::string file_;
 };
 
-std::string readSceneText(const std::filesystem::path& path) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) {
-    throw InputError(path.string() + ": this is a folder, not a scene file.");
-  }
-  std::ifstream stream(path, std::ios::binary);
-  if (!stream) {
-    throw InputError(path.string() + ": cannot open the scene file (" + std::strerror(errno) + "); check the path.");
-  }
-  std::ostringstream text;
-  text << stream.rdbuf();
-  if (stream.bad()) throw InputError(path.string() + ": reading the scene file failed.");
-  return text.str();
-}
-
 /// Parses `text`, refusing a key written twice in one object (nlohmann::json would silently keep the last one).
 Json parseSceneJson(const std::string& text, const std::string& file) {
   // One frame per open object or array: the keys seen so far, and the key or index being read, to name the path.
@@ -422,7 +408,7 @@ void Scene::validate(int vertexCount, const std::filesystem::path& scenePath) co
 
 Scene readScene(const std::filesystem::path& path) {
   const std::string file = path.string();
-  const Json root = parseSceneJson(readSceneText(path), file);
+  const Json root = parseSceneJson(readTextFile(path, "scene"), file);
   const SceneReader reader(file);
   reader.requireObject(root, "", "a scene");
   reader.checkKeys(root, "", {"mesh", "selection", "fixed", "fixed_positions", "handles", "solver"});

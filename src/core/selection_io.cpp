@@ -13,6 +13,7 @@
 #include <system_error>
 
 #include "arap/errors.h"
+#include "text_file.h"
 
 namespace arap {
 namespace {
@@ -22,23 +23,6 @@ struct Token {
   std::string text;
   int line = 0;
 };
-
-/// The file's bytes; InputError naming `path` when it cannot be read (missing, a directory, no permission).
-std::string readTextFile(const std::filesystem::path& path, const char* what) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) {
-    throw InputError(path.string() + ": this is a folder, not a " + what + " file.");
-  }
-  std::ifstream stream(path, std::ios::binary);
-  if (!stream) {
-    throw InputError(path.string() + ": cannot open the " + what + " file (" + std::strerror(errno) +
-                     "); check the path.");
-  }
-  std::ostringstream contents;
-  contents << stream.rdbuf();
-  if (stream.bad()) throw InputError(path.string() + ": reading the " + what + " file failed.");
-  return contents.str();
-}
 
 /// Splits `text` into tokens, skipping blank lines and, when `hashComments` is set, lines whose first non-blank
 /// character is '#'. '\r' counts as white space, so CRLF files read like LF files.

@@ -1,8 +1,10 @@
 #include "text_file.h"
 
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <system_error>
@@ -40,6 +42,26 @@ std::string readWholeFile(const std::filesystem::path& path) {
     throw InputError(path.string() + ": reading the file failed after " + std::to_string(stream.gcount()) + " of " +
                      std::to_string(size) + " bytes.");
   }
+  return text;
+}
+
+std::string readTextFile(const std::filesystem::path& path, const std::string& what) {
+  std::error_code error;
+  const auto status = std::filesystem::status(path, error);
+  if (std::filesystem::is_directory(status)) {
+    throw InputError(path.string() + ": this is a folder, not a " + what + " file.");
+  }
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    throw InputError(path.string() + ": this is not a regular file (a device or a pipe); give the path of a " + what +
+                     " file.");
+  }
+  std::ifstream stream(path, std::ios::binary);
+  if (!stream) {
+    throw InputError(path.string() + ": cannot open the " + what + " file (" + std::strerror(errno) +
+                     "); check the path.");
+  }
+  std::string text((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
+  if (stream.bad()) throw InputError(path.string() + ": reading the " + what + " file failed.");
   return text;
 }
 

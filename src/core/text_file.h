@@ -1,5 +1,6 @@
 #pragma once
-/// Reading a whole text mesh file and cutting it into numbered, tokenized lines; shared by the OFF and OBJ parsers.
+/// Reading whole text files and cutting them into numbered, tokenized lines; shared by the OFF and OBJ parsers and
+/// the scene and selection readers.
 
 #include <cstdint>
 #include <filesystem>
@@ -22,6 +23,11 @@ std::uintmax_t checkedFileSize(const std::filesystem::path& path);
 
 /// The whole content of the file at `path` (checked as in checkedFileSize); throws InputError when unreadable.
 std::string readWholeFile(const std::filesystem::path& path);
+
+/// The whole content of the regular file at `path`, read as the `what` file ("scene", ".sel", …) that messages
+/// name; throws InputError when it is missing, a folder, not a regular file (a device or a pipe, which could be
+/// endless), or unreadable. An empty file is returned as "", for the caller to judge.
+std::string readTextFile(const std::filesystem::path& path, const std::string& what);
 
 /// The non-blank lines of `text` with `#` comments removed; LF and CRLF line endings both work.
 std::vector<TextLine> tokenizedLines(std::string_view text);

@@ -1,0 +1,33 @@
+// Every input a fuzz target (tests/fuzz) found a crash, hang or sanitizer report with, kept as a fixture in
+// tests/fuzz/regressions/<target>/ and refused here with an InputError that names the file. .ci/fuzz.sh also replays
+// these inputs first, under the sanitizers.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "arap/errors.h"
+#include "arap/mesh_io.h"
+#include "test_support.h"
+
+namespace {
+
+using arap::test::inputErrorOf;
+
+/// Path of a saved fuzz finding: tests/fuzz/regressions/<target>/<name>.
+std::string findingPath(const std::string& target, const std::string& name) {
+  return arap::test::fixturePath("../fuzz/regressions/" + target + "/" + name);
+}
+
+TEST(ReadMeshObj, RefusesAFaceIndexOfInt64MinNamingTheFileAndLine) {
+  // obj_fuzzer: "f 1 2 -9223372036854775808" negated the index to compare it with the vertex count, a signed
+  // overflow (UBSan: negation of -9223372036854775808 cannot be represented in type 'long').
+  const std::string path = findingPath("obj_fuzzer", "face_index_int64_min.obj");
+  const std::string message = inputErrorOf([&] { arap::readMesh(path); });
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("line 4: face 1 refers to vertex -9223372036854775808 (counting back), but only 3 vertices"),
+            std::string::npos)
+      << message;
+}
+
+}  // namespace
