@@ -59,25 +59,6 @@ int lastLine(const std::string& text) {
   return lines;
 }
 
-std::optional<long long> parseIntegerToken(const std::string& text) {
-  long long value = 0;
-  const char* end = text.data() + text.size();
-  // from_chars rejects a leading '+', which a hand-written file may have.
-  const char* begin = text.data() + (text.size() > 1 && text[0] == '+' ? 1 : 0);
-  const auto result = std::from_chars(begin, end, value);
-  if (result.ec != std::errc() || result.ptr != end) return std::nullopt;
-  return value;
-}
-
-std::optional<double> parseFiniteToken(const std::string& text) {
-  double value = 0;
-  const char* end = text.data() + text.size();
-  const char* begin = text.data() + (text.size() > 1 && text[0] == '+' ? 1 : 0);
-  const auto result = std::from_chars(begin, end, value);
-  if (result.ec != std::errc() || result.ptr != end || !std::isfinite(value)) return std::nullopt;
-  return value;
-}
-
 /// Group numbers above this cannot be a real selection (and keep the int conversion safe).
 constexpr int kLargestGroup = 1000000000;
 
@@ -95,7 +76,7 @@ Eigen::Matrix4d readDefMatrix(const std::filesystem::path& def) {
       throw InputError(where(def, tokens[i].line) + "a 17th value \"" + tokens[i].text +
                        "\" follows the 4 by 4 matrix; a .def file holds exactly 16 numbers.");
     }
-    const auto value = parseFiniteToken(tokens[i].text);
+    const auto value = parseFiniteDouble(tokens[i].text);
     if (!value) {
       throw InputError(where(def, tokens[i].line) + "\"" + tokens[i].text + "\" is not a finite number (matrix entry " +
                        std::to_string(i / 4 + 1) + "," + std::to_string(i % 4 + 1) + ").");
@@ -130,7 +111,7 @@ Constraints readSurveyConstraints(const std::filesystem::path& sel, const std::f
                        "(expected " + std::to_string(vertexCount) + ", found " + std::to_string(tokens.size()) +
                        "); is it the selection of another mesh?");
     }
-    const auto status = parseIntegerToken(tokens[i].text);
+    const auto status = parseInteger(tokens[i].text);
     if (!status) {
       throw InputError(where(sel, tokens[i].line) + "\"" + tokens[i].text + "\" (vertex " + std::to_string(i) +
                        ") is not an integer; expected a status 0 (fixed), 1 (free) or 2 (handle).");
@@ -171,8 +152,8 @@ std::vector<int> readDmatSelection(const std::filesystem::path& path) {
     throw InputError(where(path, line) + "expected the header \"ncols nrows\" (two integers on one line); "
                      "is this a libigl .dmat file?");
   }
-  const auto columns = parseIntegerToken(tokens[0].text);
-  const auto rows = parseIntegerToken(tokens[1].text);
+  const auto columns = parseInteger(tokens[0].text);
+  const auto rows = parseInteger(tokens[1].text);
   const int headerLine = tokens[0].line;
   if (!columns || !rows || *columns < 0 || *rows < 0) {
     throw InputError(where(path, headerLine) + "the header \"" + tokens[0].text + " " + tokens[1].text +
@@ -200,7 +181,7 @@ std::vector<int> readDmatSelection(const std::filesystem::path& path) {
   for (std::size_t i = 2; i < tokens.size(); ++i) {
     const Token& token = tokens[i];
     const std::string entry = "entry " + std::to_string(i - 2);
-    const auto value = parseFiniteToken(token.text);
+    const auto value = parseFiniteDouble(token.text);
     if (!value || *value != std::floor(*value)) {
       throw InputError(where(path, token.line) + entry + " is \"" + token.text + "\", which is not an integer; "
                        "expected -1 (free) or a group number k >= 0.");
