@@ -72,6 +72,12 @@ if(ARAP_BUILD_VIEWER)
                    ${CMAKE_CURRENT_BINARY_DIR}/viewer_e2e)
   set_tests_properties(ViewerEndToEnd PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 RUN_SERIAL TRUE)
 
+  # The viewer under abuse: early input, 1000 keys, pin all, a failed save, a 1 x 1 window, close mid-factorization.
+  add_test(NAME ViewerUnderAbuse
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_abuse_e2e.sh $<TARGET_FILE:arap>
+                   $<TARGET_FILE:arap_make_demo_meshes> ${CMAKE_CURRENT_BINARY_DIR}/viewer_abuse)
+  set_tests_properties(ViewerUnderAbuse PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 240 RUN_SERIAL TRUE)
+
   # Without a display `arap view` says so and exits 4.
   add_test(NAME ViewerWithoutDisplayExplains
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/no_display_check.sh $<TARGET_FILE:arap>

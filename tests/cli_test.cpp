@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -164,6 +165,31 @@ TEST_F(ArapCli, AnUnwritableOutputExitsWithTwo) {
                                path("no/such/folder/out.off").string() + " -q");
   EXPECT_EQ(result.exitCode, 2);
   EXPECT_NE(result.err.find("out.off"), std::string::npos) << result.err;
+}
+
+// A full disk, as the process sees it: files may grow to 4 KiB only (RLIMIT_FSIZE, with SIGXFSZ ignored so the
+// write fails with EFBIG instead of killing the process). The bar's result needs about 20 KB.
+TEST_F(ArapCli, AWriteThatRunsOutOfSpaceKeepsThePreviousFileAndLeavesNoTemporaryFile) {
+  const std::string previous = "the previous result\n";
+  write("out.off", previous);
+  const RunResult result = run("deform --scene " + kDemoBarScene.string() + " -o " + path("out.off").string() +
+                               " -q");
+  ASSERT_EQ(result.exitCode, 0) << "without the limit the same command succeeds: " << result.err;
+  write("out.off", previous);
+  const std::string limited = "sh -c 'trap \"\" XFSZ; ulimit -f 4; exec " + std::string(ARAP_EXECUTABLE) +
+                              " deform --scene " + kDemoBarScene.string() + " -o " + path("out.off").string() +
+                              " -q' > " + path("stdout.txt").string() + " 2> " + path("stderr.txt").string();
+  const int status = std::system(limited.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  const std::string err = readText(path("stderr.txt"));
+  EXPECT_NE(err.find("out.off"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << "one sentence: " << err;
+  EXPECT_EQ(readText(path("out.off")), previous);
+  for (const auto& entry : fs::directory_iterator(folder_)) {
+    const std::string name = entry.path().filename().string();
+    EXPECT_TRUE(name == "out.off" || name == "stdout.txt" || name == "stderr.txt") << "left behind: " << name;
+  }
 }
 
 TEST_F(ArapCli, AnOutputFormatItCannotWriteIsRefusedBeforeAnyWork) {

@@ -20,6 +20,7 @@ struct ViewArguments {
   std::string output;
   std::string scene;
   bool force = false;
+  bool stats = false;
 };
 
 // Beside the input: `<stem><suffix>`.
@@ -38,6 +39,7 @@ int runView(const ViewArguments& args) {
   session.meshOutput = args.output.empty() ? besideInput(session.input, "_deformed.off") : fs::path(args.output);
   session.sceneOutput = besideInput(session.input, "_scene.json");
   session.overwriteInput = args.force;
+  session.printStats = args.stats;
   refuseToOverwriteInput(session.meshOutput, session.input, args.force);  // Throws OutputError before any work.
   checkMeshOutputPath(session.meshOutput);
 
@@ -70,6 +72,9 @@ Command addViewCommand(CLI::App& app) {
                       "A scene JSON to start from (Ctrl+Shift+S saves the session to <mesh stem>_scene.json "
                       "beside the mesh).");
   command->add_flag("-f,--force", args->force, "Allow Ctrl+S to replace the input mesh.");
+  command->add_flag("--stats", args->stats,
+                    "Print the solver thread's iterations per second and the frames drawn per second, once a "
+                    "second while it works.");
   return {command, [args] { return runView(*args); }};
 }
 

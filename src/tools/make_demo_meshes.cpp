@@ -1,5 +1,7 @@
 // Writes the demo meshes of data/ and a scene for each: `arap_make_demo_meshes OUTPUT_FOLDER`.
 // The files in data/ are this program's output; tests/demo_data_test.cpp checks that they still are.
+// `arap_make_demo_meshes --bar CELLS OUTPUT_FOLDER` writes the benchmark's bar:CELLS case instead (bar_CELLS.off and
+// .json), for tests and measurements of the viewer on large meshes, which data/ does not keep.
 
 #include <filesystem>
 #include <functional>
@@ -64,18 +66,43 @@ std::vector<Demo> demos() {
   return list;
 }
 
+// The benchmark's bar:CELLS (src/bench/bench_case.h): [0,1] × [0,5] × [0,1] with CELLS × 5·CELLS × CELLS cells, the
+// bottom cap fixed and the top cap turned 45° about y and shifted 1.5 along x.
+Demo benchmarkBar(int cells) {
+  const double margin = 5e-9;  // Cap vertices lie exactly on y = 0 and y = 5.
+  return {"bar_" + std::to_string(cells), arap::makeBox({1, 5, 1}, {cells, 5 * cells, cells}),
+          [margin](const auto& p) { return p.y() <= margin; }, [margin](const auto& p) { return p.y() >= 5 - margin; },
+          motion({0, 1, 0}, 45, {1.5, 0, 0})};
+}
+
+constexpr const char* kUsage =
+    "usage: arap_make_demo_meshes [--bar CELLS] OUTPUT_FOLDER\n"
+    "Writes bar, cylinder, grid and sphere as .off meshes with a .json scene each; with --bar, the benchmark's\n"
+    "bar of CELLS x 5 CELLS x CELLS cells (bar_CELLS.off and bar_CELLS.json) instead.\n";
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2 || std::string(argv[1]) == "--help") {
-    std::cerr << "usage: arap_make_demo_meshes OUTPUT_FOLDER\n"
-                 "Writes bar, cylinder, grid and sphere as .off meshes with a .json scene each.\n";
-    return argc == 2 ? 0 : 1;
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.size() == 1 && args[0] == "--help") {
+    std::cout << kUsage;
+    return 0;
   }
-  const std::filesystem::path folder = argv[1];
+  int barCells = 0;
+  if (args.size() == 3 && args[0] == "--bar") {
+    try {
+      barCells = std::stoi(args[1]);
+    } catch (const std::exception&) {
+    }
+  }
+  if (!(args.size() == 1 || barCells >= 1)) {
+    std::cerr << kUsage;
+    return 1;
+  }
+  const std::filesystem::path folder = args.back();
   try {
     std::filesystem::create_directories(folder);
-    for (const Demo& demo : demos()) {
+    for (const Demo& demo : barCells > 0 ? std::vector<Demo>{benchmarkBar(barCells)} : demos()) {
       const auto meshPath = folder / (demo.name + ".off");
       arap::writeMesh(meshPath, demo.mesh.positions, demo.mesh.triangles);
       arap::Scene scene;

@@ -3,6 +3,7 @@
 #include "side_panel.h"
 
 #include <imgui.h>
+#include <imgui_stdlib.h>
 
 #include <algorithm>
 
@@ -54,9 +55,15 @@ bool enumCombo(const char* label, Enum& value, const Enum (&choices)[N]) {
   }
   return changed;
 }
+// An editable path; returns true when Enter is pressed in it. `focus` puts the keyboard there (once).
+bool pathField(const char* label, std::string& path, bool& focus) {
+  if (focus) ImGui::SetKeyboardFocusHere();
+  focus = false;
+  return ImGui::InputText(label, &path, ImGuiInputTextFlags_EnterReturnsTrue);
+}
 }  // namespace
 
-PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, ViewSettings& view,
+PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, ViewSettings& view, SavePaths& paths,
                            const PanelStats& stats) {
   PanelActions actions;
   const ImGuiIO& io = ImGui::GetIO();
@@ -136,6 +143,7 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
     for (const auto& warning : stats.solver.warnings) ImGui::TextWrapped("%s", warning.c_str());
   }
 
+  if (paths.focusMesh || paths.focusScene) ImGui::SetNextItemOpen(true);
   if (ImGui::CollapsingHeader("Actions", ImGuiTreeNodeFlags_DefaultOpen)) {
     actions.undo = ImGui::Button("undo");
     ImGui::SameLine();
@@ -144,9 +152,12 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
     actions.reset = ImGui::Button("reset shape");
     ImGui::SameLine();
     actions.clear = ImGui::Button("clear");
-    actions.saveMesh = ImGui::Button("save mesh");
+    ImGui::TextUnformatted("Save to (Enter saves)");
+    actions.saveMesh = pathField("mesh file", paths.mesh, paths.focusMesh);
+    actions.saveScene = pathField("scene file", paths.scene, paths.focusScene);
+    actions.saveMesh |= ImGui::Button("save mesh");
     ImGui::SameLine();
-    actions.saveScene = ImGui::Button("save scene");
+    actions.saveScene |= ImGui::Button("save scene");
     ImGui::SameLine();
     actions.screenshot = ImGui::Button("screenshot");
     actions.frame = ImGui::Button("frame (F)");

@@ -19,6 +19,15 @@ struct ViewSettings {
   float markerSize = 9.f;   ///< Marker diameter in pixels.
 };
 
+/// Where saving writes (Ctrl+S, Ctrl+Shift+S and the buttons). The panel edits both, so that after a failed save
+/// the user can save somewhere else.
+struct SavePaths {
+  std::string mesh;          ///< The deformed mesh (.off, .obj or .ply).
+  std::string scene;         ///< The scene JSON.
+  bool focusMesh = false;    ///< Put the keyboard in the mesh field on the next frame (after its save failed).
+  bool focusScene = false;   ///< The same for the scene field.
+};
+
 /// Read-only figures shown by the panel.
 struct PanelStats {
   int vertices = 0;             ///< #V.
@@ -34,8 +43,8 @@ struct PanelStats {
 
 /// What the user asked for through the panel this frame.
 struct PanelActions {
-  bool saveMesh = false;        ///< Ctrl+S.
-  bool saveScene = false;       ///< Ctrl+Shift+S.
+  bool saveMesh = false;        ///< Ctrl+S, or Enter in the mesh path field.
+  bool saveScene = false;       ///< Ctrl+Shift+S, or Enter in the scene path field.
   bool screenshot = false;      ///< P.
   bool undo = false;            ///< Ctrl+Z.
   bool redo = false;            ///< Ctrl+Y.
@@ -45,9 +54,9 @@ struct PanelActions {
   bool optionsChanged = false;  ///< The solver settings were edited.
 };
 
-/// Draws the side panel at the window's left edge; edits `state`, `options` and `view` in place. Cost: a few
-/// hundred ImGui calls per frame.
-PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, ViewSettings& view,
+/// Draws the side panel at the window's left edge; edits `state`, `options`, `view` and `paths` in place. Cost: a
+/// few hundred ImGui calls per frame.
+PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, ViewSettings& view, SavePaths& paths,
                            const PanelStats& stats);
 
 /// Draws the help window listing every key and mouse action while `view.showHelp` is set.

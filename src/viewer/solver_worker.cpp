@@ -18,13 +18,16 @@ SolverWorker::SolverWorker(Positions rest, Triangles triangles, SolverOptions op
 }
 
 SolverWorker::~SolverWorker() {
-  {
-    std::lock_guard<std::mutex> lock(requestMutex_);
-    quit_ = true;
-    ++requestSerial_;
-  }
-  wake_.notify_all();
+  stop(std::chrono::milliseconds(0));
   if (thread_.joinable()) thread_.join();
+}
+
+bool SolverWorker::stop(std::chrono::milliseconds patience) {
+  std::unique_lock<std::mutex> lock(requestMutex_);
+  quit_ = true;
+  ++requestSerial_;  // Ends a solve in progress after its current iteration.
+  wake_.notify_all();
+  return wake_.wait_for(lock, patience, [this] { return finished_; });
 }
 
 void SolverWorker::submit(const Constraints& constraints, bool fromRest) {
@@ -91,6 +94,13 @@ void SolverWorker::setStage(const std::string& stage, bool busy) {
 }
 
 void SolverWorker::run(Positions rest, Triangles triangles, SolverOptions options) {
+  serve(std::move(rest), std::move(triangles), options);
+  std::lock_guard<std::mutex> lock(requestMutex_);
+  finished_ = true;
+  wake_.notify_all();
+}
+
+void SolverWorker::serve(Positions rest, Triangles triangles, SolverOptions options) {
   std::unique_ptr<ArapSolver> solver;
   try {
     solver = std::make_unique<ArapSolver>(std::move(rest), std::move(triangles), options,
@@ -143,6 +153,7 @@ void SolverWorker::run(Positions rest, Triangles triangles, SolverOptions option
         const SolveReport report =
             solver->solve([this, serial, start](int iteration, const IterationStats& stats, const Positions& shape) {
               publish(shape);
+              ++iterationsDone_;
               {
                 std::lock_guard<std::mutex> lock(resultMutex_);
                 status_.iterations = iteration;

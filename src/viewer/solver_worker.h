@@ -4,6 +4,7 @@
 /// GL-free.
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <memory>
@@ -38,7 +39,7 @@ class SolverWorker {
  public:
   /// Starts the thread, which builds the solver over `rest` (#V by 3) and `triangles` (#F by 3).
   SolverWorker(Positions rest, Triangles triangles, SolverOptions options);
-  /// Asks the thread to stop (an iteration in progress finishes first) and joins it.
+  /// Stops the thread (see stop) and joins it, however long a factorization in progress takes.
   ~SolverWorker();
   SolverWorker(const SolverWorker&) = delete;
   SolverWorker& operator=(const SolverWorker&) = delete;
@@ -63,6 +64,13 @@ class SolverWorker {
   SolverStatus status() const;
   /// True when no request is waiting and the thread is idle.
   bool idle() const;
+  /// Iterations done by the thread since it started, over every solve (for rates). Lock-free.
+  std::uint64_t iterationsDone() const { return iterationsDone_.load(); }
+
+  /// Asks the thread to stop (an iteration in progress finishes first) and waits up to `patience` for it. Returns
+  /// false when it is still inside a step that cannot be interrupted (the weights or a factorization): it then stops
+  /// when that step ends, and the destructor waits for it, so a caller that must not wait ends the process instead.
+  bool stop(std::chrono::milliseconds patience);
 
  private:
   struct Request {
@@ -71,6 +79,7 @@ class SolverWorker {
     bool reset = false;
   };
   void run(Positions rest, Triangles triangles, SolverOptions options);
+  void serve(Positions rest, Triangles triangles, SolverOptions options);
   void publish(const Positions& positions);
   void setStage(const std::string& stage, bool busy);
 
@@ -80,12 +89,14 @@ class SolverWorker {
   bool hasPending_ = false;
   bool quit_ = false;
   std::atomic<std::uint64_t> requestSerial_{0};
+  bool finished_ = false;  // run() has returned (under requestMutex_, signalled through wake_).
 
   // The frame loop takes resultMutex_ every frame (status(), idle()), so nothing of size #V is copied under it:
   // the solver thread fills spare_ without the lock and swaps it with published_ under it.
   mutable std::mutex resultMutex_;
   Positions published_;
   std::atomic<std::uint64_t> publishedVersion_{0};
+  std::atomic<std::uint64_t> iterationsDone_{0};
   Positions spare_;  // The solver thread's only.
   SolverStatus status_;
 

@@ -12,12 +12,15 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <deque>
 #include <exception>
 #include <glm/gtc/matrix_transform.hpp>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 
 #include "arap/atomic_file.h"
 #include "arap/errors.h"
@@ -48,6 +51,8 @@ constexpr double kClickPixels = 3.0;           // A press and release closer tha
 constexpr int kCircleSegments = 64;
 constexpr size_t kLogLines = 8;
 constexpr int kFramesAfterEvent = 3;          // ImGui needs a few frames to settle hover and focus after an event.
+constexpr double kStatsSeconds = 1.0;          // --stats prints one line per this much wall time of work.
+constexpr auto kClosePatience = std::chrono::milliseconds(500);  // Longest wait for the solver thread on close.
 
 std::string lastGlfwError;
 
@@ -68,6 +73,7 @@ class ViewerApp {
       : session_(session),
         state_(session.rest),
         options_(session.options),
+        savePaths_{session.meshOutput.string(), session.sceneOutput.string()},
         positions_(session.rest),
         adjacency_(VertexAdjacency::fromTriangles(session.triangles, static_cast<int>(session.rest.rows()))) {
     diagonal_ = boundingBoxDiagonal(session.rest);
@@ -104,6 +110,9 @@ class ViewerApp {
     bool solvingWhenDrawn = false;  // So the frame after the solver goes idle shows its final status.
     auto fpsWindowStart = lastFrame;
     int framesInWindow = 0;
+    auto statsStart = lastFrame;
+    int statsFrames = 0;
+    std::uint64_t statsIterations = worker_->iterationsDone();
     while (!glfwWindowShouldClose(window_)) {
       // Idle: sleep until an event (or a slow heartbeat). Solving or interacting: wake every kFrameSeconds. Either
       // way events that arrive early do not make frames come faster than that, so drawing leaves the cores to the
@@ -130,6 +139,19 @@ class ViewerApp {
         lastDraw = Clock::now();
         frameMs_ = 1000.0 * secondsSince(start);
         ++framesInWindow;
+        ++statsFrames;
+      }
+      if (session_.printStats) {
+        printStageChange();
+        if (secondsSince(statsStart) >= kStatsSeconds) {
+          const std::uint64_t iterations = worker_->iterationsDone();
+          if (iterations != statsIterations || solving) {
+            printRates(secondsSince(statsStart), statsFrames, iterations - statsIterations);
+          }
+          statsStart = Clock::now();
+          statsFrames = 0;
+          statsIterations = iterations;
+        }
       }
       const double window = secondsSince(fpsWindowStart);
       if (window >= kFpsWindowSeconds) {
@@ -139,10 +161,39 @@ class ViewerApp {
         fpsWindowStart = Clock::now();
       }
     }
+    close();
     return exitCode_;
   }
 
  private:
+  // The window goes at once. The solver thread stops after its current iteration; inside a factorization, which
+  // cannot be interrupted, the process ends without waiting (every save has completed by now).
+  void close() {
+    glfwHideWindow(window_);
+    glfwPollEvents();
+    if (worker_->stop(kClosePatience)) return;
+    report("closed during a factorization, which cannot be interrupted: exiting without waiting for it.");
+    std::cout.flush();
+    std::cerr.flush();
+    std::quick_exit(exitCode_);
+  }
+
+  // --stats: one line per second of work, and one whenever the solver thread's stage changes.
+  void printRates(double seconds, int frames, std::uint64_t iterations) const {
+    std::ostringstream line;
+    line << std::fixed << std::setprecision(1) << "arap view: stats: " << iterations / seconds
+         << " iterations/s on the solver thread, " << frames / seconds << " frames/s drawn (last frame " << frameMs_
+         << " ms)";
+    std::cout << line.str() << std::endl;
+  }
+
+  void printStageChange() {
+    const std::string stage = worker_->status().stage;
+    if (stage == printedStage_) return;
+    printedStage_ = stage;
+    std::cout << "arap view: stats: solver " << stage << std::endl;
+  }
+
   // ---- set-up ----
 
   void openWindow() {
@@ -452,15 +503,26 @@ class ViewerApp {
     log(changed ? "Reset the shape to the rest pose (Ctrl+Z undoes it)." : "Re-solved from the rest pose.");
   }
 
+  // A failed save changes nothing on disk or on screen; the panel's "Save to" fields let the user try elsewhere.
+  static constexpr const char* kKeptAfterFailedSave =
+      " Your work is kept: type another path under \"Save to\" and press Enter.";
+
   void saveMesh() {
     try {
-      refuseToOverwriteInput(session_.meshOutput, session_.input, session_.overwriteInput);
-      writeMesh(session_.meshOutput, positions_, session_.triangles);
+      const std::filesystem::path path = requireSavePath(savePaths_.mesh, "mesh");
+      refuseToOverwriteInput(path, session_.input, session_.overwriteInput);
+      writeMesh(path, positions_, session_.triangles);
       error_.clear();
-      report("saved the deformed mesh to " + session_.meshOutput.string());
+      report("saved the deformed mesh to " + path.string());
     } catch (const std::exception& error) {
-      reportError(std::string("The mesh was not saved: ") + error.what() + " Your work is kept.");
+      reportError(std::string("The mesh was not saved: ") + error.what() + kKeptAfterFailedSave);
+      savePaths_.focusMesh = true;
     }
+  }
+
+  static std::filesystem::path requireSavePath(const std::string& path, const std::string& what) {
+    if (path.empty()) throw OutputError("There is no " + what + " file to save to: type one under \"Save to\".");
+    return path;
   }
 
   void saveScene() {
@@ -473,12 +535,14 @@ class ViewerApp {
       scene.solver.backend = options_.backend;
       scene.solver.weights = options_.weights;
       scene.solver.energy = options_.energy;
-      refuseToOverwriteInput(session_.sceneOutput, session_.input, session_.overwriteInput);
-      writeScene(session_.sceneOutput, scene);
+      const std::filesystem::path path = requireSavePath(savePaths_.scene, "scene");
+      refuseToOverwriteInput(path, session_.input, session_.overwriteInput);
+      writeScene(path, scene);
       error_.clear();
-      report("saved the scene to " + session_.sceneOutput.string());
+      report("saved the scene to " + path.string());
     } catch (const std::exception& error) {
-      reportError(std::string("The scene was not saved: ") + error.what() + " Your work is kept.");
+      reportError(std::string("The scene was not saved: ") + error.what() + kKeptAfterFailedSave);
+      savePaths_.focusScene = true;
     }
   }
 
@@ -565,7 +629,7 @@ class ViewerApp {
     stats.solver = worker_->status();
     stats.log.assign(log_.begin(), log_.end());
     stats.error = error_;
-    const PanelActions actions = drawSidePanel(state_, options_, view_, stats);
+    const PanelActions actions = drawSidePanel(state_, options_, view_, savePaths_, stats);
     drawHelpWindow(view_);
     ImGui::Render();
 
@@ -630,6 +694,7 @@ class ViewerApp {
   const ViewerSession& session_;
   InteractionState state_;
   SolverOptions options_;
+  SavePaths savePaths_;
   Positions positions_;  // The shape on screen (#V by 3), as last published by the solver thread.
   std::uint64_t positionsVersion_ = 1;
   VertexAdjacency adjacency_;
@@ -657,6 +722,7 @@ class ViewerApp {
   double frameMs_ = 0;  // Wall time of the latest frame drawn.
   int framesToDraw_ = kFramesAfterEvent;
   std::deque<std::string> log_;
+  std::string printedStage_;  // --stats: the solver stage printed last.
   std::string error_;
   std::string fatal_;
   int exitCode_ = 0;

@@ -97,5 +97,61 @@ TEST(SolverWorker, ASubmissionFromRestStartsTheSolveAtTheRestPose) {
   EXPECT_LT((positions - bar.positions).rowwise().norm().maxCoeff(), kTargetTolerance);
 }
 
+// The bar of the first test, bottom pinned and top moved by `shift` along x.
+Constraints bentBar(const MeshData& bar, double shift) {
+  Constraints constraints;
+  HandleGroup top;
+  for (int v = 0; v < bar.positions.rows(); ++v) {
+    if (bar.positions(v, 1) <= 0.0) constraints.stable.push_back(v);
+    if (bar.positions(v, 1) >= 4.0) top.vertices.push_back(v);
+  }
+  top.motion.translation = Eigen::Vector3d(shift, 0, 0);
+  constraints.handles.push_back(top);
+  return constraints;
+}
+
+TEST(SolverWorker, CountsEveryIterationOfEverySolve) {
+  const MeshData bar = makeBox({1, 4, 1}, {2, 8, 2});
+  SolverOptions options;
+  options.maxIterations = 3;
+  options.tolerance = 0;  // Exactly the cap.
+  SolverWorker worker(bar.positions, bar.triangles, options);
+  worker.submit(bentBar(bar, 1.0));
+  ASSERT_TRUE(waitUntilIdle(worker));
+  EXPECT_EQ(worker.iterationsDone(), 3u);
+  worker.submit(bentBar(bar, 2.0));
+  ASSERT_TRUE(waitUntilIdle(worker));
+  EXPECT_EQ(worker.iterationsDone(), 6u);
+}
+
+TEST(SolverWorker, StopEndsALongSolveAfterItsCurrentIteration) {
+  const MeshData bar = makeBox({1, 4, 1}, {4, 16, 4});
+  SolverOptions options;
+  options.maxIterations = 1000000;
+  options.tolerance = 0;  // Would iterate for minutes.
+  SolverWorker worker(bar.positions, bar.triangles, options);
+  worker.submit(bentBar(bar, 2.0));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (worker.iterationsDone() == 0 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ASSERT_GT(worker.iterationsDone(), 0u);
+  EXPECT_TRUE(worker.stop(std::chrono::seconds(10)));
+  const std::uint64_t done = worker.iterationsDone();
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_EQ(worker.iterationsDone(), done);  // Nothing runs after stop returned true.
+  EXPECT_TRUE(worker.stop(std::chrono::milliseconds(0)));  // Stopping again is harmless.
+}
+
+TEST(SolverWorker, StopGivesUpWaitingButTheDestructorStillJoins) {
+  const MeshData bar = makeBox({1, 4, 1}, {16, 64, 16});  // Weights and factorization take a while.
+  SolverWorker worker(bar.positions, bar.triangles, SolverOptions{});
+  worker.submit(bentBar(bar, 1.0));
+  // Microseconds after the start the thread is still computing weights, which cannot be interrupted; the
+  // destructor then waits for it (under the sanitizers this also checks that nothing is touched after the join).
+  EXPECT_FALSE(worker.stop(std::chrono::milliseconds(0)));
+  EXPECT_EQ(worker.iterationsDone(), 0u);
+}
+
 }  // namespace
 }  // namespace arap::viewer

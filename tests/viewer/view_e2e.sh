@@ -6,82 +6,22 @@
 # (CTest: skipped) when Xvfb, xdotool, ImageMagick or python3 is missing.
 set -euo pipefail
 
+here=$(dirname "$(realpath "$0")")
 arap=$(realpath "$1")
 work=$(realpath -m "$2")
-mesh=$(realpath "${3:-$(dirname "$0")/../../data/bar.off}")
-for tool in Xvfb xdotool convert python3; do
-  if ! command -v "$tool" >/dev/null 2>&1; then
-    echo "SKIP: $tool is not installed, so the viewer cannot be driven under a virtual display."
-    exit 77
-  fi
-done
-
+mesh=$(realpath "${3:-$here/../../data/bar.off}")
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
 # The viewer saves its scene beside its input (<stem>_scene.json): a link in the work folder keeps data/ clean.
 ln -s "$mesh" bar.off
 
-# A free display number: no socket and no lock file.
-display=""
-for n in $(seq 90 160); do
-  if [[ ! -e /tmp/.X11-unix/X$n && ! -e /tmp/.X$n-lock ]]; then display=$n; break; fi
-done
-[[ -n $display ]] || { echo "FAIL: no free X display number between 90 and 160."; exit 1; }
+source "$here/xvfb_session.sh"
+export PYTHONPATH="$here"  # first_view.py
 
-xvfb_pid=""
-viewer_pid=""
-cleanup() {
-  [[ -n $viewer_pid ]] && kill "$viewer_pid" 2>/dev/null || true
-  [[ -n $xvfb_pid ]] && kill "$xvfb_pid" 2>/dev/null || true
-  wait 2>/dev/null || true
-}
-trap cleanup EXIT
-
-Xvfb ":$display" -screen 0 1280x800x24 -nolisten tcp >xvfb.log 2>&1 &
-xvfb_pid=$!
-for _ in $(seq 50); do [[ -e /tmp/.X11-unix/X$display ]] && break; sleep 0.1; done
-export DISPLAY=":$display"
-
-# Shared by the python steps: the mesh, its box, and the pixel of a point in the first view (the same framing as
-# Camera::frame: 45° vertical field of view, 15% margin, view right of the 320-pixel side panel, looking down -z).
-cat >common.py <<'EOF'
-import math
-def read_off(path):
-    words = open(path).read().split()
-    assert words[0] == "OFF", path
-    nv, nf = int(words[1]), int(words[2])
-    return [tuple(float(w) for w in words[4 + 3 * i: 7 + 3 * i]) for i in range(nv)], nf
-rest, rest_faces = read_off("bar.off")
-lo = [min(p[a] for p in rest) for a in range(3)]
-hi = [max(p[a] for p in rest) for a in range(3)]
-size = [h - l for l, h in zip(lo, hi)]
-diagonal = math.sqrt(sum(s * s for s in size))
-step = 0.01 * diagonal  # The default W step.
-width, height, panel = 1280 - 320, 800, 320
-fov = math.pi / 4
-half = min(fov / 2, math.atan(math.tan(fov / 2) * width / height))
-distance = 1.15 * 0.5 * diagonal / math.sin(half)
-center = [(l + h) / 2 for l, h in zip(lo, hi)]
-def pixel(p):
-    depth = distance - (p[2] - center[2])
-    f = 1 / math.tan(fov / 2)
-    x = f * (p[0] - center[0]) / depth / (width / height)
-    y = f * (p[1] - center[1]) / depth
-    return [round(panel + (x + 1) / 2 * width), round((1 - y) / 2 * height)]
-def world_per_pixel(z):
-    return 2 * (distance - (z - center[2])) * math.tan(fov / 2) / height
-def at(fx, fy, fz):  # A point given as fractions of the box.
-    return [l + f * s for l, f, s in zip(lo, (fx, fy, fz), size)]
-# The front (+z) vertex nearest the middle of the bar: pinned once the bar is bent.
-middle = min((v for v in range(len(rest)) if rest[v][2] == hi[2]),
-             key=lambda v: sum((a - b) ** 2 for a, b in zip(rest[v], at(0.5, 0.5, 1.0))))
-def write_pixels(name, points):
-    open(name + ".txt", "w").write(" ".join("%d %d" % tuple(p) for p in points) + "\n")
-EOF
 
 python3 - <<'EOF'
-exec(open("common.py").read())
+from first_view import *
 write_pixels("bottom", [pixel(at(fx, 0.007, 1.0)) for fx in (0.17, 0.5, 0.83)])
 write_pixels("top", [pixel(at(fx, 0.993, 1.0)) for fx in (0.17, 0.5, 0.83)])
 write_pixels("box", [pixel(at(-0.2, -0.03, 1.0)), pixel(at(1.2, 0.07, 1.0))])
@@ -93,27 +33,9 @@ read -r -a top <top.txt
 read -r -a box <box.txt
 read -r -a grip <grip.txt
 
-"$arap" view bar.off -o bar_out.off >viewer.out 2>viewer.err &
-viewer_pid=$!
-window=$(timeout 20 xdotool search --sync --onlyvisible --name "arap view" | head -n 1)
-# Under load the window can be found before it is mapped, and focusing it then fails with BadMatch: retry.
-for attempt in $(seq 20); do
-  if xdotool windowfocus --sync "$window" 2>/dev/null; then break; fi
-  [[ $attempt -eq 20 ]] && { echo "FAIL: could not focus the viewer window."; exit 1; }
-  sleep 0.25
-done
+start_viewer bar.off -o bar_out.off
+focus_viewer
 sleep 0.5
-
-click() { xdotool mousemove --window "$window" "$1" "$2"; sleep 0.1; xdotool click 1; sleep 0.15; }
-away() { xdotool mousemove --window "$window" 700 780; }  # Off the mesh: no brush circle in a screenshot.
-# Waits until viewer.out has $2 lines matching $1.
-wait_for() {
-  for _ in $(seq 100); do
-    (( $(grep -c "$1" viewer.out 2>/dev/null || true) >= $2 )) && return 0
-    sleep 0.1
-  done
-  echo "FAIL: the viewer did not print \"$1\" $2 times."; cat viewer.out viewer.err; exit 1
-}
 
 # Pin mode: three clicks along the bottom with a brush, then a box over the bottom rows.
 xdotool key 1 bracketright bracketright bracketright bracketright
@@ -145,7 +67,7 @@ xdotool key ctrl+s
 wait_for "saved the deformed mesh" 1
 cp bar_out.off bent.off
 python3 - <<'EOF'
-exec(open("common.py").read())
+from first_view import *
 bent, _ = read_off("bent.off")
 write_pixels("middle", [pixel(bent[middle])])
 EOF
@@ -175,13 +97,12 @@ cat viewer.out viewer.err
 
 shot=$(sed -n 's/^arap view: wrote screenshot //p' viewer.out | head -n 1)
 [[ -n $shot && -f $shot ]] || { echo "FAIL: P did not write a screenshot."; exit 1; }
-convert "$shot" -depth 8 rgb:shot.rgb
 # The saved scene replays in batch: `arap deform --scene` puts pins and handles where the viewer put them.
 "$arap" deform --scene pinned_scene.json -o replay.off -q
 
-python3 - "$shot" <<'EOF'
+python3 - <<'EOF'
 import json, sys
-exec(open("common.py").read())
+from first_view import *
 out, out_faces = read_off("pinned.off")
 bent, _ = read_off("bent.off")
 reset, _ = read_off("reset.off")
@@ -255,28 +176,9 @@ if after.get("fixed") != fixed or [h["vertices"] for h in after.get("handles", [
 if "fixed_positions" in after or any("translate" in h or "rotate" in h for h in after.get("handles", [])):
     failures.append("after R the scene still moves something: %s" % json.dumps(after)[:300])
 
-data = open("shot.rgb", "rb").read()
-w, h = 1280, 800
-assert len(data) == 3 * w * h, "unexpected screenshot size"
-red = yellow = 0
-shades = set()
-for i in range(0, len(data), 3):
-    x = (i // 3) % w
-    if x < 330:
-        continue  # The side panel.
-    r, g, b = data[i], data[i + 1], data[i + 2]
-    if r > 200 and g < 70 and b < 70:
-        red += 1
-    elif r > 200 and g > 170 and b < 90:
-        yellow += 1
-    elif b > r + 10 and b > 60:
-        shades.add(r + g + b)  # The bluish surface, in as many brightness levels as the lighting gives.
-print("screenshot %s: %d red, %d yellow pixels, %d surface shades" % (sys.argv[1], red, yellow, len(shades)))
-if red < 30: failures.append("the screenshot shows no red markers")
-if yellow < 30: failures.append("the screenshot shows no yellow markers")
-if len(shades) < 20: failures.append("the screenshot shows no lit surface")
 for f in failures:
     print("FAIL: " + f)
 sys.exit(1 if failures else 0)
 EOF
+"$here/screenshot_check.py" "$shot" 1280 800
 echo "PASS: arap view pinned, grabbed, moved, pinned in place, reset, saved and drew data/bar.off."

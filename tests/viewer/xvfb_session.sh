@@ -1,0 +1,72 @@
+# Sourced by the viewer's end-to-end tests: a virtual display, the viewer started on it, and the xdotool steps they
+# share. Exits 77 (CTest: skipped) when Xvfb, xdotool, ImageMagick or python3 is missing.
+# After sourcing: $DISPLAY is set; start_viewer ARGS... runs `$arap view ARGS...` with stdout in viewer.out and
+# stderr in viewer.err, sets $viewer_pid and $window; everything started is killed on exit.
+
+for tool in Xvfb xdotool convert python3; do
+  if ! command -v "$tool" >/dev/null 2>&1; then
+    echo "SKIP: $tool is not installed, so the viewer cannot be driven under a virtual display."
+    exit 77
+  fi
+done
+
+# A free display number: no socket and no lock file.
+display=""
+for n in $(seq 90 160); do
+  if [[ ! -e /tmp/.X11-unix/X$n && ! -e /tmp/.X$n-lock ]]; then display=$n; break; fi
+done
+[[ -n $display ]] || { echo "FAIL: no free X display number between 90 and 160."; exit 1; }
+
+xvfb_pid=""
+viewer_pid=""
+cleanup() {
+  [[ -n $viewer_pid ]] && kill "$viewer_pid" 2>/dev/null || true
+  [[ -n $xvfb_pid ]] && kill "$xvfb_pid" 2>/dev/null || true
+  wait 2>/dev/null || true
+}
+trap cleanup EXIT
+
+Xvfb ":$display" -screen 0 1280x800x24 -nolisten tcp >xvfb.log 2>&1 &
+xvfb_pid=$!
+for _ in $(seq 50); do [[ -e /tmp/.X11-unix/X$display ]] && break; sleep 0.1; done
+export DISPLAY=":$display"
+
+# start_viewer ARGS...: launches the viewer and waits for its window (the first frame may not be drawn yet).
+start_viewer() {
+  "$arap" view "$@" >viewer.out 2>viewer.err &
+  viewer_pid=$!
+  window=$(timeout 20 xdotool search --sync --onlyvisible --name "arap view" | head -n 1)
+  [[ -n $window ]] || { echo "FAIL: the viewer opened no window."; cat viewer.out viewer.err; exit 1; }
+}
+
+# focus_viewer: gives the window the keyboard. Under load the window can be found before it is mapped, and
+# focusing it then fails with BadMatch: retry.
+focus_viewer() {
+  for attempt in $(seq 20); do
+    if xdotool windowfocus --sync "$window" 2>/dev/null; then return 0; fi
+    sleep 0.25
+  done
+  echo "FAIL: could not focus the viewer window."
+  exit 1
+}
+
+click() { xdotool mousemove --window "$window" "$1" "$2"; sleep 0.1; xdotool click 1; sleep 0.15; }
+away() { xdotool mousemove --window "$window" 700 780; }  # Off the mesh: no brush circle in a screenshot.
+
+# wait_for PATTERN COUNT [SECONDS]: waits until viewer.out has COUNT lines matching PATTERN (default 10 s).
+wait_for() {
+  local tenths=$(( ${3:-10} * 10 ))
+  for _ in $(seq "$tenths"); do
+    (( $(grep -c "$1" viewer.out 2>/dev/null || true) >= $2 )) && return 0
+    sleep 0.1
+  done
+  echo "FAIL: the viewer did not print \"$1\" $2 times."; cat viewer.out viewer.err; exit 1
+}
+
+# alive WHAT: fails unless the viewer is still running (after WHAT).
+alive() {
+  kill -0 "$viewer_pid" 2>/dev/null && return 0
+  local status=0
+  wait "$viewer_pid" || status=$?
+  echo "FAIL: the viewer exited (status $status) after $1."; cat viewer.out viewer.err; exit 1
+}
