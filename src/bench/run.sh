@@ -3,11 +3,13 @@
 # virtualenv (build-bench/venv) if needed, runs every case in processes of its own (ours, then the peers on the same
 # mesh, constraints and iteration count, each checked against ours first) and prints the tables.
 #
-#   src/bench/run.sh [--quick] [--with-cgal] [--peers-at-1m] [--iterations K] [--repeats R] [--threads N]
+#   src/bench/run.sh [--quick] [--with-cgal] [--peers-at-1m] [--no-viewer] [--iterations K] [--repeats R]
+#                    [--threads N]
 #
 #   --quick        only the 10K and 50K bars
 #   --with-cgal    also build (≈40 s more) and run the CGAL peer
 #   --peers-at-1m  also run the peers on the 1M-vertex bar (minutes each)
+#   --no-viewer    skip the viewer path (`arap view` on the 50K bar under Xvfb, its handle dragged: viewer_path.sh)
 #   --iterations   iterations per run (default 10); --repeats: runs per case (default 3), medians reported
 #   --threads      OMP_NUM_THREADS for our solver (default: unset, OpenMP uses every core); the peers are serial
 #
@@ -17,7 +19,7 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 build="$root/build-bench"
 meshes="$root/../shared/data/meshes"
-quick=0 with_cgal=0 peers_at_1m=0 iterations=10 repeats=3 threads=
+quick=0 with_cgal=0 peers_at_1m=0 viewer=1 iterations=10 repeats=3 threads=
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --quick) quick=1 ;;
@@ -26,7 +28,8 @@ while [[ $# -gt 0 ]]; do
     --iterations) iterations="$2"; shift ;;
     --repeats) repeats="$2"; shift ;;
     --threads) threads="$2"; shift ;;
-    -h|--help) sed -n '2,15p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --no-viewer) viewer=0 ;;
+    -h|--help) sed -n '2,17p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "run.sh: unknown option '$1' (see --help)." >&2; exit 1 ;;
   esac
   shift
@@ -37,10 +40,13 @@ cgal_flag=OFF
 [[ $with_cgal == 1 ]] && cgal_flag=ON
 targets=(arap_bench)
 [[ $with_cgal == 1 ]] && targets+=(arap_bench_cgal)
+[[ $viewer == 1 ]] && targets+=(arap arap_make_demo_meshes)
+viewer_flag=OFF
+[[ $viewer == 1 ]] && viewer_flag=ON
 echo "== building ${targets[*]} (Release) in $build"
 mkdir -p "$build"
-cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DARAP_BUILD_VIEWER=OFF -DARAP_BUILD_TESTS=OFF \
-  -DARAP_BUILD_BENCH=ON -DARAP_BUILD_CGAL_PEER=$cgal_flag > "$build/bench-configure.log" 2>&1 ||
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DARAP_BUILD_VIEWER=$viewer_flag \
+  -DARAP_BUILD_TESTS=OFF -DARAP_BUILD_BENCH=ON -DARAP_BUILD_CGAL_PEER=$cgal_flag > "$build/bench-configure.log" 2>&1 ||
   { cat "$build/bench-configure.log" >&2; exit 2; }
 cmake --build "$build" --target "${targets[@]}" -j "$cores" > "$build/bench-build.log" 2>&1 ||
   { tail -40 "$build/bench-build.log" >&2; exit 2; }
@@ -116,5 +122,17 @@ echo "Load average at the start: $load_at_start; at the end: $(cut -d' ' -f1-3 /
 echo "shared the cores and the figures are noisy)."
 echo
 python3 "$root/src/bench/make_table.py" "$results" "${folders[@]}"
+if [[ $viewer == 1 ]]; then
+  echo
+  viewer_status=0
+  "$root/src/bench/viewer_path.sh" "$build/src/app/arap" "$build/src/tools/arap_make_demo_meshes" \
+    "$build/viewer-path" 48 12 > "$build/viewer-path.log" 2>&1 || viewer_status=$?
+  if [[ $viewer_status == 0 ]]; then
+    grep -E "^(Viewer path|Medians)" "$build/viewer-path.log"
+  else
+    echo "The viewer path did not run (exit $viewer_status); see $build/viewer-path.log:"
+    tail -5 "$build/viewer-path.log"
+  fi
+fi
 echo
 echo "Total benchmark time: $(( $(date +%s) - started )) s. Raw numbers: $results/<case>/*.json"

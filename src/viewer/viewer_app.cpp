@@ -250,6 +250,10 @@ class ViewerApp {
     ImGui_ImplGlfw_InitForOpenGL(window_, true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
     imguiReady_ = true;
+    if (session_.printStats) {
+      const auto text = [](GLenum name) { return reinterpret_cast<const char*>(glGetString(name)); };
+      std::cout << "arap view: stats: OpenGL " << text(GL_VERSION) << ", renderer " << text(GL_RENDERER) << std::endl;
+    }
 
     updateViewport();
     const Eigen::RowVector3d lo = session_.rest.colwise().minCoeff();

@@ -63,20 +63,6 @@ save() {
   wait_for "saved the scene" "$1"
 }
 press() { for _ in $(seq "$2"); do xdotool key "$1"; done; }
-# wait_idle: waits (up to 30 s) until --stats last reported the solver idle, three polls in a row, so that the shape
-# on screen, which is what Ctrl+S saves, has caught up with every key.
-wait_idle() {
-  local quiet=0
-  for _ in $(seq 150); do
-    if [[ $(grep "stats: solver" viewer.out | tail -n 1) == *"solver idle" ]]; then
-      (( ++quiet >= 3 )) && return 0
-    else
-      quiet=0
-    fi
-    sleep 0.2
-  done
-  echo "FAIL: the solver did not go idle."; cat viewer.out viewer.err; exit 1
-}
 
 start_viewer bar.off -o out/bar_out.off --stats
 focus_viewer

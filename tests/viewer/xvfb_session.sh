@@ -63,6 +63,21 @@ wait_for() {
   echo "FAIL: the viewer did not print \"$1\" $2 times."; cat viewer.out viewer.err; exit 1
 }
 
+# wait_idle: waits (up to 30 s) until the viewer's --stats last reported the solver idle, three polls in a row, so
+# that the shape on screen, which is what Ctrl+S saves, has caught up with every input.
+wait_idle() {
+  local quiet=0
+  for _ in $(seq 150); do
+    if [[ $(grep "stats: solver" viewer.out | tail -n 1) == *"solver idle" ]]; then
+      (( ++quiet >= 3 )) && return 0
+    else
+      quiet=0
+    fi
+    sleep 0.2
+  done
+  echo "FAIL: the solver did not go idle."; cat viewer.out viewer.err; exit 1
+}
+
 # alive WHAT: fails unless the viewer is still running (after WHAT).
 alive() {
   kill -0 "$viewer_pid" 2>/dev/null && return 0

@@ -1,0 +1,83 @@
+#!/usr/bin/env bash
+# The viewer path of the benchmark: `arap view --stats` on the benchmark's bar under Xvfb, its top handle dragged
+# with the mouse in circles (real X events, xdotool) for a fixed time. Prints the solver thread's iterations per
+# second and the frames drawn per second while dragging (medians of the per-second figures), and the OpenGL
+# renderer, which under Xvfb is Mesa's software rasterizer (llvmpipe) sharing the cores with the solver.
+#
+#   src/bench/viewer_path.sh ARAP MAKE_DEMO_MESHES WORK_DIR [CELLS] [SECONDS]
+#
+# CELLS defaults to 48 (the 50,690-vertex bar), SECONDS to 12. Exits 77 when Xvfb or xdotool is missing.
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+arap=$(realpath "$1")
+make_meshes=$(realpath "$2")
+work=$(realpath -m "$3")
+cells=${4:-48}
+seconds=${5:-12}
+rm -rf "$work"
+mkdir -p "$work"
+cd "$work"
+"$make_meshes" --bar "$cells" . >/dev/null
+ln -s "bar_$cells.off" bar.off  # first_view.py reads bar.off.
+
+source "$root/tests/viewer/xvfb_session.sh"
+export PYTHONPATH="$root/tests/viewer"
+
+start_viewer bar.off --scene "bar_$cells.json" --stats -o shaped.off
+focus_viewer
+wait_for "solver iterating" 1 120
+wait_idle
+xdotool key ctrl+s
+wait_for "saved the deformed mesh" 1 60
+
+# Where the moved top is on screen: the front handle vertex nearest the handle's centre, in the first view.
+python3 - "bar_$cells.json" <<'EOF' >grip.txt
+import json, sys
+from first_view import *
+shaped, _ = read_off("shaped.off")
+handle = json.load(open(sys.argv[1]))["handles"][0]["vertices"]
+centre = [sum(shaped[v][a] for v in handle) / len(handle) for a in range(3)]
+front = max(shaped[v][2] for v in handle)
+grip = min((v for v in handle if shaped[v][2] > front - 0.05 * size[2]),
+           key=lambda v: (shaped[v][0] - centre[0]) ** 2 + (shaped[v][1] - centre[1]) ** 2)
+print(*pixel(shaped[grip]))
+EOF
+read -r gx gy <grip.txt
+
+xdotool key 2
+xdotool mousemove --window "$window" "$gx" "$gy"
+sleep 0.3
+xdotool mousedown 1
+start_line=$(wc -l <viewer.out)
+python3 - "$window" "$gx" "$gy" "$seconds" <<'EOF' | xdotool -
+import math, sys
+window, x, y, seconds = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), float(sys.argv[4])
+rate = 30  # Pointer events per second, a hand's pace.
+for k in range(1, int(seconds * rate) + 1):
+    angle = 2 * math.pi * k / (2.5 * rate)  # One circle of 40 pixels radius every 2.5 s.
+    print("mousemove --window %s %d %d" % (window, x + 40 * math.sin(angle), y - 40 + 40 * math.cos(angle)))
+    print("sleep %.3f" % (1 / rate))
+EOF
+end_line=$(wc -l <viewer.out)
+xdotool mouseup 1
+wait_idle
+
+python3 - "$start_line" "$end_line" "$cells" "$seconds" <<'EOF'
+import re, statistics, sys
+start, end, cells, seconds = int(sys.argv[1]), int(sys.argv[2]), sys.argv[3], sys.argv[4]
+lines = open("viewer.out").read().splitlines()
+renderer = next((l.split("stats: ", 1)[1] for l in lines if "stats: OpenGL" in l), "OpenGL ?")
+rates = [re.search(r"([\d.]+) iterations/s on the solver thread, ([\d.]+) frames/s drawn \(last frame ([\d.]+) ms",
+                   l) for l in lines[start:end]]
+rates = [tuple(float(g) for g in m.groups()) for m in rates if m][1:]  # The first second is partly before the drag.
+if len(rates) < 3:
+    sys.exit("viewer_path.sh: only %d per-second figures while dragging; see %s" % (len(rates), "viewer.out"))
+vertices = open("bar.off").read().split(None, 3)[1]
+print("Viewer path: bar:%s (%s vertices), its top handle dragged in circles for %s s under Xvfb; %s." %
+      (cells, vertices, seconds, renderer))
+print("Medians of %d one-second figures: %.1f iterations/s on the solver thread, %.1f frames/s drawn, %.0f ms per "
+      "frame." % (len(rates), statistics.median(r[0] for r in rates), statistics.median(r[1] for r in rates),
+                  statistics.median(r[2] for r in rates)))
+EOF
+python3 "$root/tests/viewer/close_window.py" "$window"
