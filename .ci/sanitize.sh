@@ -25,6 +25,15 @@ detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1
 strict_string_checks=1:print_summary=1"
 export UBSAN_OPTIONS="log_path=$reports/report:exitcode=86:halt_on_error=1:print_stacktrace=1:report_error_type=1"
 
+# A viewer that exits normally is leak-checked too, but Mesa unloads its driver (dlclose) when the display closes,
+# and the driver's own allocations, reachable from its globals until then, would be reported as leaked, with
+# frames that no longer resolve. Preloading the driver (after the ASan runtime, which must come first) keeps it
+# mapped, so only leaks of ours are reported. xvfb_session.sh applies this to the viewer's process alone.
+driver=$(find /usr/lib -name swrast_dri.so -print -quit 2>/dev/null || true)
+if [[ -n $driver ]]; then
+  export ARAP_VIEWER_PRELOAD="$(gcc -print-file-name=libasan.so) $driver"
+fi
+
 status=0
 cmake --build "$build" -j2 || status=$?
 if ((status == 0)); then

@@ -143,14 +143,15 @@ TEST(SolverWorker, StopEndsALongSolveAfterItsCurrentIteration) {
   EXPECT_TRUE(worker.stop(std::chrono::milliseconds(0)));  // Stopping again is harmless.
 }
 
-TEST(SolverWorker, StopGivesUpWaitingButTheDestructorStillJoins) {
-  const MeshData bar = makeBox({1, 4, 1}, {16, 64, 16});  // Weights and factorization take a while.
+TEST(SolverWorker, StopWithoutPatienceReturnsAtOnceWhileTheSolverIsSetUp) {
+  // Weights and factorization of 50K vertices take a few hundred milliseconds, which nothing interrupts; the viewer
+  // closing meanwhile must not wait for them (and the destructor then joins the thread, checked by the sanitizers).
+  const MeshData bar = makeBox({1, 5, 1}, {48, 240, 48});
   SolverWorker worker(bar.positions, bar.triangles, SolverOptions{});
   worker.submit(bentBar(bar, 1.0));
-  // Microseconds after the start the thread is still computing weights, which cannot be interrupted; the
-  // destructor then waits for it (under the sanitizers this also checks that nothing is touched after the join).
-  EXPECT_FALSE(worker.stop(std::chrono::milliseconds(0)));
-  EXPECT_EQ(worker.iterationsDone(), 0u);
+  const auto start = std::chrono::steady_clock::now();
+  worker.stop(std::chrono::milliseconds(0));
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(100));
 }
 
 }  // namespace

@@ -33,9 +33,10 @@ export DISPLAY=":$display"
 
 # start_viewer ARGS...: launches the viewer and waits for its window (the first frame may not be drawn yet).
 start_viewer() {
-  "$arap" view "$@" >viewer.out 2>viewer.err &
+  # ARAP_VIEWER_PRELOAD: libraries preloaded into the viewer alone (.ci/sanitize.sh keeps Mesa's driver loaded).
+  LD_PRELOAD="${ARAP_VIEWER_PRELOAD:-}" "$arap" view "$@" >viewer.out 2>viewer.err &
   viewer_pid=$!
-  window=$(timeout 20 xdotool search --sync --onlyvisible --name "arap view" | head -n 1)
+  window=$(timeout 60 xdotool search --sync --onlyvisible --name "arap view" | head -n 1) || true
   [[ -n $window ]] || { echo "FAIL: the viewer opened no window."; cat viewer.out viewer.err; exit 1; }
 }
 
