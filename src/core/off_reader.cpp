@@ -164,33 +164,33 @@ class OffParser {
           line.tokens.size() == 3 && std::all_of(line.tokens.begin(), line.tokens.end(), [](std::string_view token) {
             return parseFiniteDouble(token).has_value();
           });
-      const std::string hint = vertexLike ? " The line looks like a vertex: the header may declare fewer vertices (" +
-                                                std::to_string(vertexCount_) + ") than the file has."
+      const std::string hint = vertexLike ? "; the line looks like a vertex: the header may declare fewer vertices (" +
+                                                std::to_string(vertexCount_) + ") than the file has"
                                           : "";
       const std::string face = "face " + std::to_string(f);
       const auto n = parseInteger(line.tokens[0]);
       if (!n) {
         fail(line.number, face + " should start with its number of vertices, but reads " + quoteTokens(line.tokens) +
-                              "." + hint);
+                              hint + ".");
       }
       if (*n < 3) {
-        fail(line.number, face + " has " + counted(*n, "vertex", "vertices") + ", but a face needs at least 3." + hint);
+        fail(line.number, face + " has " + counted(*n, "vertex", "vertices") + ", but a face needs at least 3" + hint + ".");
       }
       if (static_cast<std::size_t>(*n) + 1 > line.tokens.size()) {
         fail(line.number, face + " declares " + std::to_string(*n) + " vertices but lists only " +
-                              std::to_string(line.tokens.size() - 1) + "." + hint);
+                              std::to_string(line.tokens.size() - 1) + hint + ".");
       }
       polygon.clear();
       for (std::int64_t k = 1; k <= *n; ++k) {
         const auto index = parseInteger(line.tokens[k]);
         if (!index) {
           fail(line.number, face + " has the vertex index '" + std::string(line.tokens[k]) +
-                                "', which is not a whole number." + hint);
+                                "', which is not a whole number" + hint + ".");
         }
         if (*index < 0 || *index >= vertexCount_) {
           fail(line.number, face + " refers to vertex " + std::to_string(*index) + ", but the file declares " +
                                 std::to_string(vertexCount_) + " vertices (indices 0 to " +
-                                std::to_string(vertexCount_ - 1) + ")." + hint);
+                                std::to_string(vertexCount_ - 1) + ")" + hint + ".");
         }
         const int vertex = static_cast<int>(*index);
         if (std::find(polygon.begin(), polygon.end(), vertex) != polygon.end()) {

@@ -87,8 +87,8 @@ PolygonSoup readWithOpenMesh(const std::filesystem::path& path) {
   const std::string reported = errors.str();
   if (!read) {
     throw InputError(name + ": OpenMesh could not read the file" +
-                     (reported.empty() ? std::string(".") : " (it reported: " + firstLine(reported) + ").") +
-                     " Check that it is a valid " + path.extension().string() + " file.");
+                     (reported.empty() ? std::string() : " (it reported: " + firstLine(reported) + ")") +
+                     "; check that it is a valid " + path.extension().string() + " file.");
   }
   if (occurrences(reported, "invalid vertex index") > 0 || occurrences(reported, "invalid faces") > 0) {
     throw InputError(name + ": a face refers to a vertex that does not exist, so OpenMesh dropped it (it reported: " +

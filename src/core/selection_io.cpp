@@ -109,7 +109,7 @@ Constraints readSurveyConstraints(const std::filesystem::path& sel, const std::f
     if (static_cast<long long>(i) == vertexCount) {
       throw InputError(where(sel, tokens[i].line) + "the file has more vertex statuses than the mesh has vertices "
                        "(expected " + std::to_string(vertexCount) + ", found " + std::to_string(tokens.size()) +
-                       "); is it the selection of another mesh?");
+                       "; is it the selection of another mesh?).");
     }
     const auto status = parseInteger(tokens[i].text);
     if (!status) {
@@ -129,7 +129,7 @@ Constraints readSurveyConstraints(const std::filesystem::path& sel, const std::f
   if (static_cast<long long>(tokens.size()) < vertexCount) {
     throw InputError(where(sel, lastLine(text)) + "the file ends with fewer vertex statuses than the mesh has "
                      "vertices (expected " + std::to_string(vertexCount) + ", found " + std::to_string(tokens.size()) +
-                     "); is it the selection of another mesh?");
+                     "; is it the selection of another mesh?).");
   }
   if (handle.vertices.empty()) {
     throw InputError(sel.string() + ": no vertex has status 2 (handle), so the motion in " + def.string() +

@@ -136,6 +136,10 @@ std::string quoteTokens(const std::vector<std::string_view>& tokens) {
       break;
     }
   }
+  // Binary junk must not reach the terminal raw, and a NUL would end the message at what().
+  for (char& c : joined) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  }
   return "'" + joined + "'";
 }
 

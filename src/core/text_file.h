@@ -41,7 +41,8 @@ std::optional<std::int64_t> parseInteger(std::string_view token);
 /// `count` and the noun, singular or plural as the count needs: "1 face", "2 faces", "3 vertices".
 std::string counted(std::int64_t count, const std::string& singular, const std::string& plural);
 
-/// The tokens joined by single spaces, cut to about 60 characters, for quoting a line in a message.
+/// The tokens joined by single spaces, cut to about 60 characters, control bytes shown as '?', for quoting a line
+/// in a message.
 std::string quoteTokens(const std::vector<std::string_view>& tokens);
 
 }  // namespace arap
