@@ -196,13 +196,10 @@ Command addDeformCommand(CLI::App& app) {
                                             "names its mesh.");
   command->add_option("-o,--output", args->output, "Where to write the deformed mesh (.off, .obj or .ply).")
       ->required();
-  auto* scene = command->add_option("--scene", args->scene, "Scene file (JSON) with the constraints and settings.")
-                    ->check(CLI::ExistingFile);
+  auto* scene = command->add_option("--scene", args->scene, "Scene file (JSON) with the constraints and settings.");
   auto* sel = command->add_option("--sel", args->sel, "Deformation-survey selection: one status per vertex "
-                                                      "(0 fixed, 1 free, 2 handle).")
-                  ->check(CLI::ExistingFile);
-  auto* def = command->add_option("--def", args->def, "Deformation-survey handle transform: a 4x4 row-major matrix.")
-                  ->check(CLI::ExistingFile);
+                                                      "(0 fixed, 1 free, 2 handle).");
+  auto* def = command->add_option("--def", args->def, "Deformation-survey handle transform: a 4x4 row-major matrix.");
   scene->excludes(sel)->excludes(def);
   sel->needs(def);
   def->needs(sel);
