@@ -29,7 +29,11 @@ arap_target_settings(arap_core_tests)
 gtest_discover_tests(arap_core_tests DISCOVERY_TIMEOUT 60)
 
 # The `arap` executable, run as a user runs it.
-add_executable(arap_cli_tests cli_test.cpp)
+add_executable(arap_cli_tests
+  cli_test.cpp
+  # every refused and warned fixture of tests/data, one test each
+  cli_corpus_test.cpp
+)
 target_link_libraries(arap_cli_tests PRIVATE arap_core GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(arap_cli_tests PRIVATE
   ARAP_EXECUTABLE="$<TARGET_FILE:arap>"
