@@ -39,14 +39,22 @@ TEST(ReadPly, RefusesWhatOpenMeshWouldRepairSilently) {
   expectRefused("inconsistent_orientation.ply",
                 {"face 0 and face 1 are oriented inconsistently", "from vertex 0 to vertex 1"});
   expectRefused("nonmanifold_vertex.ply", {"vertex 0 is non-manifold", "2 separate fans"});
-  expectRefused("index_out_of_range.ply", {"refers to a vertex that does not exist"});
+  expectRefused("index_out_of_range.ply", {"line 23:", "face 5 refers to vertex 412", "declares 8 vertices"});
 }
 
 TEST(ReadPly, RefusesFilesOpenMeshCannotRead) {
   expectRefused("no_faces.ply", {"contains no faces"});
-  expectRefused("truncated.ply", {"OpenMesh could not read"});
+  expectRefused("truncated.ply", {"line 17:", "ends after 7 of the 8 vertex elements", "truncated"});
   expectRefused("not_ply.ply", {"OpenMesh could not read"});
   expectRefused("missing.ply", {"does not exist"});
+}
+
+TEST(ReadPly, RefusesCountsThatLieAndValuesThatAreNotNumbersBeforeOpenMeshReadsThem) {
+  // OpenMesh 9.0 reserves 2e9 vertices (std::bad_alloc), ignores faces beyond the count and reads "nan" as garbage.
+  expectRefused("huge_counts.ply", {"line 10:", "ends after 1 of the 2000000000 vertex elements"});
+  expectRefused("too_few_faces_declared.ply", {"line 28:", "more data after the 8 vertex and 10 face elements"});
+  expectRefused("nan_coordinate.ply", {"line 12:", "vertex 2 has 'nan' for y", "not a finite number"});
+  expectRefused("negative_index.ply", {"line 21:", "face 3 refers to vertex -1"});
 }
 
 TEST(ReadStl, ReadsTheCubeWithMergedVertices) {
@@ -55,6 +63,14 @@ TEST(ReadStl, ReadsTheCubeWithMergedVertices) {
   EXPECT_EQ(loaded.mesh.n_faces(), 12u);
   EXPECT_EQ(test::boundaryHalfedgeCount(loaded.mesh), 0);
   EXPECT_TRUE(loaded.warnings.empty());
+}
+
+TEST(ReadStl, RefusesWhatOpenMeshWouldReadSilently) {
+  // OpenMesh 9.0 drops a cut ASCII facet and reads "nan" or "1x" as some number.
+  expectRefused("truncated.stl", {"line 46:", "'vertex 1'"});
+  expectRefused("nan_coordinate.stl", {"line 11:", "'vertex 1 nan 0'", "3 finite numbers"});
+  expectRefused("garbage_coordinate.stl", {"line 11:", "'vertex 1 1x 0'"});
+  expectRefused("truncated_binary.stl", {"declares 12 triangles, which take 684 bytes", "334 bytes"});
 }
 
 TEST(ReadStl, RefusesANonManifoldEdge) {

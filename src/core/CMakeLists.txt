@@ -8,6 +8,7 @@ add_library(arap_core
   mesh_io.cpp
   obj_reader.cpp
   off_reader.cpp
+  openmesh_precheck.cpp
   openmesh_reader.cpp
   primitive_meshes.cpp
   text_file.cpp

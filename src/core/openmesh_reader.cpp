@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "arap/errors.h"
+#include "openmesh_precheck.h"
 #include "text_file.h"
 
 namespace arap {
@@ -69,7 +70,13 @@ std::int64_t declaredPlyFaceCount(const std::filesystem::path& path) {
 
 PolygonSoup readWithOpenMesh(const std::filesystem::path& path) {
   const std::string name = path.string();
-  checkedFileSize(path);
+  std::string extension = path.extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  {
+    const std::string text = readWholeFile(path);
+    if (extension == ".ply") precheckPly(path, text);
+    if (extension == ".stl") precheckStl(path, text);
+  }
   TriMesh mesh;
   // With status attributes, OpenMesh's importer marks the faces it could only add by duplicating their vertices.
   mesh.request_vertex_status();
@@ -140,8 +147,6 @@ PolygonSoup readWithOpenMesh(const std::filesystem::path& path) {
     soup.triangleFaces.push_back(fh.idx());
     failedFaces += mesh.status(fh).fixed_nonmanifold() ? 1 : 0;
   }
-  std::string extension = path.extension().string();
-  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (extension == ".ply") {
     const std::int64_t declared = declaredPlyFaceCount(path);
     const auto triangles = static_cast<std::int64_t>(mesh.n_faces());
