@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "arap/mesh_io.h"
+#include "cli_support.h"
 #include "test_support.h"
 
 namespace arap {
@@ -306,18 +307,8 @@ void PrintTo(const Warning& warning, std::ostream* out) { *out << warning.label;
 /// Fixes vertex 0 and moves vertex 1 a little: valid on every fixture mesh, which has at least two vertices.
 const char* const kTrivialScene = R"({ "fixed": [0], "handles": [ { "vertices": [1], "translate": [0, 0, 0.1] } ] })";
 
-struct RunResult {
-  int exitCode = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string readText(const fs::path& path) {
-  std::ifstream stream(path, std::ios::binary);
-  std::stringstream text;
-  text << stream.rdbuf();
-  return text.str();
-}
+using test::readText;
+using test::RunResult;
 
 std::string quoted(const fs::path& path) { return "\"" + path.string() + "\""; }
 

@@ -13,6 +13,7 @@
 
 #include "arap/mesh_io.h"
 #include "arap/scene.h"
+#include "cli_support.h"
 #include "test_support.h"
 
 namespace arap {
@@ -20,18 +21,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-  int exitCode = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string readText(const fs::path& path) {
-  std::ifstream stream(path, std::ios::binary);
-  std::stringstream text;
-  text << stream.rdbuf();
-  return text.str();
-}
+using test::readText;
+using test::RunResult;
 
 // A fresh folder per test, removed afterwards.
 class ArapCli : public ::testing::Test {

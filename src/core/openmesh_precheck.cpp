@@ -45,6 +45,17 @@ class WordCursor {
   int wordLine_ = line_ - 1;
 };
 
+/// The words of the line that starts at `at`, which then moves to the next line.
+std::vector<std::string_view> nextLineWords(std::string_view text, std::size_t& at) {
+  std::size_t end = text.find('\n', at);
+  if (end == std::string_view::npos) end = text.size();
+  WordCursor words(text.substr(at, end - at));
+  at = end + 1;
+  std::vector<std::string_view> tokens;
+  while (const auto word = words.next()) tokens.push_back(*word);
+  return tokens;
+}
+
 struct PlyProperty {
   std::string name;
   std::string type;       ///< The value type (of the items, for a list).
@@ -160,12 +171,7 @@ void precheckPly(const std::filesystem::path& path, std::string_view text) {
   int line = 0;
   while (at < text.size()) {
     ++line;
-    std::size_t end = text.find('\n', at);
-    if (end == std::string_view::npos) end = text.size();
-    WordCursor words(text.substr(at, end - at));
-    at = end + 1;
-    std::vector<std::string_view> tokens;
-    while (const auto word = words.next()) tokens.push_back(*word);
+    const std::vector<std::string_view> tokens = nextLineWords(text, at);
     if (line == 1 && (tokens.size() != 1 || tokens[0] != "ply")) return;  // Not a PLY: OpenMesh says so.
     if (tokens.empty()) continue;
     if (tokens[0] == "end_header") {
@@ -224,12 +230,7 @@ void precheckStl(const std::filesystem::path& path, std::string_view text) {
   int line = 0;
   while (at < text.size()) {
     ++line;
-    std::size_t end = text.find('\n', at);
-    if (end == std::string_view::npos) end = text.size();
-    WordCursor lineWords(text.substr(at, end - at));
-    at = end + 1;
-    std::vector<std::string_view> tokens;
-    while (const auto word = lineWords.next()) tokens.push_back(*word);
+    const std::vector<std::string_view> tokens = nextLineWords(text, at);
     if (tokens.empty()) continue;
     last = lowercase(tokens[0]);
     if (last == "facet") {
