@@ -51,12 +51,11 @@ struct Refusal {
   Setup setup = Setup::kFixture;
 };
 
-/// One accepted input with a warning (or notice): the mesh, the text the run must print and extra options.
+/// One accepted input with a warning (or notice): the mesh and the text the run must print. Default settings.
 struct Warning {
   std::string label;
-  std::string mesh;     ///< Under tests/data.
-  std::string text;     ///< Printed on stderr or stdout.
-  std::string options;  ///< Extra options for `arap deform`.
+  std::string mesh;  ///< Under tests/data.
+  std::string text;  ///< Printed on stderr or stdout.
 };
 
 const char* const kCube = "meshes/cube.off";
@@ -279,26 +278,21 @@ const std::vector<Refusal> kRefusals = {
     refusedSurvey("selections/six.sel", "selections/projective_row.def", "projective_row.def", "line 5"),
 };
 
-// With the default cotangent weights the sliver's 180° corner gets the capped weight -kMaxCotangent / 2 and the
-// Laplacian is no longer positive definite: the solver stops with exit 3 and names --weights clamped or uniform as
-// the remedy, which these runs take.
-const char* const kZeroAreaRemedy = "--weights clamped";
-
 const std::vector<Warning> kWarnings = {
-    {"zero_area_face_off", "meshes/zero_area_face.off", "1 of 2 triangles have zero area", kZeroAreaRemedy},
-    {"zero_area_face_obj", "meshes/zero_area_face.obj", "1 of 2 triangles have zero area", kZeroAreaRemedy},
-    {"zero_area_face_ply", "meshes/zero_area_face.ply", "1 of 2 triangles have zero area", kZeroAreaRemedy},
-    {"zero_area_face_stl", "meshes/zero_area_face.stl", "1 of 2 triangles have zero area", kZeroAreaRemedy},
-    {"unreferenced_vertex_off", "meshes/unreferenced_vertex.off", "1 of 9 vertices are not used by any face", ""},
-    {"unreferenced_vertex_obj", "meshes/unreferenced_vertex.obj", "1 of 9 vertices are not used by any face", ""},
-    {"unreferenced_vertex_ply", "meshes/unreferenced_vertex.ply", "1 of 9 vertices are not used by any face", ""},
-    {"two_components_off", "meshes/two_components.off", "2 connected components", ""},
-    {"two_components_obj", "meshes/two_components.obj", "2 connected components", ""},
-    {"two_components_ply", "meshes/two_components.ply", "2 connected components", ""},
-    {"two_components_stl", "meshes/two_components.stl", "2 connected components", ""},
-    {"cube_quads_off", "meshes/cube_quads.off", "6 polygons with more than 3 vertices were split", ""},
-    {"cube_quads_obj", "meshes/cube_quads.obj", "6 polygons with more than 3 vertices were split", ""},
-    {"cube_quads_ply", "meshes/cube_quads.ply", "6 faces became 12 triangles", ""},
+    {"zero_area_face_off", "meshes/zero_area_face.off", "1 of 2 triangles have zero area"},
+    {"zero_area_face_obj", "meshes/zero_area_face.obj", "1 of 2 triangles have zero area"},
+    {"zero_area_face_ply", "meshes/zero_area_face.ply", "1 of 2 triangles have zero area"},
+    {"zero_area_face_stl", "meshes/zero_area_face.stl", "1 of 2 triangles have zero area"},
+    {"unreferenced_vertex_off", "meshes/unreferenced_vertex.off", "1 of 9 vertices are not used by any face"},
+    {"unreferenced_vertex_obj", "meshes/unreferenced_vertex.obj", "1 of 9 vertices are not used by any face"},
+    {"unreferenced_vertex_ply", "meshes/unreferenced_vertex.ply", "1 of 9 vertices are not used by any face"},
+    {"two_components_off", "meshes/two_components.off", "2 connected components"},
+    {"two_components_obj", "meshes/two_components.obj", "2 connected components"},
+    {"two_components_ply", "meshes/two_components.ply", "2 connected components"},
+    {"two_components_stl", "meshes/two_components.stl", "2 connected components"},
+    {"cube_quads_off", "meshes/cube_quads.off", "6 polygons with more than 3 vertices were split"},
+    {"cube_quads_obj", "meshes/cube_quads.obj", "6 polygons with more than 3 vertices were split"},
+    {"cube_quads_ply", "meshes/cube_quads.ply", "6 faces became 12 triangles"},
 };
 
 void PrintTo(const Refusal& refusal, std::ostream* out) { *out << refusal.label; }
@@ -441,7 +435,7 @@ TEST_P(WarnedInput, ExitsWithZeroWritesAFiniteResultAndSaysWhy) {
   const Warning& warning = GetParam();
   write("scene.json", kTrivialScene);
   const RunResult result = run("deform " + quoted(dataPath(warning.mesh)) + " --scene " + quoted(path("scene.json")) +
-                               " -o " + quoted(path("out.off")) + " " + warning.options);
+                               " -o " + quoted(path("out.off")));
   ASSERT_EQ(result.exitCode, 0) << result.err;
   const std::string said = result.err + result.out;
   EXPECT_NE(said.find(fileName(warning.mesh) + ": "), std::string::npos) << said;

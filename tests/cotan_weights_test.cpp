@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <cmath>
 
 #include "test_meshes.h"
@@ -90,6 +92,24 @@ TEST(CornerWeights, StayFiniteOnDegenerateTriangles) {
     const auto corner = cornerWeights(p, t, weighting);
     EXPECT_TRUE(corner.allFinite()) << toString(weighting);
     EXPECT_LE(corner.cwiseAbs().maxCoeff(), 0.5 * kMaxCotangent);
+  }
+}
+
+TEST(CornerWeights, KeepTheLaplacianOfFlatAndNeedleTrianglesPositiveSemidefinite) {
+  // One triangle each: flat (zero area, a 180° corner), nearly flat, and a needle, all past the cap.
+  for (const double height : {0.0, 1e-9, 1e-7}) {
+    for (const double apex : {0.5, 1e-3}) {  // Where along the base the third corner sits.
+      Positions p(3, 3);
+      p << 0, 0, 0, 1, 0, 0, apex, height, 0;
+      Triangles t(1, 3);
+      t << 0, 1, 2;
+      const auto corner = cornerWeights(p, t, Weighting::Cotangent);
+      ASSERT_TRUE(corner.allFinite());
+      EXPECT_LE(corner.cwiseAbs().maxCoeff(), 0.5 * kMaxCotangent * (1 + 1e-12));
+      const Eigen::MatrixXd L(laplacian(t, corner, 3));
+      const double lowest = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(L).eigenvalues().minCoeff();
+      EXPECT_GE(lowest, -1e-9 * L.cwiseAbs().maxCoeff()) << "height " << height << ", apex " << apex;
+    }
   }
 }
 

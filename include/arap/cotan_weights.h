@@ -11,11 +11,13 @@ namespace arap {
 /// #F by 3 corner weights: entry (f, k) weights the edge of triangle f opposite its corner k (the edge from corner
 /// k+1 to corner k+2). For Weighting::Cotangent it is ½ cot of the angle at corner k, so that summing over the one
 /// or two triangles of an edge gives w_ij = ½(cot α_ij + cot β_ij); Clamped clamps each entry at 0; Uniform gives
-/// each edge a total weight of 1. Degenerate triangles stay finite: |cot| is capped at kMaxCotangent, and a corner
-/// with a zero-length side gets 0. `positions` is #V by 3, `triangles` #F by 3.
+/// each edge a total weight of 1. Degenerate triangles stay finite and keep L positive semidefinite: a triangle
+/// whose |cot| would pass kMaxCotangent at some corner has its three cotangents scaled down together to that cap
+/// (a zero-area triangle included), and a triangle whose corners all coincide gets 0. `positions` is #V by 3,
+/// `triangles` #F by 3.
 Eigen::MatrixX3d cornerWeights(const Positions& positions, const Triangles& triangles, Weighting weighting);
 
-/// The cap on |cot| of one angle (an angle of about 1e-5 radians); dimensionless, so scaling a mesh changes nothing.
+/// The cap on |cot| of any corner (an angle of about 1e-5 radians); dimensionless, so scaling a mesh changes nothing.
 inline constexpr double kMaxCotangent = 1e5;
 
 /// The #V by #V symmetric Laplacian of `corner` weights (#F by 3, as cornerWeights gives them): L_ij = −w_ij for

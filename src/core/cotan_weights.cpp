@@ -9,14 +9,23 @@
 namespace arap {
 namespace {
 
-// ½ cot of the angle between sides a and b, computed as ½ a·b / |a×b| with the cap that keeps needles finite.
-double halfCotangent(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const double scale = a.norm() * b.norm();
-  if (!(scale > 0)) return 0.0;
-  const double cosine = a.dot(b);
-  const double sine = a.cross(b).norm();
-  const double cot = sine > std::abs(cosine) / kMaxCotangent ? cosine / sine : std::copysign(kMaxCotangent, cosine);
-  return 0.5 * cot;
+// ½ cot of the three corners of triangle (p0, p1, p2). At corner k, with sides a and b, cot = a·b / |a×b|, and
+// |a×b| is twice the area at every corner, so the three share one denominator. When a corner's |cot| would pass
+// kMaxCotangent (a needle, or a flat triangle down to zero area), the three are scaled down together until it
+// does not: each triangle's cotangent stiffness matrix is positive semidefinite (cot α cot β + cot β cot γ +
+// cot γ cot α = 1 ≥ 0), and a common factor keeps it so, where capping each corner alone would make a flat
+// triangle's matrix, and with it the Laplacian, indefinite.
+Eigen::Vector3d halfCotangents(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2) {
+  const Eigen::Vector3d corners[3] = {p0, p1, p2};
+  Eigen::Vector3d dots;
+  for (int k = 0; k < 3; ++k) {
+    dots(k) = (corners[(k + 1) % 3] - corners[k]).dot(corners[(k + 2) % 3] - corners[k]);
+  }
+  const double twiceArea = (p1 - p0).cross(p2 - p0).norm();
+  const double largest = dots.cwiseAbs().maxCoeff();
+  if (!(largest > 0)) return Eigen::Vector3d::Zero();  // All three corners coincide.
+  const double denominator = std::max(twiceArea, largest / kMaxCotangent);
+  return 0.5 * dots / denominator;
 }
 
 std::uint64_t edgeKey(int a, int b) {
@@ -45,13 +54,11 @@ Eigen::MatrixX3d cornerWeights(const Positions& positions, const Triangles& tria
     return corner;
   }
   for (Eigen::Index f = 0; f < faceCount; ++f) {
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d p = positions.row(triangles(f, k)).transpose();
-      const Eigen::Vector3d a = positions.row(triangles(f, (k + 1) % 3)).transpose() - p;
-      const Eigen::Vector3d b = positions.row(triangles(f, (k + 2) % 3)).transpose() - p;
-      const double weight = halfCotangent(a, b);
-      corner(f, k) = weighting == Weighting::Clamped ? std::max(weight, 0.0) : weight;
-    }
+    Eigen::Vector3d half = halfCotangents(positions.row(triangles(f, 0)).transpose(),
+                                                positions.row(triangles(f, 1)).transpose(),
+                                                positions.row(triangles(f, 2)).transpose());
+    if (weighting == Weighting::Clamped) half = half.cwiseMax(0.0);
+    corner.row(f) = half.transpose();
   }
   return corner;
 }
