@@ -35,6 +35,9 @@ add_executable(arap_cli_tests
   cli_corpus_test.cpp
 )
 target_link_libraries(arap_cli_tests PRIVATE arap_core GTest::gtest_main nlohmann_json::nlohmann_json)
+if(ARAP_BUILD_VIEWER)
+  target_compile_definitions(arap_cli_tests PRIVATE ARAP_WITH_VIEWER)  # `arap view` exists.
+endif()
 target_compile_definitions(arap_cli_tests PRIVATE
   ARAP_EXECUTABLE="$<TARGET_FILE:arap>"
   ARAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data"

@@ -151,6 +151,20 @@ TEST_F(ArapCli, RefusesToOverwriteTheInputUnlessForced) {
   EXPECT_NE(readText(path("bar.off")), original);
 }
 
+// The viewer refuses before it opens a window (so without a display too): saving would replace the input.
+TEST_F(ArapCli, TheViewerRefusesToSaveOverItsInputUnlessForced) {
+#ifndef ARAP_WITH_VIEWER
+  GTEST_SKIP() << "built without the viewer (-DARAP_BUILD_VIEWER=OFF).";
+#endif
+  fs::copy_file(kDemoBar, path("bar.off"));
+  const std::string original = readText(path("bar.off"));
+  const RunResult refused = run("view " + path("bar.off").string() + " -o " + path("./bar.off").string());
+  EXPECT_EQ(refused.exitCode, 2);
+  EXPECT_NE(refused.err.find("it is the input file"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("--force"), std::string::npos) << refused.err;
+  EXPECT_EQ(readText(path("bar.off")), original);
+}
+
 TEST_F(ArapCli, AnUnwritableOutputExitsWithTwo) {
   const RunResult result = run("deform --scene " + kDemoBarScene.string() + " -o " +
                                path("no/such/folder/out.off").string() + " -q");
