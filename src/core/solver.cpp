@@ -112,6 +112,7 @@ struct ArapSolver::Impl {
   Eigen::MatrixX3d rhsConstant;        // Lfc · eliminatedTargets (#free by 3).
 
   PointRows restRows;     // The rest positions, #V by 3.
+  PointRows restLaplacian;  // L · restRows: Σ_j w_ij (p_i − p_j) for each vertex i (recomputed with the weights).
   PointRows currentRows;  // The current positions during a solve, #V by 3.
 
   // Per-iteration work buffers, allocated once per factorization.
@@ -137,6 +138,7 @@ struct ArapSolver::Impl {
       }
       neighbours.offsets[static_cast<std::size_t>(i) + 1] = static_cast<int>(neighbours.items.size());
     }
+    restLaplacian = L * rest;
   }
 
   Eigen::Matrix3d spokesCovariance(int i, const PointRows& rest, const PointRows& current) const {
@@ -194,11 +196,12 @@ struct ArapSolver::Impl {
       Eigen::Vector3d b = Eigen::Vector3d::Zero();
       if (energy == Energy::Spokes) {
         // b_i = Σ_j ½ w_ij (R_i + R_j)(p_i − p_j)   (Sorkine & Alexa 2007, eq. 8)
+        //     = ½ R_i (L p)_i + Σ_j ½ w_ij R_j (p_i − p_j), with the rest Laplacian coordinates L p fixed.
         for (int k = neighbours.offsets[i]; k < neighbours.offsets[i + 1]; ++k) {
           const int j = neighbours.items[k];
-          b.noalias() += 0.5 * neighbourWeights[k] * (rotations[i] + rotations[j]) *
-                         (rest.row(i) - rest.row(j)).transpose();
+          b.noalias() += (0.5 * neighbourWeights[k]) * rotations[j] * (rest.row(i) - rest.row(j)).transpose();
         }
+        b.noalias() += rotations[i] * (0.5 * restLaplacian.row(i).transpose());
       } else {
         // Each edge ij of a triangle (i, j, m) is fitted by all three of its vertices' rotations:
         // b_i = Σ_f Σ_j (c^f_ij / 3)(R_i + R_j + R_m)(p_i − p_j).
