@@ -15,16 +15,12 @@ make_meshes=$(realpath "$2")
 work=$(realpath -m "$3")
 cells=${4:-48}
 seconds=${5:-12}
-rm -rf "$work"
-mkdir -p "$work"
-cd "$work"
-"$make_meshes" --bar "$cells" . >/dev/null
-ln -s "bar_$cells.off" bar.off  # first_view.py reads bar.off.
-
+meshes="$work.meshes"
+"$make_meshes" --bar "$cells" "$meshes" >/dev/null
+mesh="$meshes/bar_$cells.off"
 source "$root/tests/viewer/xvfb_session.sh"
-export PYTHONPATH="$root/tests/viewer"
 
-start_viewer bar.off --scene "bar_$cells.json" --stats -o shaped.off
+start_viewer bar.off --scene "$meshes/bar_$cells.json" --stats -o shaped.off
 focus_viewer
 wait_for "solver iterating" 1 120
 wait_idle
@@ -32,7 +28,7 @@ xdotool key ctrl+s
 wait_for "saved the deformed mesh" 1 60
 
 # Where the moved top is on screen: the front handle vertex nearest the handle's centre, in the first view.
-python3 - "bar_$cells.json" <<'EOF' >grip.txt
+python3 - "$meshes/bar_$cells.json" <<'EOF' >grip.txt
 import json, sys
 from first_view import *
 shaped, _ = read_off("shaped.off")
@@ -73,6 +69,8 @@ rates = [re.search(r"([\d.]+) iterations/s on the solver thread, ([\d.]+) frames
 rates = [tuple(float(g) for g in m.groups()) for m in rates if m][1:]  # The first second is partly before the drag.
 if len(rates) < 3:
     sys.exit("viewer_path.sh: only %d per-second figures while dragging; see %s" % (len(rates), "viewer.out"))
+if statistics.median(r[0] for r in rates) == 0:
+    sys.exit("viewer_path.sh: no iterations while dragging: the press missed the handle; see viewer.out")
 vertices = open("bar.off").read().split(None, 3)[1]
 print("Viewer path: bar:%s (%s vertices), its top handle dragged in circles for %s s under Xvfb; %s." %
       (cells, vertices, seconds, renderer))

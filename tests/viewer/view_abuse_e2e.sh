@@ -12,13 +12,9 @@ here=$(dirname "$(realpath "$0")")
 arap=$(realpath "$1")
 make_meshes=$(realpath "$2")
 work=$(realpath -m "$3")
-rm -rf "$work"
-mkdir -p "$work/out"
-cd "$work"
-ln -s "$here/../../data/bar.off" bar.off
-
+mesh=$(realpath "$here/../../data/bar.off")
 source "$here/xvfb_session.sh"
-export PYTHONPATH="$here"  # first_view.py
+mkdir out
 
 python3 - <<'EOF'
 from first_view import *

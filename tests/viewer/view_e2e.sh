@@ -10,14 +10,7 @@ here=$(dirname "$(realpath "$0")")
 arap=$(realpath "$1")
 work=$(realpath -m "$2")
 mesh=$(realpath "${3:-$here/../../data/bar.off}")
-rm -rf "$work"
-mkdir -p "$work"
-cd "$work"
-# The viewer saves its scene beside its input (<stem>_scene.json): a link in the work folder keeps data/ clean.
-ln -s "$mesh" bar.off
-
 source "$here/xvfb_session.sh"
-export PYTHONPATH="$here"  # first_view.py
 
 
 python3 - <<'EOF'
