@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <utility>
 #include <vector>
 
 #ifdef _OPENMP
@@ -45,6 +46,9 @@ struct SolveSchedule {
   std::vector<int> top;                            // Ascending.
   std::vector<int> topSlot;                        // Column → row of the top buffers, or −1 when not in the top.
   int topColumns = 0;
+  // Per thread: the runs of columns whose rows it permutes in and out, {first, count}: those of its own supernodes
+  // and a share of the top's, so that no thread waits on a serial permutation.
+  std::vector<std::vector<std::pair<int, int>>> threadColumns;
 };
 
 class CholmodBackend final : public LinearBackend {
@@ -85,20 +89,39 @@ class CholmodBackend final : public LinearBackend {
     }
     work_.resize(A.rows(), 3);
     schedule_ = makeSchedule();
+    // Stored once per factorization: the same quotient as computing 1 / L_jj in every solve.
+    inverseDiagonal_.resize(factor_->n);
+    for (int s = 0; s < static_cast<int>(factor_->nsuper); ++s) {
+      const Supernode node = supernode(s);
+      for (int c = 0; c < node.columns; ++c) {
+        inverseDiagonal_[node.first + c] = 1.0 / node.block[static_cast<std::ptrdiff_t>(c) * (node.rows + 1)];
+      }
+    }
     const auto threads = schedule_.threadSupernodes.size();
     below_.assign(threads, Eigen::MatrixX3d(static_cast<Eigen::Index>(factor_->maxesize), 3));
     topUpdates_.assign(threads, RowMajorX3(schedule_.topColumns, 3));
     return true;
   }
 
+  // One parallel region for the whole solve: each thread permutes in its columns, sweeps its subtrees down, one
+  // thread does the top down and up, then each sweeps its subtrees up and permutes its columns out.
   void solve(const Eigen::MatrixX3d& rhs, Eigen::MatrixX3d& x) override {
-    const int n = static_cast<int>(factor_->n);
-    const int* perm = static_cast<const int*>(factor_->Perm);
-    for (int k = 0; k < n; ++k) work_.row(k) = rhs.row(perm[k]);  // P A Pᵀ = L Lᵀ, (P b)_k = b_perm[k]
-    sweepDown();
-    sweepUp();
-    x.resize(n, 3);
-    for (int k = 0; k < n; ++k) x.row(perm[k]) = work_.row(k);
+    x.resize(static_cast<Eigen::Index>(factor_->n), 3);
+    const int threads = static_cast<int>(schedule_.threadSupernodes.size());
+#pragma omp parallel num_threads(threads) if (threads > 1)
+    {
+      int t = 0;
+#ifdef _OPENMP
+      t = omp_get_thread_num();
+#endif
+      permuteIn(rhs, t);
+      sweepDown(t);
+#pragma omp barrier
+#pragma omp single
+      sweepTop();
+      sweepUp(t);
+      permuteOut(x, t);
+    }
   }
 
  private:
@@ -192,7 +215,33 @@ class CholmodBackend final : public LinearBackend {
       const Supernode node = supernode(s);
       for (int c = 0; c < node.columns; ++c) schedule.topSlot[node.first + c] = schedule.topColumns++;
     }
+    schedule.threadColumns = columnRuns(schedule);
     return schedule;
+  }
+
+  // Each thread's columns as runs {first, count}: its supernodes', then its share of the top's.
+  std::vector<std::vector<std::pair<int, int>>> columnRuns(const SolveSchedule& schedule) const {
+    const auto threads = schedule.threadSupernodes.size();
+    std::vector<std::vector<std::pair<int, int>>> runs(threads);
+    const auto add = [&runs](std::size_t t, int first, int count) {
+      if (count <= 0) return;
+      auto& mine = runs[t];
+      if (!mine.empty() && mine.back().first + mine.back().second == first) {
+        mine.back().second += count;
+      } else {
+        mine.emplace_back(first, count);
+      }
+    };
+    for (std::size_t t = 0; t < threads; ++t) {
+      for (const int s : schedule.threadSupernodes[t]) add(t, supernode(s).first, supernode(s).columns);
+    }
+    std::vector<int> topColumns;
+    for (const int s : schedule.top) {
+      for (int c = supernode(s).first; c < supernode(s).first + supernode(s).columns; ++c) topColumns.push_back(c);
+    }
+    const std::size_t share = (topColumns.size() + threads - 1) / threads;
+    for (std::size_t k = 0; k < topColumns.size(); ++k) add(k / share, topColumns[k], 1);
+    return runs;
   }
 
   // L y = b for one supernode. Rows in the top go to `topUpdate` when given (a thread below the top), else to y.
@@ -210,7 +259,7 @@ class CholmodBackend final : public LinearBackend {
     for (int c = 0; c < node.columns; ++c) {
       const double* column = node.block + static_cast<std::ptrdiff_t>(c) * node.rows;
       double* yc = y + 3 * (node.first + c);
-      const double inverse = 1.0 / column[c];
+      const double inverse = inverseDiagonal_[node.first + c];
       const double y0 = yc[0] *= inverse;
       const double y1 = yc[1] *= inverse;
       const double y2 = yc[2] *= inverse;
@@ -267,50 +316,59 @@ class CholmodBackend final : public LinearBackend {
         y1 -= column[r] * yr[1];
         y2 -= column[r] * yr[2];
       }
-      const double inverse = 1.0 / column[c];
+      const double inverse = inverseDiagonal_[node.first + c];
       yc[0] = y0 * inverse;
       yc[1] = y1 * inverse;
       yc[2] = y2 * inverse;
     }
   }
 
-  void sweepDown() {
-    const int threads = static_cast<int>(schedule_.threadSupernodes.size());
-    const bool parallel = threads > 1;
-#pragma omp parallel for schedule(static, 1) num_threads(threads) if (parallel)
-    for (int t = 0; t < threads; ++t) {
-      topUpdates_[t].setZero();
-      for (const int s : schedule_.threadSupernodes[t]) down(s, below_[t], parallel ? &topUpdates_[t] : nullptr);
+  // P A Pᵀ = L Lᵀ, so (P b)_k = b_perm[k] and x_perm[k] = (Pᵀ-solved)_k, over thread t's columns.
+  void permuteIn(const Eigen::MatrixX3d& rhs, int t) {
+    const int* perm = static_cast<const int*>(factor_->Perm);
+    for (const auto& [first, count] : schedule_.threadColumns[t]) {
+      for (int k = first; k < first + count; ++k) work_.row(k) = rhs.row(perm[k]);
     }
-    if (parallel) {
-      double* y = work_.data();
-      for (const int s : schedule_.top) {
-        const Supernode node = supernode(s);
-        for (int c = 0; c < node.columns; ++c) {
-          const int slot = schedule_.topSlot[node.first + c];
-          for (int t = 0; t < threads; ++t) {
-            for (int k = 0; k < 3; ++k) y[3 * (node.first + c) + k] += topUpdates_[t](slot, k);
-          }
+  }
+  void permuteOut(Eigen::MatrixX3d& x, int t) const {
+    const int* perm = static_cast<const int*>(factor_->Perm);
+    for (const auto& [first, count] : schedule_.threadColumns[t]) {
+      for (int k = first; k < first + count; ++k) x.row(perm[k]) = work_.row(k);
+    }
+  }
+
+  void sweepDown(int t) {
+    const bool parallel = schedule_.threadSupernodes.size() > 1;
+    topUpdates_[t].setZero();
+    for (const int s : schedule_.threadSupernodes[t]) down(s, below_[t], parallel ? &topUpdates_[t] : nullptr);
+  }
+
+  // The top alone, once every thread's subtrees are swept down: their updates are added, then both sweeps.
+  void sweepTop() {
+    double* y = work_.data();
+    for (const int s : schedule_.top) {
+      const Supernode node = supernode(s);
+      for (int c = 0; c < node.columns; ++c) {
+        const int slot = schedule_.topSlot[node.first + c];
+        for (const RowMajorX3& update : topUpdates_) {
+          for (int k = 0; k < 3; ++k) y[3 * (node.first + c) + k] += update(slot, k);
         }
       }
     }
     for (const int s : schedule_.top) down(s, below_[0], nullptr);
+    for (auto s = schedule_.top.rbegin(); s != schedule_.top.rend(); ++s) up(*s, below_[0]);
   }
 
-  void sweepUp() {
-    for (auto s = schedule_.top.rbegin(); s != schedule_.top.rend(); ++s) up(*s, below_[0]);
-    const int threads = static_cast<int>(schedule_.threadSupernodes.size());
-#pragma omp parallel for schedule(static, 1) num_threads(threads) if (threads > 1)
-    for (int t = 0; t < threads; ++t) {
-      const auto& mine = schedule_.threadSupernodes[t];
-      for (auto s = mine.rbegin(); s != mine.rend(); ++s) up(*s, below_[t]);
-    }
+  void sweepUp(int t) {
+    const auto& mine = schedule_.threadSupernodes[t];
+    for (auto s = mine.rbegin(); s != mine.rend(); ++s) up(*s, below_[t]);
   }
 
   cholmod_common common_{};
   cholmod_factor* factor_ = nullptr;
   SolveSchedule schedule_;
   RowMajorX3 work_;                         // The permuted right-hand side, then the solution, n by 3.
+  std::vector<double> inverseDiagonal_;     // 1 / L_jj, n.
   std::vector<Eigen::MatrixX3d> below_;     // Per thread: one supernode's rows below its diagonal block, by 3.
   std::vector<RowMajorX3> topUpdates_;      // Per thread: its subtrees' updates of the top rows, by 3.
 };
