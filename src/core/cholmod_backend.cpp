@@ -1,8 +1,10 @@
 // CHOLMOD's supernodal LLᵀ (its own choice of AMD or METIS ordering), whose dense supernodes let an optimized BLAS
 // factor several times faster than a simplicial method. The solve is ours: CHOLMOD hands three right-hand sides to
-// BLAS routines made for many, and a sparse substitution pays an index per nonzero. Here each supernode's dense
-// block (nr rows by nc columns, column-major; its first nc rows are its own columns) is swept once with the three
-// coordinates of a row kept together, and rows outside the supernode are gathered or scattered once each.
+// BLAS routines made for many, and a sparse substitution pays an index per nonzero. Here each supernode (nr rows by
+// nc columns; its first nc rows are its own columns) is swept once: its rows are gathered into three contiguous
+// columns, every column of L is one vectorized axpy (down) or dot product (up) over all the rows below its diagonal,
+// and rows outside the supernode are scattered once each. The factor is repacked after factorization so that these
+// columns are contiguous and hold nothing the sweeps do not read (see packFactor).
 //
 // Both sweeps run on several threads: disjoint subtrees of the supernodal elimination tree are independent, so each
 // thread takes a set of subtrees of about equal work, and the supernodes above them (the "top") are done alone.
@@ -26,6 +28,8 @@ namespace arap {
 namespace {
 
 using RowMajorX3 = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+using Vector = Eigen::Map<Eigen::VectorXd>;
+using ConstVector = Eigen::Map<const Eigen::VectorXd>;
 
 // Below this many unknowns one thread does the whole solve: splitting costs more than it saves.
 constexpr int kParallelSolveThreshold = 20000;
@@ -34,10 +38,33 @@ constexpr double kBalanceSlack = 0.05;
 // Splitting stops after this many supernodes have moved to the top, whatever the balance.
 constexpr std::size_t kMaxTopSupernodes = 64;
 
+// How far ahead of the column being swept the factor is prefetched, in values. The sweeps stream the factor
+// (≈90 MB at 200K vertices) in runs of a column's length, about 50 values, which the hardware prefetcher alone
+// does not keep up with; 256 (2 KB) measured best of 256, 512, 1024 and 2048 on the 200K bar.
+constexpr std::ptrdiff_t kPrefetchAhead = 256;
+
+// Asks for the cache lines `ahead` values past each of the `count` values from `begin` (before them if negative).
+void prefetch(const double* begin, int count, std::ptrdiff_t ahead) {
+#if defined(__GNUC__)
+  for (int k = 0; k < count; k += 8) __builtin_prefetch(begin + k + ahead);
+#endif
+}
+
 struct Supernode {
   int first, columns, rows;  // First column, nc, nr.
   const int* rowIndex;       // nr row indices; the first nc are first .. first + nc − 1.
-  const double* block;       // nr by nc, column-major.
+  const double* trapezoid;   // The lower trapezoid by columns: column c holds rows c .. nr − 1, nr − c values.
+
+  // Where column c starts in `trapezoid`.
+  std::ptrdiff_t columnOffset(int c) const {
+    return static_cast<std::ptrdiff_t>(c) * rows - static_cast<std::ptrdiff_t>(c) * (c - 1) / 2;
+  }
+};
+
+// Three columns of one supernode's rows, each contiguous, so that the inner loops vectorize (the solution itself is
+// kept n by 3 row-major, so that a gathered or scattered row is one cache line).
+struct Columns3 {
+  double* c[3];
 };
 
 // Which supernodes each thread sweeps, and which are left to one thread at the top of the tree.
@@ -83,22 +110,25 @@ class CholmodBackend final : public LinearBackend {
     view.packed = 1;
     factor_ = cholmod_analyze(&view, &common_);
     if (!factor_ || common_.status != CHOLMOD_OK) return false;
-    if (!cholmod_factorize(&view, factor_, &common_) || common_.status != CHOLMOD_OK ||
-        factor_->minor != factor_->n || !factor_->is_super) {
+    if (!cholmod_factorize(&view, factor_, &common_) || common_.status != CHOLMOD_OK || factor_->minor != factor_->n ||
+        !factor_->is_super) {
       return false;  // Not positive definite (CHOLMOD_NOT_POSDEF), or out of memory.
     }
     work_.resize(A.rows(), 3);
+    packFactor();
     schedule_ = makeSchedule();
     // Stored once per factorization: the same quotient as computing 1 / L_jj in every solve.
     inverseDiagonal_.resize(factor_->n);
+    int maxRows = 0;
     for (int s = 0; s < static_cast<int>(factor_->nsuper); ++s) {
       const Supernode node = supernode(s);
       for (int c = 0; c < node.columns; ++c) {
-        inverseDiagonal_[node.first + c] = 1.0 / node.block[static_cast<std::ptrdiff_t>(c) * (node.rows + 1)];
+        inverseDiagonal_[node.first + c] = 1.0 / node.trapezoid[node.columnOffset(c)];
       }
+      maxRows = std::max(maxRows, node.rows);
     }
     const auto threads = schedule_.threadSupernodes.size();
-    below_.assign(threads, Eigen::MatrixX3d(static_cast<Eigen::Index>(factor_->maxesize), 3));
+    workspace_.assign(threads, Eigen::MatrixX3d(maxRows, 3));
     topUpdates_.assign(threads, RowMajorX3(schedule_.topColumns, 3));
     return true;
   }
@@ -125,12 +155,37 @@ class CholmodBackend final : public LinearBackend {
   }
 
  private:
+  // Supernode s of the packed factor.
   Supernode supernode(int s) const {
     const int* super = static_cast<const int*>(factor_->super);
     const int* pi = static_cast<const int*>(factor_->pi);
-    const int* px = static_cast<const int*>(factor_->px);
     return {super[s], super[s + 1] - super[s], pi[s + 1] - pi[s], static_cast<const int*>(factor_->s) + pi[s],
-            static_cast<const double*>(factor_->x) + px[s]};
+            static_cast<const double*>(factor_->x) + packedOffset_[s]};
+  }
+
+  // Rewrites CHOLMOD's supernodes (nr by nc, column-major, the upper triangle of the diagonal block stored but never
+  // read: about a sixth of the factor on a 3-D bar) in place, in the same order, to the trapezoids of Supernode, so
+  // that the sweeps stream only what they use and each column is one contiguous run. A supernode never moves to a
+  // later offset, and is read through a copy of itself. factor_ is ours alone from then on: CHOLMOD may free it but
+  // can no longer solve with it.
+  void packFactor() {
+    const int count = static_cast<int>(factor_->nsuper);
+    const int* super = static_cast<const int*>(factor_->super);
+    const int* pi = static_cast<const int*>(factor_->pi);
+    const int* px = static_cast<const int*>(factor_->px);
+    double* x = static_cast<double*>(factor_->x);
+    packedOffset_.assign(static_cast<std::size_t>(count), 0);
+    std::vector<double> block;
+    double* to = x;
+    for (int s = 0; s < count; ++s) {
+      const int columns = super[s + 1] - super[s];
+      const int rows = pi[s + 1] - pi[s];
+      block.assign(x + px[s], x + px[s] + static_cast<std::ptrdiff_t>(rows) * columns);
+      packedOffset_[s] = to - x;
+      for (int c = 0; c < columns; ++c) {
+        to = std::copy_n(block.data() + static_cast<std::ptrdiff_t>(c) * (rows + 1), rows - c, to);
+      }
+    }
   }
 
   // Splits the supernodal elimination tree into one set of subtrees per thread plus the top.
@@ -245,81 +300,61 @@ class CholmodBackend final : public LinearBackend {
   }
 
   // L y = b for one supernode. Rows in the top go to `topUpdate` when given (a thread below the top), else to y.
-  void down(int s, Eigen::MatrixX3d& below, RowMajorX3* topUpdate) {
-    double* y = work_.data();
+  void down(int s, Eigen::MatrixX3d& workspace, RowMajorX3* topUpdate) {
     const Supernode node = supernode(s);
-    const int extra = node.rows - node.columns;
-    // The rows below the diagonal block accumulate in three separate columns so that the inner loops vectorize.
-    double* t0 = below.col(0).data();
-    double* t1 = below.col(1).data();
-    double* t2 = below.col(2).data();
-    std::fill(t0, t0 + extra, 0.0);
-    std::fill(t1, t1 + extra, 0.0);
-    std::fill(t2, t2 + extra, 0.0);
+    const Columns3 w = load(node, workspace);
+    for (int r = node.columns; r < node.rows; ++r) w.c[0][r] = w.c[1][r] = w.c[2][r] = 0.0;
     for (int c = 0; c < node.columns; ++c) {
-      const double* column = node.block + static_cast<std::ptrdiff_t>(c) * node.rows;
-      double* yc = y + 3 * (node.first + c);
-      const double inverse = inverseDiagonal_[node.first + c];
-      const double y0 = yc[0] *= inverse;
-      const double y1 = yc[1] *= inverse;
-      const double y2 = yc[2] *= inverse;
-      for (int r = c + 1; r < node.columns; ++r) {
-        double* yr = y + 3 * (node.first + r);
-        yr[0] -= column[r] * y0;
-        yr[1] -= column[r] * y1;
-        yr[2] -= column[r] * y2;
-      }
-      const double* l = column + node.columns;
-      for (int r = 0; r < extra; ++r) {
-        t0[r] += l[r] * y0;
-        t1[r] += l[r] * y1;
-        t2[r] += l[r] * y2;
+      const int below = node.rows - c - 1;
+      const ConstVector l(node.trapezoid + node.columnOffset(c) + 1, below);
+      prefetch(l.data(), below, kPrefetchAhead);
+      for (double* wk : w.c) {
+        const double yc = wk[c] *= inverseDiagonal_[node.first + c];
+        Vector(wk + c + 1, below) -= l * yc;
       }
     }
-    for (int r = 0; r < extra; ++r) {
-      const int row = node.rowIndex[node.columns + r];
+    store(node, w);
+    double* y = work_.data();
+    for (int r = node.columns; r < node.rows; ++r) {  // Here w holds minus the updates of rows outside.
+      const int row = node.rowIndex[r];
       const int slot = topUpdate ? schedule_.topSlot[row] : -1;
       double* target = slot >= 0 ? topUpdate->data() + 3 * slot : y + 3 * row;
-      target[0] -= t0[r];
-      target[1] -= t1[r];
-      target[2] -= t2[r];
+      for (int k = 0; k < 3; ++k) target[k] += w.c[k][r];
     }
   }
 
   // Lᵀ x = y for one supernode; every row it reads is already final.
-  void up(int s, Eigen::MatrixX3d& below) {
-    using ConstVector = Eigen::Map<const Eigen::VectorXd>;
-    double* y = work_.data();
+  void up(int s, Eigen::MatrixX3d& workspace) {
     const Supernode node = supernode(s);
-    const int extra = node.rows - node.columns;
-    double* t0 = below.col(0).data();
-    double* t1 = below.col(1).data();
-    double* t2 = below.col(2).data();
-    for (int r = 0; r < extra; ++r) {
-      const double* yr = y + 3 * node.rowIndex[node.columns + r];
-      t0[r] = yr[0];
-      t1[r] = yr[1];
-      t2[r] = yr[2];
+    const Columns3 w = load(node, workspace);
+    const double* y = work_.data();
+    for (int r = node.columns; r < node.rows; ++r) {
+      const double* yr = y + 3 * node.rowIndex[r];
+      for (int k = 0; k < 3; ++k) w.c[k][r] = yr[k];
     }
-    const ConstVector b0(t0, extra), b1(t1, extra), b2(t2, extra);
     for (int c = node.columns - 1; c >= 0; --c) {
-      const double* column = node.block + static_cast<std::ptrdiff_t>(c) * node.rows;
-      const ConstVector l(column + node.columns, extra);
-      double* yc = y + 3 * (node.first + c);
+      const int below = node.rows - c - 1;
+      const ConstVector l(node.trapezoid + node.columnOffset(c) + 1, below);
+      prefetch(l.data(), below, -kPrefetchAhead);  // Up runs through the factor backwards.
       // Eigen's dot products are vectorized (the compiler may not reorder a plain loop's sum).
-      double y0 = yc[0] - l.dot(b0);
-      double y1 = yc[1] - l.dot(b1);
-      double y2 = yc[2] - l.dot(b2);
-      for (int r = c + 1; r < node.columns; ++r) {
-        const double* yr = y + 3 * (node.first + r);
-        y0 -= column[r] * yr[0];
-        y1 -= column[r] * yr[1];
-        y2 -= column[r] * yr[2];
-      }
-      const double inverse = inverseDiagonal_[node.first + c];
-      yc[0] = y0 * inverse;
-      yc[1] = y1 * inverse;
-      yc[2] = y2 * inverse;
+      for (double* wk : w.c) wk[c] = (wk[c] - l.dot(ConstVector(wk + c + 1, below))) * inverseDiagonal_[node.first + c];
+    }
+    store(node, w);
+  }
+
+  // The supernode's own rows of y, de-interleaved into the first nc rows of `workspace`; and back.
+  Columns3 load(const Supernode& node, Eigen::MatrixX3d& workspace) const {
+    const Columns3 w{{workspace.col(0).data(), workspace.col(1).data(), workspace.col(2).data()}};
+    const double* y = work_.data() + 3 * static_cast<std::ptrdiff_t>(node.first);
+    for (int r = 0; r < node.columns; ++r) {
+      for (int k = 0; k < 3; ++k) w.c[k][r] = y[3 * r + k];
+    }
+    return w;
+  }
+  void store(const Supernode& node, const Columns3& w) {
+    double* y = work_.data() + 3 * static_cast<std::ptrdiff_t>(node.first);
+    for (int r = 0; r < node.columns; ++r) {
+      for (int k = 0; k < 3; ++k) y[3 * r + k] = w.c[k][r];
     }
   }
 
@@ -340,7 +375,7 @@ class CholmodBackend final : public LinearBackend {
   void sweepDown(int t) {
     const bool parallel = schedule_.threadSupernodes.size() > 1;
     topUpdates_[t].setZero();
-    for (const int s : schedule_.threadSupernodes[t]) down(s, below_[t], parallel ? &topUpdates_[t] : nullptr);
+    for (const int s : schedule_.threadSupernodes[t]) down(s, workspace_[t], parallel ? &topUpdates_[t] : nullptr);
   }
 
   // The top alone, once every thread's subtrees are swept down: their updates are added, then both sweeps.
@@ -355,22 +390,23 @@ class CholmodBackend final : public LinearBackend {
         }
       }
     }
-    for (const int s : schedule_.top) down(s, below_[0], nullptr);
-    for (auto s = schedule_.top.rbegin(); s != schedule_.top.rend(); ++s) up(*s, below_[0]);
+    for (const int s : schedule_.top) down(s, workspace_[0], nullptr);
+    for (auto s = schedule_.top.rbegin(); s != schedule_.top.rend(); ++s) up(*s, workspace_[0]);
   }
 
   void sweepUp(int t) {
     const auto& mine = schedule_.threadSupernodes[t];
-    for (auto s = mine.rbegin(); s != mine.rend(); ++s) up(*s, below_[t]);
+    for (auto s = mine.rbegin(); s != mine.rend(); ++s) up(*s, workspace_[t]);
   }
 
   cholmod_common common_{};
   cholmod_factor* factor_ = nullptr;
   SolveSchedule schedule_;
-  RowMajorX3 work_;                         // The permuted right-hand side, then the solution, n by 3.
-  std::vector<double> inverseDiagonal_;     // 1 / L_jj, n.
-  std::vector<Eigen::MatrixX3d> below_;     // Per thread: one supernode's rows below its diagonal block, by 3.
-  std::vector<RowMajorX3> topUpdates_;      // Per thread: its subtrees' updates of the top rows, by 3.
+  RowMajorX3 work_;                           // The permuted right-hand side, then the solution, n by 3.
+  std::vector<double> inverseDiagonal_;       // 1 / L_jj, n.
+  std::vector<std::ptrdiff_t> packedOffset_;  // Where each supernode's trapezoid starts in factor_->x, nsuper.
+  std::vector<Eigen::MatrixX3d> workspace_;   // Per thread: one supernode's rows (nr by 3), see Columns3.
+  std::vector<RowMajorX3> topUpdates_;        // Per thread: its subtrees' updates of the top rows, by 3.
 };
 
 }  // namespace
