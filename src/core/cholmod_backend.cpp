@@ -28,7 +28,6 @@ namespace arap {
 namespace {
 
 using RowMajorX3 = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
-using Vector = Eigen::Map<Eigen::VectorXd>;
 using ConstVector = Eigen::Map<const Eigen::VectorXd>;
 
 // Below this many unknowns one thread does the whole solve: splitting costs more than it saves.
@@ -306,11 +305,19 @@ class CholmodBackend final : public LinearBackend {
     for (int r = node.columns; r < node.rows; ++r) w.c[0][r] = w.c[1][r] = w.c[2][r] = 0.0;
     for (int c = 0; c < node.columns; ++c) {
       const int below = node.rows - c - 1;
-      const ConstVector l(node.trapezoid + node.columnOffset(c) + 1, below);
-      prefetch(l.data(), below, kPrefetchAhead);
-      for (double* wk : w.c) {
-        const double yc = wk[c] *= inverseDiagonal_[node.first + c];
-        Vector(wk + c + 1, below) -= l * yc;
+      const double* l = node.trapezoid + node.columnOffset(c) + 1;
+      prefetch(l, below, kPrefetchAhead);
+      const double inverse = inverseDiagonal_[node.first + c];
+      const double y0 = w.c[0][c] *= inverse, y1 = w.c[1][c] *= inverse, y2 = w.c[2][c] *= inverse;
+      // One (vectorized) pass over the column for the three coordinates: each value of L is loaded once, and the
+      // loop overhead, large against columns of ~50 values, is paid once instead of for each of three expressions.
+      double* w0 = w.c[0] + c + 1;
+      double* w1 = w.c[1] + c + 1;
+      double* w2 = w.c[2] + c + 1;
+      for (int r = 0; r < below; ++r) {
+        w0[r] -= l[r] * y0;
+        w1[r] -= l[r] * y1;
+        w2[r] -= l[r] * y2;
       }
     }
     store(node, w);
