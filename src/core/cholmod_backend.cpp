@@ -365,7 +365,8 @@ class CholmodBackend final : public LinearBackend {
     }
   }
 
-  // P A Pᵀ = L Lᵀ, so (P b)_k = b_perm[k] and x_perm[k] = (Pᵀ-solved)_k, over thread t's columns.
+  // P A Pᵀ = L Lᵀ: the permuted system's right-hand side is (P b)_k = b_perm[k], and its solution z gives
+  // x_perm[k] = z_k. Each over thread t's columns only.
   void permuteIn(const Eigen::MatrixX3d& rhs, int t) {
     const int* perm = static_cast<const int*>(factor_->Perm);
     for (const auto& [first, count] : schedule_.threadColumns[t]) {
