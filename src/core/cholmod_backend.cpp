@@ -1,8 +1,10 @@
 // CHOLMOD's supernodal LLᵀ (its own choice of AMD or METIS ordering), whose dense supernodes let an optimized BLAS
 // factor several times faster than a simplicial method. The solve is ours: CHOLMOD hands three right-hand sides to
-// BLAS routines made for many, and a sparse substitution pays an index per nonzero. Here each supernode's dense
-// block (nr rows by nc columns, column-major; its first nc rows are its own columns) is swept once with the three
-// coordinates of a row kept together, and rows outside the supernode are gathered or scattered once each.
+// BLAS routines made for many, and a sparse substitution pays an index per nonzero. Here each supernode (nr rows by
+// nc columns; its first nc rows are its own columns) is swept once: its rows are gathered into three contiguous
+// columns, every column of L is one vectorized axpy (down) or dot product (up) over all the rows below its diagonal,
+// and rows outside the supernode are scattered once each. The factor is repacked after factorization so that these
+// columns are contiguous and hold nothing the sweeps do not read (see packFactor).
 //
 // Both sweeps run on several threads: disjoint subtrees of the supernodal elimination tree are independent, so each
 // thread takes a set of subtrees of about equal work, and the supernodes above them (the "top") are done alone.
@@ -13,6 +15,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <utility>
 #include <vector>
 
 #ifdef _OPENMP
@@ -25,6 +28,7 @@ namespace arap {
 namespace {
 
 using RowMajorX3 = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+using ConstVector = Eigen::Map<const Eigen::VectorXd>;
 
 // Below this many unknowns one thread does the whole solve: splitting costs more than it saves.
 constexpr int kParallelSolveThreshold = 20000;
@@ -33,10 +37,33 @@ constexpr double kBalanceSlack = 0.05;
 // Splitting stops after this many supernodes have moved to the top, whatever the balance.
 constexpr std::size_t kMaxTopSupernodes = 64;
 
+// How far ahead of the column being swept the factor is prefetched, in values. The sweeps stream the factor
+// (≈90 MB at 200K vertices) in runs of a column's length, about 50 values, which the hardware prefetcher alone
+// does not keep up with; 256 (2 KB) measured best of 256, 512, 1024 and 2048 on the 200K bar.
+constexpr std::ptrdiff_t kPrefetchAhead = 256;
+
+// Asks for the cache lines `ahead` values past each of the `count` values from `begin` (before them if negative).
+void prefetch(const double* begin, int count, std::ptrdiff_t ahead) {
+#if defined(__GNUC__)
+  for (int k = 0; k < count; k += 8) __builtin_prefetch(begin + k + ahead);
+#endif
+}
+
 struct Supernode {
   int first, columns, rows;  // First column, nc, nr.
   const int* rowIndex;       // nr row indices; the first nc are first .. first + nc − 1.
-  const double* block;       // nr by nc, column-major.
+  const double* trapezoid;   // The lower trapezoid by columns: column c holds rows c .. nr − 1, nr − c values.
+
+  // Where column c starts in `trapezoid`.
+  std::ptrdiff_t columnOffset(int c) const {
+    return static_cast<std::ptrdiff_t>(c) * rows - static_cast<std::ptrdiff_t>(c) * (c - 1) / 2;
+  }
+};
+
+// Three columns of one supernode's rows, each contiguous, so that the inner loops vectorize (the solution itself is
+// kept n by 3 row-major, so that a gathered or scattered row is one cache line).
+struct Columns3 {
+  double* c[3];
 };
 
 // Which supernodes each thread sweeps, and which are left to one thread at the top of the tree.
@@ -45,6 +72,9 @@ struct SolveSchedule {
   std::vector<int> top;                            // Ascending.
   std::vector<int> topSlot;                        // Column → row of the top buffers, or −1 when not in the top.
   int topColumns = 0;
+  // Per thread: the runs of columns whose rows it permutes in and out, {first, count}: those of its own supernodes
+  // and a share of the top's, so that no thread waits on a serial permutation.
+  std::vector<std::vector<std::pair<int, int>>> threadColumns;
 };
 
 class CholmodBackend final : public LinearBackend {
@@ -79,35 +109,82 @@ class CholmodBackend final : public LinearBackend {
     view.packed = 1;
     factor_ = cholmod_analyze(&view, &common_);
     if (!factor_ || common_.status != CHOLMOD_OK) return false;
-    if (!cholmod_factorize(&view, factor_, &common_) || common_.status != CHOLMOD_OK ||
-        factor_->minor != factor_->n || !factor_->is_super) {
+    if (!cholmod_factorize(&view, factor_, &common_) || common_.status != CHOLMOD_OK || factor_->minor != factor_->n ||
+        !factor_->is_super) {
       return false;  // Not positive definite (CHOLMOD_NOT_POSDEF), or out of memory.
     }
     work_.resize(A.rows(), 3);
+    packFactor();
     schedule_ = makeSchedule();
+    // Stored once per factorization: the same quotient as computing 1 / L_jj in every solve.
+    inverseDiagonal_.resize(factor_->n);
+    int maxRows = 0;
+    for (int s = 0; s < static_cast<int>(factor_->nsuper); ++s) {
+      const Supernode node = supernode(s);
+      for (int c = 0; c < node.columns; ++c) {
+        inverseDiagonal_[node.first + c] = 1.0 / node.trapezoid[node.columnOffset(c)];
+      }
+      maxRows = std::max(maxRows, node.rows);
+    }
     const auto threads = schedule_.threadSupernodes.size();
-    below_.assign(threads, Eigen::MatrixX3d(static_cast<Eigen::Index>(factor_->maxesize), 3));
+    workspace_.assign(threads, Eigen::MatrixX3d(maxRows, 3));
     topUpdates_.assign(threads, RowMajorX3(schedule_.topColumns, 3));
     return true;
   }
 
+  // One parallel region for the whole solve: each thread permutes in its columns, sweeps its subtrees down, one
+  // thread does the top down and up, then each sweeps its subtrees up and permutes its columns out.
   void solve(const Eigen::MatrixX3d& rhs, Eigen::MatrixX3d& x) override {
-    const int n = static_cast<int>(factor_->n);
-    const int* perm = static_cast<const int*>(factor_->Perm);
-    for (int k = 0; k < n; ++k) work_.row(k) = rhs.row(perm[k]);  // P A Pᵀ = L Lᵀ, (P b)_k = b_perm[k]
-    sweepDown();
-    sweepUp();
-    x.resize(n, 3);
-    for (int k = 0; k < n; ++k) x.row(perm[k]) = work_.row(k);
+    x.resize(static_cast<Eigen::Index>(factor_->n), 3);
+    const int threads = static_cast<int>(schedule_.threadSupernodes.size());
+#pragma omp parallel num_threads(threads) if (threads > 1)
+    {
+      int t = 0;
+#ifdef _OPENMP
+      t = omp_get_thread_num();
+#endif
+      permuteIn(rhs, t);
+      sweepDown(t);
+#pragma omp barrier
+#pragma omp single
+      sweepTop();
+      sweepUp(t);
+      permuteOut(x, t);
+    }
   }
 
  private:
+  // Supernode s of the packed factor.
   Supernode supernode(int s) const {
     const int* super = static_cast<const int*>(factor_->super);
     const int* pi = static_cast<const int*>(factor_->pi);
-    const int* px = static_cast<const int*>(factor_->px);
     return {super[s], super[s + 1] - super[s], pi[s + 1] - pi[s], static_cast<const int*>(factor_->s) + pi[s],
-            static_cast<const double*>(factor_->x) + px[s]};
+            static_cast<const double*>(factor_->x) + packedOffset_[s]};
+  }
+
+  // Rewrites CHOLMOD's supernodes (nr by nc, column-major, the upper triangle of the diagonal block stored but never
+  // read: about a sixth of the factor on a 3-D bar) in place, in the same order, to the trapezoids of Supernode, so
+  // that the sweeps stream only what they use and each column is one contiguous run. A supernode never moves to a
+  // later offset, and is read through a copy of itself. factor_ is ours alone from then on: CHOLMOD may free it but
+  // can no longer solve with it.
+  void packFactor() {
+    const int count = static_cast<int>(factor_->nsuper);
+    const int* super = static_cast<const int*>(factor_->super);
+    const int* pi = static_cast<const int*>(factor_->pi);
+    const int* px = static_cast<const int*>(factor_->px);
+    double* x = static_cast<double*>(factor_->x);
+    packedOffset_.assign(static_cast<std::size_t>(count), 0);
+    std::vector<double> block;
+    double* to = x;
+    for (int s = 0; s < count; ++s) {
+      const int columns = super[s + 1] - super[s];
+      const int rows = pi[s + 1] - pi[s];
+      block.assign(x + px[s], x + px[s] + static_cast<std::ptrdiff_t>(rows) * columns);
+      packedOffset_[s] = to - x;
+      for (int c = 0; c < columns; ++c) {
+        to = std::copy_n(block.data() + static_cast<std::ptrdiff_t>(c) * (rows + 1), rows - c, to);
+      }
+    }
   }
 
   // Splits the supernodal elimination tree into one set of subtrees per thread plus the top.
@@ -192,127 +269,152 @@ class CholmodBackend final : public LinearBackend {
       const Supernode node = supernode(s);
       for (int c = 0; c < node.columns; ++c) schedule.topSlot[node.first + c] = schedule.topColumns++;
     }
+    schedule.threadColumns = columnRuns(schedule);
     return schedule;
   }
 
-  // L y = b for one supernode. Rows in the top go to `topUpdate` when given (a thread below the top), else to y.
-  void down(int s, Eigen::MatrixX3d& below, RowMajorX3* topUpdate) {
-    double* y = work_.data();
-    const Supernode node = supernode(s);
-    const int extra = node.rows - node.columns;
-    // The rows below the diagonal block accumulate in three separate columns so that the inner loops vectorize.
-    double* t0 = below.col(0).data();
-    double* t1 = below.col(1).data();
-    double* t2 = below.col(2).data();
-    std::fill(t0, t0 + extra, 0.0);
-    std::fill(t1, t1 + extra, 0.0);
-    std::fill(t2, t2 + extra, 0.0);
-    for (int c = 0; c < node.columns; ++c) {
-      const double* column = node.block + static_cast<std::ptrdiff_t>(c) * node.rows;
-      double* yc = y + 3 * (node.first + c);
-      const double inverse = 1.0 / column[c];
-      const double y0 = yc[0] *= inverse;
-      const double y1 = yc[1] *= inverse;
-      const double y2 = yc[2] *= inverse;
-      for (int r = c + 1; r < node.columns; ++r) {
-        double* yr = y + 3 * (node.first + r);
-        yr[0] -= column[r] * y0;
-        yr[1] -= column[r] * y1;
-        yr[2] -= column[r] * y2;
+  // Each thread's columns as runs {first, count}: its supernodes', then its share of the top's.
+  std::vector<std::vector<std::pair<int, int>>> columnRuns(const SolveSchedule& schedule) const {
+    const auto threads = schedule.threadSupernodes.size();
+    std::vector<std::vector<std::pair<int, int>>> runs(threads);
+    const auto add = [&runs](std::size_t t, int first, int count) {
+      if (count <= 0) return;
+      auto& mine = runs[t];
+      if (!mine.empty() && mine.back().first + mine.back().second == first) {
+        mine.back().second += count;
+      } else {
+        mine.emplace_back(first, count);
       }
-      const double* l = column + node.columns;
-      for (int r = 0; r < extra; ++r) {
-        t0[r] += l[r] * y0;
-        t1[r] += l[r] * y1;
-        t2[r] += l[r] * y2;
+    };
+    for (std::size_t t = 0; t < threads; ++t) {
+      for (const int s : schedule.threadSupernodes[t]) add(t, supernode(s).first, supernode(s).columns);
+    }
+    std::vector<int> topColumns;
+    for (const int s : schedule.top) {
+      for (int c = supernode(s).first; c < supernode(s).first + supernode(s).columns; ++c) topColumns.push_back(c);
+    }
+    const std::size_t share = (topColumns.size() + threads - 1) / threads;
+    for (std::size_t k = 0; k < topColumns.size(); ++k) add(k / share, topColumns[k], 1);
+    return runs;
+  }
+
+  // L y = b for one supernode. Rows in the top go to `topUpdate` when given (a thread below the top), else to y.
+  void down(int s, Eigen::MatrixX3d& workspace, RowMajorX3* topUpdate) {
+    const Supernode node = supernode(s);
+    const Columns3 w = load(node, workspace);
+    for (int r = node.columns; r < node.rows; ++r) w.c[0][r] = w.c[1][r] = w.c[2][r] = 0.0;
+    for (int c = 0; c < node.columns; ++c) {
+      const int below = node.rows - c - 1;
+      const double* l = node.trapezoid + node.columnOffset(c) + 1;
+      prefetch(l, below, kPrefetchAhead);
+      const double inverse = inverseDiagonal_[node.first + c];
+      const double y0 = w.c[0][c] *= inverse, y1 = w.c[1][c] *= inverse, y2 = w.c[2][c] *= inverse;
+      // One (vectorized) pass over the column for the three coordinates: each value of L is loaded once, and the
+      // loop overhead, large against columns of ~50 values, is paid once instead of for each of three expressions.
+      double* w0 = w.c[0] + c + 1;
+      double* w1 = w.c[1] + c + 1;
+      double* w2 = w.c[2] + c + 1;
+      for (int r = 0; r < below; ++r) {
+        w0[r] -= l[r] * y0;
+        w1[r] -= l[r] * y1;
+        w2[r] -= l[r] * y2;
       }
     }
-    for (int r = 0; r < extra; ++r) {
-      const int row = node.rowIndex[node.columns + r];
+    store(node, w);
+    double* y = work_.data();
+    for (int r = node.columns; r < node.rows; ++r) {  // Here w holds minus the updates of rows outside.
+      const int row = node.rowIndex[r];
       const int slot = topUpdate ? schedule_.topSlot[row] : -1;
       double* target = slot >= 0 ? topUpdate->data() + 3 * slot : y + 3 * row;
-      target[0] -= t0[r];
-      target[1] -= t1[r];
-      target[2] -= t2[r];
+      for (int k = 0; k < 3; ++k) target[k] += w.c[k][r];
     }
   }
 
   // Lᵀ x = y for one supernode; every row it reads is already final.
-  void up(int s, Eigen::MatrixX3d& below) {
-    using ConstVector = Eigen::Map<const Eigen::VectorXd>;
-    double* y = work_.data();
+  void up(int s, Eigen::MatrixX3d& workspace) {
     const Supernode node = supernode(s);
-    const int extra = node.rows - node.columns;
-    double* t0 = below.col(0).data();
-    double* t1 = below.col(1).data();
-    double* t2 = below.col(2).data();
-    for (int r = 0; r < extra; ++r) {
-      const double* yr = y + 3 * node.rowIndex[node.columns + r];
-      t0[r] = yr[0];
-      t1[r] = yr[1];
-      t2[r] = yr[2];
+    const Columns3 w = load(node, workspace);
+    const double* y = work_.data();
+    for (int r = node.columns; r < node.rows; ++r) {
+      const double* yr = y + 3 * node.rowIndex[r];
+      for (int k = 0; k < 3; ++k) w.c[k][r] = yr[k];
     }
-    const ConstVector b0(t0, extra), b1(t1, extra), b2(t2, extra);
     for (int c = node.columns - 1; c >= 0; --c) {
-      const double* column = node.block + static_cast<std::ptrdiff_t>(c) * node.rows;
-      const ConstVector l(column + node.columns, extra);
-      double* yc = y + 3 * (node.first + c);
+      const int below = node.rows - c - 1;
+      const ConstVector l(node.trapezoid + node.columnOffset(c) + 1, below);
+      prefetch(l.data(), below, -kPrefetchAhead);  // Up runs through the factor backwards.
       // Eigen's dot products are vectorized (the compiler may not reorder a plain loop's sum).
-      double y0 = yc[0] - l.dot(b0);
-      double y1 = yc[1] - l.dot(b1);
-      double y2 = yc[2] - l.dot(b2);
-      for (int r = c + 1; r < node.columns; ++r) {
-        const double* yr = y + 3 * (node.first + r);
-        y0 -= column[r] * yr[0];
-        y1 -= column[r] * yr[1];
-        y2 -= column[r] * yr[2];
-      }
-      const double inverse = 1.0 / column[c];
-      yc[0] = y0 * inverse;
-      yc[1] = y1 * inverse;
-      yc[2] = y2 * inverse;
+      for (double* wk : w.c) wk[c] = (wk[c] - l.dot(ConstVector(wk + c + 1, below))) * inverseDiagonal_[node.first + c];
+    }
+    store(node, w);
+  }
+
+  // The supernode's own rows of y, de-interleaved into the first nc rows of `workspace`; and back.
+  Columns3 load(const Supernode& node, Eigen::MatrixX3d& workspace) const {
+    const Columns3 w{{workspace.col(0).data(), workspace.col(1).data(), workspace.col(2).data()}};
+    const double* y = work_.data() + 3 * static_cast<std::ptrdiff_t>(node.first);
+    for (int r = 0; r < node.columns; ++r) {
+      for (int k = 0; k < 3; ++k) w.c[k][r] = y[3 * r + k];
+    }
+    return w;
+  }
+  void store(const Supernode& node, const Columns3& w) {
+    double* y = work_.data() + 3 * static_cast<std::ptrdiff_t>(node.first);
+    for (int r = 0; r < node.columns; ++r) {
+      for (int k = 0; k < 3; ++k) y[3 * r + k] = w.c[k][r];
     }
   }
 
-  void sweepDown() {
-    const int threads = static_cast<int>(schedule_.threadSupernodes.size());
-    const bool parallel = threads > 1;
-#pragma omp parallel for schedule(static, 1) num_threads(threads) if (parallel)
-    for (int t = 0; t < threads; ++t) {
-      topUpdates_[t].setZero();
-      for (const int s : schedule_.threadSupernodes[t]) down(s, below_[t], parallel ? &topUpdates_[t] : nullptr);
+  // P A Pᵀ = L Lᵀ: the permuted system's right-hand side is (P b)_k = b_perm[k], and its solution z gives
+  // x_perm[k] = z_k. Each over thread t's columns only.
+  void permuteIn(const Eigen::MatrixX3d& rhs, int t) {
+    const int* perm = static_cast<const int*>(factor_->Perm);
+    for (const auto& [first, count] : schedule_.threadColumns[t]) {
+      for (int k = first; k < first + count; ++k) work_.row(k) = rhs.row(perm[k]);
     }
-    if (parallel) {
-      double* y = work_.data();
-      for (const int s : schedule_.top) {
-        const Supernode node = supernode(s);
-        for (int c = 0; c < node.columns; ++c) {
-          const int slot = schedule_.topSlot[node.first + c];
-          for (int t = 0; t < threads; ++t) {
-            for (int k = 0; k < 3; ++k) y[3 * (node.first + c) + k] += topUpdates_[t](slot, k);
-          }
+  }
+  void permuteOut(Eigen::MatrixX3d& x, int t) const {
+    const int* perm = static_cast<const int*>(factor_->Perm);
+    for (const auto& [first, count] : schedule_.threadColumns[t]) {
+      for (int k = first; k < first + count; ++k) x.row(perm[k]) = work_.row(k);
+    }
+  }
+
+  void sweepDown(int t) {
+    const bool parallel = schedule_.threadSupernodes.size() > 1;
+    topUpdates_[t].setZero();
+    for (const int s : schedule_.threadSupernodes[t]) down(s, workspace_[t], parallel ? &topUpdates_[t] : nullptr);
+  }
+
+  // The top alone, once every thread's subtrees are swept down: their updates are added, then both sweeps.
+  void sweepTop() {
+    double* y = work_.data();
+    for (const int s : schedule_.top) {
+      const Supernode node = supernode(s);
+      for (int c = 0; c < node.columns; ++c) {
+        const int slot = schedule_.topSlot[node.first + c];
+        for (const RowMajorX3& update : topUpdates_) {
+          for (int k = 0; k < 3; ++k) y[3 * (node.first + c) + k] += update(slot, k);
         }
       }
     }
-    for (const int s : schedule_.top) down(s, below_[0], nullptr);
+    for (const int s : schedule_.top) down(s, workspace_[0], nullptr);
+    for (auto s = schedule_.top.rbegin(); s != schedule_.top.rend(); ++s) up(*s, workspace_[0]);
   }
 
-  void sweepUp() {
-    for (auto s = schedule_.top.rbegin(); s != schedule_.top.rend(); ++s) up(*s, below_[0]);
-    const int threads = static_cast<int>(schedule_.threadSupernodes.size());
-#pragma omp parallel for schedule(static, 1) num_threads(threads) if (threads > 1)
-    for (int t = 0; t < threads; ++t) {
-      const auto& mine = schedule_.threadSupernodes[t];
-      for (auto s = mine.rbegin(); s != mine.rend(); ++s) up(*s, below_[t]);
-    }
+  void sweepUp(int t) {
+    const auto& mine = schedule_.threadSupernodes[t];
+    for (auto s = mine.rbegin(); s != mine.rend(); ++s) up(*s, workspace_[t]);
   }
 
   cholmod_common common_{};
   cholmod_factor* factor_ = nullptr;
   SolveSchedule schedule_;
-  RowMajorX3 work_;                         // The permuted right-hand side, then the solution, n by 3.
-  std::vector<Eigen::MatrixX3d> below_;     // Per thread: one supernode's rows below its diagonal block, by 3.
-  std::vector<RowMajorX3> topUpdates_;      // Per thread: its subtrees' updates of the top rows, by 3.
+  RowMajorX3 work_;                           // The permuted right-hand side, then the solution, n by 3.
+  std::vector<double> inverseDiagonal_;       // 1 / L_jj, n.
+  std::vector<std::ptrdiff_t> packedOffset_;  // Where each supernode's trapezoid starts in factor_->x, nsuper.
+  std::vector<Eigen::MatrixX3d> workspace_;   // Per thread: one supernode's rows (nr by 3), see Columns3.
+  std::vector<RowMajorX3> topUpdates_;        // Per thread: its subtrees' updates of the top rows, by 3.
 };
 
 }  // namespace
