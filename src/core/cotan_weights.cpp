@@ -64,8 +64,11 @@ Eigen::MatrixX3d cornerWeights(const Positions& positions, const Triangles& tria
 }
 
 Eigen::SparseMatrix<double> laplacian(const Triangles& triangles, const Eigen::MatrixX3d& corner, int vertexCount) {
+  // The diagonal is summed apart, one entry per referenced vertex: half the triplets to sort.
   std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(static_cast<std::size_t>(triangles.rows()) * 12);
+  entries.reserve(static_cast<std::size_t>(triangles.rows()) * 6 + static_cast<std::size_t>(vertexCount));
+  Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(vertexCount);
+  std::vector<bool> referenced(static_cast<std::size_t>(vertexCount), false);
   for (Eigen::Index f = 0; f < triangles.rows(); ++f) {
     for (int k = 0; k < 3; ++k) {
       const int i = triangles(f, (k + 1) % 3);
@@ -73,9 +76,13 @@ Eigen::SparseMatrix<double> laplacian(const Triangles& triangles, const Eigen::M
       const double w = corner(f, k);
       entries.emplace_back(i, j, -w);
       entries.emplace_back(j, i, -w);
-      entries.emplace_back(i, i, w);
-      entries.emplace_back(j, j, w);
+      diagonal(i) += w;
+      diagonal(j) += w;
+      referenced[i] = true;
     }
+  }
+  for (int v = 0; v < vertexCount; ++v) {
+    if (referenced[v]) entries.emplace_back(v, v, diagonal(v));
   }
   Eigen::SparseMatrix<double> L(vertexCount, vertexCount);
   L.setFromTriplets(entries.begin(), entries.end());

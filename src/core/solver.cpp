@@ -370,24 +370,24 @@ void ArapSolver::refactor() {
   const auto freeCount = static_cast<Eigen::Index>(impl.freeVertices.size());
   const auto eliminatedCount = static_cast<Eigen::Index>(impl.eliminated.size());
 
-  // Split L into the free block Lff and the coupling Lfc (L p' = b  ⇒  Lff p_f = b_f − Lfc p_c).
-  std::vector<Eigen::Triplet<double>> freeEntries, couplingEntries;
-  freeEntries.reserve(static_cast<std::size_t>(impl.L.nonZeros()));
+  // Split L into the free block Lff and the coupling Lfc (L p' = b  ⇒  Lff p_f = b_f − Lfc p_c). Free and eliminated
+  // indices both grow with the vertex index, so walking L's columns in order fills both in order, without sorting.
+  Eigen::SparseMatrix<double> Lff(freeCount, freeCount);
+  impl.Lfc.resize(freeCount, eliminatedCount);
+  Lff.reserve(impl.L.nonZeros());
+  impl.Lfc.reserve(impl.L.nonZeros() / std::max<Eigen::Index>(vertexCount, 1) * eliminatedCount);
   for (int column = 0; column < vertexCount; ++column) {
+    const bool free = impl.freeIndex[column] >= 0;
+    auto& block = free ? Lff : impl.Lfc;
+    const int target = free ? impl.freeIndex[column] : eliminatedIndex[column];
+    block.startVec(target);
     for (Eigen::SparseMatrix<double>::InnerIterator it(impl.L, column); it; ++it) {
       const int row = impl.freeIndex[it.row()];
-      if (row < 0) continue;
-      if (impl.freeIndex[column] >= 0) {
-        freeEntries.emplace_back(row, impl.freeIndex[column], it.value());
-      } else {
-        couplingEntries.emplace_back(row, eliminatedIndex[column], it.value());
-      }
+      if (row >= 0) block.insertBack(row, target) = it.value();
     }
   }
-  Eigen::SparseMatrix<double> Lff(freeCount, freeCount);
-  Lff.setFromTriplets(freeEntries.begin(), freeEntries.end());
-  impl.Lfc.resize(freeCount, eliminatedCount);
-  impl.Lfc.setFromTriplets(couplingEntries.begin(), couplingEntries.end());
+  Lff.finalize();
+  impl.Lfc.finalize();
 
   if (progress_) progress_("factoring " + std::to_string(freeCount) + " unknowns");
   const auto start = Clock::now();
