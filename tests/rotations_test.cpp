@@ -93,6 +93,27 @@ TEST(FitRotation, AgreesWithTheSvdSolutionFromWellToBadlyConditionedCovariances)
   }
 }
 
+TEST(FitRotation, AgreesWithTheSvdSolutionOnReflectingCovariances) {
+  // det S < 0, as negative cotangent weights give on real meshes: the rotation flips the smallest singular
+  // direction. From well separated singular values to a gap just above and just below where the SVD takes over.
+  std::mt19937 random(19);
+  for (const Eigen::Vector3d sigma : {Eigen::Vector3d(2.0, 1.0, 0.5), Eigen::Vector3d(1.0, 1.0, 1e-3),
+                                      Eigen::Vector3d(1.0, 0.3, 0.29), Eigen::Vector3d(1.0, 0.3, 0.2995),
+                                      Eigen::Vector3d(1.0, 0.3, 0.3)}) {
+    for (int trial = 0; trial < 50; ++trial) {
+      Eigen::Matrix3d mirror = Eigen::Matrix3d::Identity();
+      mirror(0, 0) = -1;
+      const Eigen::Matrix3d S = randomRotation(random) * sigma.asDiagonal() * mirror * randomRotation(random);
+      ASSERT_LT(S.determinant(), 0);
+      const Eigen::Matrix3d fitted = fitRotation(S);
+      expectRotation(fitted, "singular values " + std::to_string(sigma(2)));
+      if (sigma(1) - sigma(2) > 1e-6) {  // With σ2 = σ3 the rotation is not unique.
+        EXPECT_LT((fitted - svdRotation(S)).norm(), 1e-9) << "singular values " << sigma.transpose();
+      }
+    }
+  }
+}
+
 TEST(FitRotation, AgreesWithTheSvdSolutionOnFlatOneRingsDeformedOutOfTheirPlane) {
   std::mt19937 random(17);
   std::normal_distribution<double> normal;

@@ -1,5 +1,6 @@
 #include "arap/rotations.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <Eigen/SVD>
@@ -22,6 +23,9 @@ constexpr double kStopScaling = 1e-2;
 constexpr double kRankTwoDeterminant = 1e-13;
 // Below this σ1σ2 (of a unit-norm S) the one-ring is a line or a point, and the SVD decides.
 constexpr double kMinRankTwoArea = 1e-6;
+// A reflecting S (det < 0) needs the singular vector of its smallest singular value; closer than this (relative to
+// σ1) to the next one, that vector is ill-determined and the SVD decides. Above it, its error is below 1e-12.
+constexpr double kMinSingularGap = 1e-3;
 
 Eigen::Matrix3d rotationFromSvd(const Eigen::Matrix3d& covariance) {
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(covariance, Eigen::ComputeFullU | Eigen::ComputeFullV);
@@ -37,7 +41,7 @@ Eigen::Matrix3d rotationFromSvd(const Eigen::Matrix3d& covariance) {
 }
 
 // The orthogonal polar factor of X, by the determinant-scaled Newton iteration X ← ½(ζX + ζ⁻¹X⁻ᵀ) (Higham 1986), for
-// X with a clearly positive determinant; nullopt when it does not converge.
+// X with a determinant clearly away from 0 (the factor has its sign); nullopt when it does not converge.
 std::optional<Eigen::Matrix3d> polarFactor(Eigen::Matrix3d X) {
   bool scaled = true;
   for (int iteration = 0; iteration < kMaxNewtonIterations; ++iteration) {
@@ -47,7 +51,7 @@ std::optional<Eigen::Matrix3d> polarFactor(Eigen::Matrix3d X) {
     cofactor.col(2) = X.col(0).cross(X.col(1));
     const double determinant = X.col(0).dot(cofactor.col(0));
     // Scaling speeds up the first steps only; near convergence ζ → 1 and its cube root is wasted work.
-    const double zeta = scaled ? 1.0 / std::cbrt(determinant) : 1.0;
+    const double zeta = scaled ? 1.0 / std::cbrt(std::abs(determinant)) : 1.0;
     const Eigen::Matrix3d next = 0.5 * (zeta * X + cofactor / (zeta * determinant));
     const double change = (next - X).squaredNorm();
     X = next;
@@ -115,6 +119,23 @@ std::optional<Eigen::Matrix3d> rotationOfFlatCovariance(const Eigen::Matrix3d& S
   return Eigen::Matrix3d(B * Q.transpose() * A.transpose() + (det > 0 ? 1.0 : -1.0) * v3 * u3.transpose());
 }
 
+// A reflecting S = U·Σ·Vᵀ (det S < 0): Sᵀ = Q·H with Q = V·Uᵀ orthogonal of determinant −1 and H = U·Σ·Uᵀ, so the
+// rotation V·diag(1, 1, −1)·Uᵀ is Q·(I − 2·u3·u3ᵀ), u3 the eigenvector of H's smallest eigenvalue σ3. That vector is
+// the cross product of two rows of H − σ3·I, which has rank 2. nullopt when σ2 − σ3 is too small for it. `S` has
+// unit Frobenius norm.
+std::optional<Eigen::Matrix3d> rotationOfReflectingCovariance(const Eigen::Matrix3d& S) {
+  const std::optional<Eigen::Matrix3d> Q = polarFactor(S.transpose());
+  if (!Q) return std::nullopt;
+  Eigen::Matrix3d H = Q->transpose() * S.transpose();
+  H = 0.5 * (H + H.transpose()).eval();  // Symmetric up to round-off.
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+  eigen.computeDirect(H, Eigen::EigenvaluesOnly);
+  const Eigen::Vector3d sigma = eigen.eigenvalues();  // Ascending.
+  if (!(sigma(1) - sigma(0) > kMinSingularGap * sigma(2))) return std::nullopt;
+  const Eigen::Vector3d u3 = largestColumnCross(H - sigma(0) * Eigen::Matrix3d::Identity()).normalized();
+  return Eigen::Matrix3d(*Q - 2.0 * (*Q * u3) * u3.transpose());
+}
+
 }  // namespace
 
 Eigen::Matrix3d fitRotation(const Eigen::Matrix3d& covariance) {
@@ -126,7 +147,9 @@ Eigen::Matrix3d fitRotation(const Eigen::Matrix3d& covariance) {
   std::optional<Eigen::Matrix3d> rotation;
   if (determinant > kMinNormalizedDeterminant) {
     rotation = polarFactor(S.transpose());
-  } else if (std::abs(determinant) <= kMinNormalizedDeterminant) {
+  } else if (determinant < -kMinNormalizedDeterminant) {
+    rotation = rotationOfReflectingCovariance(S);
+  } else {
     rotation = rotationOfFlatCovariance(S);
   }
   return rotation ? *rotation : rotationFromSvd(covariance);
