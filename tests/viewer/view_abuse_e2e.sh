@@ -222,8 +222,15 @@ viewer_pid=""
 
 # 9. The 371K-vertex bar: keys and a click while it loads, then a close while the factorization runs. The window
 # goes at once and the process ends without waiting for the factorization.
+# With the LU backend the factorization of its 337K unknowns takes several seconds (CHOLMOD's under one), so the close
+# lands inside it even when the software renderer is slow to draw the first frame.
 "$make_meshes" --bar 130 big >/dev/null
-start_viewer big/bar_130.off --scene big/bar_130.json --stats
+python3 -c '
+import json, sys
+scene = json.load(open("big/bar_130.json"))
+scene["solver"] = {"backend": "lu"}
+json.dump(scene, open("big/bar_130_lu.json", "w"))'
+start_viewer big/bar_130.off --scene big/bar_130_lu.json --stats
 focus_viewer
 xdotool key w q 2
 click "${middle[0]}" "${middle[1]}"
