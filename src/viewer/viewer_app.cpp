@@ -166,13 +166,14 @@ class ViewerApp {
   }
 
  private:
-  // The window goes at once. The solver thread stops after its current iteration; inside a factorization, which
-  // cannot be interrupted, the process ends without waiting (every save has completed by now).
+  // The window goes at once. The solver thread stops after its current iteration; inside the weights or a
+  // factorization, which cannot be interrupted, the process ends without waiting (every save has completed by now).
   void close() {
     glfwHideWindow(window_);
     glfwPollEvents();
     if (worker_->stop(kClosePatience)) return;
-    report("closed during a factorization, which cannot be interrupted: exiting without waiting for it.");
+    report("closed while the solver was setting up (weights or factorization), which cannot be interrupted: "
+           "exiting without waiting for it.");
     std::cout.flush();
     std::cerr.flush();
     std::quick_exit(exitCode_);

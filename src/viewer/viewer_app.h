@@ -34,9 +34,10 @@ struct ViewerSession {
 };
 
 /// Opens the window and runs until it is closed. Returns the exit code (0, or 4 when the window opened but the
-/// shaders could not be built, after showing why). Throws ViewerError when no window can be opened. Closed during
-/// a factorization, which cannot be interrupted, it hides the window and ends the process at once with
-/// std::quick_exit (output flushed; nothing is unsaved then, since every save completes before the next event).
+/// shaders could not be built, after showing why). Throws ViewerError when no window can be opened. Closed while
+/// the solver computes weights or factors, which cannot be interrupted, it hides the window and ends the process
+/// at once with std::quick_exit (output flushed; nothing is unsaved then, since every save completes before the
+/// next event).
 int runViewer(const ViewerSession& session);
 
 }  // namespace arap::viewer

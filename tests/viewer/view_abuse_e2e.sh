@@ -248,7 +248,7 @@ cat viewer.out viewer.err
 echo "closed during the factorization: window hidden after $hidden_ms ms, process ended after $exit_ms ms"
 [[ $status -eq 0 ]] || { echo "FAIL: closed during the factorization, the viewer ended with status $status."; exit 1; }
 viewer_pid=""
-grep -q "closed during a factorization" viewer.out ||
+grep -q "closed while the solver was setting up" viewer.out ||
   { echo "FAIL: the factorization had ended before the close arrived; the test did not close during it."; exit 1; }
 (( hidden_ms < 3000 )) || { echo "FAIL: the window stayed on screen $hidden_ms ms after the close."; exit 1; }
 echo "PASS: the viewer survived early input, grabbing with nothing pinned, dragging with no handle, pinning every"\
