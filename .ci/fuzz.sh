@@ -12,7 +12,7 @@ seconds=${FUZZ_SECONDS:-60}
 build=${FUZZ_BUILD:-build-fuzz}
 mkdir -p "$build"
 build=$(cd "$build" && pwd)
-targets=(${FUZZ_TARGETS:-off_fuzzer obj_fuzzer scene_fuzzer survey_fuzzer dmat_fuzzer})
+targets=(${FUZZ_TARGETS:-off_fuzzer obj_fuzzer ply_fuzzer stl_fuzzer scene_fuzzer survey_fuzzer dmat_fuzzer})
 start=$(date +%s)
 
 # Debian 12's clang is 14; libFuzzer's runtime is in libclang-rt-14-dev. The readers need Eigen, OpenMesh and

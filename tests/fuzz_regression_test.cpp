@@ -30,4 +30,29 @@ TEST(ReadMeshObj, RefusesAFaceIndexOfInt64MinNamingTheFileAndLine) {
       << message;
 }
 
+TEST(ReadMeshPly, RefusesAHeaderWithoutEndHeaderInsteadOfHangingInOpenMesh) {
+  // ply_fuzzer: a header of junk lines with no end_header made OpenMesh 9.0 print "Unsupported keyword" for ever.
+  const std::string path = findingPath("ply_fuzzer", "header_without_end.ply");
+  const std::string message = inputErrorOf([&] { arap::readMesh(path); });
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("line 4: the header has 'prop', which is not a PLY header keyword"), std::string::npos)
+      << message;
+}
+
+TEST(ReadMeshPly, RefusesAHeaderWithoutElementsInsteadOfHangingInOpenMesh) {
+  // ply_fuzzer: a binary header with a bad version and no element lines made OpenMesh's can_u_read loop for ever.
+  const std::string path = findingPath("ply_fuzzer", "header_without_elements.ply");
+  const std::string message = inputErrorOf([&] { arap::readMesh(path); });
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("line 2: the format line reads"), std::string::npos) << message;
+}
+
+TEST(ReadMeshPly, RefusesAFirstLineOtherThanPlyInsteadOfHangingInOpenMesh) {
+  // ply_fuzzer: "PLY" (upper case) and a header of junk made OpenMesh's can_u_read loop for ever.
+  const std::string path = findingPath("ply_fuzzer", "uppercase_magic.ply");
+  const std::string message = inputErrorOf([&] { arap::readMesh(path); });
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("line 1: a PLY file starts with the line 'ply'"), std::string::npos) << message;
+}
+
 }  // namespace

@@ -45,7 +45,7 @@ TEST(ReadPly, RefusesWhatOpenMeshWouldRepairSilently) {
 TEST(ReadPly, RefusesFilesOpenMeshCannotRead) {
   expectRefused("no_faces.ply", {"contains no faces"});
   expectRefused("truncated.ply", {"line 17:", "ends after 7 of the 8 vertex elements", "truncated"});
-  expectRefused("not_ply.ply", {"OpenMesh could not read"});
+  expectRefused("not_ply.ply", {"line 1:", "starts with the line 'ply'", "not a PLY file"});
   expectRefused("missing.ply", {"does not exist"});
 }
 

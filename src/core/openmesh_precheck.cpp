@@ -169,37 +169,65 @@ void precheckPly(const std::filesystem::path& path, std::string_view text) {
   std::string format;
   std::size_t at = 0;
   int line = 0;
+  // OpenMesh 9.0 loops for ever on a header that never ends, so the whole header is checked here.
+  const auto refuse = [&](const std::string& problem) {
+    throw InputError(name + ": line " + std::to_string(line) + ": " + problem);
+  };
   while (at < text.size()) {
     ++line;
     const std::vector<std::string_view> tokens = nextLineWords(text, at);
-    if (line == 1 && (tokens.size() != 1 || tokens[0] != "ply")) return;  // Not a PLY: OpenMesh says so.
-    if (tokens.empty()) continue;
+    if (line == 1) {
+      if (tokens.size() != 1 || tokens[0] != "ply") {
+        refuse("a PLY file starts with the line 'ply', but this one reads " + quoteTokens(tokens) +
+               "; it is not a PLY file.");
+      }
+      continue;
+    }
+    if (tokens.empty() || tokens[0] == "comment" || tokens[0] == "obj_info") continue;
     if (tokens[0] == "end_header") {
+      if (format.empty()) refuse("the header ends without a 'format' line.");
+      for (const char* needed : {"vertex", "face"}) {
+        const auto declares = [&](const PlyElement& element) { return element.name == needed; };
+        if (std::none_of(elements.begin(), elements.end(), declares)) {
+          refuse(std::string("the header ends without declaring the '") + needed + "' element.");
+        }
+      }
       if (format == "ascii") {
         checkAsciiPlyBody(name, elements, text.substr(std::min(at, text.size())), line + 1);
-      } else if (!format.empty()) {
+      } else {
         checkBinaryPlySize(name, elements, text.size() - std::min(at, text.size()));
       }
       return;
     }
-    if (tokens[0] == "format" && tokens.size() >= 2) format = tokens[1];
-    if (tokens[0] == "element" && tokens.size() == 3) {
-      const auto count = parseInteger(tokens[2]);
+    if (tokens[0] == "format") {
+      if (tokens.size() != 3 || tokens[2] != "1.0" ||
+          (tokens[1] != "ascii" && tokens[1] != "binary_little_endian" && tokens[1] != "binary_big_endian")) {
+        refuse("the format line reads " + quoteTokens(tokens) +
+               ", not 'format ascii|binary_little_endian|binary_big_endian 1.0'.");
+      }
+      format = tokens[1];
+    } else if (tokens[0] == "element") {
+      const auto count = tokens.size() == 3 ? parseInteger(tokens[2]) : std::nullopt;
       if (!count || *count < 0) {
-        throw InputError(name + ": line " + std::to_string(line) + ": the element count " + quoteTokens({tokens[2]}) +
-                         " is not a whole number >= 0.");
+        refuse("the element line reads " + quoteTokens(tokens) + ", not 'element NAME COUNT' with a whole COUNT >= 0.");
       }
       elements.push_back({std::string(tokens[1]), *count, line, {}});
-    }
-    if (tokens[0] == "property" && !elements.empty()) {
+    } else if (tokens[0] == "property") {
+      if (elements.empty()) refuse("a property comes before any element.");
       if (tokens.size() == 5 && tokens[1] == "list") {
         elements.back().properties.push_back({std::string(tokens[4]), std::string(tokens[3]), std::string(tokens[2])});
-      } else if (tokens.size() == 3) {
+      } else if (tokens.size() == 3 && tokens[1] != "list") {
         elements.back().properties.push_back({std::string(tokens[2]), std::string(tokens[1]), ""});
+      } else {
+        refuse("the property line reads " + quoteTokens(tokens) +
+               ", not 'property TYPE NAME' or 'property list COUNT_TYPE TYPE NAME'.");
       }
+    } else {
+      refuse("the header has " + quoteTokens({tokens[0]}) +
+             ", which is not a PLY header keyword (format, element, property, comment, obj_info, end_header).");
     }
   }
-  // No end_header: OpenMesh refuses the file.
+  refuse("the header has no 'end_header' line; the file is truncated or not a PLY file.");
 }
 
 void precheckStl(const std::filesystem::path& path, std::string_view text) {

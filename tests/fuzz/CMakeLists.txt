@@ -43,6 +43,7 @@ add_library(arap_fuzz_core STATIC
   ${ARAP_ROOT}/src/core/mesh_io.cpp
   ${ARAP_ROOT}/src/core/obj_reader.cpp
   ${ARAP_ROOT}/src/core/off_reader.cpp
+  ${ARAP_ROOT}/src/core/openmesh_precheck.cpp
   ${ARAP_ROOT}/src/core/openmesh_reader.cpp
   ${ARAP_ROOT}/src/core/scene.cpp
   ${ARAP_ROOT}/src/core/selection_io.cpp
@@ -69,6 +70,10 @@ arap_add_fuzzer(off_fuzzer mesh_fuzzer.cpp)
 target_compile_definitions(off_fuzzer PRIVATE ARAP_FUZZ_EXTENSION=".off")
 arap_add_fuzzer(obj_fuzzer mesh_fuzzer.cpp)
 target_compile_definitions(obj_fuzzer PRIVATE ARAP_FUZZ_EXTENSION=".obj")
+arap_add_fuzzer(ply_fuzzer mesh_fuzzer.cpp)
+target_compile_definitions(ply_fuzzer PRIVATE ARAP_FUZZ_EXTENSION=".ply")
+arap_add_fuzzer(stl_fuzzer mesh_fuzzer.cpp)
+target_compile_definitions(stl_fuzzer PRIVATE ARAP_FUZZ_EXTENSION=".stl")
 arap_add_fuzzer(scene_fuzzer scene_fuzzer.cpp)
 arap_add_fuzzer(survey_fuzzer survey_fuzzer.cpp)
 arap_add_fuzzer(dmat_fuzzer dmat_fuzzer.cpp)

@@ -1,5 +1,6 @@
-/// libFuzzer target for the project's own mesh parsers through readMesh (parsing and validation, as `arap deform`
-/// runs them). Built twice: ARAP_FUZZ_EXTENSION ".off" (the OFF parser) and ".obj" (the OBJ parser).
+/// libFuzzer target for the mesh readers through readMesh (parsing and validation, as `arap deform` runs them).
+/// Built once per ARAP_FUZZ_EXTENSION: ".off" and ".obj" (the project's parsers), ".ply" and ".stl" (the byte
+/// pre-check, then OpenMesh's readers).
 
 #include <cstddef>
 #include <cstdint>
@@ -8,7 +9,7 @@
 #include "fuzz_input.h"
 
 #ifndef ARAP_FUZZ_EXTENSION
-#error "define ARAP_FUZZ_EXTENSION as \".off\" or \".obj\""
+#error "define ARAP_FUZZ_EXTENSION as \".off\", \".obj\", \".ply\" or \".stl\""
 #endif
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
