@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs, from Debian 12's packages, whatever the build, the viewer and the tests need and is not yet installed.
-# Runs apt-get only when something is missing; uses sudo when not run as root.
+# Runs apt-get only when something is missing; uses sudo when not run as root. Extra package names given as arguments
+# are installed too (the benchmark asks for libcgal-dev and python3-venv this way).
 set -euo pipefail
 
 packages=(
@@ -8,6 +9,7 @@ packages=(
   libeigen3-dev libopenmesh-dev libcli11-dev nlohmann-json3-dev libgtest-dev libsuitesparse-dev libopenblas0-pthread
   libglfw3-dev libglm-dev libembree-dev libimgui-dev libepoxy-dev libstb-dev
   xvfb xauth xdotool imagemagick libgl1-mesa-dri libglx-mesa0
+  "$@"
 )
 
 missing=()

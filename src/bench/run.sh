@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The ARAP benchmark in one command: builds arap_bench (Release, in build-bench/ beside src/), creates the libigl
+# The ARAP benchmark in one command: installs what it needs (.ci/install-deps.sh, plus python3-venv and, with
+# --with-cgal, libcgal-dev), builds arap_bench (Release, in build-bench/ beside src/), creates the libigl
 # virtualenv (build-bench/venv) if needed, runs every case in processes of its own (ours, then the peers on the same
 # mesh, constraints and iteration count, each checked against ours first) and prints the tables.
 #
@@ -43,6 +44,9 @@ targets=(arap_bench)
 [[ $viewer == 1 ]] && targets+=(arap arap_make_demo_meshes)
 viewer_flag=OFF
 [[ $viewer == 1 ]] && viewer_flag=ON
+extra_packages=(python3-venv)
+[[ $with_cgal == 1 ]] && extra_packages+=(libcgal-dev)
+bash "$root/.ci/install-deps.sh" "${extra_packages[@]}"
 echo "== building ${targets[*]} (Release) in $build"
 mkdir -p "$build"
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DARAP_BUILD_VIEWER=$viewer_flag \
