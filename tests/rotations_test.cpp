@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <random>
+#include <vector>
 
 namespace arap {
 namespace {
@@ -69,7 +71,7 @@ TEST(FitRotation, IsScaleInvariant) {
   std::mt19937 random(5);
   const Eigen::Matrix3d R = randomRotation(random);
   const Eigen::Matrix3d S = covarianceOf(R, 6, false, random);
-  for (const double scale : {1e-12, 1e12}) {
+  for (const double scale : {1e-200, 1e-12, 1e12, 1e200}) {  // Squared, the extremes under- and overflow.
     EXPECT_LT((fitRotation(scale * S) - fitRotation(S)).norm(), 1e-10) << "scale " << scale;
   }
 }
@@ -95,9 +97,9 @@ TEST(FitRotation, AgreesWithTheSvdSolutionFromWellToBadlyConditionedCovariances)
 
 TEST(FitRotation, AgreesWithTheSvdSolutionOnReflectingCovariances) {
   // det S < 0, as negative cotangent weights give on real meshes: the rotation flips the smallest singular
-  // direction. From well separated singular values to a gap just above and just below where the SVD takes over.
+  // direction. From well separated singular values to nearly equal σ2 and σ3, where the rotation is ill-determined.
   std::mt19937 random(19);
-  for (const Eigen::Vector3d sigma : {Eigen::Vector3d(2.0, 1.0, 0.5), Eigen::Vector3d(1.0, 1.0, 1e-3),
+  for (const Eigen::Vector3d& sigma : {Eigen::Vector3d(2.0, 1.0, 0.5), Eigen::Vector3d(1.0, 1.0, 1e-3),
                                       Eigen::Vector3d(1.0, 0.3, 0.29), Eigen::Vector3d(1.0, 0.3, 0.2995),
                                       Eigen::Vector3d(1.0, 0.3, 0.3)}) {
     for (int trial = 0; trial < 50; ++trial) {
@@ -132,6 +134,58 @@ TEST(FitRotation, AgreesWithTheSvdSolutionOnFlatOneRingsDeformedOutOfTheirPlane)
     const Eigen::Matrix3d fitted = fitRotation(S);
     expectRotation(fitted, "trial " + std::to_string(trial));
     EXPECT_LT((fitted - svdRotation(S)).norm(), 1e-10) << "trial " << trial;
+  }
+}
+
+TEST(FitRotation, AgreesWithTheSvdSolutionWhereverTheGapBelowTheLargestEigenvalueIs) {
+  // The fit's accuracy depends on σ2 + sign(det S)·σ3, which sets the gap between the two largest eigenvalues of
+  // Horn's 4 by 4 matrix: sweep it from well separated to nearly degenerate, through every regime of the fit (the
+  // eigenvector as computed, polished by a Newton step, or the SVD's), for proper and reflecting covariances. Without
+  // the polishing step the error reaches 9e-13 near a gap of 0.01; with it, at most 1.4e-13 was measured.
+  std::mt19937 random(23);
+  for (double gap = 1.0; gap > 1e-7; gap /= 3) {
+    for (const bool reflecting : {false, true}) {
+      // Proper: σ = (1, gap, 0), a flat one-ring nearly collapsed to a line. Reflecting: σ2 − σ3 = gap.
+      const Eigen::Vector3d sigma = reflecting ? Eigen::Vector3d(1.0, 0.5, 0.5 - gap) : Eigen::Vector3d(1.0, gap, 0.0);
+      Eigen::Matrix3d mirror = Eigen::Matrix3d::Identity();
+      if (reflecting) mirror(0, 0) = -1;
+      for (int trial = 0; trial < 20; ++trial) {
+        const Eigen::Matrix3d S = randomRotation(random) * sigma.asDiagonal() * mirror * randomRotation(random);
+        const Eigen::Matrix3d fitted = fitRotation(S);
+        expectRotation(fitted, "gap " + std::to_string(gap));
+        EXPECT_LT((fitted - svdRotation(S)).norm(), 3e-13)
+            << "gap " << gap << (reflecting ? ", reflecting" : ", proper");
+      }
+    }
+  }
+}
+
+TEST(FitRotations, GivesExactlyWhatOneFitAtATimeGives) {
+  // A batch whose size is not a multiple of anything, mixing every kind of covariance, including ones with nothing
+  // to fit (zero, infinite, NaN), which give the identity.
+  std::mt19937 random(29);
+  std::normal_distribution<double> normal;
+  std::vector<Eigen::Matrix3d> covariances;
+  for (int k = 0; k < 203; ++k) {
+    const Eigen::Matrix3d R = randomRotation(random);
+    switch (k % 7) {
+      case 0: covariances.push_back(covarianceOf(R, 6, false, random)); break;
+      case 1: covariances.push_back(covarianceOf(R, 5, true, random)); break;
+      case 2: covariances.push_back(-covarianceOf(R, 6, false, random)); break;
+      case 3: covariances.push_back(Eigen::Matrix3d::Zero()); break;
+      case 4: covariances.push_back(Eigen::Vector3d(normal(random), 1, 0) * Eigen::Vector3d(0, 1, 2).transpose()); break;
+      case 5: covariances.push_back(Eigen::Matrix3d::Constant(k % 2 ? INFINITY : NAN)); break;
+      default: covariances.push_back(1e-200 * covarianceOf(R, 6, false, random)); break;  // Its square underflows.
+    }
+  }
+  std::vector<Eigen::Matrix3d> batch(covariances.size());
+  fitRotations(covariances.data(), batch.data(), static_cast<int>(covariances.size()));
+  for (std::size_t k = 0; k < covariances.size(); ++k) {
+    EXPECT_EQ(batch[k], fitRotation(covariances[k])) << "covariance " << k;
+    expectRotation(batch[k], "covariance " + std::to_string(k));
+    if (k % 7 == 3 || k % 7 == 5) {
+      EXPECT_EQ(batch[k], Eigen::Matrix3d::Identity()) << "covariance " << k;
+    }
   }
 }
 

@@ -11,4 +11,8 @@ namespace arap {
 /// Scale-invariant; for a rank-deficient S (a flat or collapsed one-ring) it still returns a rotation.
 Eigen::Matrix3d fitRotation(const Eigen::Matrix3d& covariance);
 
+/// fitRotation of each of `count` covariances into `rotations`: the same results, several times faster per rotation
+/// than one call at a time, because the fits of a batch overlap.
+void fitRotations(const Eigen::Matrix3d* covariances, Eigen::Matrix3d* rotations, int count);
+
 }  // namespace arap

@@ -35,4 +35,11 @@ endif()
 if(OpenMP_CXX_FOUND)
   target_link_libraries(arap_core PRIVATE OpenMP::OpenMP_CXX)
 endif()
+# The rotation fit and the triangular solves have loops that must become vector instructions: `#pragma omp simd` is
+# honoured even without the OpenMP runtime (-fopenmp-simd); -fno-trapping-math lets GCC turn the rotation fit's
+# comparisons into selects (nothing relies on floating-point traps; the values computed are the same).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(rotations.cpp PROPERTIES COMPILE_OPTIONS "-fopenmp-simd;-fno-trapping-math")
+  set_source_files_properties(cholmod_backend.cpp PROPERTIES COMPILE_OPTIONS "-fopenmp-simd")
+endif()
 arap_target_settings(arap_core)

@@ -1,31 +1,40 @@
 #include "arap/rotations.h"
 
-#include <Eigen/Eigenvalues>
-#include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
-#include <optional>
+
+#include "vector_clones.h"
 
 namespace arap {
 namespace {
 
-// Below this determinant of S/|S|_F (at most 1/√27 ≈ 0.19) the one-ring is nearly flat or the fit would be a
-// reflection, and the SVD decides which rotation is meant.
-constexpr double kMinNormalizedDeterminant = 1e-6;
-// Scaled Newton converges quadratically; 12 iterations reach round-off for condition numbers far beyond this cut-off.
-constexpr int kMaxNewtonIterations = 12;
-constexpr double kNewtonConverged = 1e-14;
-constexpr double kLastStep = 1e-7;
-constexpr double kStopScaling = 1e-2;
-// A flat one-ring's S (unit norm) is taken as of rank exactly 2 when its third singular value is below this: then
-// completing it changes the rotation by about as much as round-off does.
-constexpr double kRankTwoDeterminant = 1e-13;
-// Below this σ1σ2 (of a unit-norm S) the one-ring is a line or a point, and the SVD decides.
-constexpr double kMinRankTwoArea = 1e-6;
-// A reflecting S (det < 0) needs the singular vector of its smallest singular value; closer than this (relative to
-// σ1) to the next one, that vector is ill-determined and the SVD decides. Above it, its error is below 1e-12.
-constexpr double kMinSingularGap = 1e-3;
+// Horn (1987): for S = Σ w e e'ᵀ, tr(R·S) over rotations R(q) of unit quaternions q is the quadratic form qᵀ·N·q of a
+// symmetric, traceless 4 by 4 matrix N(S); its largest value, λ1 = σ1 + σ2 + sign(det S)·σ3, is reached at the
+// eigenvector of N's largest eigenvalue. The other three are σ1 − σ2 − s·σ3, −σ1 + σ2 − s·σ3 and −σ1 − σ2 + s·σ3
+// (s = sign det S), so the gap below λ1 is 2·(σ2 + s·σ3): the rotation is well determined exactly when that gap is,
+// the same condition as for the SVD solution V·diag(1, 1, s)·Uᵀ, and flat, reflecting and proper covariances take
+// one path. λ1 is the largest root of N's characteristic polynomial λ⁴ + c2·λ² + c1·λ + c0 (c2 = −2·|S|²,
+// c1 = −8·det S, c0 = det N), which Newton's method reaches monotonically from any upper bound; the eigenvector is
+// a column of the adjugate of N − λ1·I.
+
+// Fits done together, one per lane of a batch: every step below is one loop over the lanes, which the compiler
+// turns into vector instructions, and the long chain of dependent divisions of the root finding is paid once per batch.
+constexpr int kLanes = 8;
+// Newton's steps on the quartic, the same number in every lane (one past the root stays there). From √3 a typical
+// one-ring needs 8; those whose eigenvalues are so close together that 12 do not reach the root go to the SVD.
+constexpr int kNewtonSteps = 12;
+// A lane has converged when its last step was below this fraction of λ1: the next would be at round-off.
+constexpr double kNewtonConverged = 1e-10;
+// P'(λ1) = (λ1 − λ2)(λ1 − λ3)(λ1 − λ4), and the last two factors are at most 8 for a unit-norm S, so the gap λ1 − λ2
+// is at least P'(λ1)/8. Below this P'(λ1) the gap may be under 1e-3 (of |S|) and the SVD decides, as it decides what
+// is meant when the rotation is not unique (σ2 = −s·σ3: a line, a point, or a reflection with σ2 = σ3).
+constexpr double kMinSlope = 8e-3;
+// Above this P'(λ1) the rotation is within 2e-13 of the SVD's as computed (measured over 400,000 covariances of
+// every conditioning): the eigenvector's error grows as 1/gap². Below it one Newton step on the rotation itself brings
+// it to round-off.
+constexpr double kPolishBelowSlope = 0.3;
 
 Eigen::Matrix3d rotationFromSvd(const Eigen::Matrix3d& covariance) {
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(covariance, Eigen::ComputeFullU | Eigen::ComputeFullV);
@@ -40,119 +49,167 @@ Eigen::Matrix3d rotationFromSvd(const Eigen::Matrix3d& covariance) {
   return R;
 }
 
-// The orthogonal polar factor of X, by the determinant-scaled Newton iteration X ← ½(ζX + ζ⁻¹X⁻ᵀ) (Higham 1986), for
-// X with a determinant clearly away from 0 (the factor has its sign); nullopt when it does not converge.
-std::optional<Eigen::Matrix3d> polarFactor(Eigen::Matrix3d X) {
-  bool scaled = true;
-  for (int iteration = 0; iteration < kMaxNewtonIterations; ++iteration) {
-    Eigen::Matrix3d cofactor;  // det(X)·X⁻ᵀ
-    cofactor.col(0) = X.col(1).cross(X.col(2));
-    cofactor.col(1) = X.col(2).cross(X.col(0));
-    cofactor.col(2) = X.col(0).cross(X.col(1));
-    const double determinant = X.col(0).dot(cofactor.col(0));
-    // Scaling speeds up the first steps only; near convergence ζ → 1 and its cube root is wasted work.
-    const double zeta = scaled ? 1.0 / std::cbrt(std::abs(determinant)) : 1.0;
-    const Eigen::Matrix3d next = 0.5 * (zeta * X + cofactor / (zeta * determinant));
-    const double change = (next - X).squaredNorm();
-    X = next;
-    // Quadratic convergence: once a step is below 1e-7 the next one is at round-off, so it is the last.
-    if (change < kNewtonConverged * kNewtonConverged) return X;
-    if (change < kLastStep * kLastStep) {
-      cofactor.col(0) = X.col(1).cross(X.col(2));
-      cofactor.col(1) = X.col(2).cross(X.col(0));
-      cofactor.col(2) = X.col(0).cross(X.col(1));
-      return Eigen::Matrix3d(0.5 * (X + cofactor / X.col(0).dot(cofactor.col(0))));
+// One Newton step for max tr(R·S) over rotations, R ← exp([ω]×)·R: with M = R·S, the gradient in ω is
+// g = (M₂₃ − M₃₂, M₃₁ − M₁₃, M₁₂ − M₂₁) and the Hessian −(tr M·I − sym M), so ω = (tr M·I − sym M)⁻¹·g. The
+// exponential is taken to second order, exact to |ω|³ (|ω| is about the eigenvector's error, at most 1e-9 here).
+Eigen::Matrix3d polished(const Eigen::Matrix3d& R, const Eigen::Matrix3d& S) {
+  const Eigen::Matrix3d M = R * S;
+  const Eigen::Vector3d g(M(1, 2) - M(2, 1), M(2, 0) - M(0, 2), M(0, 1) - M(1, 0));
+  const double t = M.trace();
+  Eigen::Matrix3d H;
+  H << t - M(0, 0), -0.5 * (M(0, 1) + M(1, 0)), -0.5 * (M(0, 2) + M(2, 0)),  //
+      -0.5 * (M(0, 1) + M(1, 0)), t - M(1, 1), -0.5 * (M(1, 2) + M(2, 1)),    //
+      -0.5 * (M(0, 2) + M(2, 0)), -0.5 * (M(1, 2) + M(2, 1)), t - M(2, 2);
+  const Eigen::Vector3d omega = H.inverse() * g;
+  Eigen::Matrix3d W;
+  W << 0, -omega.z(), omega.y(), omega.z(), 0, -omega.x(), -omega.y(), omega.x(), 0;
+  return (Eigen::Matrix3d::Identity() + W + 0.5 * W * W) * R;
+}
+
+// The lanes of a batch: lane k of an array is the k-th fit's value.
+using Lanes = double[kLanes];
+
+// det [[a, b, c], [d, e, f], [g, h, i]].
+inline double det3(double a, double b, double c, double d, double e, double f, double g, double h, double i) {
+  return a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g);
+}
+
+// Fits rotation[k] to covariance[k] for k < size ≤ kLanes. Unused lanes fit the identity.
+ARAP_VECTOR_CLONES void fitBatch(const Eigen::Matrix3d* covariance, Eigen::Matrix3d* rotation, int size) {
+  alignas(64) Lanes S[9];  // The covariances scaled to unit norm, column-major (S[r + 3c] is row r, column c).
+  alignas(64) Lanes largest, lambda, decrement, slope, w, x, y, z;
+  for (int k = 0; k < kLanes; ++k) {
+    for (int e = 0; e < 9; ++e) S[e][k] = k < size ? covariance[k].data()[e] : (e % 4 == 0 ? 1.0 : 0.0);
+  }
+  // First by the largest entry, so that squaring neither overflows nor underflows, then to unit norm.
+  alignas(64) Lanes squared;
+  std::fill(largest, largest + kLanes, 0.0);
+  std::fill(squared, squared + kLanes, 0.0);
+  for (int e = 0; e < 9; ++e) {
+#pragma omp simd
+    for (int k = 0; k < kLanes; ++k) largest[k] = std::max(largest[k], std::abs(S[e][k]));
+  }
+  for (int e = 0; e < 9; ++e) {
+#pragma omp simd
+    for (int k = 0; k < kLanes; ++k) {
+      S[e][k] /= largest[k];
+      squared[k] += S[e][k] * S[e][k];
     }
-    scaled = change > kStopScaling * kStopScaling;
   }
-  return std::nullopt;
-}
-
-// The largest of the three cross products of pairs of columns of M.
-Eigen::Vector3d largestColumnCross(const Eigen::Matrix3d& M) {
-  const Eigen::Vector3d c[3] = {M.col(1).cross(M.col(2)), M.col(2).cross(M.col(0)), M.col(0).cross(M.col(1))};
-  int best = 0;
-  for (int k = 1; k < 3; ++k) {
-    if (c[k].squaredNorm() > c[best].squaredNorm()) best = k;
+#pragma omp simd
+  for (int k = 0; k < kLanes; ++k) squared[k] = 1.0 / std::sqrt(squared[k]);
+  for (int e = 0; e < 9; ++e) {
+#pragma omp simd
+    for (int k = 0; k < kLanes; ++k) S[e][k] *= squared[k];
   }
-  return c[best];
-}
-
-// A unit vector perpendicular to the unit vector `n`.
-Eigen::Vector3d perpendicular(const Eigen::Vector3d& n) {
-  const Eigen::Vector3d axis = std::abs(n.x()) < 0.6 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  return n.cross(axis).normalized();
-}
-
-// A flat one-ring gives a covariance S = U·diag(σ1, σ2, 0)·Vᵀ of rank 2. Its null vectors u3 (u3ᵀS = 0) and v3
-// (S·v3 = 0) come exactly from cross products of its columns and of its rows; in orthonormal bases A of u3⊥ and B of
-// v3⊥, S = A·M·Bᵀ with M 2 by 2, and tr(R·S) over R = B·Qᵀ·Aᵀ + s·v3·u3ᵀ is tr(Qᵀ·M), largest for Q the polar factor
-// of M, which 2 by 2 has a closed form. s = det Q makes det R = +1. This is V·diag(1, 1, det V·Uᵀ)·Uᵀ without an
-// SVD. nullopt unless S is numerically of rank exactly 2. `S` has unit Frobenius norm.
-std::optional<Eigen::Matrix3d> rotationOfFlatCovariance(const Eigen::Matrix3d& S) {
-  const Eigen::Vector3d left = largestColumnCross(S);               // ⟂ every column: u3
-  const Eigen::Vector3d right = largestColumnCross(S.transpose());  // ⟂ every row: v3
-  const double leftNorm = left.norm();
-  const double rightNorm = right.norm();
-  if (!(leftNorm > kMinRankTwoArea) || !(rightNorm > kMinRankTwoArea)) return std::nullopt;  // Rank 1 or 0.
-  // The third singular value is about |det S| / (σ1 σ2), and σ1 σ2 is about |u3| before normalizing.
-  if (std::abs(S.determinant()) > kRankTwoDeterminant * leftNorm) return std::nullopt;
-  const Eigen::Vector3d u3 = left / leftNorm;
-  const Eigen::Vector3d v3 = right / rightNorm;
-  Eigen::Matrix<double, 3, 2> A, B;  // [a1 a2] and [b1 b2], right-handed with u3 and v3.
-  A.col(0) = perpendicular(u3);
-  A.col(1) = u3.cross(A.col(0));
-  B.col(0) = perpendicular(v3);
-  B.col(1) = v3.cross(B.col(0));
-  const Eigen::Matrix2d M = A.transpose() * S * B;
-  const double a = M(0, 0), b = M(0, 1), c = M(1, 0), d = M(1, 1);
-  const double det = a * d - b * c;
-  Eigen::Matrix2d Q;  // (M ± adj(M)ᵀ) / |…|: the polar factor of M, a rotation or a reflection as det M says.
-  if (det > 0) {
-    Q << a + d, b - c, c - b, a + d;
-  } else if (det < 0) {
-    Q << a - d, b + c, b + c, d - a;
-  } else {
-    return std::nullopt;
+  // N (Horn 1987, eq. 45, with his M = S): its upper triangle, and the coefficients of λ⁴ − 2·λ² + c1·λ + c0.
+  alignas(64) Lanes n00, n01, n02, n03, n11, n12, n13, n22, n23, n33, c0, c1;
+#pragma omp simd
+  for (int k = 0; k < kLanes; ++k) {
+    const double sxx = S[0][k], syx = S[1][k], szx = S[2][k];
+    const double sxy = S[3][k], syy = S[4][k], szy = S[5][k];
+    const double sxz = S[6][k], syz = S[7][k], szz = S[8][k];
+    n00[k] = sxx + syy + szz, n01[k] = syz - szy, n02[k] = szx - sxz, n03[k] = sxy - syx;
+    n11[k] = sxx - syy - szz, n12[k] = sxy + syx, n13[k] = szx + sxz;
+    n22[k] = -sxx + syy - szz, n23[k] = syz + szy;
+    n33[k] = -sxx - syy + szz;
+    // det N from the 2 by 2 minors of its first two rows and of its last two.
+    const double a0 = n00[k] * n11[k] - n01[k] * n01[k], a1 = n00[k] * n12[k] - n01[k] * n02[k];
+    const double a2 = n00[k] * n13[k] - n01[k] * n03[k], a3 = n01[k] * n12[k] - n11[k] * n02[k];
+    const double a4 = n01[k] * n13[k] - n11[k] * n03[k], a5 = n02[k] * n13[k] - n12[k] * n03[k];
+    const double b5 = n22[k] * n33[k] - n23[k] * n23[k], b4 = n12[k] * n33[k] - n13[k] * n23[k];
+    const double b3 = n12[k] * n23[k] - n13[k] * n22[k], b2 = n02[k] * n33[k] - n03[k] * n23[k];
+    const double b1 = n02[k] * n23[k] - n03[k] * n22[k], b0 = n02[k] * n13[k] - n03[k] * n12[k];
+    c0[k] = a0 * b5 - a1 * b4 + a2 * b3 + a3 * b2 - a4 * b1 + a5 * b0;
+    c1[k] = -8.0 * det3(sxx, sxy, sxz, syx, syy, syz, szx, szy, szz);
+    lambda[k] = std::sqrt(3.0);  // λ1 ≤ σ1 + σ2 + σ3 ≤ √3·|S|.
   }
-  Q /= std::sqrt(std::abs(Q.determinant()));
-  return Eigen::Matrix3d(B * Q.transpose() * A.transpose() + (det > 0 ? 1.0 : -1.0) * v3 * u3.transpose());
-}
-
-// A reflecting S = U·Σ·Vᵀ (det S < 0): Sᵀ = Q·H with Q = V·Uᵀ orthogonal of determinant −1 and H = U·Σ·Uᵀ, so the
-// rotation V·diag(1, 1, −1)·Uᵀ is Q·(I − 2·u3·u3ᵀ), u3 the eigenvector of H's smallest eigenvalue σ3. That vector is
-// the cross product of two rows of H − σ3·I, which has rank 2. nullopt when σ2 − σ3 is too small for it. `S` has
-// unit Frobenius norm.
-std::optional<Eigen::Matrix3d> rotationOfReflectingCovariance(const Eigen::Matrix3d& S) {
-  const std::optional<Eigen::Matrix3d> Q = polarFactor(S.transpose());
-  if (!Q) return std::nullopt;
-  Eigen::Matrix3d H = Q->transpose() * S.transpose();
-  H = 0.5 * (H + H.transpose()).eval();  // Symmetric up to round-off.
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
-  eigen.computeDirect(H, Eigen::EigenvaluesOnly);
-  const Eigen::Vector3d sigma = eigen.eigenvalues();  // Ascending.
-  if (!(sigma(1) - sigma(0) > kMinSingularGap * sigma(2))) return std::nullopt;
-  const Eigen::Vector3d u3 = largestColumnCross(H - sigma(0) * Eigen::Matrix3d::Identity()).normalized();
-  return Eigen::Matrix3d(*Q - 2.0 * (*Q * u3) * u3.transpose());
+  for (int step = 0; step < kNewtonSteps; ++step) {
+#pragma omp simd
+    for (int k = 0; k < kLanes; ++k) {
+      const double l = lambda[k], l2 = l * l;
+      const double next = l - ((l2 - 2.0) * l2 + c1[k] * l + c0[k]) / ((4.0 * l2 - 4.0) * l + c1[k]);
+      const double kept = next < l ? next : l;
+      decrement[k] = l - kept;
+      lambda[k] = kept;
+    }
+  }
+  // adj(N − λ1·I) = Π(λk − λ1)·v·vᵀ: of its columns, the one with the largest diagonal entry gives v best. Its
+  // entries are signed 3 by 3 minors: the diagonal d, and below it j.
+  alignas(64) Lanes d0, d1, d2, d3, j10, j20, j30, j21, j31, j32;
+#pragma omp simd
+  for (int k = 0; k < kLanes; ++k) {
+    const double l = lambda[k];
+    slope[k] = (4.0 * l * l - 4.0) * l + c1[k];
+    const double a01 = n01[k], a02 = n02[k], a03 = n03[k], a12 = n12[k], a13 = n13[k], a23 = n23[k];
+    const double m00 = n00[k] - l, m11 = n11[k] - l, m22 = n22[k] - l, m33 = n33[k] - l;
+    d0[k] = det3(m11, a12, a13, a12, m22, a23, a13, a23, m33);
+    d1[k] = det3(m00, a02, a03, a02, m22, a23, a03, a23, m33);
+    d2[k] = det3(m00, a01, a03, a01, m11, a13, a03, a13, m33);
+    d3[k] = det3(m00, a01, a02, a01, m11, a12, a02, a12, m22);
+    j10[k] = -det3(a01, a12, a13, a02, m22, a23, a03, a23, m33);
+    j20[k] = det3(a01, m11, a13, a02, a12, a23, a03, a13, m33);
+    j30[k] = -det3(a01, m11, a12, a02, a12, m22, a03, a13, a23);
+    j21[k] = -det3(m00, a01, a03, a02, a12, a23, a03, a13, m33);
+    j31[k] = det3(m00, a01, a02, a02, a12, m22, a03, a13, a23);
+    j32[k] = -det3(m00, a01, a02, a01, m11, a12, a03, a13, a23);
+  }
+  // The choice in a loop of its own, so that every candidate is computed and the choice compiles to selects (this
+  // file is compiled with -fno-trapping-math, without which GCC keeps a floating-point comparison a branch).
+#pragma omp simd
+  for (int k = 0; k < kLanes; ++k) {
+    const double e0 = std::abs(d0[k]), e1 = std::abs(d1[k]), e2 = std::abs(d2[k]), e3 = std::abs(d3[k]);
+    // The choice as weights of 0 and 1: every candidate is finite, so the sums are exact.
+    const double first = (e0 >= e1 ? 1.0 : 0.0) * (e0 >= e2 ? 1.0 : 0.0) * (e0 >= e3 ? 1.0 : 0.0);
+    const double second = (1.0 - first) * (e1 >= e2 ? 1.0 : 0.0) * (e1 >= e3 ? 1.0 : 0.0);
+    const double third = (1.0 - first - second) * (e2 >= e3 ? 1.0 : 0.0);
+    const double fourth = 1.0 - first - second - third;
+    w[k] = first * d0[k] + second * j10[k] + third * j20[k] + fourth * j30[k];
+    x[k] = first * j10[k] + second * d1[k] + third * j21[k] + fourth * j31[k];
+    y[k] = first * j20[k] + second * j21[k] + third * d2[k] + fourth * j32[k];
+    z[k] = first * j30[k] + second * j31[k] + third * j32[k] + fourth * d3[k];
+  }
+  // The rotation of each quaternion, column-major like S.
+  alignas(64) Lanes R[9];
+#pragma omp simd
+  for (int k = 0; k < kLanes; ++k) {
+    const double scale = 1.0 / (w[k] * w[k] + x[k] * x[k] + y[k] * y[k] + z[k] * z[k]), twice = 2.0 * scale;
+    const double ww = w[k] * w[k], xx = x[k] * x[k], yy = y[k] * y[k], zz = z[k] * z[k];
+    R[0][k] = (ww + xx - yy - zz) * scale, R[3][k] = (x[k] * y[k] - w[k] * z[k]) * twice;
+    R[6][k] = (x[k] * z[k] + w[k] * y[k]) * twice, R[1][k] = (x[k] * y[k] + w[k] * z[k]) * twice;
+    R[4][k] = (ww - xx + yy - zz) * scale, R[7][k] = (y[k] * z[k] - w[k] * x[k]) * twice;
+    R[2][k] = (x[k] * z[k] - w[k] * y[k]) * twice, R[5][k] = (y[k] * z[k] + w[k] * x[k]) * twice;
+    R[8][k] = (ww - xx - yy + zz) * scale;
+  }
+  for (int k = 0; k < size; ++k) {
+    Eigen::Matrix3d& out = rotation[k];
+    if (!(largest[k] > 0) || !std::isfinite(largest[k])) {
+      out.setIdentity();  // Nothing to fit.
+    } else if (!(decrement[k] < kNewtonConverged * lambda[k]) || !(slope[k] > kMinSlope)) {
+      out = rotationFromSvd(covariance[k]);
+    } else {
+      for (int e = 0; e < 9; ++e) out.data()[e] = R[e][k];
+      if (slope[k] < kPolishBelowSlope) {
+        Eigen::Matrix3d unit;
+        for (int e = 0; e < 9; ++e) unit.data()[e] = S[e][k];
+        out = polished(out, unit);
+      }
+    }
+  }
 }
 
 }  // namespace
 
-Eigen::Matrix3d fitRotation(const Eigen::Matrix3d& covariance) {
-  const double norm = covariance.norm();
-  if (!(norm > 0) || !std::isfinite(norm)) return Eigen::Matrix3d::Identity();
-  // With Sᵀ = V Σ Uᵀ = (V Uᵀ)(U Σ Uᵀ), the rotation V Uᵀ is the orthogonal polar factor of Sᵀ when det S > 0.
-  const Eigen::Matrix3d S = covariance / norm;
-  const double determinant = S.determinant();
-  std::optional<Eigen::Matrix3d> rotation;
-  if (determinant > kMinNormalizedDeterminant) {
-    rotation = polarFactor(S.transpose());
-  } else if (determinant < -kMinNormalizedDeterminant) {
-    rotation = rotationOfReflectingCovariance(S);
-  } else {
-    rotation = rotationOfFlatCovariance(S);
+void fitRotations(const Eigen::Matrix3d* covariances, Eigen::Matrix3d* rotations, int count) {
+  for (int first = 0; first < count; first += kLanes) {
+    fitBatch(covariances + first, rotations + first, std::min(kLanes, count - first));
   }
-  return rotation ? *rotation : rotationFromSvd(covariance);
+}
+
+Eigen::Matrix3d fitRotation(const Eigen::Matrix3d& covariance) {
+  Eigen::Matrix3d rotation;
+  fitRotations(&covariance, &rotation, 1);
+  return rotation;
 }
 
 }  // namespace arap

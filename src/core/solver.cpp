@@ -20,6 +20,9 @@ using Clock = std::chrono::steady_clock;
 // and in the viewer the team would compete with the render thread for the cores.
 constexpr int kParallelThreshold = 20000;
 
+// Vertices whose covariances the local step gathers, then fits at once.
+constexpr int kRotationBlock = 64;
+
 double millisecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
@@ -166,13 +169,21 @@ struct ArapSolver::Impl {
     return S;
   }
 
-  // Local step: R_i for every vertex from the current positions, into `R` (#V).
+  // Local step: R_i for every vertex from the current positions, into `R` (#V). The covariances of a block of
+  // vertices are fitted together (fitRotations is faster per rotation on many).
   void fitRotations(Energy energy, const Triangles& T, const PointRows& rest, const PointRows& current,
                     std::vector<Eigen::Matrix3d>& R, std::vector<Eigen::Matrix3d>& triangleS) const {
     const int vertexCount = static_cast<int>(rest.rows());
+    const int blockCount = (vertexCount + kRotationBlock - 1) / kRotationBlock;
     if (energy == Energy::Spokes) {
 #pragma omp parallel for schedule(static) if (vertexCount >= kParallelThreshold)
-      for (int i = 0; i < vertexCount; ++i) R[i] = fitRotation(spokesCovariance(i, rest, current));
+      for (int block = 0; block < blockCount; ++block) {
+        const int first = block * kRotationBlock;
+        const int size = std::min(kRotationBlock, vertexCount - first);
+        Eigen::Matrix3d S[kRotationBlock];
+        for (int k = 0; k < size; ++k) S[k] = spokesCovariance(first + k, rest, current);
+        arap::fitRotations(S, R.data() + first, size);
+      }
       return;
     }
     triangleS.resize(static_cast<std::size_t>(T.rows()));
@@ -180,10 +191,16 @@ struct ArapSolver::Impl {
 #pragma omp parallel for schedule(static) if (faceCount >= kParallelThreshold)
     for (int f = 0; f < faceCount; ++f) triangleS[f] = triangleCovariance(f, T, rest, current);
 #pragma omp parallel for schedule(static) if (vertexCount >= kParallelThreshold)
-    for (int i = 0; i < vertexCount; ++i) {
-      Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
-      for (int k = faces.offsets[i]; k < faces.offsets[i + 1]; ++k) S += triangleS[faces.items[k]];
-      R[i] = fitRotation(S);
+    for (int block = 0; block < blockCount; ++block) {
+      const int first = block * kRotationBlock;
+      const int size = std::min(kRotationBlock, vertexCount - first);
+      Eigen::Matrix3d S[kRotationBlock];
+      for (int k = 0; k < size; ++k) {
+        S[k].setZero();
+        const int i = first + k;
+        for (int item = faces.offsets[i]; item < faces.offsets[i + 1]; ++item) S[k] += triangleS[faces.items[item]];
+      }
+      arap::fitRotations(S, R.data() + first, size);
     }
   }
 
