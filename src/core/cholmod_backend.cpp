@@ -23,12 +23,12 @@
 #endif
 
 #include "linear_backend.h"
+#include "vector_clones.h"
 
 namespace arap {
 namespace {
 
 using RowMajorX3 = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
-using ConstVector = Eigen::Map<const Eigen::VectorXd>;
 
 // Below this many unknowns one thread does the whole solve: splitting costs more than it saves.
 constexpr int kParallelSolveThreshold = 20000;
@@ -299,7 +299,7 @@ class CholmodBackend final : public LinearBackend {
   }
 
   // L y = b for one supernode. Rows in the top go to `topUpdate` when given (a thread below the top), else to y.
-  void down(int s, Eigen::MatrixX3d& workspace, RowMajorX3* topUpdate) {
+  ARAP_VECTOR_CLONES void down(int s, Eigen::MatrixX3d& workspace, RowMajorX3* topUpdate) {
     const Supernode node = supernode(s);
     const Columns3 w = load(node, workspace);
     for (int r = node.columns; r < node.rows; ++r) w.c[0][r] = w.c[1][r] = w.c[2][r] = 0.0;
@@ -331,7 +331,7 @@ class CholmodBackend final : public LinearBackend {
   }
 
   // Lᵀ x = y for one supernode; every row it reads is already final.
-  void up(int s, Eigen::MatrixX3d& workspace) {
+  ARAP_VECTOR_CLONES void up(int s, Eigen::MatrixX3d& workspace) {
     const Supernode node = supernode(s);
     const Columns3 w = load(node, workspace);
     const double* y = work_.data();
@@ -341,10 +341,23 @@ class CholmodBackend final : public LinearBackend {
     }
     for (int c = node.columns - 1; c >= 0; --c) {
       const int below = node.rows - c - 1;
-      const ConstVector l(node.trapezoid + node.columnOffset(c) + 1, below);
-      prefetch(l.data(), below, -kPrefetchAhead);  // Up runs through the factor backwards.
-      // Eigen's dot products are vectorized (the compiler may not reorder a plain loop's sum).
-      for (double* wk : w.c) wk[c] = (wk[c] - l.dot(ConstVector(wk + c + 1, below))) * inverseDiagonal_[node.first + c];
+      const double* l = node.trapezoid + node.columnOffset(c) + 1;
+      prefetch(l, below, -kPrefetchAhead);  // Up runs through the factor backwards.
+      // The three dot products in one (vectorized) pass, as in down; the reduction clause lets the sums be reordered.
+      const double* w0 = w.c[0] + c + 1;
+      const double* w1 = w.c[1] + c + 1;
+      const double* w2 = w.c[2] + c + 1;
+      double sum0 = 0, sum1 = 0, sum2 = 0;
+#pragma omp simd reduction(+ : sum0, sum1, sum2)
+      for (int r = 0; r < below; ++r) {
+        sum0 += l[r] * w0[r];
+        sum1 += l[r] * w1[r];
+        sum2 += l[r] * w2[r];
+      }
+      const double inverse = inverseDiagonal_[node.first + c];
+      w.c[0][c] = (w.c[0][c] - sum0) * inverse;
+      w.c[1][c] = (w.c[1][c] - sum1) * inverse;
+      w.c[2][c] = (w.c[2][c] - sum2) * inverse;
     }
     store(node, w);
   }
