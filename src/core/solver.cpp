@@ -10,6 +10,7 @@
 #include "arap/errors.h"
 #include "arap/rotations.h"
 #include "linear_backend.h"
+#include "vector_clones.h"
 
 namespace arap {
 namespace {
@@ -120,6 +121,7 @@ struct ArapSolver::Impl {
 
   // Per-iteration work buffers, allocated once per factorization.
   std::vector<Eigen::Matrix3d> rotations;       // #V fitted rotations R_i.
+  std::vector<Eigen::Matrix3d> covariance;      // #V covariances S_i of the current positions.
   std::vector<Eigen::Matrix3d> faceCovariance;  // #F per-triangle covariances (spokes-and-rims only).
   Eigen::MatrixX3d rhs, solution;               // #free by 3.
 
@@ -144,20 +146,26 @@ struct ArapSolver::Impl {
     restLaplacian = L * rest;
   }
 
-  Eigen::Matrix3d spokesCovariance(int i, const PointRows& rest, const PointRows& current) const {
+  // S_i = Σ_j w_ij e_ij e'_ijᵀ of vertex i, and, when R is given, its share Σ_j w_ij |e'_ij − R_i e_ij|² of the
+  // energy of `current` under R.
+  Eigen::Matrix3d spokesCovariance(int i, const PointRows& rest, const PointRows& current, const Eigen::Matrix3d* R,
+                                   double& energy) const {
     Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
     for (int k = neighbours.offsets[i]; k < neighbours.offsets[i + 1]; ++k) {
       const int j = neighbours.items[k];
       const Eigen::Vector3d e = (rest.row(i) - rest.row(j)).transpose();
       const Eigen::Vector3d eDeformed = (current.row(i) - current.row(j)).transpose();
       S.noalias() += neighbourWeights[k] * e * eDeformed.transpose();
+      if (R) energy += neighbourWeights[k] * (eDeformed - *R * e).squaredNorm();
     }
     return S;
   }
 
-  // Σ_k c_k e_k e'_kᵀ over the three edges of triangle f (edge k is opposite corner k).
+  // Σ_k c_k e_k e'_kᵀ over the three edges of triangle f (edge k is opposite corner k), and, when R is given, the
+  // triangle's share Σ_k c_k Σ_m |e'_k − R_m e_k|² (m its three corners) of the energy of `current` under R.
   Eigen::Matrix3d triangleCovariance(Eigen::Index f, const Triangles& T, const PointRows& rest,
-                                     const PointRows& current) const {
+                                     const PointRows& current, const std::vector<Eigen::Matrix3d>* R,
+                                     double& energy) const {
     Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
     for (int k = 0; k < 3; ++k) {
       const int a = T(f, (k + 1) % 3);
@@ -165,47 +173,52 @@ struct ArapSolver::Impl {
       const Eigen::Vector3d e = (rest.row(a) - rest.row(b)).transpose();
       const Eigen::Vector3d eDeformed = (current.row(a) - current.row(b)).transpose();
       S.noalias() += corner(f, k) * e * eDeformed.transpose();
+      if (R) {
+        for (int m = 0; m < 3; ++m) energy += corner(f, k) * (eDeformed - (*R)[T(f, m)] * e).squaredNorm();
+      }
     }
     return S;
   }
 
-  // Local step: R_i for every vertex from the current positions, into `R` (#V). The covariances of a block of
-  // vertices are fitted together (fitRotations is faster per rotation on many).
-  void fitRotations(Energy energy, const Triangles& T, const PointRows& rest, const PointRows& current,
-                    std::vector<Eigen::Matrix3d>& R, std::vector<Eigen::Matrix3d>& triangleS) const {
+  // The covariance S_i of every vertex for `current` into `S` (#V), in one pass over the cells that also sums the
+  // energy of `current` under the rotations R when given (the energy of the iteration that produced `current`, whose
+  // rotations the next local step replaces), and returns it (0 without R).
+  ARAP_VECTOR_CLONES double gatherCovariances(Energy energy, const Triangles& T, const PointRows& rest, const PointRows& current,
+                           const std::vector<Eigen::Matrix3d>* R, std::vector<Eigen::Matrix3d>& S,
+                           std::vector<Eigen::Matrix3d>& triangleS) const {
     const int vertexCount = static_cast<int>(rest.rows());
-    const int blockCount = (vertexCount + kRotationBlock - 1) / kRotationBlock;
+    S.resize(static_cast<std::size_t>(vertexCount));
+    double total = 0;
     if (energy == Energy::Spokes) {
-#pragma omp parallel for schedule(static) if (vertexCount >= kParallelThreshold)
-      for (int block = 0; block < blockCount; ++block) {
-        const int first = block * kRotationBlock;
-        const int size = std::min(kRotationBlock, vertexCount - first);
-        Eigen::Matrix3d S[kRotationBlock];
-        for (int k = 0; k < size; ++k) S[k] = spokesCovariance(first + k, rest, current);
-        arap::fitRotations(S, R.data() + first, size);
-      }
-      return;
+#pragma omp parallel for schedule(static) reduction(+ : total) if (vertexCount >= kParallelThreshold)
+      for (int i = 0; i < vertexCount; ++i) S[i] = spokesCovariance(i, rest, current, R ? &(*R)[i] : nullptr, total);
+      return total;
     }
-    triangleS.resize(static_cast<std::size_t>(T.rows()));
     const auto faceCount = static_cast<int>(T.rows());
-#pragma omp parallel for schedule(static) if (faceCount >= kParallelThreshold)
-    for (int f = 0; f < faceCount; ++f) triangleS[f] = triangleCovariance(f, T, rest, current);
+    triangleS.resize(static_cast<std::size_t>(faceCount));
+#pragma omp parallel for schedule(static) reduction(+ : total) if (faceCount >= kParallelThreshold)
+    for (int f = 0; f < faceCount; ++f) triangleS[f] = triangleCovariance(f, T, rest, current, R, total);
+#pragma omp parallel for schedule(static) if (vertexCount >= kParallelThreshold)
+    for (int i = 0; i < vertexCount; ++i) {
+      S[i].setZero();
+      for (int k = faces.offsets[i]; k < faces.offsets[i + 1]; ++k) S[i] += triangleS[faces.items[k]];
+    }
+    return total;
+  }
+
+  // Local step: R_i = fitRotation(S_i) for every vertex, in blocks (fitRotations is faster per rotation on many).
+  static void fitAllRotations(const std::vector<Eigen::Matrix3d>& S, std::vector<Eigen::Matrix3d>& R) {
+    const int vertexCount = static_cast<int>(S.size());
+    const int blockCount = (vertexCount + kRotationBlock - 1) / kRotationBlock;
 #pragma omp parallel for schedule(static) if (vertexCount >= kParallelThreshold)
     for (int block = 0; block < blockCount; ++block) {
       const int first = block * kRotationBlock;
-      const int size = std::min(kRotationBlock, vertexCount - first);
-      Eigen::Matrix3d S[kRotationBlock];
-      for (int k = 0; k < size; ++k) {
-        S[k].setZero();
-        const int i = first + k;
-        for (int item = faces.offsets[i]; item < faces.offsets[i + 1]; ++item) S[k] += triangleS[faces.items[item]];
-      }
-      arap::fitRotations(S, R.data() + first, size);
+      arap::fitRotations(S.data() + first, R.data() + first, std::min(kRotationBlock, vertexCount - first));
     }
   }
 
   // b_i for the free vertices, minus the eliminated columns (rhsConstant).
-  void formRightHandSide(Energy energy, const Triangles& T, const PointRows& rest) {
+  ARAP_VECTOR_CLONES void formRightHandSide(Energy energy, const Triangles& T, const PointRows& rest) {
     const int freeCount = static_cast<int>(freeVertices.size());
 #pragma omp parallel for schedule(static) if (freeCount >= kParallelThreshold)
     for (int r = 0; r < freeCount; ++r) {
@@ -237,36 +250,6 @@ struct ArapSolver::Impl {
       rhs.row(r) = b.transpose();
     }
     rhs -= rhsConstant;
-  }
-
-  double energyOf(Energy energy, const Triangles& T, const PointRows& rest, const PointRows& current,
-                  const std::vector<Eigen::Matrix3d>& R) const {
-    double total = 0;
-    if (energy == Energy::Spokes) {
-      const int vertexCount = static_cast<int>(rest.rows());
-#pragma omp parallel for schedule(static) reduction(+ : total) if (vertexCount >= kParallelThreshold)
-      for (int i = 0; i < vertexCount; ++i) {
-        for (int k = neighbours.offsets[i]; k < neighbours.offsets[i + 1]; ++k) {
-          const int j = neighbours.items[k];
-          const Eigen::Vector3d e = (rest.row(i) - rest.row(j)).transpose();
-          const Eigen::Vector3d eDeformed = (current.row(i) - current.row(j)).transpose();
-          total += neighbourWeights[k] * (eDeformed - R[i] * e).squaredNorm();
-        }
-      }
-      return total;
-    }
-    const auto faceCount = static_cast<int>(T.rows());
-#pragma omp parallel for schedule(static) reduction(+ : total) if (faceCount >= kParallelThreshold)
-    for (int f = 0; f < faceCount; ++f) {
-      for (int k = 0; k < 3; ++k) {
-        const int a = T(f, (k + 1) % 3);
-        const int b = T(f, (k + 2) % 3);
-        const Eigen::Vector3d e = (rest.row(a) - rest.row(b)).transpose();
-        const Eigen::Vector3d eDeformed = (current.row(a) - current.row(b)).transpose();
-        for (int m = 0; m < 3; ++m) total += corner(f, k) * (eDeformed - R[T(f, m)] * e).squaredNorm();
-      }
-    }
-    return total;
   }
 };
 
@@ -441,12 +424,18 @@ SolveReport ArapSolver::solve(const IterationCallback& onIteration) {
   }
   const double stepLimit = options_.tolerance * impl.diagonal;
   impl.currentRows = positions_;
+  // The covariances of the current positions are gathered at the end of each iteration, in the pass that sums the
+  // iteration's energy (and, before the first, on their own); the local step's time includes that pass.
+  auto start = Clock::now();
+  impl.gatherCovariances(options_.energy, triangles_, impl.restRows, impl.currentRows, nullptr, impl.covariance,
+                         impl.faceCovariance);
+  double firstGatherMs = millisecondsSince(start);
   for (int iteration = 1; iteration <= options_.maxIterations; ++iteration) {
     IterationStats stats;
-    auto start = Clock::now();
-    impl.fitRotations(options_.energy, triangles_, impl.restRows, impl.currentRows, impl.rotations,
-                      impl.faceCovariance);
-    stats.localMs = millisecondsSince(start);
+    start = Clock::now();
+    Impl::fitAllRotations(impl.covariance, impl.rotations);
+    stats.localMs = firstGatherMs + millisecondsSince(start);
+    firstGatherMs = 0;
 
     start = Clock::now();
     impl.formRightHandSide(options_.energy, triangles_, impl.restRows);
@@ -471,7 +460,10 @@ SolveReport ArapSolver::solve(const IterationCallback& onIteration) {
       impl.currentRows.row(v) = impl.solution.row(row);
     }
     stats.maxStep = std::sqrt(maxStepSquared);
-    stats.energy = impl.energyOf(options_.energy, triangles_, impl.restRows, impl.currentRows, impl.rotations);
+    start = Clock::now();
+    stats.energy = impl.gatherCovariances(options_.energy, triangles_, impl.restRows, impl.currentRows,
+                                          &impl.rotations, impl.covariance, impl.faceCovariance);
+    stats.localMs += millisecondsSince(start);
     report.perIteration.push_back(stats);
     report.iterations = iteration;
     const bool keepGoing = !onIteration || onIteration(iteration, stats, positions_);
@@ -500,10 +492,13 @@ void ArapSolver::resetToRest() { setPositions(rest_); }
 
 double ArapSolver::energy(const Positions& positions) const {
   std::vector<Eigen::Matrix3d> rotations(static_cast<std::size_t>(rest_.rows()));
-  std::vector<Eigen::Matrix3d> triangleCovariances;
+  std::vector<Eigen::Matrix3d> covariances, triangleCovariances;
   const PointRows current = positions;
-  impl_->fitRotations(options_.energy, triangles_, impl_->restRows, current, rotations, triangleCovariances);
-  return impl_->energyOf(options_.energy, triangles_, impl_->restRows, current, rotations);
+  impl_->gatherCovariances(options_.energy, triangles_, impl_->restRows, current, nullptr, covariances,
+                           triangleCovariances);
+  Impl::fitAllRotations(covariances, rotations);
+  return impl_->gatherCovariances(options_.energy, triangles_, impl_->restRows, current, &rotations, covariances,
+                                  triangleCovariances);
 }
 
 int ArapSolver::freeVertexCount() const { return static_cast<int>(impl_->freeVertices.size()); }
