@@ -30,7 +30,7 @@ target_compile_definitions(arap_core PUBLIC _USE_MATH_DEFINES)
 # The local step and the right-hand side run in parallel when the compiler has OpenMP; results do not depend on it.
 if(TARGET arap_cholmod)
   target_sources(arap_core PRIVATE cholmod_backend.cpp)
-  target_link_libraries(arap_core PRIVATE arap_cholmod)
+  target_link_libraries(arap_core PRIVATE arap_cholmod ${CMAKE_DL_LIBS})  # dlsym: see useOneBlasThread.
 endif()
 if(OpenMP_CXX_FOUND)
   target_link_libraries(arap_core PRIVATE OpenMP::OpenMP_CXX)

@@ -12,8 +12,11 @@
 // going up (Lᵀ x = y) the top is done first and the subtrees then only read it.
 
 #include <cholmod.h>
+#include <dlfcn.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <mutex>
 #include <numeric>
 #include <utility>
 #include <vector>
@@ -49,6 +52,20 @@ void prefetch(const double* begin, int count, std::ptrdiff_t ahead) {
 #endif
 }
 
+// CHOLMOD's BLAS runs on one thread. OpenBLAS's worker threads spin for about 0.1 s after each call (2^28 cycles),
+// and on two cores that took a core from the solver's OpenMP threads: at random, the first one or two iterations after
+// a factorization ran four times slower (16 ms instead of 4 for the global step at 50K vertices). A second BLAS thread
+// gains the factorization little: 0.74-0.81 s against 0.88-0.95 s at 200K vertices, 12.3 s against 12.5 s at 1M.
+// Found at run time, so that any BLAS links; OPENBLAS_NUM_THREADS, when set, decides instead.
+void useOneBlasThread() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    if (std::getenv("OPENBLAS_NUM_THREADS")) return;
+    using SetThreads = void (*)(int);
+    if (const auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(1);
+  });
+}
+
 struct Supernode {
   int first, columns, rows;  // First column, nc, nr.
   const int* rowIndex;       // nr row indices; the first nc are first .. first + nc − 1.
@@ -80,6 +97,7 @@ struct SolveSchedule {
 class CholmodBackend final : public LinearBackend {
  public:
   CholmodBackend() {
+    useOneBlasThread();
     cholmod_start(&common_);
     common_.print = 0;
     common_.error_handler = nullptr;
