@@ -1,18 +1,35 @@
 #!/usr/bin/env python3
 """Prints the benchmark's markdown tables from the JSON files run.sh collects: one folder per case holding
-ours.json, libigl.json and cgal.json (a peer that did not run has no file). Standard library only."""
+TOOL.ROUND.json for TOOL in ours, libigl and cgal (a peer that did not run has no file), one per round. Standard
+library only."""
 
 import argparse
+import glob
 import json
 import os
+import re
+import statistics
 
 
 def load(folder, tool):
-    path = os.path.join(folder, tool + ".json")
-    if not os.path.exists(path):
+    """A tool's rounds merged: the median of each time, the largest peak, the worst agreement; 'rounds' keeps them."""
+    paths = glob.glob(os.path.join(folder, tool + ".*.json"))
+    paths = sorted((p for p in paths if re.fullmatch(r"\d+", p.split(".")[-2])), key=lambda p: int(p.split(".")[-2]))
+    if not paths:
         return None
-    with open(path) as stream:
-        return json.load(stream)
+    rounds = []
+    for path in paths:
+        with open(path) as stream:
+            rounds.append(json.load(stream))
+    merged = dict(rounds[0])
+    merged["rounds"] = rounds
+    merged["median_ms"] = {key: statistics.median(r["median_ms"][key] for r in rounds)
+                           for key in rounds[0]["median_ms"]}
+    merged["peak_mb"] = max(r["peak_mb"] for r in rounds)
+    if rounds[0].get("agreement") is not None:
+        worst = max((r["agreement"] for r in rounds), key=lambda a: a["max_relative_distance"])
+        merged["agreement"] = dict(worst, agrees=all(r["agreement"]["agrees"] for r in rounds))
+    return merged
 
 
 def duration(ms):
@@ -27,10 +44,19 @@ def duration(ms):
     return f"{ms:.2f} ms"
 
 
-def ratio(peer, ours):
-    if peer is None or ours is None or ours <= 0:
+def ratio(peer, ours, key):
+    """peer ÷ ours for one time: the median of the rounds' ratios when both ran the same rounds (each round ran the
+    two back to back), else the ratio of the medians."""
+    if peer is None or ours is None:
         return "–"
-    return f"{peer / ours:.2f}×"
+    pairs = list(zip(peer["rounds"], ours["rounds"]))
+    if len(peer["rounds"]) == len(ours["rounds"]) and all(o["median_ms"][key] > 0 for _, o in pairs):
+        value = statistics.median(p["median_ms"][key] / o["median_ms"][key] for p, o in pairs)
+    elif ours["median_ms"][key] > 0:
+        value = peer["median_ms"][key] / ours["median_ms"][key]
+    else:
+        return "–"
+    return f"{value:.2f}×"
 
 
 def megabytes(result):
@@ -45,8 +71,7 @@ def peer_cells(peer, ours):
     flag = "" if agrees else " ⚠"
     m = peer["median_ms"]
     return [duration(m["precompute"]) + flag, duration(m["iteration"]) + flag, megabytes(peer),
-            ratio(m["precompute"], ours["median_ms"]["precompute"]) + flag,
-            ratio(m["iteration"], ours["median_ms"]["iteration"]) + flag]
+            ratio(peer, ours, "precompute") + flag, ratio(peer, ours, "iteration") + flag]
 
 
 def agreement_text(name, peer):

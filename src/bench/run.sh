@@ -11,10 +11,10 @@
 #   --with-cgal    also build (≈40 s more) and run the CGAL peer
 #   --peers-at-1m  also run the peers on the 1M-vertex bar (minutes each)
 #   --no-viewer    skip the viewer path (`arap view` on the 50K bar under Xvfb, its handle dragged: viewer_path.sh)
-#   --iterations   iterations per run (default 10); --repeats: runs per case (default 3), medians reported
+#   --iterations   iterations per run (default 10); --repeats: rounds per case (default 3), medians reported
 #   --threads      OMP_NUM_THREADS for our solver (default: unset, OpenMP uses every core); the peers are serial
 #
-# Results (every raw number, JSON) go to build-bench/bench-results/<case>/{ours,libigl,cgal}.json.
+# Results (every raw number, JSON) go to build-bench/bench-results/<case>/{ours,libigl,cgal}.<round>.json.
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
@@ -92,20 +92,28 @@ for entry in "${cases[@]}"; do
   spec=${rest%:*}
   out="$results/$folder"
   mkdir -p "$out"
-  rm -f "$out"/{ours,libigl,cgal}.json
+  rm -f "$out"/{ours,libigl,cgal}.json "$out"/{ours,libigl,cgal}.[0-9]*.json
   folders+=("$folder")
   echo "== $folder ($spec), load average $(cut -d' ' -f1-3 /proc/loadavg)"
-  # Ours first, in a process of its own so that its peak memory is this case's alone.
-  "$bench" time "$spec" --iterations "$iterations" --repeats "$repeats" --json "$out/ours.json" ||
-    echo "   ours failed on $folder (exit $?)"
   if [[ $peers == 1 ]]; then
     "$bench" export "$spec" --dir "$out" --iterations "$iterations" > /dev/null
-    "$venv/bin/python" "$root/src/bench/peers/libigl_arap.py" "$out" --iterations "$iterations" \
-      --repeats "$repeats" --json "$out/libigl.json" || echo "   the libigl peer failed on $folder (exit $?)"
-    if [[ $with_cgal == 1 ]]; then
-      "$cgal" "$out" --iterations "$iterations" --repeats "$repeats" --json "$out/cgal.json" ||
-        echo "   the CGAL peer failed on $folder (exit $?)"
+  fi
+  # In rounds, each tool once per round in a process of its own (so that its peak memory is this case's alone), back
+  # to back: a change in the machine's load then falls on ours and the peers alike, and make_table.py takes the
+  # median of the per-round ratios.
+  for ((round = 1; round <= repeats; round++)); do
+    "$bench" time "$spec" --iterations "$iterations" --repeats 1 --json "$out/ours.$round.json" ||
+      echo "   ours failed on $folder (exit $?)"
+    if [[ $peers == 1 ]]; then
+      "$venv/bin/python" "$root/src/bench/peers/libigl_arap.py" "$out" --iterations "$iterations" \
+        --repeats 1 --json "$out/libigl.$round.json" || echo "   the libigl peer failed on $folder (exit $?)"
+      if [[ $with_cgal == 1 ]]; then
+        "$cgal" "$out" --iterations "$iterations" --repeats 1 --json "$out/cgal.$round.json" ||
+          echo "   the CGAL peer failed on $folder (exit $?)"
+      fi
     fi
+  done
+  if [[ $peers == 1 ]]; then
     rm -f "$out/mesh.off" "$out"/ours_*.txt "$out/constraints.txt"  # Large, and rewritten on every run.
   fi
 done
@@ -115,8 +123,9 @@ echo "## ARAP benchmark: $(date -u '+%Y-%m-%d %H:%M UTC'), commit $(git -C "$roo
 echo
 echo "Machine: $cores cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')), $(free -g | awk '/^Mem:/ {print $2}') GB RAM;"
 echo "our solver ran with OMP_NUM_THREADS=${OMP_NUM_THREADS:-unset (every core)}, libigl and CGAL are single-threaded."
-echo "Every figure is the median of $repeats runs of $iterations iterations each (tolerance 0); each case and each tool"
-echo "ran in a process of its own, peak MB is that process's peak RSS. Spokes energy. Ours is timed with cotangent"
+echo "Every figure is the median of $repeats rounds of $iterations iterations each (tolerance 0); in each round every tool ran"
+echo "once, back to back, in a process of its own, and a ratio is the median of the rounds' ratios; peak MB is the largest"
+echo "peak RSS of a tool's processes. Spokes energy. Ours is timed with cotangent"
 echo "weights (libigl's); CGAL's clamped weights cost the same (same sparsity), and its agreement is checked against ours"
 echo "run with clamped weights. libigl 2.6.3 (PyPI), CGAL $(dpkg-query -W -f '${Version}' libcgal-dev 2>/dev/null || echo '?')."
 echo "Precompute = weights + ordering + factorization (ours: constructor + setConstraints; libigl: arap_precomputation;"
