@@ -98,7 +98,7 @@ def main():
                     "CGAL peak MB", "precompute CGAL/ours", "per iter CGAL/ours", "agreement (max dist / bbox diag)"]),
                row(["---"] * 2 + ["---:"] * 14 + ["---"])]
     phases = [row(["case", "vertices", "free", "load", "weights", "factor", "precompute", "local", "rhs", "global",
-                   "other (energy, step, copy)", "per iter", "peak MB"]),
+                   "other (step, copy)", "per iter", "peak MB"]),
               row(["---"] + ["---:"] * 12)]
     notes = []
     flagged = False
