@@ -82,7 +82,7 @@ ARAP_VECTOR_CLONES void fitBatch(const Eigen::Matrix3d* covariance, Eigen::Matri
     for (int e = 0; e < 9; ++e) S[e][k] = k < size ? covariance[k].data()[e] : (e % 4 == 0 ? 1.0 : 0.0);
   }
   // First by the largest entry, so that squaring neither overflows nor underflows, then to unit norm.
-  alignas(64) Lanes squared;
+  alignas(64) Lanes squared, inverseNorm;
   std::fill(largest, largest + kLanes, 0.0);
   std::fill(squared, squared + kLanes, 0.0);
   for (int e = 0; e < 9; ++e) {
@@ -97,10 +97,10 @@ ARAP_VECTOR_CLONES void fitBatch(const Eigen::Matrix3d* covariance, Eigen::Matri
     }
   }
 #pragma omp simd
-  for (int k = 0; k < kLanes; ++k) squared[k] = 1.0 / std::sqrt(squared[k]);
+  for (int k = 0; k < kLanes; ++k) inverseNorm[k] = 1.0 / std::sqrt(squared[k]);
   for (int e = 0; e < 9; ++e) {
 #pragma omp simd
-    for (int k = 0; k < kLanes; ++k) S[e][k] *= squared[k];
+    for (int k = 0; k < kLanes; ++k) S[e][k] *= inverseNorm[k];
   }
   // N (Horn 1987, eq. 45, with his M = S): its upper triangle, and the coefficients of λ⁴ − 2·λ² + c1·λ + c0.
   alignas(64) Lanes n00, n01, n02, n03, n11, n12, n13, n22, n23, n33, c0, c1;
