@@ -173,7 +173,9 @@ TEST(FitRotations, GivesExactlyWhatOneFitAtATimeGives) {
       case 1: covariances.push_back(covarianceOf(R, 5, true, random)); break;
       case 2: covariances.push_back(-covarianceOf(R, 6, false, random)); break;
       case 3: covariances.push_back(Eigen::Matrix3d::Zero()); break;
-      case 4: covariances.push_back(Eigen::Vector3d(normal(random), 1, 0) * Eigen::Vector3d(0, 1, 2).transpose()); break;
+      case 4:  // Rank one.
+        covariances.push_back(Eigen::Vector3d(normal(random), 1, 0) * Eigen::Vector3d(0, 1, 2).transpose());
+        break;
       case 5: covariances.push_back(Eigen::Matrix3d::Constant(k % 2 ? INFINITY : NAN)); break;
       default: covariances.push_back(1e-200 * covarianceOf(R, 6, false, random)); break;  // Its square underflows.
     }

@@ -20,7 +20,7 @@ namespace arap {
 struct IterationStats {
   double energy = 0;    ///< ARAP energy of the new positions with this iteration's rotations.
   double maxStep = 0;   ///< Largest distance a vertex moved in this iteration.
-  double localMs = 0;   ///< Time fitting rotations.
+  double localMs = 0;   ///< Time gathering the covariances (with the energy) and fitting rotations.
   double rhsMs = 0;     ///< Time forming the right-hand side.
   double globalMs = 0;  ///< Time back-substituting.
 };

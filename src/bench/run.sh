@@ -123,9 +123,9 @@ echo "## ARAP benchmark: $(date -u '+%Y-%m-%d %H:%M UTC'), commit $(git -C "$roo
 echo
 echo "Machine: $cores cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')), $(free -g | awk '/^Mem:/ {print $2}') GB RAM;"
 echo "our solver ran with OMP_NUM_THREADS=${OMP_NUM_THREADS:-unset (every core)}, libigl and CGAL are single-threaded."
-echo "Every figure is the median of $repeats rounds of $iterations iterations each (tolerance 0); in each round every tool ran"
-echo "once, back to back, in a process of its own, and a ratio is the median of the rounds' ratios; peak MB is the largest"
-echo "peak RSS of a tool's processes. Spokes energy. Ours is timed with cotangent"
+echo "Every figure is the median of $repeats rounds of $iterations iterations each (tolerance 0); in each round every"
+echo "tool ran once, back to back, in a process of its own, and a ratio is the median of the rounds' ratios; peak MB is"
+echo "the largest peak RSS of a tool's processes. Spokes energy. Ours is timed with cotangent"
 echo "weights (libigl's); CGAL's clamped weights cost the same (same sparsity), and its agreement is checked against ours"
 echo "run with clamped weights. libigl 2.6.3 (PyPI), CGAL $(dpkg-query -W -f '${Version}' libcgal-dev 2>/dev/null || echo '?')."
 echo "Precompute = weights + ordering + factorization (ours: constructor + setConstraints; libigl: arap_precomputation;"

@@ -183,9 +183,10 @@ struct ArapSolver::Impl {
   // The covariance S_i of every vertex for `current` into `S` (#V), in one pass over the cells that also sums the
   // energy of `current` under the rotations R when given (the energy of the iteration that produced `current`, whose
   // rotations the next local step replaces), and returns it (0 without R).
-  ARAP_VECTOR_CLONES double gatherCovariances(Energy energy, const Triangles& T, const PointRows& rest, const PointRows& current,
-                           const std::vector<Eigen::Matrix3d>* R, std::vector<Eigen::Matrix3d>& S,
-                           std::vector<Eigen::Matrix3d>& triangleS) const {
+  ARAP_VECTOR_CLONES double gatherCovariances(Energy energy, const Triangles& T, const PointRows& rest,
+                                              const PointRows& current, const std::vector<Eigen::Matrix3d>* R,
+                                              std::vector<Eigen::Matrix3d>& S,
+                                              std::vector<Eigen::Matrix3d>& triangleS) const {
     const int vertexCount = static_cast<int>(rest.rows());
     S.resize(static_cast<std::size_t>(vertexCount));
     double total = 0;
