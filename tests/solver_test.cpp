@@ -5,7 +5,12 @@
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <algorithm>
 #include <map>
+#include <numeric>
+#include <random>
+#include <string>
+#include <vector>
 
 #include "arap/errors.h"
 #include "test_meshes.h"
@@ -266,6 +271,62 @@ TEST(ArapSolver, HoldsAComponentWithoutConstraintsWhereItIsAndSaysSo) {
   const auto second = solver.positions().bottomRows(a.positions.rows());
   EXPECT_EQ(second, both.positions.bottomRows(a.positions.rows()));
   EXPECT_GT((solver.positions().topRows(a.positions.rows()) - a.positions).norm(), 0.1);
+}
+
+TEST(ArapSolver, NumberingTheVerticesDifferentlyOnlyRenumbersTheResult) {
+  // The solver keeps its arrays in a numbering of its own (spatially ordered); nothing of it may show. Two boxes, the
+  // second left unconstrained, with their vertices shuffled: the result, the energies and the warning must be those
+  // of the unshuffled mesh, renumbered.
+  const MeshData a = makeBox({1, 4, 1}, {3, 8, 3});
+  const auto n = static_cast<int>(a.positions.rows());
+  MeshData both;
+  both.positions.resize(2 * n, 3);
+  both.positions << a.positions, (a.positions.rowwise() + Eigen::RowVector3d(5, 0, 0));
+  both.triangles.resize(2 * a.triangles.rows(), 3);
+  both.triangles << a.triangles, (a.triangles.array() + n).matrix();
+  const Constraints c = bottomAndTop(a.positions, 1, bend(50, {0.5, -0.3, 0.2}));
+
+  std::vector<int> shuffled(static_cast<std::size_t>(2 * n));  // Vertex v is shuffled[v] in the shuffled mesh.
+  std::iota(shuffled.begin(), shuffled.end(), 0);
+  std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937(31));
+  MeshData other;
+  other.positions.resize(2 * n, 3);
+  for (int v = 0; v < 2 * n; ++v) other.positions.row(shuffled[v]) = both.positions.row(v);
+  other.triangles = both.triangles.unaryExpr([&](int v) { return shuffled[v]; });
+  Constraints d = c;
+  for (int& v : d.stable) v = shuffled[v];
+  for (int& v : d.handles[0].vertices) v = shuffled[v];
+
+  SolverOptions options;
+  options.maxIterations = 15;
+  options.tolerance = 0;
+  ArapSolver solver(both.positions, both.triangles, options);
+  ArapSolver shuffledSolver(other.positions, other.triangles, options);
+  solver.setConstraints(c);
+  shuffledSolver.setConstraints(d);
+  const SolveReport report = solver.solve();
+  const SolveReport shuffledReport = shuffledSolver.solve();
+  ASSERT_EQ(report.iterations, shuffledReport.iterations);
+  for (int k = 0; k < report.iterations; ++k) {
+    const double energy = report.perIteration[k].energy;
+    EXPECT_NEAR(shuffledReport.perIteration[k].energy, energy, 1e-12 * std::abs(energy)) << "iteration " << k + 1;
+  }
+  double farthest = 0;
+  for (int v = 0; v < 2 * n; ++v) {
+    farthest = std::max(farthest, (shuffledSolver.positions().row(shuffled[v]) - solver.positions().row(v)).norm());
+  }
+  EXPECT_LT(farthest, 1e-12 * scaleOf(both));
+  const Positions targets = d.targets(other.positions);
+  const std::vector<int> constrained = d.constrainedVertices();
+  for (std::size_t k = 0; k < constrained.size(); ++k) {
+    EXPECT_EQ(shuffledSolver.positions().row(constrained[k]), targets.row(static_cast<Eigen::Index>(k)));
+  }
+  // The warning names a vertex of the unconstrained box, in the shuffled mesh's own numbering.
+  ASSERT_EQ(shuffledSolver.warnings().size(), 1u);
+  const std::string& warning = shuffledSolver.warnings()[0];
+  const int named = std::stoi(warning.substr(warning.find("vertex ") + 7));
+  const int original = static_cast<int>(std::find(shuffled.begin(), shuffled.end(), named) - shuffled.begin());
+  EXPECT_GE(original, n) << warning;
 }
 
 TEST(ArapSolver, ToleranceZeroRunsExactlyTheCap) {

@@ -22,6 +22,7 @@ add_library(arap_core
   rotations.cpp
   solver_options.cpp
   solver.cpp
+  vertex_order.cpp
 )
 target_include_directories(arap_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(arap_core PUBLIC Eigen3::Eigen OpenMeshCore PRIVATE nlohmann_json::nlohmann_json)

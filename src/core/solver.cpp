@@ -11,6 +11,7 @@
 #include "arap/rotations.h"
 #include "linear_backend.h"
 #include "vector_clones.h"
+#include "vertex_order.h"
 
 namespace arap {
 namespace {
@@ -91,6 +92,14 @@ void checkOptions(const SolverOptions& options) {
 }  // namespace
 
 struct ArapSolver::Impl {
+  // The solver's own numbering of the vertices (spatialOrder), in which every per-vertex array below, the triangles
+  // and the Laplacian are kept, so that a vertex's neighbours are near it in memory; the public interface keeps the
+  // caller's numbering, and so do `component`, `componentHasFaces` and the warnings.
+  std::vector<int> external;    // Our vertex k is the caller's external[k].
+  std::vector<int> internal;    // The caller's vertex v is our internal[v].
+  Positions orderedRest;        // The rest positions, in our numbering.
+  Triangles orderedTriangles;   // The triangles, in our numbering.
+
   // Weights (recomputed when the weighting changes).
   Eigen::MatrixX3d corner;            // #F by 3 corner weights (cornerWeights).
   Eigen::SparseMatrix<double> L;      // #V by #V Laplacian of the corner weights.
@@ -105,7 +114,7 @@ struct ArapSolver::Impl {
 
   // The constrained set of the current factorization.
   bool factorValid = false;
-  std::vector<int> eliminated;   // Sorted: constrained vertices and vertices of unconstrained components.
+  std::vector<int> eliminated;   // Sorted: constrained vertices and vertices of unconstrained components (ours).
   std::vector<int> freeIndex;    // #V: row in the free block, or -1.
   std::vector<int> freeVertices;  // The free vertices in row order.
   Eigen::SparseMatrix<double> Lfc;  // Free rows, eliminated columns of L.
@@ -124,6 +133,13 @@ struct ArapSolver::Impl {
   std::vector<Eigen::Matrix3d> covariance;      // #V covariances S_i of the current positions.
   std::vector<Eigen::Matrix3d> faceCovariance;  // #F per-triangle covariances (spokes-and-rims only).
   Eigen::MatrixX3d rhs, solution;               // #free by 3.
+
+  // `positions` (#V by 3, the caller's numbering) in ours.
+  PointRows inOurNumbering(const Positions& positions) const {
+    PointRows rows(positions.rows(), 3);
+    for (Eigen::Index k = 0; k < positions.rows(); ++k) rows.row(k) = positions.row(external[k]);
+    return rows;
+  }
 
   void computeWeights(const Positions& rest, const Triangles& triangles, Weighting weighting) {
     const int vertexCount = static_cast<int>(rest.rows());
@@ -273,14 +289,19 @@ ArapSolver::ArapSolver(Positions rest, Triangles triangles, SolverOptions option
   if (!rest_.allFinite()) throw InputError("The mesh has a vertex position that is not a finite number.");
   if (progress) progress("computing weights for " + std::to_string(vertexCount) + " vertices");
   const auto start = Clock::now();
-  impl_->computeWeights(rest_, triangles_, options_.weights);
-  impl_->faces = incidentFaces(triangles_, vertexCount);
+  impl_->external = spatialOrder(rest_);
+  impl_->internal.resize(static_cast<std::size_t>(vertexCount));
+  for (int k = 0; k < vertexCount; ++k) impl_->internal[impl_->external[k]] = k;
+  impl_->restRows = impl_->inOurNumbering(rest_);
+  impl_->orderedRest = impl_->restRows;
+  impl_->orderedTriangles = triangles_.unaryExpr([&](int v) { return impl_->internal[v]; });
+  impl_->computeWeights(impl_->orderedRest, impl_->orderedTriangles, options_.weights);
+  impl_->faces = incidentFaces(impl_->orderedTriangles, vertexCount);
   int componentCount = 0;
   impl_->component = connectedComponents(triangles_, vertexCount, componentCount);
   impl_->componentHasFaces.assign(static_cast<std::size_t>(componentCount), false);
   for (Eigen::Index f = 0; f < triangles_.rows(); ++f) impl_->componentHasFaces[impl_->component[triangles_(f, 0)]] = true;
   impl_->diagonal = boundingBoxDiagonal(rest_);
-  impl_->restRows = rest_;
   impl_->rotations.assign(static_cast<std::size_t>(vertexCount), Eigen::Matrix3d::Identity());
   impl_->freeIndex.assign(static_cast<std::size_t>(vertexCount), -1);
   timings_.weightsMs = millisecondsSince(start);
@@ -298,7 +319,7 @@ void ArapSolver::setOptions(const SolverOptions& options) {
   options_ = options;
   if (weightsChanged) {
     const auto start = Clock::now();
-    impl_->computeWeights(rest_, triangles_, options_.weights);
+    impl_->computeWeights(impl_->orderedRest, impl_->orderedTriangles, options_.weights);
     timings_.weightsMs = millisecondsSince(start);
   }
   if (weightsChanged || backendChanged) impl_->factorValid = false;
@@ -317,11 +338,12 @@ void ArapSolver::setConstraints(const Constraints& constraints, const std::strin
   std::vector<std::string> warnings;
   std::vector<int> componentSize(anchored.size(), 0);
   std::vector<int> componentExample(anchored.size(), -1);
-  std::vector<int> eliminated = constrained;
+  std::vector<int> eliminated;  // In our numbering.
+  for (const int v : constrained) eliminated.push_back(impl_->internal[v]);
   for (int v = 0; v < vertexCount; ++v) {
     const int c = impl_->component[v];
     if (anchored[c]) continue;
-    eliminated.push_back(v);
+    eliminated.push_back(impl_->internal[v]);
     if (componentExample[c] < 0) componentExample[c] = v;
     ++componentSize[c];
   }
@@ -343,12 +365,12 @@ void ArapSolver::setConstraints(const Constraints& constraints, const std::strin
   // Targets: constrained vertices from the constraints, held components at their current positions.
   auto& E = impl_->eliminatedTargets;
   E.resize(static_cast<Eigen::Index>(impl_->eliminated.size()), 3);
-  std::size_t next = 0;
   for (std::size_t r = 0; r < impl_->eliminated.size(); ++r) {
-    const int v = impl_->eliminated[r];
+    const int v = impl_->external[impl_->eliminated[r]];
     const auto row = static_cast<Eigen::Index>(r);
-    if (next < constrained.size() && constrained[next] == v) {
-      E.row(row) = targets.row(static_cast<Eigen::Index>(next++));
+    const auto found = std::lower_bound(constrained.begin(), constrained.end(), v);  // Sorted, in the caller's numbering.
+    if (found != constrained.end() && *found == v) {
+      E.row(row) = targets.row(found - constrained.begin());
     } else {
       E.row(row) = positions_.row(v);
     }
@@ -424,11 +446,11 @@ SolveReport ArapSolver::solve(const IterationCallback& onIteration) {
     return report;
   }
   const double stepLimit = options_.tolerance * impl.diagonal;
-  impl.currentRows = positions_;
+  impl.currentRows = impl.inOurNumbering(positions_);
   // The covariances of the current positions are gathered at the end of each iteration, in the pass that sums the
   // iteration's energy (and, before the first, on their own); the local step's time includes that pass.
   auto start = Clock::now();
-  impl.gatherCovariances(options_.energy, triangles_, impl.restRows, impl.currentRows, nullptr, impl.covariance,
+  impl.gatherCovariances(options_.energy, impl.orderedTriangles, impl.restRows, impl.currentRows, nullptr, impl.covariance,
                          impl.faceCovariance);
   double firstGatherMs = millisecondsSince(start);
   for (int iteration = 1; iteration <= options_.maxIterations; ++iteration) {
@@ -439,7 +461,7 @@ SolveReport ArapSolver::solve(const IterationCallback& onIteration) {
     firstGatherMs = 0;
 
     start = Clock::now();
-    impl.formRightHandSide(options_.energy, triangles_, impl.restRows);
+    impl.formRightHandSide(options_.energy, impl.orderedTriangles, impl.restRows);
     stats.rhsMs = millisecondsSince(start);
 
     start = Clock::now();
@@ -455,14 +477,15 @@ SolveReport ArapSolver::solve(const IterationCallback& onIteration) {
 #pragma omp parallel for schedule(static) reduction(max : maxStepSquared) if (freeCount >= kParallelThreshold)
     for (int r = 0; r < freeCount; ++r) {
       const auto row = static_cast<Eigen::Index>(r);
-      const int v = impl.freeVertices[r];
+      const int k = impl.freeVertices[r];
+      const int v = impl.external[k];
       maxStepSquared = std::max(maxStepSquared, (impl.solution.row(row) - positions_.row(v)).squaredNorm());
       positions_.row(v) = impl.solution.row(row);
-      impl.currentRows.row(v) = impl.solution.row(row);
+      impl.currentRows.row(k) = impl.solution.row(row);
     }
     stats.maxStep = std::sqrt(maxStepSquared);
     start = Clock::now();
-    stats.energy = impl.gatherCovariances(options_.energy, triangles_, impl.restRows, impl.currentRows,
+    stats.energy = impl.gatherCovariances(options_.energy, impl.orderedTriangles, impl.restRows, impl.currentRows,
                                           &impl.rotations, impl.covariance, impl.faceCovariance);
     stats.localMs += millisecondsSince(start);
     report.perIteration.push_back(stats);
@@ -485,7 +508,7 @@ void ArapSolver::setPositions(const Positions& positions) {
   }
   positions_ = positions;
   for (std::size_t r = 0; r < impl_->eliminated.size(); ++r) {
-    positions_.row(impl_->eliminated[r]) = impl_->eliminatedTargets.row(static_cast<Eigen::Index>(r));
+    positions_.row(impl_->external[impl_->eliminated[r]]) = impl_->eliminatedTargets.row(static_cast<Eigen::Index>(r));
   }
 }
 
@@ -494,11 +517,11 @@ void ArapSolver::resetToRest() { setPositions(rest_); }
 double ArapSolver::energy(const Positions& positions) const {
   std::vector<Eigen::Matrix3d> rotations(static_cast<std::size_t>(rest_.rows()));
   std::vector<Eigen::Matrix3d> covariances, triangleCovariances;
-  const PointRows current = positions;
-  impl_->gatherCovariances(options_.energy, triangles_, impl_->restRows, current, nullptr, covariances,
+  const PointRows current = impl_->inOurNumbering(positions);
+  impl_->gatherCovariances(options_.energy, impl_->orderedTriangles, impl_->restRows, current, nullptr, covariances,
                            triangleCovariances);
   Impl::fitAllRotations(covariances, rotations);
-  return impl_->gatherCovariances(options_.energy, triangles_, impl_->restRows, current, &rotations, covariances,
+  return impl_->gatherCovariances(options_.energy, impl_->orderedTriangles, impl_->restRows, current, &rotations, covariances,
                                   triangleCovariances);
 }
 
