@@ -97,7 +97,6 @@ struct ArapSolver::Impl {
   // caller's numbering, and so do `component`, `componentHasFaces` and the warnings.
   std::vector<int> external;    // Our vertex k is the caller's external[k].
   std::vector<int> internal;    // The caller's vertex v is our internal[v].
-  Positions orderedRest;        // The rest positions, in our numbering.
   Triangles orderedTriangles;   // The triangles, in our numbering.
 
   // Weights (recomputed when the weighting changes).
@@ -124,7 +123,7 @@ struct ArapSolver::Impl {
   Eigen::MatrixX3d eliminatedTargets;  // Rows aligned with `eliminated`.
   Eigen::MatrixX3d rhsConstant;        // Lfc · eliminatedTargets (#free by 3).
 
-  PointRows restRows;     // The rest positions, #V by 3.
+  PointRows restRows;     // The rest positions, #V by 3, in our numbering (as every array here).
   PointRows restLaplacian;  // L · restRows: Σ_j w_ij (p_i − p_j) for each vertex i (recomputed with the weights).
   PointRows currentRows;  // The current positions during a solve, #V by 3.
 
@@ -141,9 +140,9 @@ struct ArapSolver::Impl {
     return rows;
   }
 
-  void computeWeights(const Positions& rest, const Triangles& triangles, Weighting weighting) {
+  void computeWeights(const PointRows& rest, const Triangles& triangles, Weighting weighting) {
     const int vertexCount = static_cast<int>(rest.rows());
-    corner = cornerWeights(rest, triangles, weighting);
+    corner = cornerWeights(Positions(rest), triangles, weighting);
     L = laplacian(triangles, corner, vertexCount);
     neighbours.offsets.assign(static_cast<std::size_t>(vertexCount) + 1, 0);
     neighbours.items.clear();
@@ -293,9 +292,8 @@ ArapSolver::ArapSolver(Positions rest, Triangles triangles, SolverOptions option
   impl_->internal.resize(static_cast<std::size_t>(vertexCount));
   for (int k = 0; k < vertexCount; ++k) impl_->internal[impl_->external[k]] = k;
   impl_->restRows = impl_->inOurNumbering(rest_);
-  impl_->orderedRest = impl_->restRows;
   impl_->orderedTriangles = triangles_.unaryExpr([&](int v) { return impl_->internal[v]; });
-  impl_->computeWeights(impl_->orderedRest, impl_->orderedTriangles, options_.weights);
+  impl_->computeWeights(impl_->restRows, impl_->orderedTriangles, options_.weights);
   impl_->faces = incidentFaces(impl_->orderedTriangles, vertexCount);
   int componentCount = 0;
   impl_->component = connectedComponents(triangles_, vertexCount, componentCount);
@@ -319,7 +317,7 @@ void ArapSolver::setOptions(const SolverOptions& options) {
   options_ = options;
   if (weightsChanged) {
     const auto start = Clock::now();
-    impl_->computeWeights(impl_->orderedRest, impl_->orderedTriangles, options_.weights);
+    impl_->computeWeights(impl_->restRows, impl_->orderedTriangles, options_.weights);
     timings_.weightsMs = millisecondsSince(start);
   }
   if (weightsChanged || backendChanged) impl_->factorValid = false;
@@ -368,7 +366,8 @@ void ArapSolver::setConstraints(const Constraints& constraints, const std::strin
   for (std::size_t r = 0; r < impl_->eliminated.size(); ++r) {
     const int v = impl_->external[impl_->eliminated[r]];
     const auto row = static_cast<Eigen::Index>(r);
-    const auto found = std::lower_bound(constrained.begin(), constrained.end(), v);  // Sorted, in the caller's numbering.
+    // `constrained` is sorted, in the caller's numbering.
+    const auto found = std::lower_bound(constrained.begin(), constrained.end(), v);
     if (found != constrained.end() && *found == v) {
       E.row(row) = targets.row(found - constrained.begin());
     } else {
@@ -450,8 +449,8 @@ SolveReport ArapSolver::solve(const IterationCallback& onIteration) {
   // The covariances of the current positions are gathered at the end of each iteration, in the pass that sums the
   // iteration's energy (and, before the first, on their own); the local step's time includes that pass.
   auto start = Clock::now();
-  impl.gatherCovariances(options_.energy, impl.orderedTriangles, impl.restRows, impl.currentRows, nullptr, impl.covariance,
-                         impl.faceCovariance);
+  impl.gatherCovariances(options_.energy, impl.orderedTriangles, impl.restRows, impl.currentRows, nullptr,
+                         impl.covariance, impl.faceCovariance);
   double firstGatherMs = millisecondsSince(start);
   for (int iteration = 1; iteration <= options_.maxIterations; ++iteration) {
     IterationStats stats;
@@ -508,7 +507,8 @@ void ArapSolver::setPositions(const Positions& positions) {
   }
   positions_ = positions;
   for (std::size_t r = 0; r < impl_->eliminated.size(); ++r) {
-    positions_.row(impl_->external[impl_->eliminated[r]]) = impl_->eliminatedTargets.row(static_cast<Eigen::Index>(r));
+    const int v = impl_->external[impl_->eliminated[r]];
+    positions_.row(v) = impl_->eliminatedTargets.row(static_cast<Eigen::Index>(r));
   }
 }
 
@@ -521,8 +521,8 @@ double ArapSolver::energy(const Positions& positions) const {
   impl_->gatherCovariances(options_.energy, impl_->orderedTriangles, impl_->restRows, current, nullptr, covariances,
                            triangleCovariances);
   Impl::fitAllRotations(covariances, rotations);
-  return impl_->gatherCovariances(options_.energy, impl_->orderedTriangles, impl_->restRows, current, &rotations, covariances,
-                                  triangleCovariances);
+  return impl_->gatherCovariances(options_.energy, impl_->orderedTriangles, impl_->restRows, current, &rotations,
+                                  covariances, triangleCovariances);
 }
 
 int ArapSolver::freeVertexCount() const { return static_cast<int>(impl_->freeVertices.size()); }
