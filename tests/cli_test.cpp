@@ -64,9 +64,14 @@ TEST_F(ArapCli, HelpListsTheSubcommandsAndExitsZero) {
   EXPECT_NE(result.out.find("deform"), std::string::npos) << result.out;
   const RunResult deformHelp = run("deform --help");
   EXPECT_EQ(deformHelp.exitCode, 0);
-  for (const char* option : {"--scene", "--sel", "--def", "--max-iterations", "--tolerance", "--solver", "--weights",
-                             "--energy", "--report", "--quiet", "--force"}) {
+  for (const char* option : {"--scene", "--sel", "--def", "--report", "--quiet", "--force"}) {
     EXPECT_NE(deformHelp.out.find(option), std::string::npos) << option;
+  }
+  // Every solver setting of the table, with its choices and default.
+  for (const SolverSetting& setting : solverSettings()) {
+    EXPECT_NE(deformHelp.out.find(setting.flag() + " " + setting.placeholder()), std::string::npos)
+        << setting.flag() << "\n" << deformHelp.out;
+    EXPECT_NE(deformHelp.out.find("(default " + setting.defaultValue() + ")"), std::string::npos) << setting.flag();
   }
 }
 
@@ -109,10 +114,15 @@ TEST_F(ArapCli, QuietPrintsNothingOnSuccess) {
 TEST_F(ArapCli, UsageErrorsExitWithOne) {
   EXPECT_EQ(run("deform " + kDemoBar.string() + " --scene " + kDemoBarScene.string()).exitCode, 1);  // No -o.
   EXPECT_EQ(run("deform " + kDemoBar.string() + " -o " + path("x.off").string()).exitCode, 1);  // No constraints.
-  const RunResult badSolver = run("deform --scene " + kDemoBarScene.string() + " -o " + path("x.off").string() +
-                                  " --solver qr");
-  EXPECT_EQ(badSolver.exitCode, 1);
-  EXPECT_NE(badSolver.err.find("qr"), std::string::npos) << badSolver.err;
+  const RunResult badBackend = run("deform --scene " + kDemoBarScene.string() + " -o " + path("x.off").string() +
+                                   " --backend qr");
+  EXPECT_EQ(badBackend.exitCode, 1);
+  EXPECT_NE(badBackend.err.find("unknown backend \"qr\"; expected cholesky or lu"), std::string::npos)
+      << badBackend.err;
+  const RunResult badCap = run("deform --scene " + kDemoBarScene.string() + " -o " + path("x.off").string() +
+                               " --max-iterations 2.5");
+  EXPECT_EQ(badCap.exitCode, 1);
+  EXPECT_NE(badCap.err.find("expected an integer >= 0"), std::string::npos) << badCap.err;
   EXPECT_EQ(run("frobnicate").exitCode, 1);
   EXPECT_FALSE(fs::exists(path("x.off")));
 }
@@ -214,14 +224,17 @@ TEST_F(ArapCli, ADirectoryAsInputIsNamedAsADirectory) {
 
 TEST_F(ArapCli, OptionsOverrideTheSceneSolverSettings) {
   const RunResult result = run("deform --scene " + kDemoBarScene.string() + " -o " + path("out.off").string() +
-                               " --max-iterations 3 --tolerance 0 --solver lu --weights uniform --energy "
-                               "spokes-and-rims -q --report " + path("report.json").string());
+                               " --max-iterations 3 --tolerance 0 --backend lu --weights uniform --energy spokes "
+                               "--acceleration none -q --report " + path("report.json").string());
   ASSERT_EQ(result.exitCode, 0) << result.err;
   const auto report = nlohmann::json::parse(readText(path("report.json")));
   EXPECT_EQ(report["iterations"], 3);
+  EXPECT_EQ(report["solver"]["max_iterations"], 3);
+  EXPECT_EQ(report["solver"]["tolerance"], 0);
   EXPECT_EQ(report["solver"]["backend"], "lu");
   EXPECT_EQ(report["solver"]["weights"], "uniform");
-  EXPECT_EQ(report["solver"]["energy"], "spokes-and-rims");
+  EXPECT_EQ(report["solver"]["energy"], "spokes");
+  EXPECT_EQ(report["solver"]["acceleration"], "none");
 }
 
 TEST_F(ArapCli, BendsThePapersBarWithEnergyNeverRisingAndHandlesLandingExactly) {
@@ -256,7 +269,7 @@ TEST_F(ArapCli, SolvesTheFourSurveyBenchmarksWithNoNaN) {
     ARAP_REQUIRE_SHARED_MESH(mesh, "survey_" + name + ".off");
     const std::string base = mesh.substr(0, mesh.size() - 4);
     const RunResult result = run("deform " + mesh + " --sel " + base + ".sel --def " + base + ".def -o " +
-                                 path(name + ".off").string() + " -q --tolerance 1e-3 --max-iterations 200 --report " +
+                                 path(name + ".off").string() + " -q --tolerance 1e-3 --report " +
                                  path(name + ".json").string());
     ASSERT_EQ(result.exitCode, 0) << name << ": " << result.err;
     const auto report = nlohmann::json::parse(readText(path(name + ".json")));

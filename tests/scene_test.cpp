@@ -51,11 +51,14 @@ TEST(ReadScene, ReadsTheDocumentedExampleIntoConstraintsAndSolverSettings) {
   const auto& handle = scene.constraints.handles[0];
   EXPECT_EQ(handle.vertices, (std::vector<int>{330, 331, 332}));
   EXPECT_FALSE(scene.selectionLength);
-  EXPECT_EQ(scene.solver.maxIterations, 100);
-  EXPECT_EQ(scene.solver.tolerance, 1e-4);
-  EXPECT_EQ(scene.solver.backend, arap::Backend::Cholesky);
-  EXPECT_EQ(scene.solver.weights, arap::Weighting::Cotangent);
-  EXPECT_EQ(scene.solver.energy, arap::Energy::Spokes);
+  EXPECT_EQ(scene.solver.value("max_iterations"), "100");
+  arap::SolverOptions options;
+  scene.solver.applyTo(options);
+  EXPECT_EQ(options.maxIterations, 100);
+  EXPECT_EQ(options.tolerance, 1e-4);
+  EXPECT_EQ(options.backend, arap::Backend::Cholesky);
+  EXPECT_EQ(options.weights, arap::Weighting::Cotangent);
+  EXPECT_EQ(options.energy, arap::Energy::Spokes);
 
   // A handle vertex at p: rotate 30° about z around (15, 150, -15), then translate by (75, -90, 0).
   const Eigen::Vector3d p(5, 140, -10), center(15, 150, -15);
@@ -113,8 +116,8 @@ TEST(ReadScene, ExpandsSelectionGroupsAndMakesUnnamedGroupsStable) {
   ASSERT_EQ(scene.constraints.handles.size(), 1u);
   EXPECT_EQ(scene.constraints.handles[0].vertices, (std::vector<int>{3, 4}));
   EXPECT_EQ(scene.constraints.stable, (std::vector<int>{6, 1, 2, 5, 7}));
-  EXPECT_EQ(scene.solver.weights, arap::Weighting::Uniform);
-  EXPECT_FALSE(scene.solver.backend);
+  EXPECT_EQ(scene.solver.value("weights"), "uniform");
+  EXPECT_FALSE(scene.solver.value("backend"));
   EXPECT_NO_THROW(scene.validate(8, sceneFixture("selection_groups.json")));
   const std::string message = inputErrorOf([&] { scene.validate(9, sceneFixture("selection_groups.json")); });
   EXPECT_NE(message.find("selection_groups.json: selection: the selection file has 8 entries, but the mesh has 9"),
@@ -155,12 +158,12 @@ TEST(ReadScene, RefusesEachBrokenFixtureNamingTheFileAndTheJsonPath) {
       {"non_finite.json", ": handles[0].translate[0]: the number 1e999 is too large to be finite."},
       {"translate_wrong_size.json", ": handles[0].translate: expected an array of 3 numbers, found an array of 2"},
       {"negative_iterations.json", ": solver.max_iterations: max_iterations is -5; expected an integer >= 0."},
-      {"fractional_iterations.json", ": solver.max_iterations: expected an iteration count (an integer >= 0)"},
+      {"fractional_iterations.json", ": solver.max_iterations: expected an integer >= 0, found \"2.5\"."},
       {"negative_tolerance.json", ": solver.tolerance: tolerance is -0.001; expected a number >= 0."},
       {"string_tolerance.json", ": solver.tolerance: expected a number, found the string \"small\"."},
-      {"unknown_backend.json", ": solver.backend: unknown backend \"qr\"; expected lu or cholesky."},
+      {"unknown_backend.json", ": solver.backend: unknown backend \"qr\"; expected cholesky or lu."},
       {"unknown_weights.json", ": solver.weights: unknown weights \"mean-value\"; expected cotangent, clamped or"},
-      {"unknown_energy.json", ": solver.energy: unknown energy \"elastic\"; expected spokes or spokes-and-rims."},
+      {"unknown_energy.json", ": solver.energy: unknown energy \"elastic\"; expected spokes-and-rims or spokes."},
       {"missing_degrees.json", ": handles[0].rotate: the rotation has no \"degrees\""},
       {"rotate_and_matrix.json", ": handles[0]: give either \"rotate\" or \"matrix\", not both."},
       {"matrix_two_rows.json", ": handles[0].matrix: expected 3 rows of 3 numbers"},
@@ -207,17 +210,36 @@ TEST(SceneValidate, RefusesIdsBeyondTheMeshAndVerticesConstrainedTwice) {
   EXPECT_NE(both.find("vertex 1"), std::string::npos) << both;
 }
 
-TEST(SolverOverrides, CopiesOnlyTheFieldsThatAreSet) {
+TEST(SolverOverrides, CopiesOnlyTheSettingsThatAreGiven) {
   arap::SolverOverrides overrides;
-  overrides.tolerance = 0.0;
-  overrides.energy = arap::Energy::SpokesAndRims;
+  overrides.values = {{"tolerance", "0"}, {"energy", "spokes"}};
   arap::SolverOptions options;
   options.maxIterations = 12;
   overrides.applyTo(options);
   EXPECT_EQ(options.maxIterations, 12);
   EXPECT_EQ(options.tolerance, 0.0);
   EXPECT_EQ(options.backend, arap::SolverOptions{}.backend);
-  EXPECT_EQ(options.energy, arap::Energy::SpokesAndRims);
+  EXPECT_EQ(options.energy, arap::Energy::Spokes);
+}
+
+TEST(SolverOverrides, AllOfGivesBackEverySettingThroughTheTable) {
+  arap::SolverOptions options;
+  options.maxIterations = 7;
+  options.tolerance = 1.0 / 3;
+  options.acceleration = arap::Acceleration::None;
+  options.energy = arap::Energy::Spokes;
+  options.weights = arap::Weighting::Uniform;
+  options.backend = arap::Backend::LU;
+  const arap::SolverOverrides all = arap::SolverOverrides::allOf(options);
+  EXPECT_EQ(all.values.size(), arap::solverSettings().size());
+  arap::SolverOptions copy;
+  all.applyTo(copy);
+  EXPECT_EQ(copy.maxIterations, 7);
+  EXPECT_EQ(copy.tolerance, 1.0 / 3);  // the shortest text that reads back exactly
+  EXPECT_EQ(copy.acceleration, arap::Acceleration::None);
+  EXPECT_EQ(copy.energy, arap::Energy::Spokes);
+  EXPECT_EQ(copy.weights, arap::Weighting::Uniform);
+  EXPECT_EQ(copy.backend, arap::Backend::LU);
 }
 
 /// A scene with every kind of motion writeScene distinguishes.
@@ -252,10 +274,7 @@ arap::Scene sceneWithEveryKindOfMotion(const std::filesystem::path& meshPath) {
   centredTranslation.center = Eigen::Vector3d(-1, 0, 1e-300);
   centredTranslation.translation = Eigen::Vector3d(1e-9, 0, 0);
   addHandle({10, 11, 12}, centredTranslation);
-  scene.solver.maxIterations = 0;
-  scene.solver.tolerance = 1e-7;
-  scene.solver.backend = arap::Backend::LU;
-  scene.solver.weights = arap::Weighting::Clamped;
+  scene.solver.values = {{"max_iterations", "0"}, {"tolerance", "1e-07"}, {"weights", "clamped"}, {"backend", "lu"}};
   return scene;
 }
 
@@ -286,11 +305,8 @@ TEST(WriteScene, RoundTripsEveryKindOfMotionTo1e12) {
       EXPECT_EQ(*actual.motion.center, *expected.motion.center);
     }
   }
-  EXPECT_EQ(read.solver.maxIterations, 0);
-  EXPECT_EQ(read.solver.tolerance, 1e-7);
-  EXPECT_EQ(read.solver.backend, arap::Backend::LU);
-  EXPECT_EQ(read.solver.weights, arap::Weighting::Clamped);
-  EXPECT_FALSE(read.solver.energy);
+  EXPECT_EQ(read.solver.values, written.solver.values);
+  EXPECT_FALSE(read.solver.value("energy"));
 }
 
 TEST(WriteScene, RoundTripsFixedPositionsExactly) {

@@ -229,7 +229,9 @@ TEST(ArapSolver, MatchesADenseReferenceIterationByIteration) {
   for (const auto& [name, mesh] : family) {
     const Constraints c = bottomAndTop(mesh.positions, 1, bend(70, Eigen::Vector3d(0.2, -0.1, 0) * scaleOf(mesh)));
     DenseReferenceArap reference(mesh, c);
-    SolverOptions options;
+    SolverOptions options;  // The paper's iteration, which the reference implements.
+    options.energy = Energy::Spokes;
+    options.acceleration = Acceleration::None;
     options.tolerance = 0;
     options.maxIterations = 8;
     ArapSolver solver(mesh.positions, mesh.triangles, options);

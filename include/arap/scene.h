@@ -10,8 +10,8 @@
 ///   "handles": [ { "vertices": [330, 331, 332], "translate": [75, -90, 0],
 ///                  "rotate": { "axis": [0, 0, 1], "degrees": 30, "center": [15, 150, -15] } },
 ///                { "group": 1, "matrix": [[2, 0, 0], [0, 1, 0], [0, 0, 1]], "center": [0, 0, 0] } ],
-///   "solver": { "max_iterations": 100, "tolerance": 1e-4, "backend": "cholesky",
-///               "weights": "cotangent", "energy": "spokes" } }
+///   "solver": { "max_iterations": 1000, "tolerance": 1e-4, "acceleration": "lbfgs",
+///               "energy": "spokes-and-rims", "weights": "cotangent", "backend": "cholesky" } }
 /// ```
 /// Rules:
 /// - "mesh": a non-empty string; a relative path is resolved against the scene file's folder. The CLI uses it only
@@ -43,29 +43,33 @@
 ///   - "fixed" and "vertices" lists may still be given; a vertex in two of the resulting lists (stable and a
 ///     handle, or two handles) is refused by Scene::validate().
 ///   A handle with "group" in a scene without "selection" is refused.
-/// - "solver": an object with the optional keys "max_iterations" (an integer >= 0), "tolerance" (a finite number
-///   >= 0), "backend" ("lu" or "cholesky"), "weights" ("cotangent", "clamped" or "uniform") and "energy" ("spokes"
-///   or "spokes-and-rims"); each key given overrides the corresponding SolverOptions field.
+/// - "solver": an object whose keys are those of solverSettings() ("max_iterations" an integer >= 0, "tolerance" a
+///   finite number >= 0, "acceleration", "energy", "weights" and "backend" one of their names as strings); each key
+///   given overrides that setting.
 /// - Any other key, anywhere, is refused with a message naming the key, where it is and the keys expected there;
 ///   so is a key written twice in one object.
 
 #include <filesystem>
 #include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include "arap/constraints.h"
 #include "arap/solver_options.h"
 
 namespace arap {
 
-/// Solver settings given by a scene; unset fields leave the caller's SolverOptions as they are.
+/// Solver settings given by a scene: the values of some settings of solverSettings(), by key.
 struct SolverOverrides {
-  std::optional<int> maxIterations;  ///< "max_iterations", >= 0.
-  std::optional<double> tolerance;   ///< "tolerance", finite and >= 0.
-  std::optional<Backend> backend;    ///< "backend".
-  std::optional<Weighting> weights;  ///< "weights".
-  std::optional<Energy> energy;      ///< "energy".
+  std::vector<std::pair<std::string, std::string>> values;  ///< (key, value as text), in table order, each checked.
 
-  /// Copies every set field into `options`.
+  /// Every setting of `options` (what the viewer saves).
+  static SolverOverrides allOf(const SolverOptions& options);
+  /// The value given for `key`, or nullopt.
+  std::optional<std::string> value(std::string_view key) const;
+  /// Sets every given setting in `options`.
   void applyTo(SolverOptions& options) const;
 };
 
@@ -83,8 +87,7 @@ struct Scene {
 };
 
 /// Reads and checks a scene file (the format above): JSON syntax, types, finite numbers, non-zero rotation axes,
-/// non-negative integer ids and groups, max_iterations >= 0, tolerance finite and >= 0, known backend, weights and
-/// energy names, no unknown or repeated keys, no id twice in one list; reads the "selection" file, if any, and
+/// non-negative integer ids and groups, solver settings as solverSettings() takes them, no unknown or repeated keys, no id twice in one list; reads the "selection" file, if any, and
 /// expands its groups. Ids are not checked against a mesh here (see Scene::validate). Throws InputError naming the
 /// file and the JSON path of the problem
 /// (`bar.json: handles[1].rotate: unknown key "angle"; expected axis, degrees, center.`), or the line and column for

@@ -20,6 +20,11 @@ namespace arap {
 struct IterationStats {
   double energy = 0;    ///< ARAP energy of the new positions with this iteration's rotations.
   double maxStep = 0;   ///< Largest distance a vertex moved in this iteration.
+  /// Estimated distance from this iterate to the settled shape (infinite while it cannot be estimated).
+  double settledDistance = 0;
+  double contraction = 0;  ///< Estimated contraction rate of the plain local/global map near the settled shape.
+  bool plainStep = true;  ///< This iteration took the plain local/global step (not an accelerated one).
+  int backtracks = 0;     ///< Times the accelerated step was halved because the energy did not fall enough.
   double localMs = 0;   ///< Time gathering the covariances (with the energy) and fitting rotations.
   double rhsMs = 0;     ///< Time forming the right-hand side.
   double globalMs = 0;  ///< Time back-substituting.
@@ -28,7 +33,8 @@ struct IterationStats {
 /// The outcome of solve(): running out of iterations is a result, not an error.
 struct SolveReport {
   int iterations = 0;                        ///< Iterations run.
-  bool converged = false;                    ///< The step fell to the tolerance (or nothing was free to move).
+  bool converged = false;                    ///< Within tolerance of the settled shape (or nothing was free).
+  double settledDistance = 0;                ///< The last iteration's estimated distance to the settled shape.
   std::vector<IterationStats> perIteration;  ///< One entry per iteration.
   double solveMs = 0;                        ///< Wall time of all iterations together.
 };
@@ -89,7 +95,8 @@ class ArapSolver {
   /// The ARAP energy of `positions` (#V by 3) with the rotations fitted to them (the minimum over rotations).
   double energy(const Positions& positions) const;
 
-  /// Warnings from the latest setConstraints (unconstrained components held in place).
+  /// Warnings from the latest setConstraints: unconstrained components held in place, and negative weights under
+  /// the spokes energy (which can make the shape drift).
   const std::vector<std::string>& warnings() const { return warnings_; }
 
   /// Cost of weights and factorization so far.

@@ -1,6 +1,7 @@
 // `arap deform`: loads a mesh and its constraints, runs the ARAP solver, writes the result and an optional report.
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -30,11 +31,7 @@ struct DeformArguments {
   std::string sel;
   std::string def;
   std::string report;
-  std::optional<int> maxIterations;
-  std::optional<double> tolerance;
-  std::optional<Backend> backend;
-  std::optional<Weighting> weights;
-  std::optional<Energy> energy;
+  SolverOverrides settings;  // Solver settings given on the command line.
   bool quiet = false;
   bool force = false;
 };
@@ -54,48 +51,72 @@ std::string formatDuration(double milliseconds) {
   return text;
 }
 
-// A CLI11 option that takes one of the names an enum is spelled with.
-template <typename Enum>
-void addChoice(CLI::App& command, const std::string& flag, std::optional<Enum>& target,
-               std::optional<Enum> (*parse)(std::string_view), const std::string& help) {
-  command
-      .add_option_function<std::string>(
-          flag,
-          [&target, parse, flag](const std::string& name) {
-            target = parse(name);
-            if (!target) throw CLI::ValidationError(flag, "unknown value \"" + name + "\"");
-          },
-          help)
-      ->type_name("NAME");
+// "3e-06": a fraction of the diagonal in three significant digits.
+std::string formatFraction(double fraction) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.2g", fraction);
+  return text;
 }
 
-nlohmann::json reportJson(const DeformArguments& args, const TriMesh& mesh, const SolveReport& report,
-                          const SolverOptions& options, double loadMs, double precomputeMs,
-                          const std::vector<std::string>& warnings) {
-  nlohmann::json json;
+// One command-line option per solver setting, from the settings table: its flag, placeholder, summary and default.
+void addSolverSettingOptions(CLI::App& command, SolverOverrides& settings) {
+  for (const SolverSetting& setting : solverSettings()) {
+    const std::string flag = setting.flag();
+    command
+        .add_option_function<std::string>(
+            flag,
+            [&settings, &setting, flag](const std::string& text) {
+              if (const auto problem = setting.check(text)) throw CLI::ValidationError(flag, *problem);
+              settings.values.emplace_back(setting.key, text);
+            },
+            std::string(setting.summary) + " (default " + setting.defaultValue() + ")")
+        ->type_name(setting.placeholder());
+  }
+}
+
+// JSON cannot hold an infinite estimate: it is written as null.
+nlohmann::ordered_json finiteOrNull(double value) {
+  return std::isfinite(value) ? nlohmann::ordered_json(value) : nlohmann::ordered_json();
+}
+
+nlohmann::ordered_json reportJson(const DeformArguments& args, const TriMesh& mesh, const SolveReport& report,
+                                  const SolverOptions& options, double diagonal, double loadMs, double precomputeMs,
+                                  const std::vector<std::string>& warnings) {
+  nlohmann::ordered_json json;
   json["input"] = args.input;
   json["output"] = args.output;
   json["vertices"] = mesh.n_vertices();
   json["faces"] = mesh.n_faces();
   json["iterations"] = report.iterations;
   json["converged"] = report.converged;
-  auto& energy = json["energy"] = nlohmann::json::array();
-  auto& step = json["max_step"] = nlohmann::json::array();
-  nlohmann::json local = nlohmann::json::array(), rhs = nlohmann::json::array(), global = nlohmann::json::array();
+  json["diagonal"] = diagonal;
+  json["settled_distance"] = finiteOrNull(report.settledDistance / diagonal);
+  using Array = nlohmann::ordered_json;
+  auto& energy = json["energy"] = Array::array();
+  auto& step = json["max_step"] = Array::array();
+  auto& settled = json["settled_distances"] = Array::array();
+  auto& contraction = json["contraction"] = Array::array();
+  auto& plain = json["plain_step"] = Array::array();
+  Array local = Array::array(), rhs = Array::array(), global = Array::array();
   for (const auto& stats : report.perIteration) {
     energy.push_back(stats.energy);
     step.push_back(stats.maxStep);
+    settled.push_back(finiteOrNull(stats.settledDistance / diagonal));
+    contraction.push_back(stats.contraction);
+    plain.push_back(stats.plainStep);
     local.push_back(stats.localMs);
     rhs.push_back(stats.rhsMs);
     global.push_back(stats.globalMs);
   }
   json["timings_ms"] = {{"load", loadMs}, {"precompute", precomputeMs}, {"solve", report.solveMs}};
   json["iteration_timings_ms"] = {{"local", local}, {"rhs", rhs}, {"global", global}};
-  json["solver"] = {{"max_iterations", options.maxIterations},
-                    {"tolerance", options.tolerance},
-                    {"backend", toString(options.backend)},
-                    {"weights", toString(options.weights)},
-                    {"energy", toString(options.energy)}};
+  nlohmann::ordered_json solver = nlohmann::ordered_json::object();
+  for (const SolverSetting& setting : solverSettings()) {
+    const std::string text = setting.get(options);
+    solver[std::string(setting.key)] =
+        setting.kind == SettingKind::Choice ? nlohmann::ordered_json(text) : nlohmann::ordered_json::parse(text);
+  }
+  json["solver"] = solver;
   json["warnings"] = warnings;
   return json;
 }
@@ -146,11 +167,7 @@ int runDeform(const DeformArguments& args) {
     constraints = readSurveyConstraints(args.sel, args.def, vertexCount);
     constraintSource = args.sel;
   }
-  if (args.maxIterations) options.maxIterations = *args.maxIterations;
-  if (args.tolerance) options.tolerance = *args.tolerance;
-  if (args.backend) options.backend = *args.backend;
-  if (args.weights) options.weights = *args.weights;
-  if (args.energy) options.energy = *args.energy;
+  args.settings.applyTo(options);
 
   ProgressCallback progress;
   if (!args.quiet) progress = [](const std::string& stage) { std::cerr << "  " << stage << " ...\n"; };
@@ -162,22 +179,36 @@ int runDeform(const DeformArguments& args) {
   say("Precomputed in " + formatDuration(precomputeMs) + "; solving for " +
       std::to_string(solver.freeVertexCount()) + " free vertices.");
 
+  const double diagonal = boundingBoxDiagonal(solver.restPositions());
+  auto distanceText = [&](double distance) {
+    return std::isfinite(distance) ? formatFraction(distance / diagonal) + " of the diagonal" : std::string("unknown");
+  };
   const SolveReport report = solver.solve([&](int iteration, const IterationStats& stats, const Positions&) {
     if (iteration % 10 == 0) {
-      say("  iteration " + std::to_string(iteration) + "/" + std::to_string(options.maxIterations) +
-          ": energy " + std::to_string(stats.energy) + ", largest step " + std::to_string(stats.maxStep));
+      say("  iteration " + std::to_string(iteration) + "/" + std::to_string(options.maxIterations) + ": energy " +
+          std::to_string(stats.energy) + ", settled to about " + distanceText(stats.settledDistance));
     }
     return true;
   });
-  say(std::string(report.converged ? "Converged" : "Stopped at the iteration cap") + " after " +
-      std::to_string(report.iterations) + " iterations in " + formatDuration(report.solveMs) +
-      (report.perIteration.empty() ? "" : "; final energy " + std::to_string(report.perIteration.back().energy)) +
-      ".");
+  const std::string finalEnergy =
+      report.perIteration.empty() ? "" : "; energy " + std::to_string(report.perIteration.back().energy);
+  if (report.converged) {
+    say("Settled to " + distanceText(report.settledDistance) + " in " + std::to_string(report.iterations) +
+        " iterations (" + formatDuration(report.solveMs) + finalEnergy + ").");
+  } else if (options.tolerance == 0) {
+    say("Ran the " + std::to_string(report.iterations) + " iterations asked for in " +
+        formatDuration(report.solveMs) + finalEnergy + "; about " + distanceText(report.settledDistance) +
+        " from settled.");
+  } else {
+    warn("stopped at the cap of " + std::to_string(options.maxIterations) + " iterations, about " +
+         distanceText(report.settledDistance) + " from the settled shape (asked for " +
+         formatFraction(options.tolerance) + "); raise --max-iterations to go on.");
+  }
 
   writeMesh(output, solver.positions(), solver.triangles());
   say("Wrote " + output.string() + ".");
   if (!args.report.empty()) {
-    const auto json = reportJson(args, loaded.mesh, report, options, loadMs, precomputeMs, warnings);
+    const auto json = reportJson(args, loaded.mesh, report, options, diagonal, loadMs, precomputeMs, warnings);
     writeFileAtomically(args.report, [&](std::ostream& stream) { stream << json.dump(2) << "\n"; });
     say("Wrote " + args.report + ".");
   }
@@ -203,17 +234,7 @@ Command addDeformCommand(CLI::App& app) {
   scene->excludes(sel)->excludes(def);
   sel->needs(def);
   def->needs(sel);
-  command->add_option("--max-iterations", args->maxIterations, "Iteration cap (default 100).")
-      ->check(CLI::NonNegativeNumber);
-  command->add_option("--tolerance", args->tolerance, "Stop when no vertex moves more than this fraction of the "
-                                                      "bounding-box diagonal in an iteration; 0 runs the cap "
-                                                      "(default 1e-4).")
-      ->check(CLI::NonNegativeNumber);
-  addChoice(*command, "--solver", args->backend, &parseBackend, "Factorization: lu or cholesky (default cholesky).");
-  addChoice(*command, "--weights", args->weights, &parseWeighting,
-            "Edge weights: cotangent, clamped or uniform (default cotangent).");
-  addChoice(*command, "--energy", args->energy, &parseEnergy, "Rigid cells: spokes or spokes-and-rims "
-                                                              "(default spokes).");
+  addSolverSettingOptions(*command, args->settings);
   command->add_option("--report", args->report, "Write a JSON report: iterations, energies, timings.");
   command->add_flag("-q,--quiet", args->quiet, "Print nothing but warnings and errors.");
   command->add_flag("-f,--force", args->force, "Allow the output to replace the input file.");

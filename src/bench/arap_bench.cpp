@@ -33,10 +33,15 @@ double millisecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-arap::Weighting weightingNamed(const std::string& name) {
-  const auto weights = arap::parseWeighting(name);
-  if (!weights) throw arap::InputError("Unknown weighting '" + name + "'; expected cotangent, clamped or uniform.");
-  return *weights;
+// The paper's iteration, as the peers run it: spokes cells, no acceleration, exactly `iterations` steps.
+arap::SolverOptions peerOptions(int iterations, const std::string& weights) {
+  arap::SolverOptions options;
+  options.maxIterations = iterations;
+  options.tolerance = 0;
+  options.acceleration = arap::Acceleration::None;
+  options.energy = arap::Energy::Spokes;
+  arap::applySolverSetting(options, "weights", weights);
+  return options;
 }
 
 double mean(const std::vector<double>& values) {
@@ -55,10 +60,7 @@ struct TimeSettings {
 
 // Each repeat starts from nothing: load, weights, factorization, then exactly `iterations` iterations.
 void runTime(const TimeSettings& settings) {
-  arap::SolverOptions options;
-  options.maxIterations = settings.iterations;
-  options.tolerance = 0;  // Exactly the iteration count, as the peers run.
-  options.weights = weightingNamed(settings.weights);
+  const arap::SolverOptions options = peerOptions(settings.iterations, settings.weights);
 
   nlohmann::json raw = nlohmann::json::array();
   std::vector<double> load, weights, factor, precompute, iteration, local, rhs, global, other;
@@ -176,10 +178,7 @@ void runExport(const ExportSettings& settings) {
                                 {"iterations", settings.iterations},
                                 {"diagonal", arap::boundingBoxDiagonal(benchCase.rest)}};
   for (const char* weights : {"cotangent", "clamped"}) {
-    arap::SolverOptions options;
-    options.maxIterations = settings.iterations;
-    options.tolerance = 0;
-    options.weights = weightingNamed(weights);
+    const arap::SolverOptions options = peerOptions(settings.iterations, weights);
     arap::Positions result;
     const arap::SolveReport report =
         arap::deform(benchCase.rest, benchCase.triangles, benchCase.constraints, options, result);

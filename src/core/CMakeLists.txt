@@ -16,6 +16,9 @@ add_library(arap_core
   scene.cpp
   selection_io.cpp
   # solver
+  lbfgs.cpp
+  multi_vector.cpp
+  settling_estimate.cpp
   constraints.cpp
   linear_backend.cpp
   cotan_weights.cpp

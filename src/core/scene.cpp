@@ -48,9 +48,9 @@ std::string describe(const Json& value) {
   }
 }
 
-std::string join(std::initializer_list<const char*> words) {
+std::string join(const std::vector<std::string>& words) {
   std::string text;
-  for (const char* word : words) text += (text.empty() ? "" : ", ") + std::string(word);
+  for (const std::string& word : words) text += (text.empty() ? "" : ", ") + word;
   return text;
 }
 
@@ -69,10 +69,10 @@ class SceneReader {
     }
   }
 
-  void checkKeys(const Json& object, const std::string& path, std::initializer_list<const char*> allowed) const {
+  void checkKeys(const Json& object, const std::string& path, const std::vector<std::string>& allowed) const {
     for (const auto& item : object.items()) {
       const bool known =
-          std::any_of(allowed.begin(), allowed.end(), [&](const char* key) { return item.key() == key; });
+          std::any_of(allowed.begin(), allowed.end(), [&](const std::string& key) { return item.key() == key; });
       if (!known) fail(path, "unknown key " + quoted(item.key()) + "; expected " + join(allowed) + ".");
     }
   }
@@ -150,41 +150,26 @@ class SceneReader {
 
   SolverOverrides solver(const Json& value, const std::string& path) const {
     requireObject(value, path, "the solver settings");
-    checkKeys(value, path, {"max_iterations", "tolerance", "backend", "weights", "energy"});
+    std::vector<std::string> keys;
+    for (const SolverSetting& setting : solverSettings()) keys.emplace_back(setting.key);
+    checkKeys(value, path, keys);
     SolverOverrides overrides;
-    if (value.contains("max_iterations")) {
-      const Json& item = value["max_iterations"];
-      const std::string place = path + ".max_iterations";
-      if (item.is_number_integer() && !item.is_number_unsigned()) {
-        fail(place, "max_iterations is " + item.dump() + "; expected an integer >= 0.");
+    for (const SolverSetting& setting : solverSettings()) {
+      const std::string key(setting.key);
+      if (!value.contains(key)) continue;
+      const Json& item = value[key];
+      const std::string place = path + "." + key;
+      std::string text;
+      if (setting.kind == SettingKind::Choice) {
+        if (!item.is_string()) fail(place, "expected one of " + listedAsSentence(setting.choices) +
+                                               " (a string), found " + describe(item) + ".");
+        text = item.get<std::string>();
+      } else {
+        if (!item.is_number()) fail(place, "expected a number, found " + describe(item) + ".");
+        text = item.dump();
       }
-      overrides.maxIterations = nonNegativeInteger(item, place, "an iteration count");
-    }
-    if (value.contains("tolerance")) {
-      const double tolerance = finiteNumber(value["tolerance"], path + ".tolerance");
-      if (tolerance < 0) {
-        fail(path + ".tolerance", "tolerance is " + value["tolerance"].dump() + "; expected a number >= 0.");
-      }
-      overrides.tolerance = tolerance;
-    }
-    if (value.contains("backend")) {
-      const auto name = nonEmptyString(value["backend"], path + ".backend", "a backend name");
-      overrides.backend = parseBackend(name);
-      if (!overrides.backend) fail(path + ".backend", "unknown backend " + quoted(name) + "; expected lu or cholesky.");
-    }
-    if (value.contains("weights")) {
-      const auto name = nonEmptyString(value["weights"], path + ".weights", "a weighting name");
-      overrides.weights = parseWeighting(name);
-      if (!overrides.weights) {
-        fail(path + ".weights", "unknown weights " + quoted(name) + "; expected cotangent, clamped or uniform.");
-      }
-    }
-    if (value.contains("energy")) {
-      const auto name = nonEmptyString(value["energy"], path + ".energy", "an energy name");
-      overrides.energy = parseEnergy(name);
-      if (!overrides.energy) {
-        fail(path + ".energy", "unknown energy " + quoted(name) + "; expected spokes or spokes-and-rims.");
-      }
+      if (const auto problem = setting.check(text)) fail(place, *problem + ".");
+      overrides.values.emplace_back(key, text);
     }
     return overrides;
   }
@@ -389,12 +374,24 @@ std::string meshPathForScene(const std::filesystem::path& mesh, const std::files
 
 }  // namespace
 
+SolverOverrides SolverOverrides::allOf(const SolverOptions& options) {
+  SolverOverrides overrides;
+  for (const SolverSetting& setting : solverSettings()) overrides.values.emplace_back(setting.key, setting.get(options));
+  return overrides;
+}
+
+std::optional<std::string> SolverOverrides::value(std::string_view key) const {
+  for (const auto& [name, text] : values) {
+    if (name == key) return text;
+  }
+  return std::nullopt;
+}
+
 void SolverOverrides::applyTo(SolverOptions& options) const {
-  if (maxIterations) options.maxIterations = *maxIterations;
-  if (tolerance) options.tolerance = *tolerance;
-  if (backend) options.backend = *backend;
-  if (weights) options.weights = *weights;
-  if (energy) options.energy = *energy;
+  for (const auto& [key, text] : values) {
+    const SolverSetting* setting = findSolverSetting(key);
+    if (setting && !setting->check(text)) setting->set(options, text);
+  }
 }
 
 void Scene::validate(int vertexCount, const std::filesystem::path& scenePath) const {
@@ -558,16 +555,19 @@ void writeScene(const std::filesystem::path& path, const Scene& scene) {
   }
   root["handles"] = std::move(handles);
 
-  const SolverOverrides& solver = scene.solver;
   OrderedJson settings = OrderedJson::object();
-  if (solver.maxIterations) settings["max_iterations"] = *solver.maxIterations;
-  if (solver.tolerance) {
-    requireFinite(std::isfinite(*solver.tolerance), path, "the solver tolerance");
-    settings["tolerance"] = *solver.tolerance;
+  for (const auto& [key, text] : scene.solver.values) {
+    const SolverSetting* setting = findSolverSetting(key);
+    if (!setting || setting->check(text)) {
+      throw OutputError(path.string() + ": cannot write the solver setting " + key + " = \"" + text +
+                        "\"; it is not a valid setting.");
+    }
+    if (setting->kind == SettingKind::Choice) {
+      settings[key] = text;
+    } else {
+      settings[key] = OrderedJson::parse(text);
+    }
   }
-  if (solver.backend) settings["backend"] = std::string(toString(*solver.backend));
-  if (solver.weights) settings["weights"] = std::string(toString(*solver.weights));
-  if (solver.energy) settings["energy"] = std::string(toString(*solver.energy));
   if (!settings.empty()) root["solver"] = std::move(settings);
 
   writeFileAtomically(path, [&root](std::ostream& out) {

@@ -6,6 +6,8 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <string>
 
 namespace arap::viewer {
 
@@ -39,22 +41,39 @@ const char* const kKeyHelp[][2] = {
     {"scroll", "zoom towards the cursor"},
 };
 
-template <typename Enum, size_t N>
-bool enumCombo(const char* label, Enum& value, const Enum (&choices)[N]) {
-  bool changed = false;
-  const std::string current(toString(value));
-  if (ImGui::BeginCombo(label, current.c_str())) {
-    for (const Enum choice : choices) {
-      const std::string name(toString(choice));
-      if (ImGui::Selectable(name.c_str(), choice == value)) {
-        changed = choice != value;
-        value = choice;
+// One control per solver setting, from the settings table: a combo for a choice, a number field otherwise (applied
+// on Enter, and only when the setting accepts the value). Returns true when a value changed.
+bool settingControl(const SolverSetting& setting, SolverOptions& options) {
+  const std::string label(setting.key);
+  const std::string current = setting.get(options);
+  std::string edited = current;
+  if (setting.kind == SettingKind::Choice) {
+    if (ImGui::BeginCombo(label.c_str(), current.c_str())) {
+      for (const std::string_view choice : setting.choices) {
+        const std::string name(choice);
+        if (ImGui::Selectable(name.c_str(), name == current)) edited = name;
       }
+      ImGui::EndCombo();
     }
-    ImGui::EndCombo();
+  } else if (setting.kind == SettingKind::Count) {
+    int value = std::stoi(current);
+    if (ImGui::InputInt(label.c_str(), &value, 10, 100, ImGuiInputTextFlags_EnterReturnsTrue)) {
+      edited = std::to_string(value);
+    }
+  } else {
+    double value = std::stod(current);
+    if (ImGui::InputDouble(label.c_str(), &value, 0, 0, "%.2e", ImGuiInputTextFlags_EnterReturnsTrue)) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.17g", value);
+      edited = text;
+    }
   }
-  return changed;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", std::string(setting.summary).c_str());
+  if (edited == current || setting.check(edited)) return false;
+  setting.set(options, edited);
+  return setting.get(options) != current;
 }
+
 // An editable path; returns true when Enter is pressed in it. `focus` puts the keyboard there (once).
 bool pathField(const char* label, std::string& path, bool& focus) {
   if (focus) ImGui::SetKeyboardFocusHere();
@@ -103,24 +122,7 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
   }
 
   if (ImGui::CollapsingHeader("Solver", ImGuiTreeNodeFlags_DefaultOpen)) {
-    static constexpr Backend kBackends[] = {Backend::Cholesky, Backend::LU};
-    static constexpr Weighting kWeights[] = {Weighting::Cotangent, Weighting::Clamped, Weighting::Uniform};
-    static constexpr Energy kEnergies[] = {Energy::Spokes, Energy::SpokesAndRims};
-    actions.optionsChanged |= enumCombo("backend", options.backend, kBackends);
-    actions.optionsChanged |= enumCombo("weights", options.weights, kWeights);
-    actions.optionsChanged |= enumCombo("energy", options.energy, kEnergies);
-    double tolerance = options.tolerance;
-    if (ImGui::InputDouble("tolerance", &tolerance, 0, 0, "%.2e", ImGuiInputTextFlags_EnterReturnsTrue) &&
-        tolerance >= 0) {
-      options.tolerance = tolerance;
-      actions.optionsChanged = true;
-    }
-    int iterations = options.maxIterations;
-    if (ImGui::InputInt("max iterations", &iterations, 10, 100, ImGuiInputTextFlags_EnterReturnsTrue) &&
-        iterations >= 0) {
-      options.maxIterations = iterations;
-      actions.optionsChanged = true;
-    }
+    for (const SolverSetting& setting : solverSettings()) actions.optionsChanged |= settingControl(setting, options);
   }
 
   if (ImGui::CollapsingHeader("Statistics", ImGuiTreeNodeFlags_DefaultOpen)) {

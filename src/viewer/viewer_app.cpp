@@ -535,11 +535,7 @@ class ViewerApp {
       Scene scene;
       scene.mesh = std::filesystem::absolute(session_.input);
       scene.constraints = state_.constraints();
-      scene.solver.maxIterations = options_.maxIterations;
-      scene.solver.tolerance = options_.tolerance;
-      scene.solver.backend = options_.backend;
-      scene.solver.weights = options_.weights;
-      scene.solver.energy = options_.energy;
+      scene.solver = SolverOverrides::allOf(options_);
       const std::filesystem::path path = requireSavePath(savePaths_.scene, "scene");
       refuseToOverwriteInput(path, session_.input, session_.overwriteInput);
       writeScene(path, scene);

@@ -1,0 +1,213 @@
+// The solver with its default settings on the real meshes of ../shared/data/meshes: the rest pose holds, the
+// acceleration settles the hard cases in a tenth of the plain iteration's steps, and "converged" means within
+// tolerance of the settled shape. Every test skips when the shared meshes are absent.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "arap/mesh_io.h"
+#include "arap/scene.h"
+#include "arap/selection_io.h"
+#include "arap/solver.h"
+#include "test_support.h"
+
+namespace arap {
+namespace {
+
+// The rest pose must hold to this fraction of the diagonal (the promise; it holds to ~1e-14).
+constexpr double kRestPoseHeld = 1e-9;
+// A converged result must be within this many tolerances of the settled shape.
+constexpr double kConvergedWithin = 2.0;
+// The tolerance of the reference runs: the settled shape, far closer than any tolerance tested.
+constexpr double kReferenceTolerance = 1e-9;
+// Energies equal to round-off (the solver's own line search allows the same).
+constexpr double kEnergyRoundOff = 1e-12;
+
+struct Problem {
+  std::string name;
+  Positions rest;
+  Triangles triangles;
+  Constraints constraints;
+};
+
+double largestDistance(const Positions& a, const Positions& b) {
+  return std::sqrt((a - b).rowwise().squaredNorm().maxCoeff());
+}
+
+// The lowest 10% of the vertices along `axis` fixed, the highest 10% a handle that does not move.
+Constraints restScene(const Positions& p, int axis) {
+  std::vector<int> order(static_cast<std::size_t>(p.rows()));
+  for (int v = 0; v < p.rows(); ++v) order[v] = v;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return p(a, axis) < p(b, axis); });
+  const auto tenth = static_cast<std::ptrdiff_t>(std::max<Eigen::Index>(1, p.rows() / 10));
+  Constraints c;
+  c.stable.assign(order.begin(), order.begin() + tenth);
+  HandleGroup top;
+  top.vertices.assign(order.end() - tenth, order.end());
+  c.handles.push_back(top);
+  return c;
+}
+
+TEST(SettlingOnSharedMeshes, TheDefaultsHoldTheRestPoseOfEveryMesh) {
+  ARAP_REQUIRE_SHARED_MESH(anyMesh, "bar2.off");
+  const std::filesystem::path folder = std::filesystem::path(anyMesh).parent_path();
+  std::vector<std::filesystem::path> meshes;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    const std::string extension = entry.path().extension().string();
+    if (extension == ".off" || extension == ".obj") meshes.push_back(entry.path());
+  }
+  std::sort(meshes.begin(), meshes.end());
+  ASSERT_GE(meshes.size(), 20u);
+  for (const auto& path : meshes) {
+    const LoadedMesh loaded = readMesh(path);
+    const Positions rest = vertexPositions(loaded.mesh);
+    ArapSolver solver(rest, triangleIndices(loaded.mesh));
+    for (const int axis : {1, 0}) {
+      solver.setConstraints(restScene(rest, axis));
+      solver.resetToRest();
+      const SolveReport report = solver.solve();
+      const double drift = largestDistance(solver.positions(), rest) / boundingBoxDiagonal(rest);
+      EXPECT_LE(drift, kRestPoseHeld) << path.filename() << " along axis " << axis;
+      EXPECT_TRUE(report.converged) << path.filename() << " along axis " << axis;
+    }
+  }
+}
+
+TEST(SettlingOnSharedMeshes, NegativeWeightsUnderTheSpokesEnergyAreCountedInAWarning) {
+  ARAP_REQUIRE_SHARED_MESH(koala, "koala_50k.obj");
+  const LoadedMesh loaded = readMesh(koala);
+  const Positions rest = vertexPositions(loaded.mesh);
+  SolverOptions options;
+  options.energy = Energy::Spokes;
+  options.maxIterations = 30;
+  ArapSolver spokes(rest, triangleIndices(loaded.mesh), options);
+  spokes.setConstraints(restScene(rest, 1));
+  ASSERT_FALSE(spokes.warnings().empty());
+  const std::string& warning = spokes.warnings().front();
+  EXPECT_NE(warning.find("edges have a negative weight"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("spokes-and-rims"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("clamped"), std::string::npos) << warning;
+  // The koala is one of the meshes that drifts under it (the reason for the warning).
+  spokes.solve();
+  EXPECT_GT(largestDistance(spokes.positions(), rest) / boundingBoxDiagonal(rest), 1e-3);
+  // Neither the default energy nor clamped weights warn.
+  ArapSolver defaults(rest, triangleIndices(loaded.mesh));
+  defaults.setConstraints(restScene(rest, 1));
+  EXPECT_TRUE(defaults.warnings().empty());
+  options.weights = Weighting::Clamped;
+  ArapSolver clamped(rest, triangleIndices(loaded.mesh), options);
+  clamped.setConstraints(restScene(rest, 1));
+  EXPECT_TRUE(clamped.warnings().empty());
+}
+
+// Hard cases: real meshes on which the plain iteration needs over 1,000 steps (src/bench/scenes, and the survey's
+// cactus). The benchmark's fourth, armadillo_15k_hand, needs 2,700 plain steps of 15K vertices: it is measured by
+// `src/bench/run.sh` (the time-to-settle table), not here, where it would take half a minute.
+std::vector<Problem> hardProblems() {
+  std::vector<Problem> problems;
+  const std::filesystem::path scenes = std::filesystem::path(ARAP_BENCH_SCENES_DIR);
+  for (const char* name : {"knight_pull", "cactus_small_pull"}) {
+    const Scene scene = readScene(scenes / (std::string(name) + ".json"));
+    const auto mesh = test::sharedMeshPath(scene.mesh->filename().string());
+    if (!mesh) return {};
+    const LoadedMesh loaded = readMesh(*mesh);
+    problems.push_back({name, vertexPositions(loaded.mesh), triangleIndices(loaded.mesh), scene.constraints});
+  }
+  const auto cactus = test::sharedMeshPath("survey_cactus.off");
+  if (!cactus) return {};
+  const std::string base = cactus->substr(0, cactus->size() - 4);
+  const LoadedMesh loaded = readMesh(*cactus);
+  const Positions rest = vertexPositions(loaded.mesh);
+  problems.push_back({"survey_cactus", rest, triangleIndices(loaded.mesh),
+                      readSurveyConstraints(base + ".sel", base + ".def", static_cast<int>(rest.rows()))});
+  return problems;
+}
+
+// The settled shape: the default solver run to kReferenceTolerance, whose plain step at the end is checked.
+Positions settledShape(const Problem& problem, SolverOptions options) {
+  options.tolerance = kReferenceTolerance;
+  options.maxIterations = 5000;
+  ArapSolver solver(problem.rest, problem.triangles, options);
+  solver.setConstraints(problem.constraints);
+  const SolveReport report = solver.solve();
+  EXPECT_TRUE(report.converged) << problem.name;
+  return solver.positions();
+}
+
+// Iterations until the result is within `within` × diagonal of `settled` (the cap + 1 if never).
+int iterationsToCome(const Problem& problem, const SolverOptions& options, const Positions& settled, double within) {
+  ArapSolver solver(problem.rest, problem.triangles, options);
+  solver.setConstraints(problem.constraints);
+  const double limit = within * boundingBoxDiagonal(problem.rest);
+  int reached = options.maxIterations + 1;
+  double previousEnergy = std::numeric_limits<double>::infinity();
+  solver.solve([&](int iteration, const IterationStats& stats, const Positions& positions) {
+    EXPECT_LE(stats.energy, previousEnergy + kEnergyRoundOff * std::abs(previousEnergy))
+        << problem.name << " " << toString(options.acceleration) << " iteration " << iteration;
+    previousEnergy = stats.energy;
+    if (largestDistance(positions, settled) <= limit) reached = iteration;
+    return reached > options.maxIterations;
+  });
+  return reached;
+}
+
+TEST(SettlingOnSharedMeshes, TheAccelerationSettlesTheHardCasesInATenthOfThePlainIterations) {
+  const std::vector<Problem> problems = hardProblems();
+  if (problems.empty()) GTEST_SKIP() << "../shared/data/meshes is absent; skipping this test.";
+  SolverOptions paper;  // The paper's energy, as the peers run it.
+  paper.energy = Energy::Spokes;
+  for (const SolverOptions& base : {SolverOptions{}, paper}) {
+    for (const Problem& problem : problems) {
+      const std::string what = problem.name + " with " + std::string(toString(base.energy));
+      const Positions settled = settledShape(problem, base);
+      SolverOptions plain = base;
+      plain.acceleration = Acceleration::None;
+      plain.tolerance = 0;
+      plain.maxIterations = 10000;
+      const int plainCount = iterationsToCome(problem, plain, settled, 1e-4);
+      SolverOptions accelerated = base;
+      accelerated.tolerance = 0;
+      const int acceleratedCount = iterationsToCome(problem, accelerated, settled, 1e-4);
+      RecordProperty(what + " plain", plainCount);
+      RecordProperty(what + " lbfgs", acceleratedCount);
+      // Every case is hard for the plain iteration with the spokes energy; spokes-and-rims eases the knight.
+      if (base.energy == Energy::Spokes) EXPECT_GT(plainCount, 1000) << what;
+      if (plainCount > 1000) EXPECT_LE(acceleratedCount * 10, plainCount) << what;
+    }
+  }
+}
+
+TEST(SettlingOnSharedMeshes, AConvergedResultIsWithinTwiceItsToleranceOfTheSettledShape) {
+  const std::vector<Problem> problems = hardProblems();
+  if (problems.empty()) GTEST_SKIP() << "../shared/data/meshes is absent; skipping this test.";
+  for (const Problem& problem : problems) {
+    const Positions settled = settledShape(problem, SolverOptions{});
+    const double diagonal = boundingBoxDiagonal(problem.rest);
+    for (const Acceleration acceleration : {Acceleration::Lbfgs, Acceleration::None}) {
+      for (const double tolerance : {1e-3, 1e-4, 1e-5}) {
+        // The plain iteration takes thousands of steps: once, at the default tolerance.
+        if (acceleration == Acceleration::None && tolerance != 1e-4) continue;
+        SolverOptions options;
+        options.acceleration = acceleration;
+        options.tolerance = tolerance;
+        options.maxIterations = acceleration == Acceleration::None ? 20000 : 1000;
+        ArapSolver solver(problem.rest, problem.triangles, options);
+        solver.setConstraints(problem.constraints);
+        const SolveReport report = solver.solve();
+        const std::string what = problem.name + " " + std::string(toString(acceleration)) + " at " +
+                                 std::to_string(tolerance);
+        ASSERT_TRUE(report.converged) << what;
+        EXPECT_LE(report.settledDistance, tolerance * diagonal) << what;
+        EXPECT_LE(largestDistance(solver.positions(), settled), kConvergedWithin * tolerance * diagonal) << what;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace arap
