@@ -98,7 +98,11 @@ TEST_F(ArapCli, DeformsTheDemoBarAndWritesTheResultAndReport) {
   EXPECT_EQ(report["faces"], rest.mesh.n_faces());
   const auto& energy = report["energy"];
   ASSERT_EQ(energy.size(), report["iterations"].get<std::size_t>());
-  for (std::size_t k = 1; k < energy.size(); ++k) EXPECT_LE(energy[k].get<double>(), energy[k - 1].get<double>());
+  // Never rising, to round-off (the line search takes "equal to 1e-12" as equal).
+  for (std::size_t k = 1; k < energy.size(); ++k) {
+    const double previous = energy[k - 1].get<double>();
+    EXPECT_LE(energy[k].get<double>(), previous + 1e-12 * std::abs(previous)) << "iteration " << k + 1;
+  }
   for (const char* key : {"load", "precompute", "solve"}) EXPECT_GE(report["timings_ms"][key].get<double>(), 0) << key;
   EXPECT_TRUE(report["converged"].is_boolean());
 }
@@ -256,7 +260,11 @@ TEST_F(ArapCli, BendsThePapersBarWithEnergyNeverRisingAndHandlesLandingExactly) 
   const auto report = nlohmann::json::parse(readText(path("report.json")));
   const auto& energy = report["energy"];
   ASSERT_EQ(energy.size(), 50u);
-  for (std::size_t k = 1; k < energy.size(); ++k) EXPECT_LE(energy[k].get<double>(), energy[k - 1].get<double>());
+  // Never rising, to round-off (the line search takes "equal to 1e-12" as equal).
+  for (std::size_t k = 1; k < energy.size(); ++k) {
+    const double previous = energy[k - 1].get<double>();
+    EXPECT_LE(energy[k].get<double>(), previous + 1e-12 * std::abs(previous)) << "iteration " << k + 1;
+  }
   const Positions after = vertexPositions(readMesh(path("out.off")).mesh);
   for (const int v : handle.vertices) {
     EXPECT_EQ(after.row(v), rest.row(v) + Eigen::RowVector3d(75, -90, 0)) << "handle vertex " << v;

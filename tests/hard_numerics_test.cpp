@@ -16,6 +16,9 @@ namespace {
 constexpr double kEnergyRelativeRoundOff = 1e-12;
 // A scaled mesh must give the scaled result to round-off amplified over a few iterations.
 constexpr double kScaleAgreement = 1e-9;
+// The same with L-BFGS, whose step pairs are kept in single precision (rounded differently at each scale, each
+// rounding 6e-8 of a pair); a scale-dependent constant in the solver would show as a difference of order one.
+constexpr double kSinglePrecisionScaleAgreement = 1e-6;
 
 // The lowest 10% of the vertices along y stable, the highest 10% one handle group turned by `degrees` about y.
 Constraints bottomFixedTopTurned(const Positions& rest, double degrees, const Eigen::Vector3d& translation) {
@@ -75,19 +78,25 @@ TEST(HardNumerics, AScaledMeshGivesTheScaledResult) {
   const Positions rest = vertexPositions(loaded.mesh);
   const Triangles triangles = triangleIndices(loaded.mesh);
   const double height = rest.col(1).maxCoeff() - rest.col(1).minCoeff();
-  SolverOptions options;
-  options.tolerance = 0;
-  options.maxIterations = 10;
-  const Constraints unit = bottomFixedTopTurned(rest, 60, Eigen::Vector3d(0.1 * height, 0, 0));
-  Positions reference;
-  deform(rest, triangles, unit, options, reference);
-  for (const double scale : {1e-6, 1e6}) {
-    Constraints scaled = unit;
-    scaled.handles[0].motion.translation *= scale;
-    Positions result;
-    const SolveReport report = deform(rest * scale, triangles, scaled, options, result);
-    expectSoundSolve(report, result, scaled, rest * scale, "scale " + std::to_string(scale));
-    EXPECT_LT((result / scale - reference).cwiseAbs().maxCoeff(), kScaleAgreement * height) << "scale " << scale;
+  for (const Acceleration acceleration : {Acceleration::None, Acceleration::Lbfgs}) {
+    SolverOptions options;
+    options.acceleration = acceleration;
+    options.tolerance = 0;
+    options.maxIterations = 10;
+    const Constraints unit = bottomFixedTopTurned(rest, 60, Eigen::Vector3d(0.1 * height, 0, 0));
+    Positions reference;
+    deform(rest, triangles, unit, options, reference);
+    // L-BFGS keeps its step pairs in single precision, whose rounding differs from scale to scale.
+    const double agreement = acceleration == Acceleration::None ? kScaleAgreement : kSinglePrecisionScaleAgreement;
+    for (const double scale : {1e-6, 1e6}) {
+      Constraints scaled = unit;
+      scaled.handles[0].motion.translation *= scale;
+      Positions result;
+      const SolveReport report = deform(rest * scale, triangles, scaled, options, result);
+      const std::string what = std::string(toString(acceleration)) + " at scale " + std::to_string(scale);
+      expectSoundSolve(report, result, scaled, rest * scale, what);
+      EXPECT_LT((result / scale - reference).cwiseAbs().maxCoeff(), agreement * height) << what;
+    }
   }
 }
 

@@ -176,8 +176,12 @@ TEST(SettlingOnSharedMeshes, TheAccelerationSettlesTheHardCasesInATenthOfThePlai
       RecordProperty(what + " plain", plainCount);
       RecordProperty(what + " lbfgs", acceleratedCount);
       // Every case is hard for the plain iteration with the spokes energy; spokes-and-rims eases the knight.
-      if (base.energy == Energy::Spokes) EXPECT_GT(plainCount, 1000) << what;
-      if (plainCount > 1000) EXPECT_LE(acceleratedCount * 10, plainCount) << what;
+      if (base.energy == Energy::Spokes) {
+        EXPECT_GT(plainCount, 1000) << what;
+      }
+      if (plainCount > 1000) {
+        EXPECT_LE(acceleratedCount * 10, plainCount) << what;
+      }
     }
   }
 }

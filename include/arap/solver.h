@@ -105,8 +105,10 @@ class ArapSolver {
   /// Number of vertices the global step solves for (not constrained, not held in place).
   int freeVertexCount() const;
 
- private:
+ /// The solver's state (internal to the core; opaque here).
   struct Impl;
+
+ private:
   /// Splits the Laplacian for the current eliminated set and factors its free block.
   void refactor();
 

@@ -4,8 +4,9 @@
 //
 //   arap_bench time CASE [--iterations K] [--repeats R] [--weights W] [--json FILE]
 //   arap_bench export CASE --dir DIR [--iterations K]
+//   arap_bench settle CASE [--within W] [--tolerance T] [--plain-cap N] [--json FILE]
 //
-// CASE is bar:CELLS or a mesh path (bench_case.h).
+// CASE is bar:CELLS, a scene file, a survey .sel or a mesh path (bench_case.h).
 
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -23,6 +24,7 @@
 #include "case_files.h"
 #include "median.h"
 #include "peak_memory.h"
+#include "settle.h"
 
 namespace {
 
@@ -212,8 +214,20 @@ int main(int argc, char** argv) {
   exportCommand->add_option("-k,--iterations", exported.iterations, "Iterations of the reference results")
       ->check(CLI::PositiveNumber);
 
+  arap::bench::SettleSettings settle;
+  CLI::App* settleCommand =
+      app.add_subcommand("settle", "Time our solver to the settled shape; count the plain iteration's steps there.");
+  settleCommand->add_option("case", settle.spec, "bar:CELLS, a scene (.json), a survey selection (.sel) or a mesh")
+      ->required();
+  settleCommand->add_option("--within", settle.within, "Settled: within this fraction of the diagonal");
+  settleCommand->add_option("--tolerance", settle.tolerance, "Our solver's tolerance");
+  settleCommand->add_option("--plain-cap", settle.plainCap, "Plain iterations before extrapolating")
+      ->check(CLI::PositiveNumber);
+  settleCommand->add_option("--json", settle.jsonPath, "Where to write every number");
+
   try {
     app.parse(argc, argv);
+    if (*settleCommand) arap::bench::runSettle(settle);
     if (*timeCommand) runTime(time);
     if (*exportCommand) runExport(exported);
   } catch (const CLI::ParseError& error) {

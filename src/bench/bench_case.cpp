@@ -10,6 +10,8 @@
 #include "arap/errors.h"
 #include "arap/mesh_io.h"
 #include "arap/primitive_meshes.h"
+#include "arap/scene.h"
+#include "arap/selection_io.h"
 
 namespace arap::bench {
 namespace {
@@ -55,6 +57,40 @@ BenchCase makeBarCase(const std::string& spec, int cells) {
   top.motion.linear = HandleMotion::rotationAboutAxis(Eigen::Vector3d::UnitY(), 45.0);
   top.motion.translation = Eigen::Vector3d(1.5, 0, 0);
   result.constraints.handles.push_back(std::move(top));
+  return result;
+}
+
+// The mesh of `path`, timed.
+BenchCase loadMesh(const std::filesystem::path& path, const std::string& name) {
+  BenchCase result;
+  const auto start = Clock::now();
+  const LoadedMesh loaded = readMesh(path);
+  result.rest = vertexPositions(loaded.mesh);
+  result.triangles = triangleIndices(loaded.mesh);
+  result.loadMs = millisecondsSince(start);
+  result.name = name;
+  result.source = path.string();
+  return result;
+}
+
+BenchCase loadSceneCase(const std::string& spec) {
+  const Scene scene = readScene(spec);
+  if (!scene.mesh) throw InputError(spec + ": a bench case's scene must name its mesh (\"mesh\").");
+  BenchCase result = loadMesh(*scene.mesh, std::filesystem::path(spec).stem().string());
+  scene.validate(static_cast<int>(result.rest.rows()), spec);
+  result.constraints = scene.constraints;
+  result.source = spec;
+  return result;
+}
+
+BenchCase loadSurveyCase(const std::string& spec) {
+  const std::filesystem::path sel(spec);
+  std::filesystem::path mesh = sel, def = sel;
+  mesh.replace_extension(".off");
+  def.replace_extension(".def");
+  BenchCase result = loadMesh(mesh, sel.stem().string());
+  result.constraints = readSurveyConstraints(sel, def, static_cast<int>(result.rest.rows()));
+  result.source = spec;
   return result;
 }
 
@@ -112,6 +148,9 @@ BenchCase loadBenchCase(const std::string& spec) {
     }
     return makeBarCase(spec, cells);
   }
+  const std::string extension = std::filesystem::path(spec).extension().string();
+  if (extension == ".json") return loadSceneCase(spec);
+  if (extension == ".sel") return loadSurveyCase(spec);
   return loadMeshCase(spec);
 }
 

@@ -17,13 +17,13 @@ add_library(arap_core
   selection_io.cpp
   # solver
   lbfgs.cpp
-  multi_vector.cpp
   settling_estimate.cpp
   constraints.cpp
   linear_backend.cpp
   cotan_weights.cpp
   rotations.cpp
   solver_options.cpp
+  solve_loop.cpp
   solver.cpp
   vertex_order.cpp
 )

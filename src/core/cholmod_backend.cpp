@@ -33,8 +33,9 @@ namespace {
 
 using RowMajorX3 = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
-// Below this many unknowns one thread does the whole solve: splitting costs more than it saves.
-constexpr int kParallelSolveThreshold = 20000;
+// Below this many unknowns one thread does the whole solve: splitting costs more than it saves (as the solver's
+// kParallelThreshold).
+constexpr int kParallelSolveThreshold = 4000;
 // Subtrees are split until the busiest thread has at most this much more work than the mean.
 constexpr double kBalanceSlack = 0.05;
 // Splitting stops after this many supernodes have moved to the top, whatever the balance.

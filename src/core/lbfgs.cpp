@@ -5,123 +5,285 @@
 #include <cmath>
 #include <limits>
 
-#include "multi_vector.h"
+#include "vector_clones.h"
 
 namespace arap {
+namespace {
+
+// Rows (vertices) per chunk: a chunk of every vector of a pass stays in the first or second level cache while the
+// pass uses it.
+constexpr Eigen::Index kChunkRows = 512;
+
+// Below this many rows one thread does the work (as the solver's kParallelThreshold).
+constexpr Eigen::Index kParallelRows = 4000;
+
+// The chunks of a pass over `rows` rows: chunk c covers rows [c·kChunkRows, min(rows, (c+1)·kChunkRows)).
+Eigen::Index chunkCount(Eigen::Index rows) { return (rows + kChunkRows - 1) / kChunkRows; }
+
+// Partial sums are kept per chunk and added in chunk order, so that a result does not depend on how many threads
+// shared the chunks.
+void addInOrder(const std::vector<double>& partial, Eigen::Index chunks, int count, double* out) {
+  std::fill(out, out + count, 0.0);
+  for (Eigen::Index c = 0; c < chunks; ++c) {
+    for (int k = 0; k < count; ++k) out[k] += partial[static_cast<std::size_t>(c * count + k)];
+  }
+}
+
+// out[k] += Σ_i coefficients[i]·columns[i][k] for k in [begin, end).
+ARAP_VECTOR_CLONES void addColumns(const float* const* columns, const double* coefficients, int count,
+                                   Eigen::Index begin, Eigen::Index end, double* out) {
+  for (int i = 0; i < count; ++i) {
+    const float* column = columns[i];
+    const double c = coefficients[i];
+#pragma omp simd
+    for (Eigen::Index k = begin; k < end; ++k) out[k] += c * column[k];
+  }
+}
+
+// sums[i] = columns[i] · v over [begin, end).
+ARAP_VECTOR_CLONES void dotColumns(const float* const* columns, int count, const double* v, Eigen::Index begin,
+                                   Eigen::Index end, double* sums) {
+  for (int i = 0; i < count; ++i) {
+    const float* column = columns[i];
+    double sum = 0;
+#pragma omp simd reduction(+ : sum)
+    for (Eigen::Index k = begin; k < end; ++k) sum += double(column[k]) * v[k];
+    sums[i] = sum;
+  }
+}
+
+// a · b over [begin, end).
+ARAP_VECTOR_CLONES double dotRange(const double* a, const double* b, Eigen::Index begin, Eigen::Index end) {
+  double sum = 0;
+#pragma omp simd reduction(+ : sum)
+  for (Eigen::Index k = begin; k < end; ++k) sum += a[k] * b[k];
+  return sum;
+}
+
+// What record() reads and writes, for recordChunk().
+struct RecordPass {
+  const LbfgsHistory::Step& step;
+  Eigen::Index rows;
+  int m;      // Pairs remembered.
+  int count;  // Partial sums per chunk.
+  float* newS;
+  float* newY;
+  const float* const* oldS;
+  const float* const* oldY;
+  double* partial;
+  double* largest;
+};
+
+// One chunk of rows of record()'s pass: the new pair, rounded, into its slot; the chunk's share of every inner
+// product; the largest vertex move in the chunk.
+ARAP_VECTOR_CLONES void recordChunk(const RecordPass& pass, Eigen::Index chunk) {
+  const LbfgsHistory::Step& step = pass.step;
+  const Eigen::Index rows = pass.rows;
+  const int m = pass.m, count = pass.count;
+  float* newS = pass.newS;
+  float* newY = pass.newY;
+  const float* const* oldS = pass.oldS;
+  const float* const* oldY = pass.oldY;
+  const Eigen::Index first = chunk * kChunkRows;
+  const Eigen::Index length = std::min(rows, first + kChunkRows) - first;
+  double* sums = pass.partial + chunk * count;
+  double laplacianStep[3 * kChunkRows];
+  double rowNorms[kChunkRows] = {};
+  double ss = 0, yy = 0, sy = 0, sg = 0, sls = 0;
+  for (int column = 0; column < 3; ++column) {
+    const Eigen::Index begin = column * rows + first;
+    double* ls = laplacianStep + column * kChunkRows;
+#pragma omp simd reduction(+ : ss, yy, sy, sg, sls)
+    for (Eigen::Index r = 0; r < length; ++r) {
+      const Eigen::Index k = begin + r;
+      const float s = static_cast<float>(step.x[k] - step.previousX[k]);
+      const double y = step.gradient[k] - step.previousGradient[k];
+      const float yRounded = static_cast<float>(y);
+      newS[k] = s;
+      newY[k] = yRounded;
+      ls[r] = y + (step.rhs[k] - step.previousRhs[k]);
+      ss += double(s) * s;
+      yy += double(yRounded) * yRounded;
+      sy += double(s) * yRounded;
+      sg += double(s) * step.gradient[k];
+      sls += double(s) * ls[r];
+      rowNorms[r] += double(s) * s;
+    }
+  }
+  for (int i = 0; i < m; ++i) {
+    double sig = 0, siy = 0, yis = 0, sils = 0;
+    for (int column = 0; column < 3; ++column) {
+      const Eigen::Index begin = column * rows + first;
+      const float* si = oldS[i] + begin;
+      const float* yi = oldY[i] + begin;
+      const float* s = newS + begin;
+      const float* y = newY + begin;
+      const double* g = step.gradient + begin;
+      const double* ls = laplacianStep + column * kChunkRows;
+#pragma omp simd reduction(+ : sig, siy, yis, sils)
+      for (Eigen::Index r = 0; r < length; ++r) {
+        sig += double(si[r]) * g[r];
+        siy += double(si[r]) * y[r];
+        yis += double(yi[r]) * s[r];
+        sils += double(si[r]) * ls[r];
+      }
+    }
+    sums[4 * i] = sig;
+    sums[4 * i + 1] = siy;
+    sums[4 * i + 2] = yis;
+    sums[4 * i + 3] = sils;
+  }
+  double sumSquares = 0, most = 0;
+  for (Eigen::Index r = 0; r < length; ++r) {
+    sumSquares += rowNorms[r];
+    most = std::max(most, rowNorms[r]);
+  }
+  double* tail = sums + 4 * m;
+  tail[0] = ss, tail[1] = yy, tail[2] = sy, tail[3] = sg, tail[4] = sls, tail[5] = sumSquares;
+  pass.largest[chunk] = most;
+}
+
+}  // namespace
 
 LbfgsHistory::LbfgsHistory(int capacity, Eigen::Index size)
     : capacity_(capacity),
-      steps_(size, capacity),
-      changes_(size, capacity),
-      sy_(capacity, capacity),
-      sls_(capacity, capacity),
-      gradientDots_(static_cast<std::size_t>(capacity)),
-      q_(size) {}
+      size_(size),
+      steps_(size, capacity + 1),
+      changes_(size, capacity + 1),
+      sy_(capacity + 1, capacity + 1),
+      sls_(capacity + 1, capacity + 1),
+      gradientDots_(static_cast<std::size_t>(capacity) + 1),
+      q_(size) {
+  clear();
+}
 
 void LbfgsHistory::clear() {
-  stored_ = 0;
-  newest_ = -1;
+  order_.clear();
+  spare_ = 0;
 }
 
-int LbfgsHistory::slot(int age) const { return ((newest_ + 1 - stored_ + age) % capacity_ + capacity_) % capacity_; }
+LbfgsHistory::StepSize LbfgsHistory::record(const Step& step) {
+  const Eigen::Index rows = size_ / 3;
+  const Eigen::Index chunks = chunkCount(rows);
+  const int m = size();
+  // Per chunk: s_iᵀ∇, s_iᵀy, y_iᵀs, s_iᵀLs for each remembered pair i, then sᵀs, yᵀy, sᵀy, sᵀ∇, sᵀLs, Σ|s_i|².
+  const int count = 4 * m + 6;
+  std::vector<double> partial(static_cast<std::size_t>(chunks * count), 0.0);
+  std::vector<double> largest(static_cast<std::size_t>(chunks), 0.0);
+  float* newS = steps_.col(spare_).data();
+  float* newY = changes_.col(spare_).data();
+  std::vector<const float*> oldS, oldY;
+  for (const int slot : order_) {
+    oldS.push_back(steps_.col(slot).data());
+    oldY.push_back(changes_.col(slot).data());
+  }
+  const RecordPass pass{step, rows, m, count, newS, newY, oldS.data(), oldY.data(), partial.data(), largest.data()};
+#pragma omp parallel for schedule(static) if (rows >= kParallelRows)
+  for (Eigen::Index chunk = 0; chunk < chunks; ++chunk) recordChunk(pass, chunk);
 
-bool LbfgsHistory::update(const Eigen::Ref<const Eigen::VectorXd>& s, const Eigen::Ref<const Eigen::VectorXd>& y,
-                          const Eigen::Ref<const Eigen::VectorXd>& laplacianStep,
-                          const Eigen::Ref<const Eigen::VectorXd>& gradient) {
+  std::vector<double> dots(static_cast<std::size_t>(count));
+  addInOrder(partial, chunks, count, dots.data());
+  StepSize size;
+  size.largestMove = std::sqrt(*std::max_element(largest.begin(), largest.end()));
+  const double* tail = dots.data() + 4 * m;
+  size.squaredNorm = tail[5];
+  for (int i = 0; i < m; ++i) gradientDots_[static_cast<std::size_t>(order_[i])] = dots[4 * i];
+
   // sᵀy > 0 holds for a step along which the energy is convex; a pair that breaks it would make H indefinite.
-  const double curvature = s.dot(y);
-  const bool kept = curvature > 1e-12 * std::sqrt(s.squaredNorm() * y.squaredNorm());
-  if (kept) {
-    newest_ = (newest_ + 1) % capacity_;
-    stored_ = std::min(stored_ + 1, capacity_);
-    steps_.col(newest_) = s;
-    changes_.col(newest_) = y;
+  const double curvature = tail[2];
+  if (!(curvature > 1e-12 * std::sqrt(tail[0] * tail[1]))) return size;
+  const int p = spare_;
+  for (int i = 0; i < m; ++i) {
+    const int slot = order_[i];
+    sy_(slot, p) = dots[4 * i + 1];
+    sy_(p, slot) = dots[4 * i + 2];
+    sls_(slot, p) = sls_(p, slot) = dots[4 * i + 3];
   }
-  // One pass for every inner product with the new vectors: the two-loop recursion then runs on the coefficients of
-  // the stored vectors (the "vector-free" form of Chen, Wang & Zhou 2014) and streams them three times in all, not
-  // four times per pair.
-  std::vector<const double*> a, b;
-  std::vector<std::pair<int, int>> sy, sls;
-  for (int age = 0; age < stored_; ++age) {
-    const int i = slot(age);
-    a.push_back(steps_.col(i).data());
-    b.push_back(gradient.data());
-    if (!kept) continue;
-    sy.emplace_back(i, newest_);
-    a.push_back(steps_.col(i).data());
-    b.push_back(changes_.col(newest_).data());
-    sls.emplace_back(i, newest_);
-    a.push_back(steps_.col(i).data());
-    b.push_back(laplacianStep.data());
-    if (i == newest_) continue;
-    sy.emplace_back(newest_, i);
-    a.push_back(steps_.col(newest_).data());
-    b.push_back(changes_.col(i).data());
+  sy_(p, p) = curvature;
+  sls_(p, p) = tail[4];
+  gradientDots_[static_cast<std::size_t>(p)] = tail[3];
+  if (m == capacity_) {
+    spare_ = order_.front();
+    order_.erase(order_.begin());
+  } else {
+    spare_ = m + 1;  // Slots are first used in order: m + 1 has not been yet.
   }
-  std::vector<double> dots(a.size());
-  dotPairs(a.data(), b.data(), static_cast<int>(a.size()), s.size(), dots.data());
-  std::size_t next = 0;
-  std::size_t nextSy = 0, nextSls = 0;
-  for (int age = 0; age < stored_; ++age) {
-    const int i = slot(age);
-    gradientDots_[static_cast<std::size_t>(i)] = dots[next++];
-    if (!kept) continue;
-    sy_(sy[nextSy].first, sy[nextSy].second) = dots[next++];
-    ++nextSy;
-    const auto [p, q] = sls[nextSls++];
-    sls_(p, q) = sls_(q, p) = dots[next++];
-    if (i == newest_) continue;
-    sy_(sy[nextSy].first, sy[nextSy].second) = dots[next++];
-    ++nextSy;
-  }
-  return kept;
+  order_.push_back(p);
+  return size;
 }
 
-void LbfgsHistory::direction(const Eigen::Ref<const Eigen::VectorXd>& gradient,
-                             const std::function<void(const Eigen::VectorXd&, Eigen::VectorXd&)>& applyH0,
-                             Eigen::VectorXd& z) {
-  const Eigen::Index n = gradient.size();
-  const int m = stored_;
+double LbfgsHistory::direction(const double* gradient,
+                               const std::function<void(const Eigen::VectorXd&, Eigen::VectorXd&)>& applyH0,
+                               Eigen::VectorXd& z) {
+  const Eigen::Index n = size_;
+  const int m = size();
+  // The two-loop recursion in the coefficients of the stored vectors (the "vector-free" form of Chen, Wang & Zhou
+  // 2014): every inner product it needs is s_iᵀ∇ or s_iᵀy_j (from record()) or y_iᵀz0 (one pass below).
   // First loop, newest to oldest: α_i = ρ_i s_iᵀ q_i with q_i = ∇ − Σ_{j newer than i} α_j y_j.
-  std::vector<double> alpha(static_cast<std::size_t>(m)), minusAlpha(static_cast<std::size_t>(m));
+  std::vector<double> alpha(static_cast<std::size_t>(m));
   for (int age = m - 1; age >= 0; --age) {
-    const int i = slot(age);
+    const int i = order_[age];
     double sq = gradientDots_[static_cast<std::size_t>(i)];
-    for (int newer = age + 1; newer < m; ++newer) sq -= alpha[newer] * sy_(i, slot(newer));
+    for (int newer = age + 1; newer < m; ++newer) sq -= alpha[newer] * sy_(i, order_[newer]);
     alpha[age] = sq / sy_(i, i);
-    minusAlpha[age] = -alpha[age];
   }
-  std::vector<const double*> ys, ss;
-  for (int age = 0; age < m; ++age) {
-    ys.push_back(changes_.col(slot(age)).data());
-    ss.push_back(steps_.col(slot(age)).data());
+  const Eigen::Index valuesPerChunk = 3 * kChunkRows;  // The passes below are flat: any split of the values does.
+  const Eigen::Index chunks = (n + valuesPerChunk - 1) / valuesPerChunk;
+  const bool parallel = n >= 3 * kParallelRows;
+  std::vector<const float*> changes, steps;
+  for (const int slot : order_) {
+    changes.push_back(changes_.col(slot).data());
+    steps.push_back(steps_.col(slot).data());
   }
-  addColumns(gradient.data(), ys.data(), minusAlpha.data(), m, n, q_.data());
+  std::vector<double> minusAlpha(static_cast<std::size_t>(m));
+  for (int age = 0; age < m; ++age) minusAlpha[age] = -alpha[age];
+#pragma omp parallel for schedule(static) if (parallel)
+  for (Eigen::Index chunk = 0; chunk < chunks; ++chunk) {
+    const Eigen::Index begin = chunk * valuesPerChunk, end = std::min(n, begin + valuesPerChunk);
+    std::copy(gradient + begin, gradient + end, q_.data() + begin);
+    addColumns(changes.data(), minusAlpha.data(), m, begin, end, q_.data());
+  }
   applyH0(q_, z);
-  if (m == 0) return;
 
-  // Second loop, oldest to newest: β_i = ρ_i y_iᵀ r_i with r_i = z0 + Σ_{j older than i} (α_j − β_j) s_j.
-  std::vector<const double*> zs(static_cast<std::size_t>(m), z.data());
-  std::vector<double> yz(static_cast<std::size_t>(m));
-  dotPairs(ys.data(), zs.data(), m, n, yz.data());
+  // Second loop, oldest to newest: β_i = ρ_i y_iᵀ r_i with r_i = z0 + Σ_{j older than i} (α_j − β_j) s_j; and
+  // ∇ᵀz = ∇ᵀz0 + Σ (α_i − β_i) s_iᵀ∇.
+  const int count = m + 1;
+  std::vector<double> partial(static_cast<std::size_t>(chunks * count), 0.0);
+#pragma omp parallel for schedule(static) if (parallel)
+  for (Eigen::Index chunk = 0; chunk < chunks; ++chunk) {
+    const Eigen::Index begin = chunk * valuesPerChunk, end = std::min(n, begin + valuesPerChunk);
+    double* sums = partial.data() + chunk * count;
+    dotColumns(changes.data(), m, z.data(), begin, end, sums);
+    sums[m] = dotRange(gradient, z.data(), begin, end);
+  }
+  std::vector<double> dots(static_cast<std::size_t>(count));
+  addInOrder(partial, chunks, count, dots.data());
+  double slope = dots[static_cast<std::size_t>(m)];
+  if (m == 0) return slope;
   std::vector<double> weight(static_cast<std::size_t>(m));  // α_i − β_i
   for (int age = 0; age < m; ++age) {
-    const int i = slot(age);
-    double yr = yz[age];
-    for (int older = 0; older < age; ++older) yr += weight[older] * sy_(slot(older), i);
+    const int i = order_[age];
+    double yr = dots[age];
+    for (int older = 0; older < age; ++older) yr += weight[older] * sy_(order_[older], i);
     weight[age] = alpha[age] - yr / sy_(i, i);
+    slope += weight[age] * gradientDots_[static_cast<std::size_t>(i)];
   }
-  addColumns(z.data(), ss.data(), weight.data(), m, n, z.data());
+#pragma omp parallel for schedule(static) if (parallel)
+  for (Eigen::Index chunk = 0; chunk < chunks; ++chunk) {
+    const Eigen::Index begin = chunk * valuesPerChunk, end = std::min(n, begin + valuesPerChunk);
+    addColumns(steps.data(), weight.data(), m, begin, end, z.data());
+  }
+  return slope;
 }
 
 double LbfgsHistory::rayleighRitzRate() const {
-  const int m = stored_;
+  const int m = size();
   if (m == 0) return std::numeric_limits<double>::quiet_NaN();
   Eigen::MatrixXd A(m, m), B(m, m);
   for (int r = 0; r < m; ++r) {
     for (int c = 0; c < m; ++c) {
-      A(r, c) = 0.5 * (sy_(slot(r), slot(c)) + sy_(slot(c), slot(r)));
-      B(r, c) = sls_(slot(r), slot(c));
+      A(r, c) = 0.5 * (sy_(order_[r], order_[c]) + sy_(order_[c], order_[r]));
+      B(r, c) = sls_(order_[r], order_[c]);
     }
   }
   // Nearly parallel steps make B singular: a small ridge keeps the pencil definite and only raises the smallest

@@ -3,6 +3,11 @@
 // inverse Hessian, as Liu, Bouaziz & Kavan ("Quasi-Newton Methods for Real-time Simulation of Hyperelastic
 // Materials", 2017) precondition L-BFGS with the projective-dynamics matrix. With no history the direction is the
 // plain local/global step; each remembered pair bends it towards the energy's curvature seen along the last steps.
+//
+// Vectors are the free coordinates of a solve (#free by 3, column-major, `size` = 3·#free values). The pairs are
+// kept in single precision: the iteration streams them several times per step, and the direction needs no more
+// (it is a descent direction whatever its rounding, and the line search judges it); every inner product is taken
+// of the rounded vectors, so that the inverse Hessian is exactly the L-BFGS matrix of the pairs it holds.
 
 #include <Eigen/Core>
 #include <functional>
@@ -12,27 +17,41 @@ namespace arap {
 
 class LbfgsHistory {
  public:
-  // Remembers up to `capacity` (>= 1) pairs of vectors of length `size`.
+  // Remembers up to `capacity` (>= 1) pairs of vectors of `size` values (a multiple of 3).
   LbfgsHistory(int capacity, Eigen::Index size);
 
   // Forgets every pair (the energy changed: new constraints, or the iterate was replaced).
   void clear();
 
   // Pairs remembered.
-  int size() const { return stored_; }
+  int size() const { return static_cast<int>(order_.size()); }
 
-  // After an accepted step s = x_new − x_old: records it with the gradient change y = ∇_new − ∇_old when sᵀy is
-  // positive enough to keep the inverse Hessian positive definite (returns whether it did), and prepares the inner
-  // products that direction() needs for `gradient` = ∇_new. `laplacianStep` is L·s, for rayleighRitzRate().
-  // Cost: one pass over the remembered vectors.
-  bool update(const Eigen::Ref<const Eigen::VectorXd>& s, const Eigen::Ref<const Eigen::VectorXd>& y,
-              const Eigen::Ref<const Eigen::VectorXd>& laplacianStep, const Eigen::Ref<const Eigen::VectorXd>& gradient);
+  // An accepted step: the new and the previous iterate, gradient (Lff·x − b) and right-hand side b.
+  struct Step {
+    const double* x;
+    const double* previousX;
+    const double* gradient;
+    const double* previousGradient;
+    const double* rhs;
+    const double* previousRhs;
+  };
 
-  // Writes z = H·gradient into `z` (the step is −z), where H is the L-BFGS inverse Hessian built on H0 =
-  // `applyH0` (which maps its first argument into its second) and `gradient` is the one given to the latest
-  // update() (or any gradient when nothing is remembered). Cost: one H0, and 3·size() + 3 passes over vectors.
-  void direction(const Eigen::Ref<const Eigen::VectorXd>& gradient,
-                 const std::function<void(const Eigen::VectorXd&, Eigen::VectorXd&)>& applyH0, Eigen::VectorXd& z);
+  // What record() measured of a step s = x − previousX.
+  struct StepSize {
+    double largestMove = 0;  // max over vertices of |s_i|
+    double squaredNorm = 0;  // Σ_i |s_i|²
+  };
+
+  // In one pass over the step's vectors and the remembered pairs: the step s and gradient change y, kept as a pair
+  // when sᵀy is positive enough to keep the inverse Hessian positive definite; the inner products direction() needs
+  // for `step.gradient`, and those rayleighRitzRate() needs (with L·s = y + b − previous b).
+  StepSize record(const Step& step);
+
+  // Writes z = H·gradient into `z` (the step is −z) and returns gradientᵀz, where H is the L-BFGS inverse Hessian
+  // built on H0 = `applyH0` (which maps its first argument into its second) and `gradient` is the one of the
+  // latest record() (or any gradient when nothing is remembered). Cost: one H0 and three passes over the pairs.
+  double direction(const double* gradient, const std::function<void(const Eigen::VectorXd&, Eigen::VectorXd&)>& applyH0,
+                   Eigen::VectorXd& z);
 
   // The largest eigenvalue of the plain map's Jacobian J = I − L⁻¹·H seen from the remembered steps: 1 − the
   // smallest Rayleigh–Ritz value of L⁻¹·H on their span (H·s_i taken as y_i). The steps follow the error, so their
@@ -40,15 +59,14 @@ class LbfgsHistory {
   double rayleighRitzRate() const;
 
  private:
-  int slot(int age) const;  // Ring slot of the age-th oldest pair.
-
   int capacity_;
-  int stored_ = 0;
-  int newest_ = -1;                  // Ring slot of the newest pair.
-  Eigen::MatrixXd steps_, changes_;  // size by capacity: s_i and y_i, in ring slots.
-  Eigen::MatrixXd sy_;               // sy_(i, j) = s_iᵀ y_j, by ring slot.
-  Eigen::MatrixXd sls_;              // sls_(i, j) = s_iᵀ L s_j, by ring slot.
-  std::vector<double> gradientDots_;  // s_iᵀ ∇ by ring slot, for the gradient of the latest update().
+  Eigen::Index size_;
+  std::vector<int> order_;           // The slots of the remembered pairs, oldest first.
+  int spare_ = 0;                    // The slot record() writes into; it joins order_ when the pair is kept.
+  Eigen::MatrixXf steps_, changes_;  // size by capacity + 1: s_i and y_i, by slot.
+  Eigen::MatrixXd sy_;               // sy_(i, j) = s_iᵀ y_j, by slot.
+  Eigen::MatrixXd sls_;              // sls_(i, j) = s_iᵀ L s_j, by slot.
+  std::vector<double> gradientDots_;  // s_iᵀ ∇ by slot, for the gradient of the latest record().
   Eigen::VectorXd q_;                // Work vector.
 };
 

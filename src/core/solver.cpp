@@ -2,64 +2,22 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
-#include <limits>
 #include <numeric>
-#include <optional>
 #include <stdexcept>
 
 #include "arap/cotan_weights.h"
 #include "arap/errors.h"
-#include "lbfgs.h"
-#include "multi_vector.h"
-#include "settling_estimate.h"
 #include "arap/rotations.h"
-#include "linear_backend.h"
+#include "solver_state.h"
 #include "vector_clones.h"
 #include "vertex_order.h"
 
 namespace arap {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-// Loops over fewer items than this run on one thread: below it, waking the OpenMP team costs more than it saves,
-// and in the viewer the team would compete with the render thread for the cores.
-constexpr int kParallelThreshold = 20000;
-
 // Vertices whose covariances the local step gathers, then fits at once.
 constexpr int kRotationBlock = 64;
-
-// Step pairs the L-BFGS direction remembers: on the hard cases of src/bench/scenes, 8 needed 10-30% fewer iterations
-// to settle than 5, and 12 no fewer than 8.
-constexpr int kLbfgsHistory = 8;
-
-// Sufficient decrease of the line search (Armijo's constant), and how many times it may halve the step.
-constexpr double kArmijo = 1e-4;
-constexpr int kLineSearchHalvings = 4;
-
-// Energies that differ by less than this fraction are equal to round-off: summed over every edge, the energy carries
-// a relative error far below it, and a step that "raises" it by less is no rise.
-constexpr double kEnergyRoundOff = 1e-12;
-
-// Steps shorter than this fraction of the diagonal say nothing about the contraction rate: the rotation fit is
-// exact to about 1e-13, which puts that much noise on the gradient, and a shorter step changes it by not much more.
-constexpr double kRoundOffStep = 1e-9;
-
-double millisecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-// Positions with each vertex's three coordinates together: the local step and the right-hand side gather a
-// vertex's neighbours, and one cache line per neighbour beats three.
-using PointRows = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
-
-// Compressed rows: the items of row r are items[offsets[r] .. offsets[r+1]).
-struct CompressedRows {
-  std::vector<int> offsets;
-  std::vector<int> items;
-};
 
 // Connected components of the triangle graph; an unreferenced vertex is a component of its own.
 std::vector<int> connectedComponents(const Triangles& triangles, int vertexCount, int& componentCount) {
@@ -113,218 +71,170 @@ void checkOptions(const SolverOptions& options) {
 
 }  // namespace
 
-struct ArapSolver::Impl {
-  // The solver's own numbering of the vertices (spatialOrder), in which every per-vertex array below, the triangles
-  // and the Laplacian are kept, so that a vertex's neighbours are near it in memory; the public interface keeps the
-  // caller's numbering, and so do `component`, `componentHasFaces` and the warnings.
-  std::vector<int> external;    // Our vertex k is the caller's external[k].
-  std::vector<int> internal;    // The caller's vertex v is our internal[v].
-  Triangles orderedTriangles;   // The triangles, in our numbering.
+// `positions` (#V by 3, the caller's numbering) in ours.
+PointRows ArapSolver::Impl::inOurNumbering(const Positions& positions) const {
+  PointRows rows(positions.rows(), 3);
+  for (Eigen::Index k = 0; k < positions.rows(); ++k) rows.row(k) = positions.row(external[k]);
+  return rows;
+}
 
-  // Weights (recomputed when the weighting changes).
-  Eigen::MatrixX3d corner;            // #F by 3 corner weights (cornerWeights).
-  Eigen::SparseMatrix<double> L;      // #V by #V Laplacian of the corner weights.
-  CompressedRows neighbours;          // Spokes: the neighbours j of each vertex i ...
-  std::vector<double> neighbourWeights;  // ... and w_ij, aligned with neighbours.items.
-  CompressedRows faces;               // Spokes-and-rims: the triangles incident to each vertex.
-  long negativeEdges = 0;             // Edges whose weight w_ij is negative.
-  long edgeCount = 0;
-
-  // Topology.
-  std::vector<int> component;  // #V component ids.
-  std::vector<bool> componentHasFaces;
-  double diagonal = 0;  // Rest bounding-box diagonal: the unit of the tolerance.
-
-  // The constrained set of the current factorization.
-  bool factorValid = false;
-  std::vector<int> eliminated;   // Sorted: constrained vertices and vertices of unconstrained components (ours).
-  std::vector<int> freeIndex;    // #V: row in the free block, or -1.
-  std::vector<int> freeVertices;  // The free vertices in row order.
-  Eigen::SparseMatrix<double> Lff;  // The free block of L, as factored.
-  Eigen::SparseMatrix<double> Lfc;  // Free rows, eliminated columns of L.
-  std::unique_ptr<LinearBackend> backend;
-
-  // Per constraint targets.
-  Eigen::MatrixX3d eliminatedTargets;  // Rows aligned with `eliminated`.
-  Eigen::MatrixX3d rhsConstant;        // Lfc · eliminatedTargets (#free by 3).
-
-  PointRows restRows;     // The rest positions, #V by 3, in our numbering (as every array here).
-  PointRows restLaplacian;  // L · restRows: Σ_j w_ij (p_i − p_j) for each vertex i (recomputed with the weights).
-  PointRows currentRows;  // The current positions during a solve, #V by 3.
-
-  // Per-iteration work buffers, allocated once per factorization.
-  std::vector<Eigen::Matrix3d> rotations;       // #V fitted rotations R_i.
-  std::vector<Eigen::Matrix3d> faceCovariance;  // #F per-triangle covariances (spokes-and-rims only).
-  Eigen::MatrixX3d rhs, solution;               // #free by 3.
-
-  // The plain map's contraction, observed over the solves of the current factorization and settings.
-  SettlingEstimate settling;
-
-  // `positions` (#V by 3, the caller's numbering) in ours.
-  PointRows inOurNumbering(const Positions& positions) const {
-    PointRows rows(positions.rows(), 3);
-    for (Eigen::Index k = 0; k < positions.rows(); ++k) rows.row(k) = positions.row(external[k]);
-    return rows;
-  }
-
-  void computeWeights(const PointRows& rest, const Triangles& triangles, Weighting weighting) {
-    const int vertexCount = static_cast<int>(rest.rows());
-    corner = cornerWeights(Positions(rest), triangles, weighting);
-    L = laplacian(triangles, corner, vertexCount);
-    neighbours.offsets.assign(static_cast<std::size_t>(vertexCount) + 1, 0);
-    neighbours.items.clear();
-    neighbourWeights.clear();
-    neighbours.items.reserve(static_cast<std::size_t>(L.nonZeros()));
-    neighbourWeights.reserve(static_cast<std::size_t>(L.nonZeros()));
-    // L is symmetric, so column i holds the neighbours of vertex i.
-    for (int i = 0; i < vertexCount; ++i) {
-      for (Eigen::SparseMatrix<double>::InnerIterator it(L, i); it; ++it) {
-        if (it.row() == i) continue;
-        neighbours.items.push_back(static_cast<int>(it.row()));
-        neighbourWeights.push_back(-it.value());
-      }
-      neighbours.offsets[static_cast<std::size_t>(i) + 1] = static_cast<int>(neighbours.items.size());
+void ArapSolver::Impl::computeWeights(const PointRows& rest, const Triangles& triangles, Weighting weighting) {
+  const int vertexCount = static_cast<int>(rest.rows());
+  corner = cornerWeights(Positions(rest), triangles, weighting);
+  L = laplacian(triangles, corner, vertexCount);
+  neighbours.offsets.assign(static_cast<std::size_t>(vertexCount) + 1, 0);
+  neighbours.items.clear();
+  neighbourWeights.clear();
+  neighbours.items.reserve(static_cast<std::size_t>(L.nonZeros()));
+  neighbourWeights.reserve(static_cast<std::size_t>(L.nonZeros()));
+  // L is symmetric, so column i holds the neighbours of vertex i.
+  for (int i = 0; i < vertexCount; ++i) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(L, i); it; ++it) {
+      if (it.row() == i) continue;
+      neighbours.items.push_back(static_cast<int>(it.row()));
+      neighbourWeights.push_back(-it.value());
     }
-    restLaplacian = L * rest;
-    negativeEdges = 0;
-    for (const double w : neighbourWeights) negativeEdges += w < 0 ? 1 : 0;
-    negativeEdges /= 2;  // Each edge is listed by both its vertices.
-    edgeCount = static_cast<long>(neighbourWeights.size() / 2);
+    neighbours.offsets[static_cast<std::size_t>(i) + 1] = static_cast<int>(neighbours.items.size());
   }
+  restLaplacian = L * rest;
+  negativeEdges = 0;
+  for (const double w : neighbourWeights) negativeEdges += w < 0 ? 1 : 0;
+  negativeEdges /= 2;  // Each edge is listed by both its vertices.
+  edgeCount = static_cast<long>(neighbourWeights.size() / 2);
+}
 
-  // S_i = Σ_j w_ij e_ij e'_ijᵀ of vertex i for the positions `current`.
-  Eigen::Matrix3d spokesCovariance(int i, const PointRows& rest, const PointRows& current) const {
-    Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
-    for (int k = neighbours.offsets[i]; k < neighbours.offsets[i + 1]; ++k) {
-      const int j = neighbours.items[k];
-      const Eigen::Vector3d e = (rest.row(i) - rest.row(j)).transpose();
-      const Eigen::Vector3d eDeformed = (current.row(i) - current.row(j)).transpose();
-      S.noalias() += neighbourWeights[k] * e * eDeformed.transpose();
-    }
-    return S;
+// S_i = Σ_j w_ij e_ij e'_ijᵀ of vertex i for the positions `current`.
+Eigen::Matrix3d ArapSolver::Impl::spokesCovariance(int i, const PointRows& rest, const PointRows& current) const {
+  Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+  for (int k = neighbours.offsets[i]; k < neighbours.offsets[i + 1]; ++k) {
+    const int j = neighbours.items[k];
+    const Eigen::Vector3d e = (rest.row(i) - rest.row(j)).transpose();
+    const Eigen::Vector3d eDeformed = (current.row(i) - current.row(j)).transpose();
+    S.noalias() += neighbourWeights[k] * e * eDeformed.transpose();
   }
+  return S;
+}
 
-  // Vertex i's share Σ_j w_ij |e'_ij − R e_ij|² of the spokes energy of `current` under its rotation R.
-  double spokesEnergy(int i, const PointRows& rest, const PointRows& current, const Eigen::Matrix3d& R) const {
-    double energy = 0;
-    for (int k = neighbours.offsets[i]; k < neighbours.offsets[i + 1]; ++k) {
-      const int j = neighbours.items[k];
-      const Eigen::Vector3d e = (rest.row(i) - rest.row(j)).transpose();
-      const Eigen::Vector3d eDeformed = (current.row(i) - current.row(j)).transpose();
-      energy += neighbourWeights[k] * (eDeformed - R * e).squaredNorm();
-    }
-    return energy;
+// Vertex i's share Σ_j w_ij |e'_ij − R e_ij|² of the spokes energy of `current` under its rotation R.
+double ArapSolver::Impl::spokesEnergy(int i, const PointRows& rest, const PointRows& current, const Eigen::Matrix3d& R) const {
+  double energy = 0;
+  for (int k = neighbours.offsets[i]; k < neighbours.offsets[i + 1]; ++k) {
+    const int j = neighbours.items[k];
+    const Eigen::Vector3d e = (rest.row(i) - rest.row(j)).transpose();
+    const Eigen::Vector3d eDeformed = (current.row(i) - current.row(j)).transpose();
+    energy += neighbourWeights[k] * (eDeformed - R * e).squaredNorm();
   }
+  return energy;
+}
 
-  // Σ_k c_k e_k e'_kᵀ over the three edges of triangle f (edge k is opposite corner k).
-  Eigen::Matrix3d triangleCovariance(Eigen::Index f, const Triangles& T, const PointRows& rest,
-                                     const PointRows& current) const {
-    Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
-    for (int k = 0; k < 3; ++k) {
-      const int a = T(f, (k + 1) % 3);
-      const int b = T(f, (k + 2) % 3);
-      const Eigen::Vector3d e = (rest.row(a) - rest.row(b)).transpose();
-      const Eigen::Vector3d eDeformed = (current.row(a) - current.row(b)).transpose();
-      S.noalias() += corner(f, k) * e * eDeformed.transpose();
-    }
-    return S;
+// Σ_k c_k e_k e'_kᵀ over the three edges of triangle f (edge k is opposite corner k).
+Eigen::Matrix3d ArapSolver::Impl::triangleCovariance(Eigen::Index f, const Triangles& T, const PointRows& rest,
+                                   const PointRows& current) const {
+  Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+  for (int k = 0; k < 3; ++k) {
+    const int a = T(f, (k + 1) % 3);
+    const int b = T(f, (k + 2) % 3);
+    const Eigen::Vector3d e = (rest.row(a) - rest.row(b)).transpose();
+    const Eigen::Vector3d eDeformed = (current.row(a) - current.row(b)).transpose();
+    S.noalias() += corner(f, k) * e * eDeformed.transpose();
   }
+  return S;
+}
 
-  // Triangle f's share Σ_k c_k Σ_m |e'_k − R_m e_k|² (m its three corners) of the spokes-and-rims energy.
-  double triangleEnergy(Eigen::Index f, const Triangles& T, const PointRows& rest, const PointRows& current,
-                        const std::vector<Eigen::Matrix3d>& R) const {
-    double energy = 0;
-    for (int k = 0; k < 3; ++k) {
-      const int a = T(f, (k + 1) % 3);
-      const int b = T(f, (k + 2) % 3);
-      const Eigen::Vector3d e = (rest.row(a) - rest.row(b)).transpose();
-      const Eigen::Vector3d eDeformed = (current.row(a) - current.row(b)).transpose();
-      for (int m = 0; m < 3; ++m) energy += corner(f, k) * (eDeformed - R[T(f, m)] * e).squaredNorm();
-    }
-    return energy;
+// Triangle f's share Σ_k c_k Σ_m |e'_k − R_m e_k|² (m its three corners) of the spokes-and-rims energy.
+double ArapSolver::Impl::triangleEnergy(Eigen::Index f, const Triangles& T, const PointRows& rest, const PointRows& current,
+                      const std::vector<Eigen::Matrix3d>& R) const {
+  double energy = 0;
+  for (int k = 0; k < 3; ++k) {
+    const int a = T(f, (k + 1) % 3);
+    const int b = T(f, (k + 2) % 3);
+    const Eigen::Vector3d e = (rest.row(a) - rest.row(b)).transpose();
+    const Eigen::Vector3d eDeformed = (current.row(a) - current.row(b)).transpose();
+    for (int m = 0; m < 3; ++m) energy += corner(f, k) * (eDeformed - R[T(f, m)] * e).squaredNorm();
   }
+  return energy;
+}
 
-  // The local step for the positions `current`: the rotation R_i that best fits each vertex's cell into `R` (#V),
-  // and the ARAP energy of `current` under those rotations, which is the energy of the shape (the minimum over
-  // rotations), returned. Spokes: in blocks, each gathering its covariances, fitting them at once (fitRotations is
-  // faster per rotation on many) and summing its energy while the block's neighbours are still in cache.
-  // Spokes-and-rims: per-triangle covariances, summed per vertex and fitted, then the energy per triangle.
-  ARAP_VECTOR_CLONES double localStep(Energy energy, const Triangles& T, const PointRows& rest,
-                                      const PointRows& current, std::vector<Eigen::Matrix3d>& R,
-                                      std::vector<Eigen::Matrix3d>& triangleS) const {
-    const int vertexCount = static_cast<int>(rest.rows());
-    R.resize(static_cast<std::size_t>(vertexCount));
-    const int blockCount = (vertexCount + kRotationBlock - 1) / kRotationBlock;
-    double total = 0;
-    if (energy == Energy::Spokes) {
+// The local step for the positions `current`: the rotation R_i that best fits each vertex's cell into `R` (#V),
+// and the ARAP energy of `current` under those rotations, which is the energy of the shape (the minimum over
+// rotations), returned. Spokes: in blocks, each gathering its covariances, fitting them at once (fitRotations is
+// faster per rotation on many) and summing its energy while the block's neighbours are still in cache.
+// Spokes-and-rims: per-triangle covariances, summed per vertex and fitted, then the energy per triangle.
+ARAP_VECTOR_CLONES double ArapSolver::Impl::localStep(Energy energy, const Triangles& T, const PointRows& rest,
+                                    const PointRows& current, std::vector<Eigen::Matrix3d>& R,
+                                    std::vector<Eigen::Matrix3d>& triangleS) const {
+  const int vertexCount = static_cast<int>(rest.rows());
+  R.resize(static_cast<std::size_t>(vertexCount));
+  const int blockCount = (vertexCount + kRotationBlock - 1) / kRotationBlock;
+  double total = 0;
+  if (energy == Energy::Spokes) {
 #pragma omp parallel for schedule(static) reduction(+ : total) if (vertexCount >= kParallelThreshold)
-      for (int block = 0; block < blockCount; ++block) {
-        const int first = block * kRotationBlock;
-        const int count = std::min(kRotationBlock, vertexCount - first);
-        std::array<Eigen::Matrix3d, kRotationBlock> S;
-        for (int k = 0; k < count; ++k) S[k] = spokesCovariance(first + k, rest, current);
-        arap::fitRotations(S.data(), R.data() + first, count);
-        for (int k = 0; k < count; ++k) total += spokesEnergy(first + k, rest, current, R[first + k]);
-      }
-      return total;
-    }
-    const auto faceCount = static_cast<int>(T.rows());
-    triangleS.resize(static_cast<std::size_t>(faceCount));
-#pragma omp parallel for schedule(static) if (faceCount >= kParallelThreshold)
-    for (int f = 0; f < faceCount; ++f) triangleS[f] = triangleCovariance(f, T, rest, current);
-#pragma omp parallel for schedule(static) if (vertexCount >= kParallelThreshold)
     for (int block = 0; block < blockCount; ++block) {
       const int first = block * kRotationBlock;
       const int count = std::min(kRotationBlock, vertexCount - first);
       std::array<Eigen::Matrix3d, kRotationBlock> S;
-      for (int k = 0; k < count; ++k) {
-        S[k].setZero();
-        const int i = first + k;
-        for (int p = faces.offsets[i]; p < faces.offsets[i + 1]; ++p) S[k] += triangleS[faces.items[p]];
-      }
+      for (int k = 0; k < count; ++k) S[k] = spokesCovariance(first + k, rest, current);
       arap::fitRotations(S.data(), R.data() + first, count);
+      for (int k = 0; k < count; ++k) total += spokesEnergy(first + k, rest, current, R[first + k]);
     }
-#pragma omp parallel for schedule(static) reduction(+ : total) if (faceCount >= kParallelThreshold)
-    for (int f = 0; f < faceCount; ++f) total += triangleEnergy(f, T, rest, current, R);
     return total;
   }
+  const auto faceCount = static_cast<int>(T.rows());
+  triangleS.resize(static_cast<std::size_t>(faceCount));
+#pragma omp parallel for schedule(static) if (faceCount >= kParallelThreshold)
+  for (int f = 0; f < faceCount; ++f) triangleS[f] = triangleCovariance(f, T, rest, current);
+#pragma omp parallel for schedule(static) if (vertexCount >= kParallelThreshold)
+  for (int block = 0; block < blockCount; ++block) {
+    const int first = block * kRotationBlock;
+    const int count = std::min(kRotationBlock, vertexCount - first);
+    std::array<Eigen::Matrix3d, kRotationBlock> S;
+    for (int k = 0; k < count; ++k) {
+      S[k].setZero();
+      const int i = first + k;
+      for (int p = faces.offsets[i]; p < faces.offsets[i + 1]; ++p) S[k] += triangleS[faces.items[p]];
+    }
+    arap::fitRotations(S.data(), R.data() + first, count);
+  }
+#pragma omp parallel for schedule(static) reduction(+ : total) if (faceCount >= kParallelThreshold)
+  for (int f = 0; f < faceCount; ++f) total += triangleEnergy(f, T, rest, current, R);
+  return total;
+}
 
-  // b_i for the free vertices, minus the eliminated columns (rhsConstant).
-  ARAP_VECTOR_CLONES void formRightHandSide(Energy energy, const Triangles& T, const PointRows& rest) {
-    const int freeCount = static_cast<int>(freeVertices.size());
-    rhs.resize(freeCount, 3);
+// b_i for the free vertices, minus the eliminated columns (rhsConstant).
+ARAP_VECTOR_CLONES void ArapSolver::Impl::formRightHandSide(Energy energy, const Triangles& T, const PointRows& rest) {
+  const int freeCount = static_cast<int>(freeVertices.size());
+  rhs.resize(freeCount, 3);
 #pragma omp parallel for schedule(static) if (freeCount >= kParallelThreshold)
-    for (int r = 0; r < freeCount; ++r) {
-      const int i = freeVertices[r];
-      Eigen::Vector3d b = Eigen::Vector3d::Zero();
-      if (energy == Energy::Spokes) {
-        // b_i = Σ_j ½ w_ij (R_i + R_j)(p_i − p_j)   (Sorkine & Alexa 2007, eq. 8)
-        //     = ½ R_i (L p)_i + Σ_j ½ w_ij R_j (p_i − p_j), with the rest Laplacian coordinates L p fixed.
-        for (int k = neighbours.offsets[i]; k < neighbours.offsets[i + 1]; ++k) {
-          const int j = neighbours.items[k];
-          b.noalias() += (0.5 * neighbourWeights[k]) * rotations[j] * (rest.row(i) - rest.row(j)).transpose();
-        }
-        b.noalias() += rotations[i] * (0.5 * restLaplacian.row(i).transpose());
-      } else {
-        // Each edge ij of a triangle (i, j, m) is fitted by all three of its vertices' rotations:
-        // b_i = Σ_f Σ_j (c^f_ij / 3)(R_i + R_j + R_m)(p_i − p_j).
-        for (int k = faces.offsets[i]; k < faces.offsets[i + 1]; ++k) {
-          const int f = faces.items[k];
-          const Eigen::Matrix3d Rsum = rotations[T(f, 0)] + rotations[T(f, 1)] + rotations[T(f, 2)];
-          int cornerOfI = 0;
-          while (T(f, cornerOfI) != i) ++cornerOfI;
-          for (int side = 1; side <= 2; ++side) {
-            const int j = T(f, (cornerOfI + side) % 3);
-            const int opposite = (cornerOfI + 3 - side) % 3;  // The corner facing edge ij.
-            b.noalias() += (corner(f, opposite) / 3.0) * Rsum * (rest.row(i) - rest.row(j)).transpose();
-          }
+  for (int r = 0; r < freeCount; ++r) {
+    const int i = freeVertices[r];
+    Eigen::Vector3d b = Eigen::Vector3d::Zero();
+    if (energy == Energy::Spokes) {
+      // b_i = Σ_j ½ w_ij (R_i + R_j)(p_i − p_j)   (Sorkine & Alexa 2007, eq. 8)
+      //     = ½ R_i (L p)_i + Σ_j ½ w_ij R_j (p_i − p_j), with the rest Laplacian coordinates L p fixed.
+      for (int k = neighbours.offsets[i]; k < neighbours.offsets[i + 1]; ++k) {
+        const int j = neighbours.items[k];
+        b.noalias() += (0.5 * neighbourWeights[k]) * rotations[j] * (rest.row(i) - rest.row(j)).transpose();
+      }
+      b.noalias() += rotations[i] * (0.5 * restLaplacian.row(i).transpose());
+    } else {
+      // Each edge ij of a triangle (i, j, m) is fitted by all three of its vertices' rotations:
+      // b_i = Σ_f Σ_j (c^f_ij / 3)(R_i + R_j + R_m)(p_i − p_j).
+      for (int k = faces.offsets[i]; k < faces.offsets[i + 1]; ++k) {
+        const int f = faces.items[k];
+        const Eigen::Matrix3d Rsum = rotations[T(f, 0)] + rotations[T(f, 1)] + rotations[T(f, 2)];
+        int cornerOfI = 0;
+        while (T(f, cornerOfI) != i) ++cornerOfI;
+        for (int side = 1; side <= 2; ++side) {
+          const int j = T(f, (cornerOfI + side) % 3);
+          const int opposite = (cornerOfI + 3 - side) % 3;  // The corner facing edge ij.
+          b.noalias() += (corner(f, opposite) / 3.0) * Rsum * (rest.row(i) - rest.row(j)).transpose();
         }
       }
-      rhs.row(r) = b.transpose();
     }
-    rhs -= rhsConstant;
+    rhs.row(r) = b.transpose();
   }
-};
+  rhs -= rhsConstant;
+}
 
 ArapSolver::ArapSolver(Positions rest, Triangles triangles, SolverOptions options, ProgressCallback progress)
     : options_(options),
@@ -495,265 +405,6 @@ void ArapSolver::refactor() {
   impl.factorValid = true;
   impl.rhs.resize(freeCount, 3);
   impl.solution.resize(freeCount, 3);
-}
-
-namespace {
-
-Eigen::Map<Eigen::VectorXd> flat(Eigen::MatrixX3d& m) { return {m.data(), m.size()}; }
-Eigen::Map<const Eigen::VectorXd> flat(const Eigen::MatrixX3d& m) { return {m.data(), m.size()}; }
-
-// out = A·x for the symmetric A (n by n) and x (n by 3): column i of A is row i, so each row is one gather.
-void multiplySymmetric(const Eigen::SparseMatrix<double>& A, const Eigen::MatrixX3d& x, Eigen::MatrixX3d& out) {
-  const auto n = static_cast<int>(A.cols());
-  out.resize(n, 3);
-  const int* outer = A.outerIndexPtr();
-  const int* inner = A.innerIndexPtr();
-  const double* value = A.valuePtr();
-#pragma omp parallel for schedule(static) if (n >= kParallelThreshold)
-  for (int i = 0; i < n; ++i) {
-    double sum0 = 0, sum1 = 0, sum2 = 0;
-    for (int p = outer[i]; p < outer[i + 1]; ++p) {
-      const int j = inner[p];
-      sum0 += value[p] * x(j, 0);
-      sum1 += value[p] * x(j, 1);
-      sum2 += value[p] * x(j, 2);
-    }
-    out(i, 0) = sum0;
-    out(i, 1) = sum1;
-    out(i, 2) = sum2;
-  }
-}
-
-// Sums over the free coordinates of a step s (the move of every free vertex, #free by 3).
-struct StepNorms {
-  double largest = 0;  // max_i |s_i|
-  double squared = 0;  // Σ_i |s_i|²
-};
-
-StepNorms normsOf(const Eigen::MatrixX3d& s) {
-  StepNorms norms;
-  const auto n = static_cast<int>(s.rows());
-  double largest = 0, squared = 0;
-#pragma omp parallel for schedule(static) reduction(max : largest) reduction(+ : squared) if (n >= kParallelThreshold)
-  for (int r = 0; r < n; ++r) {
-    const double length = s.row(r).squaredNorm();
-    largest = std::max(largest, length);
-    squared += length;
-  }
-  norms.largest = std::sqrt(largest);
-  norms.squared = squared;
-  return norms;
-}
-
-// The step sizes of the accelerated iteration shrink roughly geometrically; the largest of the last few ratios
-// predicts what the steps still to come add up to.
-class AcceleratedSteps {
- public:
-  void clear() { count_ = 0; }
-  // The estimated distance to the settled shape after a step of these norms.
-  double afterStep(const StepNorms& step) {
-    const double norm = std::sqrt(step.squared);
-    if (count_ > 0) ratios_[(count_ - 1) % ratios_.size()] = norm / previous_;
-    previous_ = norm;
-    ++count_;
-    if (count_ < 3) return std::numeric_limits<double>::infinity();
-    const auto used = static_cast<std::ptrdiff_t>(std::min<std::size_t>(count_ - 1, ratios_.size()));
-    const double q = *std::max_element(ratios_.begin(), ratios_.begin() + used);
-    return q < 1 ? step.largest * q / (1 - q) : std::numeric_limits<double>::infinity();
-  }
-
- private:
-  std::array<double, 4> ratios_{};
-  std::size_t count_ = 0;
-  double previous_ = 0;
-};
-
-}  // namespace
-
-SolveReport ArapSolver::solve(const IterationCallback& onIteration) {
-  auto& impl = *impl_;
-  SolveReport report;
-  const auto solveStart = Clock::now();
-  if (!impl.factorValid) {
-    if (impl.eliminated.empty()) {
-      // Never constrained: every component is held, which gives back the input.
-      setConstraints(Constraints{});
-    } else {
-      refactor();
-    }
-  }
-  if (impl.freeVertices.empty()) {
-    report.converged = true;
-    report.settledDistance = 0;
-    report.solveMs = millisecondsSince(solveStart);
-    return report;
-  }
-  const double tolerance = options_.tolerance * impl.diagonal;
-  const auto freeCount = static_cast<int>(impl.freeVertices.size());
-  const bool lbfgs = options_.acceleration == Acceleration::Lbfgs;
-  impl.currentRows = impl.inOurNumbering(positions_);
-  Eigen::MatrixX3d x(freeCount, 3), trial(freeCount, 3), step(freeCount, 3);
-  for (int r = 0; r < freeCount; ++r) x.row(r) = impl.currentRows.row(impl.freeVertices[r]);
-  auto placeFree = [&](const Eigen::MatrixX3d& free) {
-    for (int r = 0; r < freeCount; ++r) impl.currentRows.row(impl.freeVertices[r]) = free.row(r);
-  };
-  auto localStep = [&] {
-    return impl.localStep(options_.energy, impl.orderedTriangles, impl.restRows, impl.currentRows, impl.rotations,
-                          impl.faceCovariance);
-  };
-  auto rightHandSide = [&] { impl.formRightHandSide(options_.energy, impl.orderedTriangles, impl.restRows); };
-
-  auto start = Clock::now();
-  double energy = localStep();
-  double pendingLocalMs = millisecondsSince(start);
-  double pendingRhsMs = 0, pendingGlobalMs = 0;
-
-  // L-BFGS works on the energy's gradient, up to its constant factor (4 for spokes, 6 for spokes-and-rims: each edge
-  // is fitted by two or three rotations): ∇ = Lff·x − b. H0 = Lff⁻¹ makes its first step the plain step.
-  const double gradientScale = options_.energy == Energy::Spokes ? 4.0 : 6.0;
-  std::optional<LbfgsHistory> history;
-  Eigen::MatrixX3d gradient, newGradient, laplacianX, previousRhs;
-  if (lbfgs) {
-    history.emplace(kLbfgsHistory, 3 * static_cast<Eigen::Index>(freeCount));
-    start = Clock::now();
-    rightHandSide();
-    pendingRhsMs = millisecondsSince(start);
-    start = Clock::now();
-    multiplySymmetric(impl.Lff, x, laplacianX);
-    gradient = laplacianX - impl.rhs;
-    pendingGlobalMs = millisecondsSince(start);
-  }
-  const auto applyH0 = [&](const Eigen::VectorXd& in, Eigen::VectorXd& out) {
-    const Eigen::Map<const Eigen::MatrixX3d> rhs(in.data(), freeCount, 3);
-    impl.backend->solve(rhs, impl.solution);
-    out = flat(impl.solution);
-  };
-  auto checkFinite = [&](const Eigen::MatrixX3d& m, int iteration) {
-    if (!m.allFinite()) {
-      throw NumericalError("The global step produced a position that is not a finite number in iteration " +
-                           std::to_string(iteration) + "; the factorization is unusable for these weights.");
-    }
-  };
-
-  AcceleratedSteps acceleratedSteps;
-  bool checkSettled = false;  // Take a plain step next, to measure how far the iterate is from settled.
-  // After a check found the iterate not yet settled: check again once the accelerated steps, which shrink with the
-  // error, have shrunk by the factor it missed by.
-  double checkBelowStep = 0;
-  double lastAcceleratedStep = 0;
-  double previousStepSquared = 0;
-  for (int iteration = 1; iteration <= options_.maxIterations; ++iteration) {
-    IterationStats stats;
-    stats.localMs = pendingLocalMs;
-    stats.rhsMs = pendingRhsMs;
-    stats.globalMs = pendingGlobalMs;
-    pendingLocalMs = pendingRhsMs = pendingGlobalMs = 0;
-    stats.plainStep = !lbfgs || checkSettled || history->size() == 0;
-    double newEnergy = 0;
-    if (stats.plainStep) {
-      if (!lbfgs) {
-        start = Clock::now();
-        rightHandSide();
-        stats.rhsMs += millisecondsSince(start);
-      }
-      start = Clock::now();
-      impl.backend->solve(impl.rhs, impl.solution);
-      stats.globalMs += millisecondsSince(start);
-      checkFinite(impl.solution, iteration);
-      trial = impl.solution;
-      start = Clock::now();
-      placeFree(trial);
-      newEnergy = localStep();
-      stats.localMs += millisecondsSince(start);
-    } else {
-      start = Clock::now();
-      Eigen::VectorXd z(3 * static_cast<Eigen::Index>(freeCount));
-      history->direction(flat(gradient), applyH0, z);
-      const Eigen::Map<const Eigen::MatrixX3d> direction(z.data(), freeCount, 3);
-      checkFinite(direction, iteration);
-      const double slope = -flat(gradient).dot(z) * gradientScale;  // dE/dt along x − t·z
-      stats.globalMs += millisecondsSince(start);
-      bool accepted = false;
-      if (slope < 0) {
-        // Backtracking until the energy falls enough (Armijo); the first trial, t = 1, nearly always does.
-        start = Clock::now();
-        double t = 1;
-        for (int tries = 0; tries <= kLineSearchHalvings && !accepted; ++tries, t *= 0.5) {
-          trial = x - t * direction;
-          placeFree(trial);
-          newEnergy = localStep();
-          accepted = newEnergy <= energy + kArmijo * t * slope + kEnergyRoundOff * std::abs(energy);
-          if (!accepted) ++stats.backtracks;
-        }
-        stats.localMs += millisecondsSince(start);
-      }
-      if (!accepted) {
-        // The quasi-Newton direction failed: forget its history and take the plain step, which always descends.
-        history->clear();
-        stats.plainStep = true;
-        start = Clock::now();
-        impl.backend->solve(impl.rhs, impl.solution);
-        stats.globalMs += millisecondsSince(start);
-        trial = impl.solution;
-        start = Clock::now();
-        placeFree(trial);
-        newEnergy = localStep();
-        stats.localMs += millisecondsSince(start);
-      }
-    }
-    step = trial - x;
-    const StepNorms norms = normsOf(step);
-    stats.maxStep = norms.largest;
-    x.swap(trial);
-    energy = newEnergy;
-    stats.energy = energy;
-
-    if (lbfgs) {
-      // The gradient at the new iterate, the pair for the history (with Lff·s = y + Δb), and from the history the
-      // contraction rate of the plain map.
-      previousRhs.swap(impl.rhs);
-      start = Clock::now();
-      rightHandSide();
-      stats.rhsMs += millisecondsSince(start);
-      start = Clock::now();
-      multiplySymmetric(impl.Lff, x, laplacianX);
-      newGradient = laplacianX - impl.rhs;
-      const Eigen::MatrixX3d change = newGradient - gradient;
-      const Eigen::MatrixX3d laplacianStep = change + impl.rhs - previousRhs;
-      history->update(flat(step), flat(change), flat(laplacianStep), flat(newGradient));
-      if (norms.largest > kRoundOffStep * impl.diagonal) impl.settling.observe(history->rayleighRitzRate());
-      gradient.swap(newGradient);
-      stats.globalMs += millisecondsSince(start);
-    } else if (previousStepSquared > 0 && norms.largest > kRoundOffStep * impl.diagonal) {
-      impl.settling.observe(std::sqrt(norms.squared / previousStepSquared));
-    }
-    previousStepSquared = norms.squared;
-
-    stats.contraction = impl.settling.rate();
-    if (stats.plainStep) {
-      stats.settledDistance = impl.settling.afterPlainStep(stats.maxStep);
-      acceleratedSteps.clear();
-      if (checkSettled && stats.settledDistance > tolerance) {
-        checkBelowStep = lastAcceleratedStep * tolerance / stats.settledDistance;
-      }
-      checkSettled = false;
-    } else {
-      stats.settledDistance = acceleratedSteps.afterStep(norms);
-      lastAcceleratedStep = std::sqrt(norms.squared);
-      checkSettled = checkBelowStep > 0 ? lastAcceleratedStep <= checkBelowStep : stats.settledDistance <= tolerance;
-    }
-    report.converged = stats.plainStep && options_.tolerance > 0 && stats.settledDistance <= tolerance;
-    report.settledDistance = stats.settledDistance;
-
-#pragma omp parallel for schedule(static) if (freeCount >= kParallelThreshold)
-    for (int r = 0; r < freeCount; ++r) positions_.row(impl.external[impl.freeVertices[r]]) = x.row(r);
-    report.perIteration.push_back(stats);
-    report.iterations = iteration;
-    const bool keepGoing = !onIteration || onIteration(iteration, stats, positions_);
-    if (report.converged || !keepGoing) break;
-  }
-  report.solveMs = millisecondsSince(solveStart);
-  return report;
 }
 
 void ArapSolver::setPositions(const Positions& positions) {

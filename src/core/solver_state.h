@@ -1,0 +1,120 @@
+#pragma once
+// The state an ArapSolver keeps between calls (ArapSolver::Impl): its own vertex numbering, weights, the
+// factorization of the current constrained set, targets and work buffers; and the local step and right-hand side
+// that work on them. Internal to the core: solver.cpp sets it up, solve_loop.cpp iterates on it.
+
+#include <Eigen/Sparse>
+#include <chrono>
+#include <memory>
+#include <vector>
+
+#include "arap/solver.h"
+#include "linear_backend.h"
+#include "settling_estimate.h"
+
+namespace arap {
+
+using Clock = std::chrono::steady_clock;
+
+inline double millisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// Loops over fewer items than this run on one thread: below it, waking the OpenMP team costs more than it saves.
+// Measured on 2 cores: at 15K vertices two threads iterate 2.2 times faster than one (it was 20K, which left the
+// 15K armadillo on one core), at 5K 1.3 times; below a few thousand the team costs more than it saves.
+inline constexpr int kParallelThreshold = 4000;
+
+// Positions with each vertex's three coordinates together: the local step and the right-hand side gather a
+// vertex's neighbours, and one cache line per neighbour beats three.
+using PointRows = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+
+// Compressed rows: the items of row r are items[offsets[r] .. offsets[r+1]).
+struct CompressedRows {
+  std::vector<int> offsets;
+  std::vector<int> items;
+};
+
+struct ArapSolver::Impl {
+  // The solver's own numbering of the vertices (spatialOrder), in which every per-vertex array below, the triangles
+  // and the Laplacian are kept, so that a vertex's neighbours are near it in memory; the public interface keeps the
+  // caller's numbering, and so do `component`, `componentHasFaces` and the warnings.
+  std::vector<int> external;    // Our vertex k is the caller's external[k].
+  std::vector<int> internal;    // The caller's vertex v is our internal[v].
+  Triangles orderedTriangles;   // The triangles, in our numbering.
+
+  // Weights (recomputed when the weighting changes).
+  Eigen::MatrixX3d corner;            // #F by 3 corner weights (cornerWeights).
+  Eigen::SparseMatrix<double> L;      // #V by #V Laplacian of the corner weights.
+  CompressedRows neighbours;          // Spokes: the neighbours j of each vertex i ...
+  std::vector<double> neighbourWeights;  // ... and w_ij, aligned with neighbours.items.
+  CompressedRows faces;               // Spokes-and-rims: the triangles incident to each vertex.
+  long negativeEdges = 0;             // Edges whose weight w_ij is negative.
+  long edgeCount = 0;
+
+  // Topology.
+  std::vector<int> component;  // #V component ids.
+  std::vector<bool> componentHasFaces;
+  double diagonal = 0;  // Rest bounding-box diagonal: the unit of the tolerance.
+
+  // The constrained set of the current factorization.
+  bool factorValid = false;
+  std::vector<int> eliminated;   // Sorted: constrained vertices and vertices of unconstrained components (ours).
+  std::vector<int> freeIndex;    // #V: row in the free block, or -1.
+  std::vector<int> freeVertices;  // The free vertices in row order.
+  Eigen::SparseMatrix<double> Lff;  // The free block of L, as factored.
+  Eigen::SparseMatrix<double> Lfc;  // Free rows, eliminated columns of L.
+  std::unique_ptr<LinearBackend> backend;
+
+  // Per constraint targets.
+  Eigen::MatrixX3d eliminatedTargets;  // Rows aligned with `eliminated`.
+  Eigen::MatrixX3d rhsConstant;        // Lfc · eliminatedTargets (#free by 3).
+
+  PointRows restRows;     // The rest positions, #V by 3, in our numbering (as every array here).
+  PointRows restLaplacian;  // L · restRows: Σ_j w_ij (p_i − p_j) for each vertex i (recomputed with the weights).
+  PointRows currentRows;  // The current positions during a solve, #V by 3.
+
+  // Per-iteration work buffers, allocated once per factorization.
+  std::vector<Eigen::Matrix3d> rotations;       // #V fitted rotations R_i.
+  std::vector<Eigen::Matrix3d> faceCovariance;  // #F per-triangle covariances (spokes-and-rims only).
+  Eigen::MatrixX3d rhs, solution;               // #free by 3.
+
+  // The plain map's contraction, observed over the solves of the current factorization and settings.
+  SettlingEstimate settling;
+
+  // `positions` (#V by 3, the caller's numbering) in ours.
+  PointRows inOurNumbering(const Positions& positions) const;
+
+  // The weights of `weighting` for the rest positions and triangles (our numbering), their Laplacian L, the spokes
+  // lists, L·rest and the count of negative weights.
+  void computeWeights(const PointRows& rest, const Triangles& triangles, Weighting weighting);
+
+  // S_i = Σ_j w_ij e_ij e'_ijᵀ of vertex i for the positions `current`.
+  Eigen::Matrix3d spokesCovariance(int i, const PointRows& rest, const PointRows& current) const;
+
+  // Vertex i's share Σ_j w_ij |e'_ij − R e_ij|² of the spokes energy of `current` under its rotation R.
+  double spokesEnergy(int i, const PointRows& rest, const PointRows& current, const Eigen::Matrix3d& R) const;
+
+  // Σ_k c_k e_k e'_kᵀ over the three edges of triangle f (edge k is opposite corner k).
+  Eigen::Matrix3d triangleCovariance(Eigen::Index f, const Triangles& T, const PointRows& rest,
+                                     const PointRows& current) const;
+
+  // Triangle f's share Σ_k c_k Σ_m |e'_k − R_m e_k|² (m its three corners) of the spokes-and-rims energy.
+  double triangleEnergy(Eigen::Index f, const Triangles& T, const PointRows& rest, const PointRows& current,
+                        const std::vector<Eigen::Matrix3d>& R) const;
+
+  // The local step for the positions `current`: the rotation R_i that best fits each vertex's cell into `R` (#V),
+  // and the ARAP energy of `current` under those rotations, which is the energy of the shape (the minimum over
+  // rotations), returned. Spokes: in blocks, each gathering its covariances, fitting them at once (fitRotations is
+  // faster per rotation on many) and summing its energy while the block's neighbours are still in cache.
+  // Spokes-and-rims: per-triangle covariances, summed per vertex and fitted, then the energy per triangle.
+  // Compiled for two instruction sets (ARAP_VECTOR_CLONES, on the definition).
+  double localStep(Energy energy, const Triangles& T, const PointRows& rest, const PointRows& current,
+                   std::vector<Eigen::Matrix3d>& R, std::vector<Eigen::Matrix3d>& triangleS) const;
+
+  // b_i for the free vertices, minus the eliminated columns (rhsConstant), into `rhs`. Compiled for two
+  // instruction sets (ARAP_VECTOR_CLONES, on the definition).
+  void formRightHandSide(Energy energy, const Triangles& T, const PointRows& rest);
+};
+
+}  // namespace arap
