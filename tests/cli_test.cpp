@@ -287,5 +287,20 @@ TEST_F(ArapCli, SolvesTheFourSurveyBenchmarksWithNoNaN) {
   }
 }
 
+// The README's table of solver settings is the settings table itself: its row for each setting, as this test writes
+// it, must be there word for word (copy the rows from a failure's message after changing a setting).
+TEST(Readme, ListsEverySolverSettingAsTheProgramDefinesIt) {
+  const std::string readme = readText(ARAP_README_PATH);
+  for (const SolverSetting& setting : solverSettings()) {
+    std::string placeholder = setting.placeholder();
+    for (std::size_t at = placeholder.find('|'); at != std::string::npos; at = placeholder.find('|', at + 2)) {
+      placeholder.replace(at, 1, "\\|");  // A bar inside a markdown table cell.
+    }
+    const std::string row = "| `" + setting.flag() + " " + placeholder + "` | " + std::string(setting.summary) +
+                            " | " + setting.defaultValue() + " |";
+    EXPECT_NE(readme.find(row + "\n"), std::string::npos) << "README.md lacks this row:\n" << row;
+  }
+}
+
 }  // namespace
 }  // namespace arap

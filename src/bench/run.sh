@@ -7,7 +7,7 @@
 #   src/bench/run.sh [--quick] [--with-cgal] [--peers-at-1m] [--no-viewer] [--iterations K] [--repeats R]
 #                    [--threads N]
 #
-#   --quick        only the 10K and 50K bars
+#   --quick        only the 10K and 50K bars (and the time to settle on the small meshes and the 10K bar)
 #   --with-cgal    also build (≈40 s more) and run the CGAL peer
 #   --peers-at-1m  also run the peers on the 1M-vertex bar (minutes each)
 #   --no-viewer    skip the viewer path (`arap view` on the 50K bar under Xvfb, its handle dragged: viewer_path.sh)
@@ -135,6 +135,64 @@ echo "Load average at the start: $load_at_start; at the end: $(cut -d' ' -f1-3 /
 echo "shared the cores and the figures are noisy)."
 echo
 python3 "$root/src/bench/make_table.py" "$results" "${folders[@]}"
+
+# Time to settle: our solver to the settled shape (its own stopping rule at half the "settled" distance, so that it is
+# within 1e-4 of the diagonal even where its estimate is off by its worst measured factor, 2), against libigl's
+# per-iteration time times the plain iteration's count there. The bars reuse the per-iteration table's libigl runs.
+settle_entries=()
+settle_cases=()
+for entry in "armadillo_15k_hand:$root/src/bench/scenes/armadillo_15k_hand.json:" \
+             "knight_pull:$root/src/bench/scenes/knight_pull.json:" \
+             "cactus_small_pull:$root/src/bench/scenes/cactus_small_pull.json:" \
+             "survey_cactus:$meshes/survey_cactus.sel:"; do
+  settle_cases+=("$entry")
+done
+if [[ $quick == 0 ]]; then
+  settle_cases+=("settle-bar-50k:bar:48:bar-50k" "settle-bar-200k:bar:96:bar-200k")
+else
+  settle_cases+=("settle-bar-10k:bar:22:bar-10k")
+fi
+echo
+echo "== time to settle, load average $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+for entry in "${settle_cases[@]}"; do
+  folder=${entry%%:*}
+  rest=${entry#*:}
+  libigl_folder=${rest##*:}
+  spec=${rest%:*}
+  if [[ $spec != bar:* && ! -f $spec ]]; then
+    echo "   skipping $folder: $spec does not exist" >&2
+    continue
+  fi
+  out="$results/$folder"
+  mkdir -p "$out"
+  rm -f "$out/settle.json"
+  if [[ -z $libigl_folder ]]; then
+    rm -f "$out"/libigl.[0-9]*.json
+    "$bench" export "$spec" --dir "$out" --iterations "$iterations" > /dev/null
+    for ((round = 1; round <= repeats; round++)); do
+      "$venv/bin/python" "$root/src/bench/peers/libigl_arap.py" "$out" --iterations "$iterations" \
+        --repeats 1 --json "$out/libigl.$round.json" > /dev/null || echo "   the libigl peer failed on $folder" >&2
+    done
+    rm -f "$out/mesh.off" "$out"/ours_*.txt "$out/constraints.txt"
+  fi
+  # The plain iteration needs tens of thousands of steps on the big bars: past a few thousand its count is
+  # extrapolated from its contraction rate (on the 10K bar, from 3,000 steps, within 0.3% of the 4,905 it takes).
+  cap=30000
+  [[ $spec == bar:48 ]] && cap=3000
+  [[ $spec == bar:96 ]] && cap=2000
+  "$bench" settle "$spec" --tolerance 5e-5 --plain-cap "$cap" --json "$out/settle.json" >&2 ||
+    echo "   arap_bench settle failed on $folder" >&2
+  settle_entries+=("$folder${libigl_folder:+:$libigl_folder}")
+done
+echo
+echo "Time to settle: to within 1e-4 of the bounding-box diagonal of the settled shape (the fixed point, from a run of"
+echo "our solver to 1e-9), spokes energy and cotangent weights (the peers'). Ours: L-BFGS with its own stopping rule at"
+echo "5e-5, from nothing (load and precompute not counted: see the table above), distance checked against the settled"
+echo "shape. libigl: its median per-iteration time times the plain iteration's count to come as close (the plain"
+echo "iteration, step for step libigl's). After one W step: the settled shape's handle moved by 1% of the diagonal, the"
+echo "viewer's default settings (spokes-and-rims), iterations until each settles again to 1e-4."
+echo
+python3 "$root/src/bench/settle_table.py" "$results" "${settle_entries[@]}"
 if [[ $viewer == 1 ]]; then
   echo
   viewer_status=0

@@ -32,6 +32,21 @@ SolverOptions peerEnergy() {
   return options;
 }
 
+// The viewer's case: the shape settled, then the first handle group moved by one W key step (1% of the diagonal,
+// up along y), and the solve warm-started from the settled shape. Returns its iteration count (its own stopping
+// rule), or -1 when it did not settle within `cap`.
+int iterationsAfterOneStep(const BenchCase& benchCase, SolverOptions options, int cap) {
+  options.maxIterations = cap;
+  ArapSolver solver(benchCase.rest, benchCase.triangles, options);
+  solver.setConstraints(benchCase.constraints, benchCase.name);
+  if (!solver.solve().converged) return -1;
+  Constraints moved = benchCase.constraints;
+  moved.handles.at(0).motion.translation.y() += 0.01 * boundingBoxDiagonal(benchCase.rest);
+  solver.setConstraints(moved, benchCase.name);
+  const SolveReport report = solver.solve();
+  return report.converged ? report.iterations : -1;
+}
+
 }  // namespace
 
 void runSettle(const SettleSettings& settings) {
@@ -93,6 +108,13 @@ void runSettle(const SettleSettings& settings) {
     plainCount += std::log(limit / plainDistance) / std::log(contraction);
   }
 
+  // One W step in the viewer, with its default settings.
+  SolverOptions viewer;
+  viewer.tolerance = settings.tolerance;
+  const int stepIterations = iterationsAfterOneStep(benchCase, viewer, 1000);
+  viewer.acceleration = Acceleration::None;
+  const int plainStepIterations = iterationsAfterOneStep(benchCase, viewer, settings.plainCap);
+
   const nlohmann::json result = {{"tool", "ours"},
                                  {"case", benchCase.name},
                                  {"source", benchCase.source},
@@ -112,13 +134,15 @@ void runSettle(const SettleSettings& settings) {
                                  {"plain_iterations_run", plainIterations},
                                  {"plain_ms_per_iteration", plainMs / std::max(plainIterations, 1)},
                                  {"plain_contraction", contraction},
+                                 {"step_iterations", stepIterations},
+                                 {"plain_step_iterations", plainStepIterations},
                                  {"peak_mb", peakResidentMegabytes()}};
   std::printf(
       "settle %-20s %8ld vertices  ours %4d iterations (%d accelerated) %9.1f ms, %.2g of the diagonal from "
-      "settled (estimated %.2g)  plain %s%.0f iterations (%.2f ms each)\n",
+      "settled (estimated %.2g)  plain %s%.0f iterations (%.2f ms each); after one W step %d iterations (plain %d)\n",
       benchCase.name.c_str(), static_cast<long>(benchCase.rest.rows()), report.iterations, acceleratedIterations,
       report.solveMs, distance, report.settledDistance / diagonal, extrapolated ? "~" : "", plainCount,
-      plainMs / std::max(plainIterations, 1));
+      plainMs / std::max(plainIterations, 1), stepIterations, plainStepIterations);
   if (!settings.jsonPath.empty()) {
     writeFileAtomically(settings.jsonPath, [&](std::ostream& out) { out << result.dump(1) << '\n'; });
   }

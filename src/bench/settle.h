@@ -20,7 +20,9 @@ struct SettleSettings {
 /// ours): a reference run at `referenceTolerance` gives the settled shape; then our solver with its defaults
 /// otherwise (L-BFGS) and its own stopping rule at `tolerance`, timed from nothing; then the plain iteration from
 /// the same start until within `within` of the settled shape, or `plainCap` iterations, after which the remaining
-/// count is extrapolated from its contraction rate. Prints one line; throws InputError for a bad case.
+/// count is extrapolated from its contraction rate. Then the viewer's case, with its default settings: the settled
+/// shape's first handle moved by one W step (1% of the diagonal), and the iterations the warm-started solve takes
+/// to settle again, L-BFGS and plain. Prints one line; throws InputError for a bad case.
 void runSettle(const SettleSettings& settings);
 
 }  // namespace arap::bench

@@ -14,6 +14,10 @@ namespace {
 // pass uses it.
 constexpr Eigen::Index kChunkRows = 512;
 
+// The largest scale of the initial inverse Hessian (direction()): on the hard cases of src/bench/scenes and the 10K
+// bar, 4 needed 0-30% fewer iterations to settle than 3 and 2, and 6 more, with many steps backtracked.
+constexpr double kLargestScale = 4.0;
+
 // Below this many rows one thread does the work (as the solver's kParallelThreshold).
 constexpr Eigen::Index kParallelRows = 4000;
 
@@ -244,6 +248,15 @@ double LbfgsHistory::direction(const double* gradient,
     addColumns(changes.data(), minusAlpha.data(), m, begin, end, q_.data());
   }
   applyH0(q_, z);
+  if (m > 0) {
+    // H0 = γ·L⁻¹ (Nocedal & Wright's scaling, eq. 7.20, for a preconditioned H0): γ = sᵀL·s / sᵀy of the newest
+    // pair, the inverse Rayleigh quotient of L⁻¹·∇²E along it, is their γ when the step follows one eigenvector.
+    // The steps follow the slow modes, so γ lengthens every direction the pairs have not seen; clamped to
+    // [1, kLargestScale], it cut the iterations to settle on the hard cases by a fifth to a half.
+    const int newest = order_.back();
+    const double gamma = std::clamp(sls_(newest, newest) / sy_(newest, newest), 1.0, kLargestScale);
+    z *= gamma;
+  }
 
   // Second loop, oldest to newest: β_i = ρ_i y_iᵀ r_i with r_i = z0 + Σ_{j older than i} (α_j − β_j) s_j; and
   // ∇ᵀz = ∇ᵀz0 + Σ (α_i − β_i) s_iᵀ∇.

@@ -48,8 +48,9 @@ class LbfgsHistory {
   StepSize record(const Step& step);
 
   // Writes z = H·gradient into `z` (the step is −z) and returns gradientᵀz, where H is the L-BFGS inverse Hessian
-  // built on H0 = `applyH0` (which maps its first argument into its second) and `gradient` is the one of the
-  // latest record() (or any gradient when nothing is remembered). Cost: one H0 and three passes over the pairs.
+  // built on H0 = γ·`applyH0` (which maps its first argument into its second; γ from the newest pair, 1 with none)
+  // and `gradient` is the one of the latest record() (or any gradient when nothing is remembered). Cost: one
+  // applyH0 and three passes over the pairs.
   double direction(const double* gradient, const std::function<void(const Eigen::VectorXd&, Eigen::VectorXd&)>& applyH0,
                    Eigen::VectorXd& z);
 

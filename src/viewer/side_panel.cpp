@@ -132,7 +132,7 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
     ImGui::Text("vertices %d, faces %d", stats.vertices, stats.faces);
     ImGui::Text("stable %d, handles %d", static_cast<int>(constraints.stable.size()), handleCount);
     ImGui::Text("solver: %s", stats.solver.stage.c_str());
-    ImGui::Text("iterations %d%s", stats.solver.iterations, stats.solver.converged ? " (converged)" : "");
+    ImGui::TextWrapped("%s", settlingSummary(stats.solver).c_str());
     ImGui::Text("energy %.6g", stats.solver.energy);
     ImGui::Text("%.3f ms per iteration", stats.solver.msPerIteration);
     ImGui::Text("factorizations %d (last %.1f ms)", stats.solver.factorizations, stats.solver.factorMs);

@@ -4,6 +4,8 @@
 #include "solver_worker.h"
 
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <exception>
 
 #include "arap/solver.h"
@@ -11,6 +13,8 @@
 namespace arap::viewer {
 
 SolverWorker::SolverWorker(Positions rest, Triangles triangles, SolverOptions options) {
+  diagonal_ = boundingBoxDiagonal(rest);
+  if (!(diagonal_ > 0)) diagonal_ = 1;
   published_ = rest;
   publishedVersion_ = 1;
   status_.busy = true;
@@ -158,6 +162,8 @@ void SolverWorker::serve(Positions rest, Triangles triangles, SolverOptions opti
                 std::lock_guard<std::mutex> lock(resultMutex_);
                 status_.iterations = iteration;
                 status_.energy = stats.energy;
+                status_.settledDistance = stats.settledDistance / diagonal_;
+                status_.finished = false;
                 const double ms =
                     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
                 status_.msPerIteration = ms / iteration;
@@ -168,6 +174,7 @@ void SolverWorker::serve(Positions rest, Triangles triangles, SolverOptions opti
         publish(solver->positions());
         std::lock_guard<std::mutex> lock(resultMutex_);
         status_.converged = report.converged;
+        status_.finished = requestSerial_.load() == serial;
         status_.iterations = report.iterations;
         if (report.iterations > 0) status_.msPerIteration = report.solveMs / report.iterations;
       }
@@ -180,6 +187,20 @@ void SolverWorker::serve(Positions rest, Triangles triangles, SolverOptions opti
     }
     setStage("idle", false);
   }
+}
+
+std::string settlingSummary(const SolverStatus& status) {
+  char distance[64] = "an unknown distance";
+  if (std::isfinite(status.settledDistance)) {
+    std::snprintf(distance, sizeof distance, "%.1e of the diagonal", status.settledDistance);
+  }
+  if (status.iterations == 0) return status.busy ? "settling" : "at rest";
+  if (!status.finished) return std::string("settling, about ") + distance + " from settled";
+  if (status.converged) {
+    return std::string("settled to ") + distance + " in " + std::to_string(status.iterations) + " iterations";
+  }
+  return "stopped at the cap of " + std::to_string(status.iterations) + " iterations, about " + distance +
+         " from settled";
 }
 
 }  // namespace arap::viewer

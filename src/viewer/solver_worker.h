@@ -27,7 +27,11 @@ struct SolverStatus {
   int iterations = 0;                 ///< Iterations of the latest solve so far.
   double energy = 0;                  ///< ARAP energy after the latest iteration.
   double msPerIteration = 0;          ///< Mean wall time per iteration of the latest solve.
-  bool converged = false;             ///< The latest solve reached the tolerance.
+  bool converged = false;             ///< The latest solve settled (within the tolerance of the settled shape).
+  bool finished = false;              ///< The latest solve ended (settled, or at the cap) rather than was replaced.
+  /// The latest iteration's estimated distance to the settled shape, as a fraction of the bounding-box diagonal
+  /// (infinite while it cannot be estimated).
+  double settledDistance = 0;
   int factorizations = 0;             ///< Factorizations so far.
   double factorMs = 0;                ///< Wall time of the latest factorization.
   std::string error;                  ///< The latest failure as a sentence (empty after a success).
@@ -100,7 +104,12 @@ class SolverWorker {
   Positions spare_;  // The solver thread's only.
   SolverStatus status_;
 
+  double diagonal_ = 1;  // Of the rest pose: the unit of settledDistance.
   std::thread thread_;
 };
+
+/// What the panel says of the solver's progress: "settling, about 3.1e-03 of the diagonal from settled",
+/// "settled to 2.0e-05 of the diagonal in 143 iterations", "stopped at the cap of 1000 iterations, ...".
+std::string settlingSummary(const SolverStatus& status);
 
 }  // namespace arap::viewer

@@ -1,0 +1,57 @@
+#!/usr/bin/env python3
+"""Prints the benchmark's time-to-settle table from the folders run.sh fills: per case, settle.json (arap_bench
+settle: our solver run to the settled shape with its own stopping rule, and the plain iteration's count to come as
+close) and libigl.ROUND.json (the libigl peer's per-iteration time on the same case). libigl has no convergence test:
+its time to settle is its per-iteration time times the plain iteration's count. Standard library only."""
+
+import argparse
+import json
+import os
+
+from make_table import duration, load
+
+
+def row(cells):
+    return "| " + " | ".join(cells) + " |"
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("results", help="folder with one sub-folder per case")
+    parser.add_argument("cases", nargs="+", help="CASE or CASE:LIBIGL_FOLDER (where libigl's times are), in order")
+    args = parser.parse_args()
+    lines = [row(["case", "vertices", "plain iterations to settle", "libigl per iter", "libigl to settle",
+                  "ours: iterations", "ours: time to settle", "ours: distance to settled (estimated)",
+                  "libigl ÷ ours", "after one W step: ours / plain iterations"]),
+             row(["---"] + ["---:"] * 9)]
+    for entry in args.cases:
+        case, _, libigl_case = entry.partition(":")
+        path = os.path.join(args.results, case, "settle.json")
+        if not os.path.exists(path):
+            lines.append(row([case, "did not run"] + [""] * 8))
+            continue
+        with open(path) as stream:
+            ours = json.load(stream)
+        libigl = load(os.path.join(args.results, libigl_case or case), "libigl")
+        plain = ours["plain_iterations"]
+        count = f"~{plain:,.0f} (extrapolated from {ours['plain_iterations_run']:,})" if ours["plain_extrapolated"] \
+            else f"{plain:,.0f}"
+        ours_ms = ours["solve_ms"]
+        if libigl is not None:
+            per_iteration = libigl["median_ms"]["iteration"]
+            to_settle = per_iteration * plain
+            cells = [duration(per_iteration), duration(to_settle), f"{to_settle / ours_ms:.0f}×"]
+        else:
+            cells = ["not run", "–", "–"]
+        distance = f"{ours['distance']:.1e} ({ours['estimated_distance']:.1e})"
+        if not ours["converged"] or ours["distance"] > ours["within"]:
+            distance += " ⚠"
+        step = f"{ours['step_iterations']} / {ours['plain_step_iterations']}"
+        lines.append(row([ours["case"], f"{ours['vertices']:,}", count, cells[0], cells[1],
+                          f"{ours['iterations']} ({ours['accelerated_iterations']} accelerated)", duration(ours_ms),
+                          distance, cells[2], step]))
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
