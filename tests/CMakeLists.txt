@@ -28,12 +28,13 @@ target_compile_definitions(arap_core_tests PRIVATE
 arap_target_settings(arap_core_tests)
 gtest_discover_tests(arap_core_tests DISCOVERY_TIMEOUT 60)
 
-# The defaults and the convergence test on the shared meshes (skipped without them). Each test runs thousands of
-# iterations on both cores, so CTest runs them alone: beside another busy test, OpenMP's waiting threads would make
-# them several times slower.
+# The defaults and the convergence test on the demo scenes and the shared meshes (those skipped without them). Each
+# test runs thousands of iterations on both cores, so CTest runs them alone: beside another busy test, OpenMP's
+# waiting threads would make them several times slower.
 add_executable(arap_settling_tests settling_test.cpp)
 target_link_libraries(arap_settling_tests PRIVATE arap_core GTest::gtest_main)
 target_compile_definitions(arap_settling_tests PRIVATE
+  ARAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   ARAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ARAP_BENCH_SCENES_DIR="${PROJECT_SOURCE_DIR}/src/bench/scenes"
   ARAP_SHARED_MESHES_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")

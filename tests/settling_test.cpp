@@ -1,6 +1,7 @@
-// The solver with its default settings on the real meshes of ../shared/data/meshes: the rest pose holds, the
-// acceleration settles the hard cases in a tenth of the plain iteration's steps, and "converged" means within
-// tolerance of the settled shape. Every test skips when the shared meshes are absent.
+// The solver with its default settings on the demo scenes of data/ and the real meshes of ../shared/data/meshes: the
+// acceleration settles where the plain iteration does, the rest pose holds, the acceleration settles the hard cases
+// in a tenth of the plain iteration's steps, and "converged" means within tolerance of the settled shape. The tests
+// on the shared meshes skip when they are absent.
 
 #include <gtest/gtest.h>
 
@@ -74,6 +75,39 @@ TEST(SettlingOnSharedMeshes, TheDefaultsHoldTheRestPoseOfEveryMesh) {
       const double drift = largestDistance(solver.positions(), rest) / boundingBoxDiagonal(rest);
       EXPECT_LE(drift, kRestPoseHeld) << path.filename() << " along axis " << axis;
       EXPECT_TRUE(report.converged) << path.filename() << " along axis " << axis;
+    }
+  }
+}
+
+// The acceleration must settle where the plain iteration settles, not in another valley of the energy (longer steps
+// can carry an iterate over a ridge): on the demo scenes the project ships, both energies. (The sphere's plain
+// iteration takes 14,000 to 19,000 steps to settle to 1e-7: too long for a test.)
+TEST(SettlingOnDemoScenes, TheAccelerationFindsThePlainIterationsShape) {
+  for (const char* name : {"bar", "cylinder", "grid"}) {
+    const std::filesystem::path scenePath = std::filesystem::path(ARAP_DATA_DIR) / (std::string(name) + ".json");
+    const Scene scene = readScene(scenePath);
+    const LoadedMesh loaded = readMesh(*scene.mesh);
+    const Positions rest = vertexPositions(loaded.mesh);
+    for (const Energy energy : {Energy::SpokesAndRims, Energy::Spokes}) {
+      Positions shapes[2];
+      double energies[2];
+      for (const Acceleration acceleration : {Acceleration::None, Acceleration::Lbfgs}) {
+        SolverOptions options;
+        options.energy = energy;
+        options.acceleration = acceleration;
+        options.tolerance = 1e-7;
+        options.maxIterations = 30000;
+        ArapSolver solver(rest, triangleIndices(loaded.mesh), options);
+        solver.setConstraints(scene.constraints);
+        const SolveReport report = solver.solve();
+        const int k = acceleration == Acceleration::None ? 0 : 1;
+        ASSERT_TRUE(report.converged) << name << " " << toString(acceleration);
+        shapes[k] = solver.positions();
+        energies[k] = report.perIteration.back().energy;
+      }
+      const std::string what = std::string(name) + " with " + std::string(toString(energy));
+      EXPECT_NEAR(energies[1], energies[0], 1e-9 * std::abs(energies[0])) << what;
+      EXPECT_LE(largestDistance(shapes[1], shapes[0]), 1e-5 * boundingBoxDiagonal(rest)) << what;
     }
   }
 }

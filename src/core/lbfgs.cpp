@@ -14,9 +14,12 @@ namespace {
 // pass uses it.
 constexpr Eigen::Index kChunkRows = 512;
 
-// The largest scale of the initial inverse Hessian (direction()): on the hard cases of src/bench/scenes and the 10K
-// bar, 4 needed 0-30% fewer iterations to settle than 3 and 2, and 6 more, with many steps backtracked.
-constexpr double kLargestScale = 4.0;
+// The largest scale of the initial inverse Hessian (direction()). Larger scales settle faster on the hard cases of
+// src/bench/scenes (up to 4; beyond, steps backtrack), but longer steps early on can carry the iterate over a ridge
+// of the energy into another valley: on data/bar.json with spokes-and-rims, 2 and 4 settled on a creased shape of
+// 3% more energy than the plain iteration's, while 1.75 and below found the plain iteration's shape there and on
+// every other case measured.
+constexpr double kLargestScale = 1.5;
 
 // Below this many rows one thread does the work (as the solver's kParallelThreshold).
 constexpr Eigen::Index kParallelRows = 4000;
@@ -252,7 +255,7 @@ double LbfgsHistory::direction(const double* gradient,
     // H0 = γ·L⁻¹ (Nocedal & Wright's scaling, eq. 7.20, for a preconditioned H0): γ = sᵀL·s / sᵀy of the newest
     // pair, the inverse Rayleigh quotient of L⁻¹·∇²E along it, is their γ when the step follows one eigenvector.
     // The steps follow the slow modes, so γ lengthens every direction the pairs have not seen; clamped to
-    // [1, kLargestScale], it cut the iterations to settle on the hard cases by a fifth to a half.
+    // [1, kLargestScale], it cut the iterations to settle on the hard cases by up to a third.
     const int newest = order_.back();
     const double gamma = std::clamp(sls_(newest, newest) / sy_(newest, newest), 1.0, kLargestScale);
     z *= gamma;
