@@ -139,8 +139,8 @@ const std::vector<Refusal> kRefusals = {
     refusedMesh("meshes/too_many_vertices_declared.off", "line 11"),
     refusedMesh("meshes/too_few_faces_declared.off", "line 21"),
     refusedMesh("meshes/too_many_faces_declared.off", "line 22"),
-    refusedMesh("meshes/too_few_vertices_declared.ply", "line 20"),
-    refusedMesh("meshes/too_many_vertices_declared.ply", "line 29"),
+    refusedMesh("meshes/too_few_vertices_declared.ply", "line 16"),
+    refusedMesh("meshes/too_many_vertices_declared.ply", "line 19"),
     refusedMesh("meshes/too_few_faces_declared.ply", "line 28"),
     refusedMesh("meshes/too_many_faces_declared.ply", "line 29"),
     refusedMesh("meshes/too_few_triangles_declared.stl", "10 triangles"),
@@ -290,9 +290,9 @@ const std::vector<Warning> kWarnings = {
     {"two_components_obj", "meshes/two_components.obj", "2 connected components"},
     {"two_components_ply", "meshes/two_components.ply", "2 connected components"},
     {"two_components_stl", "meshes/two_components.stl", "2 connected components"},
-    {"cube_quads_off", "meshes/cube_quads.off", "6 polygons with more than 3 vertices were split"},
-    {"cube_quads_obj", "meshes/cube_quads.obj", "6 polygons with more than 3 vertices were split"},
-    {"cube_quads_ply", "meshes/cube_quads.ply", "6 faces became 12 triangles"},
+    {"cube_quads_off", "meshes/cube_quads.off", "6 polygons with more than 3 vertices are split"},
+    {"cube_quads_obj", "meshes/cube_quads.obj", "6 polygons with more than 3 vertices are split"},
+    {"cube_quads_ply", "meshes/cube_quads.ply", "6 polygons with more than 3 vertices are split"},
 };
 
 void PrintTo(const Refusal& refusal, std::ostream* out) { *out << refusal.label; }
@@ -441,8 +441,8 @@ TEST_P(WarnedInput, ExitsWithZeroWritesAFiniteResultAndSaysWhy) {
   EXPECT_NE(said.find(fileName(warning.mesh) + ": "), std::string::npos) << said;
   EXPECT_NE(said.find(warning.text), std::string::npos) << said;
 
-  const Positions rest = vertexPositions(readMesh(dataPath(warning.mesh)).mesh);
-  const Positions after = vertexPositions(readMesh(path("out.off")).mesh);
+  const Positions rest = readMesh(dataPath(warning.mesh)).mesh.positions;
+  const Positions after = readMesh(path("out.off")).mesh.positions;
   ASSERT_EQ(after.rows(), rest.rows());
   EXPECT_TRUE(after.allFinite());
   EXPECT_EQ(after.row(0), rest.row(0)) << "the fixed vertex";

@@ -81,10 +81,10 @@ TEST_F(ArapCli, DeformsTheDemoBarAndWritesTheResultAndReport) {
   ASSERT_EQ(result.exitCode, 0) << result.err;
   const LoadedMesh rest = readMesh(kDemoBar);
   const LoadedMesh deformed = readMesh(path("bar_out.off"));
-  ASSERT_EQ(deformed.mesh.n_vertices(), rest.mesh.n_vertices());
+  ASSERT_EQ(deformed.mesh.vertexCount(), rest.mesh.vertexCount());
   const Scene scene = readScene(kDemoBarScene);
-  const Positions before = vertexPositions(rest.mesh);
-  const Positions after = vertexPositions(deformed.mesh);
+  const Positions before = rest.mesh.positions;
+  const Positions after = deformed.mesh.positions;
   for (const int v : scene.constraints.stable) EXPECT_EQ(after.row(v), before.row(v)) << "stable vertex " << v;
   const Positions targets = scene.constraints.targets(before);
   const auto ids = scene.constraints.constrainedVertices();
@@ -94,8 +94,8 @@ TEST_F(ArapCli, DeformsTheDemoBarAndWritesTheResultAndReport) {
   EXPECT_TRUE(after.allFinite());
 
   const auto report = nlohmann::json::parse(readText(path("report.json")));
-  EXPECT_EQ(report["vertices"], rest.mesh.n_vertices());
-  EXPECT_EQ(report["faces"], rest.mesh.n_faces());
+  EXPECT_EQ(report["vertices"], rest.mesh.vertexCount());
+  EXPECT_EQ(report["faces"], rest.mesh.triangleCount());
   const auto& energy = report["energy"];
   ASSERT_EQ(energy.size(), report["iterations"].get<std::size_t>());
   // Never rising, to round-off (the line search takes "equal to 1e-12" as equal).
@@ -211,11 +211,40 @@ TEST_F(ArapCli, AWriteThatRunsOutOfSpaceKeepsThePreviousFileAndLeavesNoTemporary
   }
 }
 
+TEST_F(ArapCli, AnObjComesBackWholeWithItsTextureCoordinatesMaterialsAndQuads) {
+  // The top of the textured cube of quads lifted: the output, in another folder, is the input with its vertices
+  // moved, every vt, f, g, s and usemtl statement in its place and the material library still found.
+  const fs::path input = fs::path(ARAP_TEST_DATA_DIR) / "meshes" / "round_trip" / "textured_quads.obj";
+  write("lift.json", "{\"fixed\": [0, 1, 2, 3], \"handles\": [{\"vertices\": [4, 5, 6, 7], \"translate\": [0, 0, 0.5]}]}");
+  fs::create_directories(path("out"));
+  const RunResult result =
+      run("deform " + input.string() + " --scene " + path("lift.json").string() + " -o " + path("out/cube.obj").string());
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_EQ(result.err.find("warning"), std::string::npos) << result.err;
+  const LoadedMesh before = readMesh(input), after = readMesh(path("out/cube.obj"));
+  EXPECT_TRUE(after.warnings.empty()) << after.warnings.front();
+  EXPECT_EQ(after.mesh.faceStarts, before.mesh.faceStarts);
+  EXPECT_EQ(after.mesh.cornerTexCoords, before.mesh.cornerTexCoords);
+  EXPECT_EQ(after.mesh.texCoords, before.mesh.texCoords);
+  EXPECT_EQ(after.mesh.faceMaterials, before.mesh.faceMaterials);
+  EXPECT_EQ(after.mesh.materials.size(), 2u);
+  for (int v = 4; v < 8; ++v) {
+    EXPECT_DOUBLE_EQ(after.mesh.positions(v, 2), before.mesh.positions(v, 2) + 0.5) << "handle vertex " << v;
+  }
+
+  const RunResult converted =
+      run("deform " + input.string() + " --scene " + path("lift.json").string() + " -o " + path("cube.off").string());
+  ASSERT_EQ(converted.exitCode, 0) << converted.err;
+  EXPECT_NE(converted.err.find("warning: " + path("cube.off").string() + ": the .off output drops 4 texture coordinates"),
+            std::string::npos)
+      << converted.err;
+}
+
 TEST_F(ArapCli, AnOutputFormatItCannotWriteIsRefusedBeforeAnyWork) {
   const RunResult result = run("deform --scene " + kDemoBarScene.string() + " -o " + path("out.xyz").string());
   EXPECT_EQ(result.exitCode, 2);
   EXPECT_NE(result.err.find("out.xyz"), std::string::npos) << result.err;
-  EXPECT_NE(result.err.find(".off, .obj or .ply"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find(".off, .obj, .ply or .stl"), std::string::npos) << result.err;
   EXPECT_EQ(result.err.find("Loading"), std::string::npos) << "the mesh was loaded before the output was checked";
 }
 
@@ -243,7 +272,7 @@ TEST_F(ArapCli, OptionsOverrideTheSceneSolverSettings) {
 
 TEST_F(ArapCli, BendsThePapersBarWithEnergyNeverRisingAndHandlesLandingExactly) {
   ARAP_REQUIRE_SHARED_MESH(bar, "bar2.off");
-  const Positions rest = vertexPositions(readMesh(bar).mesh);
+  const Positions rest = readMesh(bar).mesh.positions;
   Scene scene;
   HandleGroup handle;
   for (int v = 0; v < rest.rows(); ++v) {
@@ -265,7 +294,7 @@ TEST_F(ArapCli, BendsThePapersBarWithEnergyNeverRisingAndHandlesLandingExactly) 
     const double previous = energy[k - 1].get<double>();
     EXPECT_LE(energy[k].get<double>(), previous + 1e-12 * std::abs(previous)) << "iteration " << k + 1;
   }
-  const Positions after = vertexPositions(readMesh(path("out.off")).mesh);
+  const Positions after = readMesh(path("out.off")).mesh.positions;
   for (const int v : handle.vertices) {
     EXPECT_EQ(after.row(v), rest.row(v) + Eigen::RowVector3d(75, -90, 0)) << "handle vertex " << v;
   }
@@ -283,7 +312,7 @@ TEST_F(ArapCli, SolvesTheFourSurveyBenchmarksWithNoNaN) {
     const auto report = nlohmann::json::parse(readText(path(name + ".json")));
     EXPECT_TRUE(report["converged"].get<bool>()) << name;
     for (const auto& e : report["energy"]) EXPECT_TRUE(std::isfinite(e.get<double>())) << name;
-    EXPECT_TRUE(vertexPositions(readMesh(path(name + ".off")).mesh).allFinite()) << name;
+    EXPECT_TRUE(readMesh(path(name + ".off")).mesh.positions.allFinite()) << name;
   }
 }
 

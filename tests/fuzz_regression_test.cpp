@@ -55,4 +55,28 @@ TEST(ReadMeshPly, RefusesAFirstLineOtherThanPlyInsteadOfHangingInOpenMesh) {
   EXPECT_NE(message.find("line 1: a PLY file starts with the line 'ply'"), std::string::npos) << message;
 }
 
+TEST(ReadMeshStl, RefusesASolidThatEndsInsideAFacet) {
+  // stl_fuzzer: a facet with two vertices and no 'endfacet', then junk and more vertices; OpenMesh read the vertices
+  // into other facets, so the file written back had other triangles than the one read.
+  const std::string path = findingPath("stl_fuzzer", "unclosed_facet.stl");
+  const std::string message = inputErrorOf([&] { arap::readMesh(path); });
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("line 13: the solid ends inside facet 0"), std::string::npos) << message;
+}
+
+TEST(ReadMeshStl, DropsDegenerateFacetsWithAWarningAndWritesBackWhatItRead) {
+  // stl_fuzzer: a binary cube with 8 of its 12 facets made degenerate; OpenMesh dropped them silently and kept their
+  // points as vertices no face used, which an STL written back cannot hold.
+  const std::string path = findingPath("stl_fuzzer", "degenerate_facets.stl");
+  const arap::LoadedMesh loaded = arap::readMesh(path);
+  ASSERT_FALSE(loaded.warnings.empty());
+  EXPECT_NE(loaded.warnings[0].find("8 of the 12 facets were dropped"), std::string::npos) << loaded.warnings[0];
+  for (const auto& warning : loaded.warnings) EXPECT_EQ(warning.find("not used by any face"), std::string::npos);
+  const arap::test::TemporaryFolder folder;
+  arap::writeMesh(folder.path() / "copy.stl", loaded.mesh);
+  const arap::LoadedMesh again = arap::readMesh(folder.path() / "copy.stl");
+  EXPECT_EQ(again.mesh.cornerVertices, loaded.mesh.cornerVertices);
+  EXPECT_EQ(again.mesh.positions, loaded.mesh.positions);
+}
+
 }  // namespace

@@ -57,8 +57,8 @@ void expectSoundSolve(const SolveReport& report, const Positions& result, const 
 TEST(HardNumerics, NeedleTrianglesAndAHalfTurnGiveNoNaNAndNeverRaiseTheEnergy) {
   ARAP_REQUIRE_SHARED_MESH(koala, "koala_50k.obj");  // Angles down to 0.013°, 21.6K negative-cotangent edges.
   const LoadedMesh loaded = readMesh(koala);
-  const Positions rest = vertexPositions(loaded.mesh);
-  const Triangles triangles = triangleIndices(loaded.mesh);
+  const Positions rest = loaded.mesh.positions;
+  const Triangles triangles = loaded.mesh.triangles;
   const double height = rest.col(1).maxCoeff() - rest.col(1).minCoeff();
   for (const Weighting weights : {Weighting::Cotangent, Weighting::Clamped}) {
     SolverOptions options;
@@ -75,8 +75,8 @@ TEST(HardNumerics, NeedleTrianglesAndAHalfTurnGiveNoNaNAndNeverRaiseTheEnergy) {
 TEST(HardNumerics, AScaledMeshGivesTheScaledResult) {
   ARAP_REQUIRE_SHARED_MESH(armadillo, "armadillo_15k.obj");
   const LoadedMesh loaded = readMesh(armadillo);
-  const Positions rest = vertexPositions(loaded.mesh);
-  const Triangles triangles = triangleIndices(loaded.mesh);
+  const Positions rest = loaded.mesh.positions;
+  const Triangles triangles = loaded.mesh.triangles;
   const double height = rest.col(1).maxCoeff() - rest.col(1).minCoeff();
   for (const Acceleration acceleration : {Acceleration::None, Acceleration::Lbfgs}) {
     SolverOptions options;

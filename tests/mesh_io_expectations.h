@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <initializer_list>
+#include <map>
 #include <string>
 
 #include "arap/errors.h"
@@ -47,10 +49,25 @@ inline void expectSentence(const std::string& message) {
   EXPECT_EQ(message.back(), '.') << message;
 }
 
-/// The number of boundary halfedges of `mesh` (0 for a closed surface).
-inline int boundaryHalfedgeCount(const TriMesh& mesh) {
+/// How many triangles of the mesh use each of its edges (a pair of vertices, the smaller first).
+inline std::map<std::pair<int, int>, int> edgeUses(const MeshDocument& mesh) {
+  std::map<std::pair<int, int>, int> uses;
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = mesh.triangles(t, k), b = mesh.triangles(t, (k + 1) % 3);
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  }
+  return uses;
+}
+
+/// The number of edges of the mesh's triangles.
+inline int edgeCount(const MeshDocument& mesh) { return static_cast<int>(edgeUses(mesh).size()); }
+
+/// The number of boundary edges of the mesh's triangles, those with one triangle (0 for a closed surface).
+inline int boundaryHalfedgeCount(const MeshDocument& mesh) {
   int count = 0;
-  for (const auto heh : mesh.halfedges()) count += mesh.is_boundary(heh) ? 1 : 0;
+  for (const auto& [edge, triangles] : edgeUses(mesh)) count += triangles == 1 ? 1 : 0;
   return count;
 }
 

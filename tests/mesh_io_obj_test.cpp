@@ -16,8 +16,8 @@ using test::meshFixture;
 TEST(ReadObj, ReadsTheSameCubeAsTheOffFile) {
   const LoadedMesh reference = readMesh(meshFixture("cube.off"));
   const LoadedMesh loaded = readMesh(meshFixture("cube.obj"));
-  EXPECT_EQ(vertexPositions(loaded.mesh), vertexPositions(reference.mesh));
-  EXPECT_EQ(triangleIndices(loaded.mesh), triangleIndices(reference.mesh));
+  EXPECT_EQ(loaded.mesh.positions, reference.mesh.positions);
+  EXPECT_EQ(loaded.mesh.triangles, reference.mesh.triangles);
   EXPECT_TRUE(loaded.warnings.empty());
   EXPECT_TRUE(loaded.notices.empty());
 }
@@ -28,17 +28,17 @@ TEST(ReadObj, ReadsEveryFaceFormNegativeIndicesAndIgnoredStatementsIdentically) 
   for (const std::string name : {"cube_slashes.obj", "cube_negative_indices.obj", "cube_w.obj"}) {
     SCOPED_TRACE(name);
     const LoadedMesh loaded = readMesh(meshFixture(name));
-    EXPECT_EQ(vertexPositions(loaded.mesh), vertexPositions(reference.mesh));
-    EXPECT_EQ(triangleIndices(loaded.mesh), triangleIndices(reference.mesh));
+    EXPECT_EQ(loaded.mesh.positions, reference.mesh.positions);
+    EXPECT_EQ(loaded.mesh.triangles, reference.mesh.triangles);
     EXPECT_TRUE(loaded.warnings.empty());
   }
 }
 
 TEST(ReadObj, SplitsQuadsIntoTrianglesAndSaysSo) {
   const LoadedMesh quads = readMesh(meshFixture("cube_quads.obj"));
-  EXPECT_EQ(triangleIndices(quads.mesh), triangleIndices(readMesh(meshFixture("cube.obj")).mesh));
+  EXPECT_EQ(quads.mesh.triangles, readMesh(meshFixture("cube.obj")).mesh.triangles);
   ASSERT_EQ(quads.notices.size(), 1u);
-  expectMentions(quads.notices[0], {"cube_quads.obj", "6 polygons with more than 3 vertices were split"});
+  expectMentions(quads.notices[0], {"cube_quads.obj", "6 polygons with more than 3 vertices are split"});
 }
 
 TEST(ReadObj, RefusesBadIndicesWithTheirLine) {
@@ -71,7 +71,7 @@ TEST(ReadObj, RefusesBrokenTopologyCountingFromOneAsTheFileDoes) {
 
 TEST(ReadObj, KeepsUnreferencedVerticesWithAWarning) {
   const LoadedMesh loaded = readMesh(meshFixture("unreferenced_vertex.obj"));
-  EXPECT_EQ(loaded.mesh.n_vertices(), 9u);
+  EXPECT_EQ(loaded.mesh.vertexCount(), 9);
   ASSERT_EQ(loaded.warnings.size(), 1u);
   expectMentions(loaded.warnings[0], {"unreferenced_vertex.obj", "1 of 9 vertices are not used by any face (vertex 9)"});
 }

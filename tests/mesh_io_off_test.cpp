@@ -19,15 +19,15 @@ using test::meshFixture;
 
 TEST(ReadOff, ReadsTheCubeAsAClosedTriangleMeshInFileOrder) {
   const LoadedMesh loaded = readMesh(meshFixture("cube.off"));
-  EXPECT_EQ(loaded.mesh.n_vertices(), 8u);
-  EXPECT_EQ(loaded.mesh.n_faces(), 12u);
+  EXPECT_EQ(loaded.mesh.vertexCount(), 8);
+  EXPECT_EQ(loaded.mesh.triangleCount(), 12);
   EXPECT_TRUE(loaded.warnings.empty());
   EXPECT_TRUE(loaded.notices.empty());
   EXPECT_EQ(test::boundaryHalfedgeCount(loaded.mesh), 0);
   // Euler characteristic of a sphere.
-  EXPECT_EQ(static_cast<int>(loaded.mesh.n_vertices() - loaded.mesh.n_edges() + loaded.mesh.n_faces()), 2);
-  EXPECT_EQ(vertexPositions(loaded.mesh).row(6), Eigen::RowVector3d(1, 1, 1));
-  EXPECT_EQ(triangleIndices(loaded.mesh).row(0), Eigen::RowVector3i(0, 3, 2));
+  EXPECT_EQ(static_cast<int>(loaded.mesh.vertexCount() - test::edgeCount(loaded.mesh) + loaded.mesh.triangleCount()), 2);
+  EXPECT_EQ(loaded.mesh.positions.row(6), Eigen::RowVector3d(1, 1, 1));
+  EXPECT_EQ(loaded.mesh.triangles.row(0), Eigen::RowVector3i(0, 3, 2));
 }
 
 TEST(ReadOff, ReadsEverySpellingOfTheSameCubeIdentically) {
@@ -37,8 +37,8 @@ TEST(ReadOff, ReadsEverySpellingOfTheSameCubeIdentically) {
                                  "cube_noff.off", "cube_stcnoff.off"}) {
     SCOPED_TRACE(name);
     const LoadedMesh loaded = readMesh(meshFixture(name));
-    EXPECT_EQ(vertexPositions(loaded.mesh), vertexPositions(reference.mesh));
-    EXPECT_EQ(triangleIndices(loaded.mesh), triangleIndices(reference.mesh));
+    EXPECT_EQ(loaded.mesh.positions, reference.mesh.positions);
+    EXPECT_EQ(loaded.mesh.triangles, reference.mesh.triangles);
     EXPECT_TRUE(loaded.warnings.empty());
     EXPECT_TRUE(loaded.notices.empty());
   }
@@ -49,18 +49,18 @@ TEST(ReadOff, ReadsTheExtensionCaseInsensitively) {
   std::filesystem::create_directories(folder);
   const auto upper = folder / "CUBE.OFF";
   std::filesystem::copy_file(meshFixture("cube.off"), upper, std::filesystem::copy_options::overwrite_existing);
-  EXPECT_EQ(readMesh(upper).mesh.n_faces(), 12u);
+  EXPECT_EQ(readMesh(upper).mesh.triangleCount(), 12);
   std::filesystem::remove_all(folder);
 }
 
 TEST(ReadOff, SplitsQuadsIntoTrianglesAndSaysSo) {
   const LoadedMesh quads = readMesh(meshFixture("cube_quads.off"));
-  EXPECT_EQ(quads.mesh.n_faces(), 12u);
+  EXPECT_EQ(quads.mesh.triangleCount(), 12);
   EXPECT_EQ(test::boundaryHalfedgeCount(quads.mesh), 0);
   ASSERT_EQ(quads.notices.size(), 1u);
-  expectMentions(quads.notices[0], {"cube_quads.off", "6 polygons with more than 3 vertices were split"});
+  expectMentions(quads.notices[0], {"cube_quads.off", "6 polygons with more than 3 vertices are split"});
   // The fan of each quad is exactly the triangulation written out in cube.off.
-  EXPECT_EQ(triangleIndices(quads.mesh), triangleIndices(readMesh(meshFixture("cube.off")).mesh));
+  EXPECT_EQ(quads.mesh.triangles, readMesh(meshFixture("cube.off")).mesh.triangles);
 }
 
 TEST(ReadOff, RefusesFilesThatAreMissingEmptyOrNotOff) {
@@ -188,23 +188,23 @@ TEST(ReadOff, WarningsAndNoticesAreWholeSentencesNamingTheFile) {
 
 TEST(ReadOff, WarnsAboutZeroAreaFacesButLoadsThem) {
   const LoadedMesh loaded = readMesh(meshFixture("zero_area_face.off"));
-  EXPECT_EQ(loaded.mesh.n_faces(), 2u);
+  EXPECT_EQ(loaded.mesh.triangleCount(), 2);
   ASSERT_EQ(loaded.warnings.size(), 1u);
   expectMentions(loaded.warnings[0], {"zero_area_face.off", "1 of 2 triangles have zero area", "face 1 on line 8"});
 }
 
 TEST(ReadOff, KeepsUnreferencedVerticesInPlaceWithAWarning) {
   const LoadedMesh loaded = readMesh(meshFixture("unreferenced_vertex.off"));
-  ASSERT_EQ(loaded.mesh.n_vertices(), 9u);
-  EXPECT_EQ(vertexPositions(loaded.mesh).row(8), Eigen::RowVector3d(5, 5, 5));
-  EXPECT_EQ(triangleIndices(loaded.mesh), triangleIndices(readMesh(meshFixture("cube.off")).mesh));
+  ASSERT_EQ(loaded.mesh.vertexCount(), 9u);
+  EXPECT_EQ(loaded.mesh.positions.row(8), Eigen::RowVector3d(5, 5, 5));
+  EXPECT_EQ(loaded.mesh.triangles, readMesh(meshFixture("cube.off")).mesh.triangles);
   ASSERT_EQ(loaded.warnings.size(), 1u);
   expectMentions(loaded.warnings[0], {"unreferenced_vertex.off", "1 of 9 vertices are not used by any face (vertex 8)"});
 }
 
 TEST(ReadOff, WarnsAboutSeveralConnectedComponents) {
   const LoadedMesh loaded = readMesh(meshFixture("two_components.off"));
-  EXPECT_EQ(loaded.mesh.n_faces(), 2u);
+  EXPECT_EQ(loaded.mesh.triangleCount(), 2);
   ASSERT_EQ(loaded.warnings.size(), 1u);
   expectMentions(loaded.warnings[0], {"two_components.off", "2 connected components", "the largest has 1 face,"});
 }

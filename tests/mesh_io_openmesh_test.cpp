@@ -18,26 +18,29 @@ TEST(ReadPly, ReadsTheSameCubeAsTheOffFile) {
   for (const std::string name : {"cube.ply", "cube_quads.ply"}) {
     SCOPED_TRACE(name);
     const LoadedMesh loaded = readMesh(meshFixture(name));
-    EXPECT_EQ(vertexPositions(loaded.mesh), vertexPositions(reference.mesh));
-    EXPECT_EQ(loaded.mesh.n_faces(), 12u);
+    EXPECT_EQ(loaded.mesh.positions, reference.mesh.positions);
+    EXPECT_EQ(loaded.mesh.triangleCount(), 12);
     EXPECT_EQ(test::boundaryHalfedgeCount(loaded.mesh), 0);
     EXPECT_TRUE(loaded.warnings.empty());
   }
 }
 
-TEST(ReadPly, SaysWhenOpenMeshSplitPolygons) {
+TEST(ReadPly, KeepsPolygonsAndSaysTheSolverSplitsThem) {
   EXPECT_TRUE(readMesh(meshFixture("cube.ply")).notices.empty());
   const LoadedMesh quads = readMesh(meshFixture("cube_quads.ply"));
   ASSERT_EQ(quads.notices.size(), 1u);
-  expectMentions(quads.notices[0], {"cube_quads.ply", "split into triangles", "6 faces became 12 triangles"});
+  expectMentions(quads.notices[0], {"cube_quads.ply", "6 polygons", "split into triangles for the solver"});
+  EXPECT_EQ(quads.mesh.faceCount(), 6);
+  EXPECT_EQ(quads.mesh.faceSize(0), 4);
 }
 
 TEST(ReadPly, RefusesWhatOpenMeshWouldRepairSilently) {
-  // OpenMesh 9.0 reads these with read_mesh() == true and nothing on omerr, duplicating vertices; the importer's
-  // non-manifold marks let the common checks name the edge and faces, numbered as in the file.
-  expectRefused("nonmanifold_edge.ply", {"edge between vertices 0 and 1", "non-manifold", "face 0, face 1 and face 2"});
+  // OpenMesh 9.0 reads these with read_mesh() == true and nothing on omerr, duplicating vertices; the common checks
+  // name the edge and the faces, numbered as in the file, with their lines.
+  expectRefused("nonmanifold_edge.ply", {"edge between vertices 0 and 1", "non-manifold",
+                                         "face 0 on line 15, face 1 on line 16 and face 2 on line 17"});
   expectRefused("inconsistent_orientation.ply",
-                {"face 0 and face 1 are oriented inconsistently", "from vertex 0 to vertex 1"});
+                {"face 0 on line 14 and face 1 on line 15 are oriented inconsistently", "from vertex 0 to vertex 1"});
   expectRefused("nonmanifold_vertex.ply", {"vertex 0 is non-manifold", "2 separate fans"});
   expectRefused("index_out_of_range.ply", {"line 23:", "face 5 refers to vertex 412", "declares 8 vertices"});
 }
@@ -59,8 +62,8 @@ TEST(ReadPly, RefusesCountsThatLieAndValuesThatAreNotNumbersBeforeOpenMeshReadsT
 
 TEST(ReadStl, ReadsTheCubeWithMergedVertices) {
   const LoadedMesh loaded = readMesh(meshFixture("cube.stl"));
-  EXPECT_EQ(loaded.mesh.n_vertices(), 8u);
-  EXPECT_EQ(loaded.mesh.n_faces(), 12u);
+  EXPECT_EQ(loaded.mesh.vertexCount(), 8);
+  EXPECT_EQ(loaded.mesh.triangleCount(), 12);
   EXPECT_EQ(test::boundaryHalfedgeCount(loaded.mesh), 0);
   EXPECT_TRUE(loaded.warnings.empty());
 }

@@ -48,8 +48,8 @@ class SharedMeshTest : public testing::TestWithParam<SharedMesh> {};
 TEST_P(SharedMeshTest, LoadsWithTheCountsOfSourcesMdAndNoZeroAreaOrNonManifoldComplaint) {
   ARAP_REQUIRE_SHARED_MESH(path, GetParam().name);
   const LoadedMesh loaded = readMesh(path);
-  EXPECT_EQ(static_cast<int>(loaded.mesh.n_vertices()), GetParam().vertices);
-  EXPECT_EQ(static_cast<int>(loaded.mesh.n_faces()), GetParam().faces);
+  EXPECT_EQ(static_cast<int>(loaded.mesh.vertexCount()), GetParam().vertices);
+  EXPECT_EQ(static_cast<int>(loaded.mesh.triangleCount()), GetParam().faces);
   // SOURCES.md: every file is all triangles with 0 zero-area triangles.
   EXPECT_TRUE(loaded.notices.empty());
   for (const auto& warning : loaded.warnings) {
@@ -92,10 +92,10 @@ TEST(ReadMesh, ReadsTheCrlfCamelheadExactlyAsItsLfSpelling) {
   const LoadedMesh crlf = readMesh(path);
   const LoadedMesh lf = readMesh(lfPath);
   std::filesystem::remove(lfPath);
-  EXPECT_EQ(vertexPositions(crlf.mesh), vertexPositions(lf.mesh));
-  EXPECT_EQ(triangleIndices(crlf.mesh), triangleIndices(lf.mesh));
+  EXPECT_EQ(crlf.mesh.positions, lf.mesh.positions);
+  EXPECT_EQ(crlf.mesh.triangles, lf.mesh.triangles);
   // The first vertex line is "-0.105873 0.121359 0.0271172 \r": the CR must not leak into the last coordinate.
-  EXPECT_EQ(vertexPositions(crlf.mesh).row(0), Eigen::RowVector3d(-0.105873, 0.121359, 0.0271172));
+  EXPECT_EQ(crlf.mesh.positions.row(0), Eigen::RowVector3d(-0.105873, 0.121359, 0.0271172));
   // SOURCES.md: one boundary loop of 56 edges.
   EXPECT_EQ(test::boundaryHalfedgeCount(crlf.mesh), 56);
 }

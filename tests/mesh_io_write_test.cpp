@@ -70,8 +70,8 @@ TEST(WriteMesh, OffAndObjReadBackBitExactAtEveryScale) {
       const auto path = folder.path() / ("grid" + extension);
       writeMesh(path, positions, triangles);
       const LoadedMesh loaded = readMesh(path);
-      expectBitExact(positions, vertexPositions(loaded.mesh));
-      EXPECT_EQ(triangleIndices(loaded.mesh), triangles);
+      expectBitExact(positions, loaded.mesh.positions);
+      EXPECT_EQ(loaded.mesh.triangles, triangles);
     }
   }
 }
@@ -88,7 +88,7 @@ TEST(WriteMesh, KeepsSubnormalsAndSignedZerosBitExact) {
     SCOPED_TRACE(extension);
     const auto path = folder.path() / ("special" + extension);
     writeMesh(path, positions, triangles);
-    expectBitExact(positions, vertexPositions(readMesh(path).mesh));
+    expectBitExact(positions, readMesh(path).mesh.positions);
   }
 }
 
@@ -99,7 +99,7 @@ TEST(WriteMesh, PlyReadsBackWithinFloatPrecisionOrBetter) {
   const auto path = folder.path() / "grid.ply";
   writeMesh(path, positions, triangles);
   const LoadedMesh loaded = readMesh(path);
-  const Positions read = vertexPositions(loaded.mesh);
+  const Positions read = loaded.mesh.positions;
   ASSERT_EQ(read.rows(), positions.rows());
   // Half a float ulp relative to each coordinate's magnitude: what a round trip through float can lose.
   const double kFloatRelative = std::numeric_limits<float>::epsilon() / 2;
@@ -109,17 +109,17 @@ TEST(WriteMesh, PlyReadsBackWithinFloatPrecisionOrBetter) {
           << "vertex " << v << " coordinate " << k;
     }
   }
-  EXPECT_EQ(triangleIndices(loaded.mesh), triangles);
+  EXPECT_EQ(loaded.mesh.triangles, triangles);
 }
 
 TEST(WriteMesh, RefusesAnUnknownExtensionListingTheSupportedOnesAndWritesNothing) {
   const TemporaryFolder folder;
-  const auto path = folder.path() / "grid.stl";
+  const auto path = folder.path() / "grid.xyz";
   try {
     writeMesh(path, awkwardPositions(2, 1.0, 1), gridTriangles(2));
-    FAIL() << "writing .stl should have been refused";
+    FAIL() << "writing .xyz should have been refused";
   } catch (const OutputError& error) {
-    test::expectMentions(error.what(), {"grid.stl", "'.stl'", ".off, .obj or .ply"});
+    test::expectMentions(error.what(), {"grid.xyz", "'.xyz'", ".off, .obj, .ply or .stl"});
   }
   EXPECT_TRUE(std::filesystem::is_empty(folder.path()));
 }

@@ -77,7 +77,7 @@ TEST(ReadScene, ReadsTheDocumentedExampleIntoConstraintsAndSolverSettings) {
 TEST(ReadScene, ExampleFitsTheBarItNames) {
   ARAP_REQUIRE_SHARED_MESH(bar, "bar2.off");
   const auto scene = arap::readScene(sceneFixture("example.json"));
-  const int vertexCount = static_cast<int>(arap::readMesh(bar).mesh.n_vertices());
+  const int vertexCount = static_cast<int>(arap::readMesh(bar).mesh.vertexCount());
   EXPECT_EQ(vertexCount, 338);
   EXPECT_NO_THROW(scene.validate(vertexCount, sceneFixture("example.json")));
 }

@@ -22,7 +22,7 @@ constexpr double kSurveyPrintedPrecision = 1e-5;
 std::string selectionFixture(const std::string& name) { return fixturePath("selections/" + name); }
 
 /// The rest positions of a mesh file, #V by 3, through the project's reader.
-arap::Positions readPositions(const std::string& path) { return arap::vertexPositions(arap::readMesh(path).mesh); }
+arap::Positions readPositions(const std::string& path) { return arap::readMesh(path).mesh.positions; }
 
 std::map<int, int> countValues(const std::vector<int>& values) {
   std::map<int, int> counts;

@@ -66,8 +66,8 @@ TEST(SettlingOnSharedMeshes, TheDefaultsHoldTheRestPoseOfEveryMesh) {
   ASSERT_GE(meshes.size(), 20u);
   for (const auto& path : meshes) {
     const LoadedMesh loaded = readMesh(path);
-    const Positions rest = vertexPositions(loaded.mesh);
-    ArapSolver solver(rest, triangleIndices(loaded.mesh));
+    const Positions rest = loaded.mesh.positions;
+    ArapSolver solver(rest, loaded.mesh.triangles);
     for (const int axis : {1, 0}) {
       solver.setConstraints(restScene(rest, axis));
       solver.resetToRest();
@@ -87,7 +87,7 @@ TEST(SettlingOnDemoScenes, TheAccelerationFindsThePlainIterationsShape) {
     const std::filesystem::path scenePath = std::filesystem::path(ARAP_DATA_DIR) / (std::string(name) + ".json");
     const Scene scene = readScene(scenePath);
     const LoadedMesh loaded = readMesh(*scene.mesh);
-    const Positions rest = vertexPositions(loaded.mesh);
+    const Positions rest = loaded.mesh.positions;
     for (const Energy energy : {Energy::SpokesAndRims, Energy::Spokes}) {
       Positions shapes[2];
       double energies[2];
@@ -97,7 +97,7 @@ TEST(SettlingOnDemoScenes, TheAccelerationFindsThePlainIterationsShape) {
         options.acceleration = acceleration;
         options.tolerance = 1e-7;
         options.maxIterations = 30000;
-        ArapSolver solver(rest, triangleIndices(loaded.mesh), options);
+        ArapSolver solver(rest, loaded.mesh.triangles, options);
         solver.setConstraints(scene.constraints);
         const SolveReport report = solver.solve();
         const int k = acceleration == Acceleration::None ? 0 : 1;
@@ -115,11 +115,11 @@ TEST(SettlingOnDemoScenes, TheAccelerationFindsThePlainIterationsShape) {
 TEST(SettlingOnSharedMeshes, NegativeWeightsUnderTheSpokesEnergyAreCountedInAWarning) {
   ARAP_REQUIRE_SHARED_MESH(koala, "koala_50k.obj");
   const LoadedMesh loaded = readMesh(koala);
-  const Positions rest = vertexPositions(loaded.mesh);
+  const Positions rest = loaded.mesh.positions;
   SolverOptions options;
   options.energy = Energy::Spokes;
   options.maxIterations = 30;
-  ArapSolver spokes(rest, triangleIndices(loaded.mesh), options);
+  ArapSolver spokes(rest, loaded.mesh.triangles, options);
   spokes.setConstraints(restScene(rest, 1));
   ASSERT_FALSE(spokes.warnings().empty());
   const std::string& warning = spokes.warnings().front();
@@ -130,11 +130,11 @@ TEST(SettlingOnSharedMeshes, NegativeWeightsUnderTheSpokesEnergyAreCountedInAWar
   spokes.solve();
   EXPECT_GT(largestDistance(spokes.positions(), rest) / boundingBoxDiagonal(rest), 1e-3);
   // Neither the default energy nor clamped weights warn.
-  ArapSolver defaults(rest, triangleIndices(loaded.mesh));
+  ArapSolver defaults(rest, loaded.mesh.triangles);
   defaults.setConstraints(restScene(rest, 1));
   EXPECT_TRUE(defaults.warnings().empty());
   options.weights = Weighting::Clamped;
-  ArapSolver clamped(rest, triangleIndices(loaded.mesh), options);
+  ArapSolver clamped(rest, loaded.mesh.triangles, options);
   clamped.setConstraints(restScene(rest, 1));
   EXPECT_TRUE(clamped.warnings().empty());
 }
@@ -150,14 +150,14 @@ std::vector<Problem> hardProblems() {
     const auto mesh = test::sharedMeshPath(scene.mesh->filename().string());
     if (!mesh) return {};
     const LoadedMesh loaded = readMesh(*mesh);
-    problems.push_back({name, vertexPositions(loaded.mesh), triangleIndices(loaded.mesh), scene.constraints});
+    problems.push_back({name, loaded.mesh.positions, loaded.mesh.triangles, scene.constraints});
   }
   const auto cactus = test::sharedMeshPath("survey_cactus.off");
   if (!cactus) return {};
   const std::string base = cactus->substr(0, cactus->size() - 4);
   const LoadedMesh loaded = readMesh(*cactus);
-  const Positions rest = vertexPositions(loaded.mesh);
-  problems.push_back({"survey_cactus", rest, triangleIndices(loaded.mesh),
+  const Positions rest = loaded.mesh.positions;
+  problems.push_back({"survey_cactus", rest, loaded.mesh.triangles,
                       readSurveyConstraints(base + ".sel", base + ".def", static_cast<int>(rest.rows()))});
   return problems;
 }

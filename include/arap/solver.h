@@ -95,6 +95,11 @@ class ArapSolver {
   /// The ARAP energy of `positions` (#V by 3) with the rotations fitted to them (the minimum over rotations).
   double energy(const Positions& positions) const;
 
+  /// The rotation R_i fitted to each vertex's cell for `positions` (#V by 3): the local step's, which turns the
+  /// vertex's rest edges onto the deformed ones, so that a normal n stored with the rest pose follows as R_i·n.
+  /// #V rotations in the caller's numbering. Cost: one local step, O(#V).
+  std::vector<Eigen::Matrix3d> fittedRotations(const Positions& positions) const;
+
   /// Warnings from the latest setConstraints: unconstrained components held in place, and negative weights under
   /// the spokes energy (which can make the shape drift).
   const std::vector<std::string>& warnings() const { return warnings_; }
@@ -121,6 +126,11 @@ class ArapSolver {
   PrecomputeTimings timings_;
   std::unique_ptr<Impl> impl_;
 };
+
+/// The rotations ArapSolver::fittedRotations gives for `deformed` (#V by 3), without a solver at hand: computes the
+/// weights of `rest` and `triangles` under `options` first. Cost: O(#F).
+std::vector<Eigen::Matrix3d> fitVertexRotations(const Positions& rest, const Triangles& triangles,
+                                                const Positions& deformed, const SolverOptions& options);
 
 /// One call: deforms `rest` (#V by 3, triangles #F by 3) under `constraints` and returns the report; `result`
 /// receives the deformed positions. Throws InputError for invalid constraints and NumericalError on failure.

@@ -79,14 +79,15 @@ nlohmann::ordered_json finiteOrNull(double value) {
   return std::isfinite(value) ? nlohmann::ordered_json(value) : nlohmann::ordered_json();
 }
 
-nlohmann::ordered_json reportJson(const DeformArguments& args, const TriMesh& mesh, const SolveReport& report,
+nlohmann::ordered_json reportJson(const DeformArguments& args, const MeshDocument& mesh, const SolveReport& report,
                                   const SolverOptions& options, double diagonal, double loadMs, double precomputeMs,
                                   const std::vector<std::string>& warnings) {
   nlohmann::ordered_json json;
   json["input"] = args.input;
   json["output"] = args.output;
-  json["vertices"] = mesh.n_vertices();
-  json["faces"] = mesh.n_faces();
+  json["vertices"] = mesh.vertexCount();
+  json["faces"] = mesh.faceCount();
+  json["triangles"] = mesh.triangleCount();
   json["iterations"] = report.iterations;
   json["converged"] = report.converged;
   json["diagonal"] = diagonal;
@@ -147,13 +148,17 @@ int runDeform(const DeformArguments& args) {
 
   say("Loading " + input.string() + " ...");
   const auto loadStart = Clock::now();
-  const LoadedMesh loaded = readMesh(input);
+  LoadedMesh loaded = readMesh(input);
   const double loadMs = millisecondsSince(loadStart);
   for (const auto& line : loaded.warnings) warn(line);
   for (const auto& line : loaded.notices) say(line);
-  const int vertexCount = static_cast<int>(loaded.mesh.n_vertices());
-  say("Loaded " + std::to_string(vertexCount) + " vertices and " + std::to_string(loaded.mesh.n_faces()) +
-      " triangles in " + formatDuration(loadMs) + ".");
+  const MeshDocument& mesh = loaded.mesh;
+  const int vertexCount = mesh.vertexCount();
+  const std::string triangles = mesh.triangleCount() == mesh.faceCount()
+                                    ? " triangles"
+                                    : " faces (" + std::to_string(mesh.triangleCount()) + " triangles)";
+  say("Loaded " + std::to_string(vertexCount) + " vertices and " + std::to_string(mesh.faceCount()) + triangles +
+      " in " + formatDuration(loadMs) + ".");
 
   Constraints constraints;
   std::string constraintSource;
@@ -171,7 +176,7 @@ int runDeform(const DeformArguments& args) {
 
   ProgressCallback progress;
   if (!args.quiet) progress = [](const std::string& stage) { std::cerr << "  " << stage << " ...\n"; };
-  ArapSolver solver(vertexPositions(loaded.mesh), triangleIndices(loaded.mesh), options, progress);
+  ArapSolver solver(mesh.positions, mesh.triangles, options, progress);
   solver.setConstraints(constraints, constraintSource);
   for (const auto& line : solver.warnings()) warn(line);
   const PrecomputeTimings& timings = solver.precomputeTimings();
@@ -205,10 +210,11 @@ int runDeform(const DeformArguments& args) {
          formatFraction(options.tolerance) + "); raise --max-iterations to go on.");
   }
 
-  writeMesh(output, solver.positions(), solver.triangles());
+  applyDeformation(loaded.mesh, solver.positions(), solver.fittedRotations(solver.positions()));
+  for (const auto& line : writeMesh(output, loaded.mesh)) warn(line);
   say("Wrote " + output.string() + ".");
   if (!args.report.empty()) {
-    const auto json = reportJson(args, loaded.mesh, report, options, diagonal, loadMs, precomputeMs, warnings);
+    const auto json = reportJson(args, mesh, report, options, diagonal, loadMs, precomputeMs, warnings);
     writeFileAtomically(args.report, [&](std::ostream& stream) { stream << json.dump(2) << "\n"; });
     say("Wrote " + args.report + ".");
   }
@@ -225,7 +231,7 @@ Command addDeformCommand(CLI::App& app) {
       "Exit codes: 0 done, 1 usage error, 2 bad input or output, 3 numerical failure.");
   command->add_option("INPUT", args->input, "Mesh to deform (.off, .obj, .ply, .stl); optional with a scene that "
                                             "names its mesh.");
-  command->add_option("-o,--output", args->output, "Where to write the deformed mesh (.off, .obj or .ply).")
+  command->add_option("-o,--output", args->output, "Where to write the deformed mesh (.off, .obj, .ply or .stl; in the input's format it is the input file with the vertices moved).")
       ->required();
   auto* scene = command->add_option("--scene", args->scene, "Scene file (JSON) with the constraints and settings.");
   auto* sel = command->add_option("--sel", args->sel, "Deformation-survey selection: one status per vertex "

@@ -32,11 +32,12 @@ int runView(const ViewArguments& args) {
   viewer::ViewerSession session;
   session.input = args.input;
   LoadedMesh loaded = readMesh(session.input);  // Throws InputError; main prints it and exits 2.
-  session.rest = vertexPositions(loaded.mesh);
-  session.triangles = triangleIndices(loaded.mesh);
+  session.mesh = std::move(loaded.mesh);
   session.messages = loaded.warnings;
   session.messages.insert(session.messages.end(), loaded.notices.begin(), loaded.notices.end());
-  session.meshOutput = args.output.empty() ? besideInput(session.input, "_deformed.off") : fs::path(args.output);
+  // The input's own format, so that the saved file is the input with the vertices moved.
+  const std::string format = extensionOf(session.mesh.format);
+  session.meshOutput = args.output.empty() ? besideInput(session.input, "_deformed" + format) : fs::path(args.output);
   session.sceneOutput = besideInput(session.input, "_scene.json");
   session.overwriteInput = args.force;
   session.printStats = args.stats;
@@ -45,7 +46,7 @@ int runView(const ViewArguments& args) {
 
   if (!args.scene.empty()) {
     const Scene scene = readScene(args.scene);
-    scene.validate(static_cast<int>(session.rest.rows()), args.scene);
+    scene.validate(static_cast<int>(session.mesh.positions.rows()), args.scene);
     session.constraints = scene.constraints;
     scene.solver.applyTo(session.options);
     session.messages.push_back("Loaded the scene " + args.scene + ".");
@@ -66,8 +67,8 @@ Command addViewCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand("view", "Deform a mesh interactively (needs a display with OpenGL 3.3).");
   command->add_option("mesh", args->input, "The mesh to deform (.off, .obj, .ply, .stl).")->required();
   command->add_option("-o,--output", args->output,
-                      "Where Ctrl+S saves the deformed mesh (.off, .obj, .ply; default <mesh stem>_deformed.off "
-                      "beside the mesh; never the mesh itself unless --force).");
+                      "Where Ctrl+S saves the deformed mesh (.off, .obj, .ply, .stl; default <mesh stem>_deformed beside "
+                      "the mesh, in its format; never the mesh itself unless --force).");
   command->add_option("--scene", args->scene,
                       "A scene JSON to start from (Ctrl+Shift+S saves the session to <mesh stem>_scene.json "
                       "beside the mesh).");

@@ -65,8 +65,8 @@ BenchCase loadMesh(const std::filesystem::path& path, const std::string& name) {
   BenchCase result;
   const auto start = Clock::now();
   const LoadedMesh loaded = readMesh(path);
-  result.rest = vertexPositions(loaded.mesh);
-  result.triangles = triangleIndices(loaded.mesh);
+  result.rest = loaded.mesh.positions;
+  result.triangles = loaded.mesh.triangles;
   result.loadMs = millisecondsSince(start);
   result.name = name;
   result.source = path.string();
@@ -98,8 +98,8 @@ BenchCase loadMeshCase(const std::string& spec) {
   BenchCase result;
   const auto start = Clock::now();
   const LoadedMesh loaded = readMesh(spec);
-  result.rest = vertexPositions(loaded.mesh);
-  result.triangles = triangleIndices(loaded.mesh);
+  result.rest = loaded.mesh.positions;
+  result.triangles = loaded.mesh.triangles;
   result.loadMs = millisecondsSince(start);
   result.name = std::filesystem::path(spec).stem().string();
   result.source = spec;

@@ -3,11 +3,19 @@
 add_library(arap_core
   # mesh and its files
   atomic_file.cpp
+  file_layout.cpp
+  material_library.cpp
   mesh.cpp
   mesh_builder.cpp
+  mesh_document.cpp
   mesh_io.cpp
   obj_reader.cpp
+  obj_writer.cpp
   off_reader.cpp
+  off_writer.cpp
+  ply_reader.cpp
+  ply_writer.cpp
+  stl_writer.cpp
   openmesh_precheck.cpp
   openmesh_reader.cpp
   primitive_meshes.cpp

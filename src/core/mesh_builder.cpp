@@ -1,6 +1,8 @@
 #include "mesh_builder.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 #include <tuple>
@@ -32,20 +34,44 @@ class UnionFind {
   std::vector<int> parent_;
 };
 
+/// The triangles of the polygons, each fanned from its first corner, and the polygon each comes from.
+struct TriangleView {
+  std::vector<std::array<int, 3>> triangles;
+  std::vector<int> triangleFaces;
+  int splitPolygonCount = 0;  // Polygons with more than 3 corners.
+};
+
+TriangleView fanTriangles(const PolygonSoup& soup) {
+  TriangleView view;
+  const int faceCount = static_cast<int>(soup.faceStarts.size()) - 1;
+  view.triangles.reserve(soup.cornerVertices.size() - 2 * static_cast<std::size_t>(faceCount));
+  view.triangleFaces.reserve(view.triangles.capacity());
+  for (int f = 0; f < faceCount; ++f) {
+    const int first = soup.faceStarts[f], end = soup.faceStarts[f + 1];
+    for (int k = first + 1; k + 1 < end; ++k) {
+      view.triangles.push_back({soup.cornerVertices[first], soup.cornerVertices[k], soup.cornerVertices[k + 1]});
+      view.triangleFaces.push_back(f);
+    }
+    if (end - first > 3) ++view.splitPolygonCount;
+  }
+  return view;
+}
+
 /// Names faces, vertices and lines the way the file numbers them.
 class Places {
  public:
-  explicit Places(const PolygonSoup& soup) : soup_(soup) {}
+  Places(const PolygonSoup& soup, const TriangleView& view) : soup_(soup), view_(view) {}
 
   int faceLine(int triangle) const {
-    const int face = soup_.triangleFaces[triangle];
+    const int face = view_.triangleFaces[triangle];
     return soup_.faceLines.empty() ? 0 : soup_.faceLines[face];
   }
   std::string face(int triangle) const {
     const int line = faceLine(triangle);
-    return "face " + std::to_string(soup_.triangleFaces[triangle] + soup_.indexBase) +
+    return "face " + std::to_string(view_.triangleFaces[triangle] + soup_.indexBase) +
            (line > 0 ? " on line " + std::to_string(line) : "");
   }
+  const std::string& fileName() const { return soup_.fileName; }
   std::string vertex(int index) const { return std::to_string(index + soup_.indexBase); }
   /// "name: line L: " for a problem at a triangle, or "name: " when lines are unknown.
   std::string at(int triangle) const {
@@ -55,6 +81,7 @@ class Places {
 
  private:
   const PolygonSoup& soup_;
+  const TriangleView& view_;
 };
 
 std::string examples(const std::vector<std::string>& names) {
@@ -74,14 +101,14 @@ void checkPoints(const PolygonSoup& soup) {
   }
 }
 
-void checkFaces(const PolygonSoup& soup, const Places& places) {
-  if (soup.triangles.empty()) {
-    throw InputError(soup.fileName + ": the file contains no faces; a mesh to deform needs at least one triangle.");
+void checkFaces(const TriangleView& view, const Places& places) {
+  if (view.triangles.empty()) {
+    throw InputError(places.fileName() + ": the file contains no faces; a mesh to deform needs at least one triangle.");
   }
-  const int count = static_cast<int>(soup.triangles.size());
+  const int count = static_cast<int>(view.triangles.size());
   std::vector<std::pair<std::array<int, 3>, int>> sorted(count);
   for (int t = 0; t < count; ++t) {
-    auto key = soup.triangles[t];
+    auto key = view.triangles[t];
     std::sort(key.begin(), key.end());
     if (key[0] == key[1] || key[1] == key[2]) {
       throw InputError(places.at(t) + places.face(t) + " uses vertex " + places.vertex(key[1]) +
@@ -108,20 +135,20 @@ struct EdgeUse {
   }
 };
 
-int cornerOf(const PolygonSoup& soup, int triangle, int vertex) {
-  const auto& tri = soup.triangles[triangle];
+int cornerOf(const TriangleView& view, int triangle, int vertex) {
+  const auto& tri = view.triangles[triangle];
   return 3 * triangle + (tri[0] == vertex ? 0 : tri[1] == vertex ? 1 : 2);
 }
 
 /// Refuses edges with more than two faces and edges whose two faces traverse them the same way, then refuses
 /// vertices whose faces form more than one fan (faces joined across edges at the vertex, via union-find on corners).
-void checkManifold(const PolygonSoup& soup, const Places& places) {
-  const int count = static_cast<int>(soup.triangles.size());
+void checkManifold(const TriangleView& view, std::size_t pointCount, const Places& places) {
+  const int count = static_cast<int>(view.triangles.size());
   std::vector<EdgeUse> uses;
   uses.reserve(3 * static_cast<std::size_t>(count));
   for (int t = 0; t < count; ++t) {
     for (int k = 0; k < 3; ++k) {
-      const int a = soup.triangles[t][k], b = soup.triangles[t][(k + 1) % 3];
+      const int a = view.triangles[t][k], b = view.triangles[t][(k + 1) % 3];
       uses.push_back({std::min(a, b), std::max(a, b), t, a < b});
     }
   }
@@ -149,21 +176,21 @@ void checkManifold(const PolygonSoup& soup, const Places& places) {
                          "; reverse the vertex order of one of them.");
       }
       for (const int v : {first.low, first.high}) {
-        fans.unite(cornerOf(soup, first.triangle, v), cornerOf(soup, second.triangle, v));
+        fans.unite(cornerOf(view, first.triangle, v), cornerOf(view, second.triangle, v));
       }
     }
     begin = end;
   }
-  std::vector<int> fanOfVertex(soup.points.size(), -1);
+  std::vector<int> fanOfVertex(pointCount, -1);
   for (int corner = 0; corner < 3 * count; ++corner) {
-    const int v = soup.triangles[corner / 3][corner % 3];
+    const int v = view.triangles[corner / 3][corner % 3];
     const int fan = fans.find(corner);
     if (fanOfVertex[v] < 0) fanOfVertex[v] = fan;
     if (fanOfVertex[v] == fan) continue;
     int firstTriangle = -1, fanCount = 0;
     std::vector<int> seenFans;
     for (int c = 0; c < 3 * count; ++c) {
-      if (soup.triangles[c / 3][c % 3] != v) continue;
+      if (view.triangles[c / 3][c % 3] != v) continue;
       if (firstTriangle < 0) firstTriangle = c / 3;
       const int f = fans.find(c);
       if (std::find(seenFans.begin(), seenFans.end(), f) == seenFans.end()) seenFans.push_back(f);
@@ -176,29 +203,31 @@ void checkManifold(const PolygonSoup& soup, const Places& places) {
   }
 }
 
-void warnAboutZeroArea(const PolygonSoup& soup, const Places& places, std::vector<std::string>& warnings) {
+void warnAboutZeroArea(const PolygonSoup& soup, const TriangleView& view, const Places& places,
+                       std::vector<std::string>& warnings) {
   std::vector<std::string> names;
-  for (std::size_t t = 0; t < soup.triangles.size(); ++t) {
-    const auto& tri = soup.triangles[t];
-    const auto& a = soup.points[tri[0]];
-    const auto e1 = soup.points[tri[1]] - a, e2 = soup.points[tri[2]] - a, e3 = e2 - e1;
+  for (std::size_t t = 0; t < view.triangles.size(); ++t) {
+    const auto& tri = view.triangles[t];
+    const Eigen::Vector3d& a = soup.points[tri[0]];
+    const Eigen::Vector3d e1 = soup.points[tri[1]] - a, e2 = soup.points[tri[2]] - a, e3 = e2 - e1;
     // Scaled by the largest edge component first, so that neither 1e300 nor 1e-300 coordinates overflow or underflow.
-    const double scale = std::max({e1.max_abs(), e2.max_abs(), e3.max_abs()});
-    const bool zero = scale == 0.0 || ((e1 / scale) % (e2 / scale)).norm() <=
-                                          kZeroAreaRelative * std::max({(e1 / scale).sqrnorm(), (e2 / scale).sqrnorm(),
-                                                                        (e3 / scale).sqrnorm()});
+    const double scale = std::max({e1.cwiseAbs().maxCoeff(), e2.cwiseAbs().maxCoeff(), e3.cwiseAbs().maxCoeff()});
+    const bool zero = scale == 0.0 || (e1 / scale).cross(e2 / scale).norm() <=
+                                          kZeroAreaRelative * std::max({(e1 / scale).squaredNorm(),
+                                                                        (e2 / scale).squaredNorm(),
+                                                                        (e3 / scale).squaredNorm()});
     if (zero) names.push_back(places.face(static_cast<int>(t)));
   }
   if (names.empty()) return;
   warnings.push_back(soup.fileName + ": " + std::to_string(names.size()) + " of " +
-                     std::to_string(soup.triangles.size()) + " triangles have zero area (" + examples(names) +
+                     std::to_string(view.triangles.size()) + " triangles have zero area (" + examples(names) +
                      (names.size() > kExamples ? ", ..." : "") +
                      "); they are kept, but their cotangent weights are undefined.");
 }
 
 void warnAboutUnreferenced(const PolygonSoup& soup, const Places& places, std::vector<std::string>& warnings) {
   std::vector<bool> used(soup.points.size(), false);
-  for (const auto& tri : soup.triangles) used[tri[0]] = used[tri[1]] = used[tri[2]] = true;
+  for (const int v : soup.cornerVertices) used[v] = true;
   std::vector<std::string> names;
   for (std::size_t v = 0; v < used.size(); ++v) {
     if (!used[v]) names.push_back(places.vertex(static_cast<int>(v)));
@@ -211,14 +240,14 @@ void warnAboutUnreferenced(const PolygonSoup& soup, const Places& places, std::v
                      "); they are kept with their indices and take no part in the deformation.");
 }
 
-void warnAboutComponents(const PolygonSoup& soup, std::vector<std::string>& warnings) {
+void warnAboutComponents(const PolygonSoup& soup, const TriangleView& view, std::vector<std::string>& warnings) {
   UnionFind components(soup.points.size());
-  for (const auto& tri : soup.triangles) {
+  for (const auto& tri : view.triangles) {
     components.unite(tri[0], tri[1]);
     components.unite(tri[1], tri[2]);
   }
   std::vector<int> facesPerRoot(soup.points.size(), 0);
-  for (const auto& tri : soup.triangles) ++facesPerRoot[components.find(tri[0])];
+  for (const auto& tri : view.triangles) ++facesPerRoot[components.find(tri[0])];
   std::vector<int> sizes;
   for (const int faces : facesPerRoot) {
     if (faces > 0) sizes.push_back(faces);
@@ -233,46 +262,52 @@ void warnAboutComponents(const PolygonSoup& soup, std::vector<std::string>& warn
 
 }  // namespace
 
-void appendFan(PolygonSoup& soup, const std::vector<int>& polygon, int face) {
-  for (std::size_t k = 1; k + 1 < polygon.size(); ++k) {
-    soup.triangles.push_back({polygon[0], polygon[k], polygon[k + 1]});
-    soup.triangleFaces.push_back(face);
-  }
-  if (polygon.size() > 3) ++soup.splitPolygonCount;
+PolygonSoup startSoup(const std::filesystem::path& path, MeshFormat format, int indexBase) {
+  PolygonSoup soup;
+  soup.fileName = path.string();
+  soup.indexBase = indexBase;
+  soup.document.format = format;
+  soup.document.source = path;
+  return soup;
 }
 
-LoadedMesh buildMesh(const PolygonSoup& soup) {
-  const Places places(soup);
+void appendPolygon(PolygonSoup& soup, const std::vector<int>& polygon) {
+  soup.cornerVertices.insert(soup.cornerVertices.end(), polygon.begin(), polygon.end());
+  soup.faceStarts.push_back(static_cast<int>(soup.cornerVertices.size()));
+}
+
+LoadedMesh buildMesh(PolygonSoup soup) {
+  const TriangleView view = fanTriangles(soup);
+  const Places places(soup, view);
   checkPoints(soup);
-  checkFaces(soup, places);
-  checkManifold(soup, places);
+  checkFaces(view, places);
+  checkManifold(view, soup.points.size(), places);
 
   LoadedMesh loaded;
   loaded.warnings = soup.readerWarnings;
   loaded.notices = soup.readerNotices;
-  warnAboutZeroArea(soup, places, loaded.warnings);
+  warnAboutZeroArea(soup, view, places, loaded.warnings);
   warnAboutUnreferenced(soup, places, loaded.warnings);
-  warnAboutComponents(soup, loaded.warnings);
-  if (soup.splitPolygonCount > 0) {
-    loaded.notices.push_back(soup.fileName + ": " + std::to_string(soup.splitPolygonCount) +
-                             (soup.splitPolygonCount == 1 ? " polygon" : " polygons") +
-                             " with more than 3 vertices " + (soup.splitPolygonCount == 1 ? "was" : "were") +
-                             " split into triangles.");
+  warnAboutComponents(soup, view, loaded.warnings);
+  if (view.splitPolygonCount > 0) {
+    loaded.notices.push_back(soup.fileName + ": " + counted(view.splitPolygonCount, "polygon", "polygons") +
+                             " with more than 3 vertices " + (view.splitPolygonCount == 1 ? "is" : "are") +
+                             " split into triangles for the solver; the output keeps the polygons.");
   }
 
-  TriMesh& mesh = loaded.mesh;
-  mesh.reserve(soup.points.size(), soup.points.size() + soup.triangles.size(), soup.triangles.size());
-  for (const auto& p : soup.points) mesh.add_vertex(p);
-  for (std::size_t t = 0; t < soup.triangles.size(); ++t) {
-    const auto& tri = soup.triangles[t];
-    const auto face = mesh.add_face(TriMesh::VertexHandle(tri[0]), TriMesh::VertexHandle(tri[1]),
-                                    TriMesh::VertexHandle(tri[2]));
-    // The checks above leave nothing for OpenMesh to refuse; this guards against a gap in them.
-    if (!face.is_valid()) {
-      throw InputError(places.at(static_cast<int>(t)) + "OpenMesh refused " + places.face(static_cast<int>(t)) +
-                       " although it passed the manifold checks; please report this file.");
-    }
+  MeshDocument& document = loaded.mesh;
+  document = std::move(soup.document);
+  document.positions.resize(static_cast<Eigen::Index>(soup.points.size()), 3);
+  for (std::size_t v = 0; v < soup.points.size(); ++v) {
+    document.positions.row(static_cast<Eigen::Index>(v)) = soup.points[v].transpose();
   }
+  document.faceStarts = std::move(soup.faceStarts);
+  document.cornerVertices = std::move(soup.cornerVertices);
+  document.triangles.resize(static_cast<Eigen::Index>(view.triangles.size()), 3);
+  for (std::size_t t = 0; t < view.triangles.size(); ++t) {
+    for (int k = 0; k < 3; ++k) document.triangles(static_cast<Eigen::Index>(t), k) = view.triangles[t][k];
+  }
+  document.triangleFaces = view.triangleFaces;
   return loaded;
 }
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <ostream>
 #include <string>
@@ -10,13 +9,17 @@
 #include "arap/atomic_file.h"
 #include "arap/errors.h"
 #include "mesh_builder.h"
+#include "mesh_writers.h"
 #include "obj_reader.h"
 #include "off_reader.h"
 #include "openmesh_reader.h"
+#include "ply_reader.h"
 #include "text_file.h"
 
-// OFF and OBJ are parsed here rather than by OpenMesh 9.0, whose read_mesh returns true for almost any broken OFF
-// (it duplicates vertices at non-manifold edges, invents faces, reads faces as vertices) and stores float points.
+// OFF, OBJ and PLY are parsed here rather than by OpenMesh 9.0, whose read_mesh returns true for almost any broken
+// OFF (it duplicates vertices at non-manifold edges, invents faces, reads faces as vertices), stores float points,
+// loops for ever on some broken PLY headers, and keeps neither the file's polygons in order nor its statements nor
+// a PLY's property types. STL, which has nothing more to keep, goes through OpenMesh.
 
 namespace arap {
 namespace {
@@ -28,97 +31,79 @@ std::string lowercaseExtension(const std::filesystem::path& path) {
   return extension;
 }
 
-/// Appends the shortest decimal text that reads back as exactly `value` (std::to_chars round-trip guarantee).
-void appendDouble(std::string& out, double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  out.append(buffer, result.ptr);
-}
-
-void appendInt(std::string& out, int value) {
-  char buffer[16];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  out.append(buffer, result.ptr);
-}
-
-void appendPoints(std::string& out, const Positions& positions, const char* prefix) {
-  for (Eigen::Index v = 0; v < positions.rows(); ++v) {
-    out += prefix;
-    for (int k = 0; k < 3; ++k) {
-      if (k) out += ' ';
-      appendDouble(out, positions(v, k));
-    }
-    out += '\n';
-  }
-}
-
-void appendTriangles(std::string& out, const Triangles& triangles, const char* prefix, int base) {
-  for (Eigen::Index f = 0; f < triangles.rows(); ++f) {
-    out += prefix;
-    for (int k = 0; k < 3; ++k) {
-      if (k) out += ' ';
-      appendInt(out, triangles(f, k) + base);
-    }
-    out += '\n';
-  }
-}
-
-std::string offText(const Positions& positions, const Triangles& triangles) {
-  std::string out = "OFF\n" + std::to_string(positions.rows()) + " " + std::to_string(triangles.rows()) + " 0\n";
-  appendPoints(out, positions, "");
-  appendTriangles(out, triangles, "3 ", 0);
-  return out;
-}
-
-std::string objText(const Positions& positions, const Triangles& triangles) {
-  std::string out = "# Written by arap: " + std::to_string(positions.rows()) + " vertices, " +
-                    std::to_string(triangles.rows()) + " triangles.\n";
-  appendPoints(out, positions, "v ");
-  appendTriangles(out, triangles, "f ", 1);
-  return out;
-}
-
-std::string plyText(const Positions& positions, const Triangles& triangles) {
-  std::string out = "ply\nformat ascii 1.0\ncomment Written by arap\nelement vertex " +
-                    std::to_string(positions.rows()) +
-                    "\nproperty double x\nproperty double y\nproperty double z\nelement face " +
-                    std::to_string(triangles.rows()) + "\nproperty list uchar int vertex_indices\nend_header\n";
-  appendPoints(out, positions, "");
-  appendTriangles(out, triangles, "3 ", 0);
-  return out;
-}
-
 [[noreturn]] void refuseToWrite(const std::filesystem::path& path, const std::string& why) {
   throw OutputError("Could not write " + path.string() + ": " + why + "; no file was changed.");
 }
 
-/// A file that could not be read back is worse than no file: check the matrices before writing anything.
-void checkWritable(const std::filesystem::path& path, const Positions& positions, const Triangles& triangles) {
-  for (Eigen::Index v = 0; v < positions.rows(); ++v) {
-    if (!positions.row(v).allFinite()) {
+/// A file that could not be read back is worse than no file: check the document before writing anything.
+void checkWritable(const std::filesystem::path& path, const MeshDocument& document) {
+  for (Eigen::Index v = 0; v < document.positions.rows(); ++v) {
+    if (!document.positions.row(v).allFinite()) {
       refuseToWrite(path, "vertex " + std::to_string(v) + " has a coordinate that is not a finite number");
     }
   }
-  for (Eigen::Index f = 0; f < triangles.rows(); ++f) {
-    for (int k = 0; k < 3; ++k) {
-      if (triangles(f, k) < 0 || triangles(f, k) >= positions.rows()) {
-        refuseToWrite(path, "triangle " + std::to_string(f) + " refers to vertex " + std::to_string(triangles(f, k)) +
-                                ", but there are " + std::to_string(positions.rows()) + " vertices");
-      }
+  const int vertexCount = document.vertexCount();
+  for (std::size_t c = 0; c < document.cornerVertices.size(); ++c) {
+    const int v = document.cornerVertices[c];
+    if (v < 0 || v >= vertexCount) {
+      const auto face = std::upper_bound(document.faceStarts.begin(), document.faceStarts.end(), static_cast<int>(c)) -
+                        document.faceStarts.begin() - 1;
+      refuseToWrite(path, "face " + std::to_string(face) + " refers to vertex " + std::to_string(v) +
+                              ", but there are " + std::to_string(vertexCount) + " vertices");
     }
   }
 }
 
-using MeshFormatter = std::string (*)(const Positions&, const Triangles&);
+/// Thousands separated by commas, as the warnings print counts: 3,225.
+std::string grouped(long long count) {
+  std::string digits = std::to_string(count);
+  for (int at = static_cast<int>(digits.size()) - 3; at > 0; at -= 3) digits.insert(static_cast<std::size_t>(at), ",");
+  return digits;
+}
 
-// The writer for the path's extension; refuses, before anything is computed, a path no writer can take.
-MeshFormatter formatterFor(const std::filesystem::path& path) {
+std::string countedItems(long long count, const std::string& singular, const std::string& plural) {
+  return grouped(count) + " " + (count == 1 ? singular : plural);
+}
+
+/// What `document` holds that a file of `format` cannot, as one sentence, or "" when nothing is lost (always so
+/// when it goes back to the format it was read from, whose writer keeps the whole file).
+std::string droppedContent(const std::filesystem::path& path, const MeshDocument& document, MeshFormat format) {
+  if (document.layout && document.format == format) return "";
+  std::vector<std::string> dropped;
+  const bool obj = format == MeshFormat::Obj, stl = format == MeshFormat::Stl;
+  const auto drop = [&](bool lost, long long count, const char* singular, const char* plural) {
+    if (lost && count > 0) dropped.push_back(countedItems(count, singular, plural));
+  };
+  int polygons = 0;
+  for (int f = 0; f < document.faceCount(); ++f) polygons += document.faceSize(f) > 3 ? 1 : 0;
+  drop(stl, polygons, "polygon (split into triangles)", "polygons (split into triangles)");
+  drop(stl, document.vertexNormals.rows(), "vertex normal", "vertex normals");
+  drop(stl, document.vertexColors.rows(), "vertex colour", "vertex colours");
+  drop(stl, document.vertexTexCoords.rows(), "vertex texture coordinate", "vertex texture coordinates");
+  drop(!obj && !document.cornerTexCoords.empty(), document.texCoords.rows(), "texture coordinate",
+       "texture coordinates");
+  drop(!obj && !document.cornerNormals.empty(), document.normals.rows(), "normal", "normals");
+  drop(!obj, static_cast<long long>(document.materials.size()), "material", "materials");
+  drop(!obj, static_cast<long long>(document.groups.size()), "group name", "group names");
+  drop(obj || stl, document.faceColors.rows(), "face colour", "face colours");
+  if (dropped.empty()) return "";
+  std::string list;
+  for (std::size_t k = 0; k < dropped.size(); ++k) {
+    list += (k == 0 ? "" : k + 1 == dropped.size() ? " and " : ", ") + dropped[k];
+  }
+  return path.string() + ": the " + extensionOf(format) + " output drops " + list + " that the " +
+         extensionOf(document.format) + " input holds, which the format cannot store.";
+}
+
+/// The format written for the path's extension; refuses, before anything is computed, a path no writer can take.
+MeshFormat outputFormatFor(const std::filesystem::path& path) {
   const std::string extension = lowercaseExtension(path);
-  if (extension == ".off") return offText;
-  if (extension == ".obj") return objText;
-  if (extension == ".ply") return plyText;
+  if (extension == ".off") return MeshFormat::Off;
+  if (extension == ".obj") return MeshFormat::Obj;
+  if (extension == ".ply") return MeshFormat::Ply;
+  if (extension == ".stl") return MeshFormat::Stl;
   refuseToWrite(path, "the extension '" + path.extension().string() +
-                          "' is not a format this tool writes; use .off, .obj or .ply");
+                          "' is not a format this tool writes; use .off, .obj, .ply or .stl");
 }
 
 }  // namespace
@@ -128,13 +113,14 @@ LoadedMesh readMesh(const std::filesystem::path& path) {
   const std::string extension = lowercaseExtension(path);
   if (extension == ".off") return buildMesh(parseOff(path));
   if (extension == ".obj") return buildMesh(parseObj(path));
-  if (extension == ".ply" || extension == ".stl") return buildMesh(readWithOpenMesh(path));
+  if (extension == ".ply") return buildMesh(parsePly(path));
+  if (extension == ".stl") return buildMesh(readWithOpenMesh(path));
   throw InputError(path.string() + ": the extension '" + path.extension().string() +
                    "' is not a mesh format this tool reads; use .off, .obj, .ply or .stl.");
 }
 
 void checkMeshOutputPath(const std::filesystem::path& path) {
-  formatterFor(path);
+  outputFormatFor(path);
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) refuseToWrite(path, "it is a directory");
   const auto folder = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
@@ -143,13 +129,25 @@ void checkMeshOutputPath(const std::filesystem::path& path) {
   }
 }
 
-void writeMesh(const std::filesystem::path& path, const Positions& positions, const Triangles& triangles) {
-  const MeshFormatter format = formatterFor(path);
-  checkWritable(path, positions, triangles);
-  const std::string text = format(positions, triangles);
+std::vector<std::string> writeMesh(const std::filesystem::path& path, const MeshDocument& document) {
+  const MeshFormat format = outputFormatFor(path);
+  checkWritable(path, document);
+  const std::string text = format == MeshFormat::Obj   ? objText(document, path)
+                           : format == MeshFormat::Off ? offText(document)
+                           : format == MeshFormat::Ply ? plyText(document)
+                                                       : stlText(document);
   writeFileAtomically(path, [&](std::ostream& stream) {
     stream.write(text.data(), static_cast<std::streamsize>(text.size()));
   });
+  std::vector<std::string> warnings;
+  if (std::string dropped = droppedContent(path, document, format); !dropped.empty()) {
+    warnings.push_back(std::move(dropped));
+  }
+  return warnings;
+}
+
+void writeMesh(const std::filesystem::path& path, const Positions& positions, const Triangles& triangles) {
+  writeMesh(path, fromTriangles(positions, triangles));
 }
 
 }  // namespace arap

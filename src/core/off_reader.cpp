@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 
 #include "arap/errors.h"
+#include "file_layout.h"
 #include "text_file.h"
 
 namespace arap {
@@ -16,16 +18,22 @@ constexpr std::uintmax_t kMinFaceBytes = 8;
 
 class OffParser {
  public:
-  explicit OffParser(const std::filesystem::path& path) : name_(path.string()), text_(readWholeFile(path)) {
-    lines_ = tokenizedLines(text_);
-    soup_.fileName = name_;
-    soup_.indexBase = 0;
+  explicit OffParser(const std::filesystem::path& path) : name_(path.string()),
+        layout_(readLayout(path, OffLayout{})),
+        soup_(startSoup(path, MeshFormat::Off, 0)) {
+    lines_ = tokenizedLines(layout_->text);
   }
 
   PolygonSoup parse() {
     readHeader();
     readVertices();
     readFaces();
+    OffLayout& layout = std::get<OffLayout>(layout_->details);
+    const auto empty = [](const TextSpan& span) { return span.size == 0; };
+    if (std::all_of(layout.vertexTails.begin(), layout.vertexTails.end(), empty)) layout.vertexTails.clear();
+    if (std::all_of(layout.faceTails.begin(), layout.faceTails.end(), empty)) layout.faceTails.clear();
+    finishAttributes();
+    soup_.document.layout = std::move(layout_);
     if (next_ < lines_.size()) {
       const TextLine& extra = lines_[next_];
       fail(extra.number, "the header (line " + std::to_string(headerLine_) + ") declares " + counts() +
@@ -68,6 +76,12 @@ class OffParser {
                              "' is not OFF with the prefixes ST, C or N.");
     }
     plain_ = keyword == "OFF";
+    OffLayout& layout = std::get<OffLayout>(layout_->details);
+    layout.keyword = std::string(keyword);
+    const std::string_view prefixes = keyword.substr(0, keyword.size() - 3);
+    hasTexCoords_ = prefixes.substr(0, 2) == "ST";
+    hasColours_ = prefixes.find('C') != std::string_view::npos;
+    layout.normals = hasNormals_ = prefixes.find('N') != std::string_view::npos;
     std::vector<std::string_view> countTokens(first.tokens.begin() + 1, first.tokens.end());
     if (!countTokens.empty() && countTokens[0] == "BINARY") {
       fail(first.number, "binary OFF is not supported; convert the file to ASCII OFF.");
@@ -98,10 +112,11 @@ class OffParser {
     }
     // Reserve no more than the file can hold: a corrupt count must not allocate gigabytes before the truncation is
     // found (and reported with its line).
-    const auto size = static_cast<std::uintmax_t>(text_.size());
+    const auto size = static_cast<std::uintmax_t>(layout_->text.size());
     vertexReserve_ = static_cast<std::size_t>(std::min<std::uintmax_t>(*vertices, size / kMinVertexBytes + 1));
     faceReserve_ = static_cast<std::size_t>(std::min<std::uintmax_t>(*faces, size / kMinFaceBytes + 1));
     headerLine_ = countLine;
+    if (countTokens.size() == 3) layout.edgeCount = std::string(countTokens[2]);
     vertexCount_ = static_cast<int>(*vertices);
     faceCount_ = static_cast<int>(*faces);
   }
@@ -117,6 +132,93 @@ class OffParser {
     if (!n || *n < 3 || static_cast<std::size_t>(*n) + 1 > line.tokens.size()) return false;
     return std::all_of(line.tokens.begin(), line.tokens.end(),
                        [](std::string_view token) { return parseInteger(token).has_value(); });
+  }
+
+  /// The span of the tokens from `first` to the end of the line, or an empty span.
+  TextSpan tailOf(const TextLine& line, std::size_t first) const {
+    if (first >= line.tokens.size()) return {};
+    const std::string_view from = line.tokens[first], to = line.tokens.back();
+    return {static_cast<std::size_t>(from.data() - layout_->text.data()),
+            static_cast<std::size_t>(to.data() + to.size() - from.data())};
+  }
+
+  /// The colour in tokens [first, end) when they are 3 or 4 numbers: integers above 1 are read as 0–255.
+  static std::optional<Eigen::Vector4f> colourOf(const TextLine& line, std::size_t first, std::size_t end) {
+    if (end - first != 3 && end - first != 4) return std::nullopt;
+    Eigen::Vector4f colour(0, 0, 0, 1);
+    bool bytes = false;
+    for (std::size_t k = first; k < end; ++k) {
+      const auto value = parseFiniteDouble(line.tokens[k]);
+      if (!value) return std::nullopt;
+      colour[static_cast<int>(k - first)] = static_cast<float>(*value);
+      bytes = bytes || (*value > 1 && parseInteger(line.tokens[k]).has_value());
+    }
+    if (bytes) colour /= 255.0f;
+    return colour;
+  }
+
+  void readVertexAttributes(const TextLine& line, int v) {
+    OffLayout& layout = std::get<OffLayout>(layout_->details);
+    std::size_t next = 3;
+    if (hasNormals_) {
+      if (line.tokens.size() < 6) {
+        fail(line.number, "vertex " + std::to_string(v) + " should be followed by its normal (the " + layout.keyword +
+                              " header says so), but the line has " + std::to_string(line.tokens.size()) +
+                              " values (" + quoteTokens(line.tokens) + ").");
+      }
+      Eigen::Vector3d normal;
+      for (int k = 0; k < 3; ++k) {
+        const auto value = parseFiniteDouble(line.tokens[3 + k]);
+        if (!value) {
+          fail(line.number, "vertex " + std::to_string(v) + " has the normal component '" +
+                                std::string(line.tokens[3 + k]) + "', which is not a finite number.");
+        }
+        normal[k] = *value;
+      }
+      normals_.push_back(normal);
+      next = 6;
+    }
+    layout.vertexTails.push_back(tailOf(line, next));
+    // After the normal: a colour (C), then texture coordinates (ST), the last two values.
+    const std::size_t end = line.tokens.size() - (hasTexCoords_ ? 2 : 0);
+    if (hasTexCoords_) {
+      const auto s = parseFiniteDouble(line.tokens[line.tokens.size() - 2]);
+      const auto t = parseFiniteDouble(line.tokens.back());
+      if (line.tokens.size() >= next + 2 && s && t) {
+        texCoords_.emplace_back(*s, *t);
+      } else {
+        allTexCoords_ = false;
+      }
+    }
+    if (hasColours_) {
+      const auto colour = end >= next ? colourOf(line, next, end) : std::nullopt;
+      if (colour) {
+        colours_.push_back(*colour);
+      } else {
+        allColours_ = false;
+      }
+    }
+  }
+
+  void finishAttributes() {
+    MeshDocument& document = soup_.document;
+    const auto vertexCount = static_cast<std::size_t>(vertexCount_);
+    if (hasNormals_) {
+      document.vertexNormals.resize(vertexCount_, 3);
+      for (std::size_t v = 0; v < vertexCount; ++v) document.vertexNormals.row(v) = normals_[v].transpose();
+    }
+    if (hasColours_ && allColours_ && colours_.size() == vertexCount) {
+      document.vertexColors.resize(vertexCount_, 4);
+      for (std::size_t v = 0; v < vertexCount; ++v) document.vertexColors.row(v) = colours_[v].transpose();
+    }
+    if (hasTexCoords_ && allTexCoords_ && texCoords_.size() == vertexCount) {
+      document.vertexTexCoords.resize(vertexCount_, 2);
+      for (std::size_t v = 0; v < vertexCount; ++v) document.vertexTexCoords.row(v) = texCoords_[v].transpose();
+    }
+    if (!faceColours_.empty() && faceColours_.size() == static_cast<std::size_t>(faceCount_)) {
+      document.faceColors.resize(faceCount_, 4);
+      for (int f = 0; f < faceCount_; ++f) document.faceColors.row(f) = faceColours_[f].transpose();
+    }
   }
 
   void readVertices() {
@@ -137,7 +239,7 @@ class OffParser {
         fail(line.number, "vertex " + std::to_string(v) + " should be 3 numbers, but the line has " +
                               std::to_string(line.tokens.size()) + " (" + quoteTokens(line.tokens) + ").");
       }
-      TriMesh::Point point;
+      Eigen::Vector3d point;
       for (int k = 0; k < 3; ++k) {
         const auto value = parseFiniteDouble(line.tokens[k]);
         if (!value) {
@@ -146,6 +248,7 @@ class OffParser {
         }
         point[k] = *value;
       }
+      readVertexAttributes(line, v);
       soup_.points.push_back(point);
       soup_.pointLines.push_back(line.number);
     }
@@ -153,8 +256,8 @@ class OffParser {
 
   void readFaces() {
     soup_.faceLines.reserve(faceReserve_);
-    soup_.triangles.reserve(faceReserve_);
-    soup_.triangleFaces.reserve(faceReserve_);
+    soup_.faceStarts.reserve(faceReserve_ + 1);
+    soup_.cornerVertices.reserve(3 * faceReserve_);
     std::vector<int> polygon;
     for (int f = 0; f < faceCount_; ++f, ++next_) {
       if (next_ >= lines_.size()) failTruncated(std::to_string(f) + (f == 1 ? " face" : " faces"));
@@ -198,14 +301,18 @@ class OffParser {
         }
         polygon.push_back(vertex);
       }
-      // Tokens after the indices are a colour, which the deformation does not use.
+      // Tokens after the indices are a colour (3 or 4 values, or one colour-map index), kept as written.
+      std::get<OffLayout>(layout_->details).faceTails.push_back(tailOf(line, static_cast<std::size_t>(*n) + 1));
+      if (const auto colour = colourOf(line, static_cast<std::size_t>(*n) + 1, line.tokens.size())) {
+        faceColours_.push_back(*colour);
+      }
       soup_.faceLines.push_back(line.number);
-      appendFan(soup_, polygon, f);
+      appendPolygon(soup_, polygon);
     }
   }
 
   std::string name_;
-  std::string text_;
+  std::shared_ptr<FileLayout> layout_;
   std::vector<TextLine> lines_;
   std::size_t next_ = 0;
   int headerLine_ = 0;
@@ -214,6 +321,11 @@ class OffParser {
   std::size_t vertexReserve_ = 0;
   std::size_t faceReserve_ = 0;
   bool plain_ = true;  // no prefix: a vertex line holds exactly 3 numbers
+  bool hasNormals_ = false, hasColours_ = false, hasTexCoords_ = false;  // The N, C and ST prefixes.
+  std::vector<Eigen::Vector3d> normals_;
+  std::vector<Eigen::Vector4f> colours_, faceColours_;
+  std::vector<Eigen::Vector2d> texCoords_;
+  bool allColours_ = true, allTexCoords_ = true;
   PolygonSoup soup_;
 };
 

@@ -1,6 +1,7 @@
 #include "openmesh_reader.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <OpenMesh/Core/System/omstream.hh>
 
 #include <array>
@@ -13,11 +14,19 @@
 #include <sstream>
 
 #include "arap/errors.h"
+#include "file_layout.h"
 #include "openmesh_precheck.h"
 #include "text_file.h"
 
 namespace arap {
 namespace {
+
+/// OpenMesh traits with double-precision points and normals (OpenMesh's default is float).
+struct DoubleTraits : public OpenMesh::DefaultTraits {
+  using Point = OpenMesh::Vec3d;
+  using Normal = OpenMesh::Vec3d;
+};
+using TriMesh = OpenMesh::TriMesh_ArrayKernelT<DoubleTraits>;
 
 /// Sends what OpenMesh writes on omerr() into `sink` instead of the console for as long as it lives. omerr() is
 /// connected to std::cerr, so std::cerr's buffer is swapped: OpenMesh 9.0's mostream::disconnect() forgets its
@@ -49,21 +58,41 @@ std::string firstLine(const std::string& text) {
   return text.substr(0, end);
 }
 
-/// The face count of a PLY header ("element face N"), or -1 when the header cannot be read; OpenMesh splits polygons
-/// into a TriMesh without saying so, and comparing counts is the only way to tell.
-std::int64_t declaredPlyFaceCount(const std::filesystem::path& path) {
-  constexpr std::size_t kMaxHeaderBytes = 1 << 16;
-  std::ifstream stream(path, std::ios::binary);
-  std::string line;
-  for (std::size_t read = 0; read < kMaxHeaderBytes && std::getline(stream, line); read += line.size() + 1) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line == "end_header") break;
-    std::istringstream words(line);
-    std::string element, name;
-    std::int64_t count = -1;
-    if (words >> element >> name >> count && element == "element" && name == "face") return count;
+/// The parts of an STL that its facets do not hold (precheckStl has accepted `text`).
+StlLayout stlLayoutOf(const std::string& text) {
+  StlLayout layout;
+  std::uint64_t declared = 0;
+  if (text.size() >= 84) {
+    for (int k = 3; k >= 0; --k) declared = declared << 8 | static_cast<unsigned char>(text[80 + k]);
   }
-  return -1;
+  layout.binary = text.size() >= 84 && 84 + 50 * declared == text.size();
+  if (layout.binary) {
+    layout.header = text.substr(0, 80);
+    layout.attributes.resize(declared);
+    for (std::uint64_t f = 0; f < declared; ++f) {
+      const std::size_t at = 84 + 50 * f + 48;
+      layout.attributes[f] = static_cast<std::uint16_t>(static_cast<unsigned char>(text[at]) |
+                                                        static_cast<unsigned char>(text[at + 1]) << 8);
+    }
+    return layout;
+  }
+  const std::string first = text.substr(0, text.find('\n'));
+  const std::size_t name = first.find_first_not_of(" \t\r", first.find_first_not_of(" \t") + 5);
+  if (name != std::string::npos) layout.header = first.substr(name, first.find_last_not_of(" \t\r") - name + 1);
+  return layout;
+}
+
+/// The facets the STL `text` holds: its declared count when binary, its `facet` statements when ASCII.
+std::size_t stlFacetCount(const std::string& text, const StlLayout& layout) {
+  if (layout.binary) return layout.attributes.size();
+  std::size_t count = 0;
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t word = text.find_first_not_of(" \t\r", at);
+    if (word != std::string::npos && text.compare(word, 5, "facet") == 0) ++count;
+    const std::size_t end = text.find('\n', at);
+    at = end == std::string::npos ? text.size() : end + 1;
+  }
+  return count;
 }
 
 }  // namespace
@@ -72,10 +101,13 @@ PolygonSoup readWithOpenMesh(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::string extension = path.extension().string();
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  auto layout = std::make_shared<FileLayout>();
+  std::size_t facets = 0;
   {
     const std::string text = readWholeFile(path);
-    if (extension == ".ply") precheckPly(path, text);
-    if (extension == ".stl") precheckStl(path, text);
+    precheckStl(path, text);
+    layout->details = stlLayoutOf(text);
+    facets = stlFacetCount(text, std::get<StlLayout>(layout->details));
   }
   TriMesh mesh;
   // With status attributes, OpenMesh's importer marks the faces it could only add by duplicating their vertices.
@@ -107,6 +139,12 @@ PolygonSoup readWithOpenMesh(const std::filesystem::path& path) {
 
   PolygonSoup soup;
   soup.fileName = name;
+  soup.document.format = MeshFormat::Stl;
+  soup.document.source = path;
+  // The attribute words follow the facets only when OpenMesh kept every facet, in order.
+  auto& stl = std::get<StlLayout>(layout->details);
+  if (stl.attributes.size() != mesh.n_faces()) stl.attributes.clear();
+  soup.document.layout = std::move(layout);
   if (!reported.empty()) {
     soup.readerWarnings.push_back(name + ": OpenMesh reported while reading: " + firstLine(reported) + ".");
   }
@@ -124,7 +162,7 @@ PolygonSoup readWithOpenMesh(const std::filesystem::path& path) {
     }
     renumbered[vh.idx()] = static_cast<int>(soup.points.size());
     originals.emplace(std::array<double, 3>{p[0], p[1], p[2]}, renumbered[vh.idx()]);
-    soup.points.push_back(p);
+    soup.points.emplace_back(p[0], p[1], p[2]);
   }
   for (const auto vh : mesh.vertices()) {
     if (renumbered[vh.idx()] >= 0) continue;
@@ -134,28 +172,43 @@ PolygonSoup readWithOpenMesh(const std::filesystem::path& path) {
       renumbered[vh.idx()] = found->second;
     } else {
       renumbered[vh.idx()] = static_cast<int>(soup.points.size());
-      soup.points.push_back(p);
+      soup.points.emplace_back(p[0], p[1], p[2]);
     }
   }
   int failedFaces = 0;
-  soup.triangles.reserve(mesh.n_faces());
+  std::vector<int> triangle(3);
   for (const auto fh : mesh.faces()) {
-    std::array<int, 3> triangle{};
     int corner = 0;
     for (const auto vh : mesh.fv_range(fh)) triangle[corner++] = renumbered[vh.idx()];
-    soup.triangles.push_back(triangle);
-    soup.triangleFaces.push_back(fh.idx());
+    appendPolygon(soup, triangle);
     failedFaces += mesh.status(fh).fixed_nonmanifold() ? 1 : 0;
   }
-  if (extension == ".ply") {
-    const std::int64_t declared = declaredPlyFaceCount(path);
-    const auto triangles = static_cast<std::int64_t>(mesh.n_faces());
-    if (declared >= 0 && triangles > declared) {
-      soup.readerNotices.push_back(name + ": polygons with more than 3 vertices were split into triangles (" +
-                                   std::to_string(declared) + " faces became " + std::to_string(triangles) +
-                                   " triangles).");
-    }
+  if (mesh.n_faces() < facets) {
+    soup.readerWarnings.push_back(name + ": " + std::to_string(facets - mesh.n_faces()) + " of the " +
+                                  std::to_string(facets) + " facets were dropped: two of their corners are the same "
+                                  "point, so they have no area and no orientation; the output leaves them out.");
   }
+  // A binary STL can hold NaN or infinite coordinates, on which OpenMesh drops the facet: refused before the
+  // points of dropped facets go.
+  for (std::size_t v = 0; v < soup.points.size(); ++v) {
+    const Eigen::Vector3d& p = soup.points[v];
+    if (p.allFinite()) continue;
+    throw InputError(name + ": vertex " + std::to_string(v) + " has a coordinate that is not a finite number (" +
+                     std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " + std::to_string(p[2]) + ").");
+  }
+  // An STL has no vertex list: its vertices are numbered in the order the facets first use them (as OpenMesh does
+  // while every facet is kept), and a point only a dropped facet had is no vertex of the mesh.
+  std::vector<int> firstUse(soup.points.size(), -1);
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(soup.points.size());
+  for (int& v : soup.cornerVertices) {
+    if (firstUse[v] < 0) {
+      firstUse[v] = static_cast<int>(points.size());
+      points.push_back(soup.points[v]);
+    }
+    v = firstUse[v];
+  }
+  soup.points = std::move(points);
   if (duplicatedCount > 0) {
     buildMesh(soup);  // throws the precise message in all but contrived cases
     throw InputError(name + ": OpenMesh could add " + std::to_string(failedFaces) +

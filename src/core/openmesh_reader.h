@@ -1,5 +1,5 @@
 #pragma once
-/// Reading PLY and STL through OpenMesh, refusing what OpenMesh only complains about on its error stream.
+/// Reading STL through OpenMesh, refusing what OpenMesh only complains about on its error stream.
 
 #include <filesystem>
 

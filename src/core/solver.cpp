@@ -428,7 +428,25 @@ double ArapSolver::energy(const Positions& positions) const {
                           triangleCovariances);
 }
 
+std::vector<Eigen::Matrix3d> ArapSolver::fittedRotations(const Positions& positions) const {
+  if (positions.rows() != rest_.rows()) {
+    throw std::invalid_argument("fittedRotations: the mesh has " + std::to_string(rest_.rows()) + " vertices but " +
+                                std::to_string(positions.rows()) + " positions were given.");
+  }
+  std::vector<Eigen::Matrix3d> ours, triangleCovariances;
+  const PointRows current = impl_->inOurNumbering(positions);
+  impl_->localStep(options_.energy, impl_->orderedTriangles, impl_->restRows, current, ours, triangleCovariances);
+  std::vector<Eigen::Matrix3d> rotations(ours.size());
+  for (std::size_t k = 0; k < ours.size(); ++k) rotations[impl_->external[k]] = ours[k];
+  return rotations;
+}
+
 int ArapSolver::freeVertexCount() const { return static_cast<int>(impl_->freeVertices.size()); }
+
+std::vector<Eigen::Matrix3d> fitVertexRotations(const Positions& rest, const Triangles& triangles,
+                                                const Positions& deformed, const SolverOptions& options) {
+  return ArapSolver(rest, triangles, options).fittedRotations(deformed);
+}
 
 SolveReport deform(const Positions& rest, const Triangles& triangles, const Constraints& constraints,
                    const SolverOptions& options, Positions& result) {

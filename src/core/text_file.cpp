@@ -65,6 +65,31 @@ std::string readTextFile(const std::filesystem::path& path, const std::string& w
   return text;
 }
 
+namespace {
+constexpr std::string_view kWordSpace = " \t\r\n\v\f";
+}  // namespace
+
+std::optional<std::string_view> WordCursor::next() {
+  while (at_ < text_.size() && kWordSpace.find(text_[at_]) != std::string_view::npos) {
+    if (text_[at_++] == '\n') ++line_;
+  }
+  if (at_ == text_.size()) return std::nullopt;
+  const std::size_t start = at_;
+  while (at_ < text_.size() && kWordSpace.find(text_[at_]) == std::string_view::npos) ++at_;
+  wordLine_ = line_;
+  return text_.substr(start, at_ - start);
+}
+
+std::vector<std::string_view> nextLineWords(std::string_view text, std::size_t& at) {
+  std::size_t end = text.find('\n', at);
+  if (end == std::string_view::npos) end = text.size();
+  std::vector<std::string_view> words;
+  WordCursor cursor(text.substr(0, end), at);
+  while (const auto word = cursor.next()) words.push_back(*word);
+  at = end + 1;
+  return words;
+}
+
 std::vector<TextLine> tokenizedLines(std::string_view text) {
   std::vector<TextLine> lines;
   int number = 0;

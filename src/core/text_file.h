@@ -1,5 +1,5 @@
 #pragma once
-/// Reading whole text files and cutting them into numbered, tokenized lines; shared by the OFF and OBJ parsers and
+/// Reading whole text files and cutting them into numbered, tokenized lines or words; shared by the mesh parsers and
 /// the scene and selection readers.
 
 #include <cstdint>
@@ -28,6 +28,28 @@ std::string readWholeFile(const std::filesystem::path& path);
 /// name; throws InputError when it is missing, a folder, not a regular file (a device or a pipe, which could be
 /// endless), or unreadable. An empty file is returned as "", for the caller to judge.
 std::string readTextFile(const std::filesystem::path& path, const std::string& what);
+
+/// Walks the whitespace-separated words of a text from a byte offset, counting lines, without keeping them (for
+/// formats whose values are words, not lines: PLY bodies, STL).
+class WordCursor {
+ public:
+  /// Starts at byte `start` of `text`, which is on line `firstLine`.
+  explicit WordCursor(std::string_view text, std::size_t start = 0, int firstLine = 1)
+      : text_(text), at_(start), line_(firstLine) {}
+  /// The next word, or nullopt at the end of the text.
+  std::optional<std::string_view> next();
+  /// The line of the last word read (the line before the first one until then).
+  int line() const { return wordLine_; }
+
+ private:
+  std::string_view text_;
+  std::size_t at_;
+  int line_;
+  int wordLine_ = line_ - 1;
+};
+
+/// The words of the line that starts at byte `at` of `text`, which then moves to the start of the next line.
+std::vector<std::string_view> nextLineWords(std::string_view text, std::size_t& at);
 
 /// The non-blank lines of `text` with `#` comments removed; LF and CRLF line endings both work.
 std::vector<TextLine> tokenizedLines(std::string_view text);

@@ -22,7 +22,7 @@ struct ViewSettings {
 /// Where saving writes (Ctrl+S, Ctrl+Shift+S and the buttons). The panel edits both, so that after a failed save
 /// the user can save somewhere else.
 struct SavePaths {
-  std::string mesh;          ///< The deformed mesh (.off, .obj or .ply).
+  std::string mesh;          ///< The deformed mesh (.off, .obj, .ply or .stl).
   std::string scene;         ///< The scene JSON.
   bool focusMesh = false;    ///< Put the keyboard in the mesh field on the next frame (after its save failed).
   bool focusScene = false;   ///< The same for the scene field.

@@ -27,6 +27,7 @@
 #include "arap/mesh_io.h"
 #include "arap/pick/picker.h"
 #include "arap/scene.h"
+#include "arap/solver.h"
 #include "camera.h"
 #include "handle_drag.h"
 #include "interaction_state.h"
@@ -71,12 +72,12 @@ class ViewerApp {
  public:
   explicit ViewerApp(const ViewerSession& session)
       : session_(session),
-        state_(session.rest),
+        state_(session.mesh.positions),
         options_(session.options),
         savePaths_{session.meshOutput.string(), session.sceneOutput.string()},
-        positions_(session.rest),
-        adjacency_(VertexAdjacency::fromTriangles(session.triangles, static_cast<int>(session.rest.rows()))) {
-    diagonal_ = boundingBoxDiagonal(session.rest);
+        positions_(session.mesh.positions),
+        adjacency_(VertexAdjacency::fromTriangles(session.mesh.triangles, static_cast<int>(session.mesh.positions.rows()))) {
+    diagonal_ = boundingBoxDiagonal(session.mesh.positions);
     if (!(diagonal_ > 0)) diagonal_ = 1;
     for (const auto& message : session.messages) log(message);
   }
@@ -96,7 +97,7 @@ class ViewerApp {
   int run() {
     openWindow();
     setUpGraphics();
-    worker_ = std::make_unique<SolverWorker>(session_.rest, session_.triangles, options_);
+    worker_ = std::make_unique<SolverWorker>(session_.mesh.positions, session_.mesh.triangles, options_);
     state_.load(session_.constraints);
     sentRevision_ = session_.constraints.empty() ? state_.revision() : 0;
     if (!session_.constraints.empty()) log("Loaded the scene's constraints; solving.");
@@ -257,16 +258,16 @@ class ViewerApp {
     }
 
     updateViewport();
-    const Eigen::RowVector3d lo = session_.rest.colwise().minCoeff();
-    const Eigen::RowVector3d hi = session_.rest.colwise().maxCoeff();
+    const Eigen::RowVector3d lo = session_.mesh.positions.colwise().minCoeff();
+    const Eigen::RowVector3d hi = session_.mesh.positions.colwise().maxCoeff();
     boxLo_ = glm::dvec3(lo.x(), lo.y(), lo.z());
     boxHi_ = glm::dvec3(hi.x(), hi.y(), hi.z());
     camera_.resetOrientation();
     camera_.frame(boxLo_, boxHi_);
 
-    picker_ = std::make_unique<pick::Picker>(session_.rest, session_.triangles);
+    picker_ = std::make_unique<pick::Picker>(session_.mesh.positions, session_.mesh.triangles);
     try {
-      renderer_ = std::make_unique<MeshRenderer>(session_.triangles, static_cast<int>(session_.rest.rows()));
+      renderer_ = std::make_unique<MeshRenderer>(session_.mesh.triangles, static_cast<int>(session_.mesh.positions.rows()));
       renderer_->updatePositions(positions_);
     } catch (const std::exception& error) {
       // The window stays open to show why nothing is drawn; closing it exits non-zero.
@@ -516,9 +517,16 @@ class ViewerApp {
     try {
       const std::filesystem::path path = requireSavePath(savePaths_.mesh, "mesh");
       refuseToOverwriteInput(path, session_.input, session_.overwriteInput);
-      writeMesh(path, positions_, session_.triangles);
+      MeshDocument deformed = session_.mesh;
+      const auto rotations = deformed.storesNormals() ? fitVertexRotations(session_.mesh.positions,
+                                                                           session_.mesh.triangles, positions_,
+                                                                           options_)
+                                                      : std::vector<Eigen::Matrix3d>();
+      applyDeformation(deformed, positions_, rotations);
+      const std::vector<std::string> dropped = writeMesh(path, deformed);
       error_.clear();
       report("saved the deformed mesh to " + path.string());
+      for (const std::string& line : dropped) log(line);
     } catch (const std::exception& error) {
       reportError(std::string("The mesh was not saved: ") + error.what() + kKeptAfterFailedSave);
       savePaths_.focusMesh = true;
@@ -622,8 +630,8 @@ class ViewerApp {
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
     PanelStats stats;
-    stats.vertices = static_cast<int>(session_.rest.rows());
-    stats.faces = static_cast<int>(session_.triangles.rows());
+    stats.vertices = static_cast<int>(session_.mesh.positions.rows());
+    stats.faces = static_cast<int>(session_.mesh.triangles.rows());
     stats.diagonal = diagonal_;
     stats.fps = fps_;
     stats.frameMs = frameMs_;

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "arap/constraints.h"
-#include "arap/mesh.h"
+#include "arap/mesh_document.h"
 #include "arap/solver_options.h"
 
 namespace arap::viewer {
@@ -22,8 +22,7 @@ class ViewerError : public std::runtime_error {
 /// Everything a viewer session starts from.
 struct ViewerSession {
   std::filesystem::path input;          ///< The mesh file (for the window title and refusing to overwrite it).
-  Positions rest;                       ///< #V by 3 rest positions, in the input's coordinates.
-  Triangles triangles;                  ///< #F by 3.
+  MeshDocument mesh;                    ///< The mesh as read: rest positions, triangles, what the file holds.
   std::filesystem::path meshOutput;     ///< Where Ctrl+S writes the deformed mesh.
   std::filesystem::path sceneOutput;    ///< Where Ctrl+Shift+S writes the scene.
   bool overwriteInput = false;          ///< --force: a save may replace the input file.

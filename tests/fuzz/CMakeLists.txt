@@ -38,11 +38,19 @@ set(ARAP_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=unde
 add_library(arap_fuzz_core STATIC
   ${ARAP_ROOT}/src/core/atomic_file.cpp
   ${ARAP_ROOT}/src/core/constraints.cpp
+  ${ARAP_ROOT}/src/core/file_layout.cpp
+  ${ARAP_ROOT}/src/core/material_library.cpp
   ${ARAP_ROOT}/src/core/mesh.cpp
   ${ARAP_ROOT}/src/core/mesh_builder.cpp
+  ${ARAP_ROOT}/src/core/mesh_document.cpp
   ${ARAP_ROOT}/src/core/mesh_io.cpp
   ${ARAP_ROOT}/src/core/obj_reader.cpp
+  ${ARAP_ROOT}/src/core/obj_writer.cpp
   ${ARAP_ROOT}/src/core/off_reader.cpp
+  ${ARAP_ROOT}/src/core/off_writer.cpp
+  ${ARAP_ROOT}/src/core/ply_reader.cpp
+  ${ARAP_ROOT}/src/core/ply_writer.cpp
+  ${ARAP_ROOT}/src/core/stl_writer.cpp
   ${ARAP_ROOT}/src/core/openmesh_precheck.cpp
   ${ARAP_ROOT}/src/core/openmesh_reader.cpp
   ${ARAP_ROOT}/src/core/scene.cpp

@@ -1,0 +1,128 @@
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "file_layout.h"
+#include "mesh_writers.h"
+
+namespace arap {
+namespace {
+
+// A value the document changed and where it goes.
+struct Replacement {
+  PlyField field;
+  double value;
+};
+
+// The unit normal of face f by Newell's method (exact for planar polygons, a fair average otherwise); zero for a
+// face of no area.
+Eigen::Vector3d faceNormal(const MeshDocument& document, int f) {
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  const int first = document.faceStarts[f], end = document.faceStarts[f + 1];
+  for (int c = first; c < end; ++c) {
+    const Eigen::Vector3d p = document.positions.row(document.cornerVertices[c]).transpose();
+    const Eigen::Vector3d q = document.positions.row(document.cornerVertices[c + 1 < end ? c + 1 : first]).transpose();
+    normal += p.cross(q);
+  }
+  const double length = normal.norm();
+  return length > 0 ? Eigen::Vector3d(normal / length) : normal;
+}
+
+void appendAsciiValue(std::string& out, double value, PlyType type) {
+  if (type == PlyType::Float64) {
+    appendDouble(out, value);
+  } else if (type == PlyType::Float32) {
+    char buffer[24];
+    const auto result = std::to_chars(buffer, buffer + sizeof(buffer), static_cast<float>(value));
+    out.append(buffer, result.ptr);
+  } else {
+    appendInt(out, std::llround(value));
+  }
+}
+
+// The file it was read from, with the positions, normals and face normals replaced in place.
+std::string sameFileText(const MeshDocument& document, const FileLayout& layout) {
+  const PlyLayout& ply = std::get<PlyLayout>(layout.details);
+  std::vector<Replacement> replacements;
+  replacements.reserve(ply.positionFields.size() + ply.normalFields.size() + ply.faceNormalFields.size());
+  for (std::size_t k = 0; k < ply.positionFields.size(); ++k) {
+    replacements.push_back({ply.positionFields[k], document.positions(static_cast<Eigen::Index>(k / 3), k % 3)});
+  }
+  for (std::size_t k = 0; k < ply.normalFields.size(); ++k) {
+    replacements.push_back({ply.normalFields[k], document.vertexNormals(static_cast<Eigen::Index>(k / 3), k % 3)});
+  }
+  for (std::size_t f = 0; 3 * f < ply.faceNormalFields.size(); ++f) {
+    const Eigen::Vector3d normal = faceNormal(document, static_cast<int>(f));
+    for (int k = 0; k < 3; ++k) replacements.push_back({ply.faceNormalFields[3 * f + k], normal[k]});
+  }
+  if (ply.encoding != PlyEncoding::Ascii) {
+    std::string out = layout.text;
+    const bool swap = ply.encoding == PlyEncoding::BinaryBigEndian;
+    for (const Replacement& r : replacements) encodePlyValue(r.value, r.field.type, swap, out.data() + r.field.offset);
+    return out;
+  }
+  const auto byOffset = [](const Replacement& a, const Replacement& b) { return a.field.offset < b.field.offset; };
+  if (!std::is_sorted(replacements.begin(), replacements.end(), byOffset)) {
+    std::sort(replacements.begin(), replacements.end(), byOffset);
+  }
+  std::string out;
+  out.reserve(layout.text.size() + layout.text.size() / 4);
+  std::size_t copied = 0;
+  for (const Replacement& r : replacements) {
+    out.append(layout.text, copied, r.field.offset - copied);
+    appendAsciiValue(out, r.value, r.field.type);
+    copied = r.field.offset + r.field.size;
+  }
+  out.append(layout.text, copied, std::string::npos);
+  return out;
+}
+
+void appendColourBytes(std::string& out, const Eigen::Vector4f& colour) {
+  for (int k = 0; k < 4; ++k) {
+    out += ' ';
+    appendInt(out, std::lround(std::clamp(colour[k], 0.0f, 1.0f) * 255.0f));
+  }
+}
+
+}  // namespace
+
+std::string plyText(const MeshDocument& document) {
+  if (document.layout && std::holds_alternative<PlyLayout>(document.layout->details)) {
+    return sameFileText(document, *document.layout);
+  }
+  const int vertexCount = document.vertexCount();
+  const bool normals = document.vertexNormals.rows() == vertexCount;
+  const bool colours = document.vertexColors.rows() == vertexCount;
+  const bool texCoords = document.vertexTexCoords.rows() == vertexCount;
+  const bool faceColours = document.faceColors.rows() == document.faceCount();
+  std::string out = "ply\nformat ascii 1.0\ncomment Written by arap\nelement vertex " + std::to_string(vertexCount) +
+                    "\nproperty double x\nproperty double y\nproperty double z\n";
+  if (normals) out += "property double nx\nproperty double ny\nproperty double nz\n";
+  if (colours) out += "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty uchar alpha\n";
+  if (texCoords) out += "property double u\nproperty double v\n";
+  int largestFace = 3;
+  for (int f = 0; f < document.faceCount(); ++f) largestFace = std::max(largestFace, document.faceSize(f));
+  out += "element face " + std::to_string(document.faceCount()) + "\nproperty list " +
+         (largestFace > 255 ? "int" : "uchar") + " int vertex_indices\n";
+  if (faceColours) out += "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty uchar alpha\n";
+  out += "end_header\n";
+  for (int v = 0; v < vertexCount; ++v) {
+    appendRow(out, document.positions.row(v), false);
+    if (normals) appendRow(out, document.vertexNormals.row(v), true);
+    if (colours) appendColourBytes(out, document.vertexColors.row(v).transpose());
+    if (texCoords) appendRow(out, document.vertexTexCoords.row(v), true);
+    out += '\n';
+  }
+  for (int f = 0; f < document.faceCount(); ++f) {
+    appendInt(out, document.faceSize(f));
+    for (int c = document.faceStarts[f]; c < document.faceStarts[f + 1]; ++c) {
+      out += ' ';
+      appendInt(out, document.cornerVertices[c]);
+    }
+    if (faceColours) appendColourBytes(out, document.faceColors.row(f).transpose());
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace arap
