@@ -1,16 +1,25 @@
 #version 330 core
-// Blinn-Phong with a headlight and a dim fill light; back faces are lit too, in a darker tint.
+// Blinn-Phong with a headlight and a dim fill light; back faces are lit too, in a darker tint. The base colour is the
+// material's texture (u_shading 0, where the material has one; as most viewers do, it replaces the diffuse colour),
+// the drawn vertex's colour (1, and 0 where there is no texture: the file's vertex, face or material colours), or
+// the plain material colour u_color (2).
 in vec3 v_eyePosition;
 in vec3 v_eyeNormal;
+in vec2 v_texCoord;
+in vec4 v_color;
 
 uniform vec3 u_color;
+uniform int u_shading;
+uniform int u_hasTexture;
+uniform sampler2D u_texture;
 
 out vec4 fragColor;
 
 void main() {
   vec3 n = normalize(v_eyeNormal);
   vec3 toEye = normalize(-v_eyePosition);
-  vec3 base = u_color;
+  vec3 base = u_shading == 2 ? u_color : v_color.rgb;
+  if (u_shading == 0 && u_hasTexture != 0) base = texture(u_texture, v_texCoord).rgb;
   if (!gl_FrontFacing) {
     n = -n;
     base *= 0.6;

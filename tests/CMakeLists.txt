@@ -81,10 +81,12 @@ if(ARAP_BUILD_VIEWER)
     viewer/picker_test.cpp
     viewer/shader_library_test.cpp
     viewer/solver_worker_test.cpp
+    viewer/surface_appearance_test.cpp
     viewer/vertex_selection_test.cpp
   )
   target_link_libraries(arap_viewer_tests PRIVATE arap_viewer_logic arap_pick GTest::gtest_main)
-  target_compile_definitions(arap_viewer_tests PRIVATE ARAP_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders")
+  target_compile_definitions(arap_viewer_tests PRIVATE ARAP_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders"
+    ARAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   arap_target_settings(arap_viewer_tests)
   gtest_discover_tests(arap_viewer_tests DISCOVERY_TIMEOUT 60)
 
@@ -99,6 +101,12 @@ if(ARAP_BUILD_VIEWER)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_abuse_e2e.sh $<TARGET_FILE:arap>
                    $<TARGET_FILE:arap_make_demo_meshes> ${CMAKE_CURRENT_BINARY_DIR}/viewer_abuse)
   set_tests_properties(ViewerUnderAbuse PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 240 RUN_SERIAL TRUE)
+
+  # The viewer draws a mesh's texture: a checker the test writes, and Spot's from ../shared when it is there.
+  add_test(NAME ViewerDrawsTextures
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_texture_e2e.sh $<TARGET_FILE:arap>
+                   ${CMAKE_CURRENT_BINARY_DIR}/viewer_texture)
+  set_tests_properties(ViewerDrawsTextures PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 RUN_SERIAL TRUE)
 
   # Without a display `arap view` says so and exits 4.
   add_test(NAME ViewerWithoutDisplayExplains

@@ -19,6 +19,7 @@ add_library(arap_viewer_logic
   interaction_state.cpp
   shader_library.cpp
   solver_worker.cpp
+  surface_appearance.cpp
   vertex_selection.cpp
   ${ARAP_EMBEDDED_SHADERS}
 )

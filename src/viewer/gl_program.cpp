@@ -86,6 +86,8 @@ GLint GlProgram::location(const char* name) {
   return where;
 }
 
+void GlProgram::set(const char* name, int value) { glUniform1i(location(name), value); }
+
 void GlProgram::set(const char* name, float value) { glUniform1f(location(name), value); }
 void GlProgram::set(const char* name, const glm::vec3& value) {
   glUniform3fv(location(name), 1, glm::value_ptr(value));

@@ -29,6 +29,7 @@ class GlProgram {
   void use() const;
 
   /// Sets a uniform of the bound program; a name the program does not use is ignored.
+  void set(const char* name, int value);
   void set(const char* name, float value);
   void set(const char* name, const glm::vec3& value);
   void set(const char* name, const glm::vec4& value);

@@ -1,9 +1,14 @@
-// Mesh drawing. The index buffer is uploaded once; a deformation re-uploads only positions and normals.
+// Mesh drawing. The index, texture-coordinate and colour buffers are uploaded once; a deformation re-uploads only
+// positions and normals.
 
 #include "mesh_renderer.h"
 
+#include <stb_image.h>
+
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <glm/gtc/matrix_inverse.hpp>
+#include <utility>
 
 namespace arap::viewer {
 
@@ -16,10 +21,24 @@ const glm::vec4 kWireColor(0.10f, 0.12f, 0.16f, 1.0f);
 constexpr float kMarkerDepthBias = 0.002f;  // In clip-space depth; enough to clear the surface's own fragments.
 constexpr float kWireDepthBias = 0.0005f;
 
-void bindFloat3(GLuint buffer, GLuint location) {
+void bindFloats(GLuint buffer, GLuint location, int components) {
   glBindBuffer(GL_ARRAY_BUFFER, buffer);
   glEnableVertexAttribArray(location);
-  glVertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+  glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, components * sizeof(float), nullptr);
+}
+void bindFloat3(GLuint buffer, GLuint location) { bindFloats(buffer, location, 3); }
+
+// The attribute locations of surface.vert.
+constexpr GLuint kPositionLocation = 0, kNormalLocation = 1, kTexCoordLocation = 2, kColorLocation = 3;
+
+// The values of surface.frag's u_shading.
+int shadingUniform(SurfaceShading shading) {
+  switch (shading) {
+    case SurfaceShading::Texture: return 0;
+    case SurfaceShading::Colors: return 1;
+    case SurfaceShading::Plain: return 2;
+  }
+  return 2;
 }
 }  // namespace
 
@@ -31,8 +50,9 @@ MeshRenderer::Programs MeshRenderer::compilePrograms() {
   return programs;
 }
 
-MeshRenderer::MeshRenderer(const Triangles& triangles, int vertexCount)
-    : programs_(compilePrograms()), vertexCount_(vertexCount), triangles_(triangles) {
+MeshRenderer::MeshRenderer(const Triangles& triangles, int vertexCount, SurfaceAppearance appearance)
+    : programs_(compilePrograms()), vertexCount_(vertexCount), appearance_(std::move(appearance)),
+      triangles_(triangles) {
   indexCount_ = static_cast<GLsizei>(3 * triangles.rows());
   std::vector<unsigned> indices(static_cast<size_t>(indexCount_));
   for (Eigen::Index f = 0; f < triangles.rows(); ++f) {
@@ -64,9 +84,88 @@ MeshRenderer::MeshRenderer(const Triangles& triangles, int vertexCount)
   glBindBuffer(GL_ARRAY_BUFFER, overlayBuffer_);
   bindFloat3(overlayBuffer_, 0);
   glBindVertexArray(0);
+  createSurface();
+  loadTextures();
+}
+
+void MeshRenderer::createSurface() {
+  const auto drawn = static_cast<GLsizeiptr>(appearance_.meshVertex.size());
+  glGenVertexArrays(1, &surfaceVao_);
+  glGenBuffers(1, &texCoordBuffer_);
+  glGenBuffers(1, &colorBuffer_);
+  glGenBuffers(1, &surfaceIndexBuffer_);
+  glBindVertexArray(surfaceVao_);
+  if (appearance_.sharesMeshVertices()) {
+    bindFloat3(positionBuffer_, kPositionLocation);
+    bindFloat3(normalBuffer_, kNormalLocation);
+  } else {
+    // Split at seams: positions and normals are gathered from the mesh's on each update.
+    glGenBuffers(1, &surfacePositionBuffer_);
+    glGenBuffers(1, &surfaceNormalBuffer_);
+    for (const GLuint buffer : {surfacePositionBuffer_, surfaceNormalBuffer_}) {
+      glBindBuffer(GL_ARRAY_BUFFER, buffer);
+      glBufferData(GL_ARRAY_BUFFER, 3 * sizeof(float) * drawn, nullptr, GL_DYNAMIC_DRAW);
+    }
+    bindFloat3(surfacePositionBuffer_, kPositionLocation);
+    bindFloat3(surfaceNormalBuffer_, kNormalLocation);
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, texCoordBuffer_);
+  glBufferData(GL_ARRAY_BUFFER, sizeof(float) * appearance_.texCoords.size(), appearance_.texCoords.data(),
+               GL_STATIC_DRAW);
+  bindFloats(texCoordBuffer_, kTexCoordLocation, 2);
+  glBindBuffer(GL_ARRAY_BUFFER, colorBuffer_);
+  glBufferData(GL_ARRAY_BUFFER, sizeof(float) * appearance_.colors.size(), appearance_.colors.data(),
+               GL_STATIC_DRAW);
+  bindFloats(colorBuffer_, kColorLocation, 4);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, surfaceIndexBuffer_);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof(unsigned) * appearance_.indices.size(), appearance_.indices.data(),
+               GL_STATIC_DRAW);
+  glBindVertexArray(0);
+}
+
+void MeshRenderer::loadTextures() {
+  textures_.assign(appearance_.textures.size(), 0);
+  if (!appearance_.hasTexCoords) return;
+  // OBJ's texture coordinates start at the image's bottom row, stb's rows at its top.
+  stbi_set_flip_vertically_on_load(1);
+  for (std::size_t m = 0; m < appearance_.textures.size(); ++m) {
+    const std::filesystem::path& path = appearance_.textures[m];
+    if (path.empty()) continue;
+    int width = 0, height = 0, channels = 0;
+    unsigned char* pixels = stbi_load(path.string().c_str(), &width, &height, &channels, 4);
+    if (!pixels) {
+      textureProblems_.push_back("The texture " + path.string() + " could not be read (" + stbi_failure_reason() +
+                                 "); its material is drawn in its colour.");
+      continue;
+    }
+    glGenTextures(1, &textures_[m]);
+    glBindTexture(GL_TEXTURE_2D, textures_[m]);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+    glGenerateMipmap(GL_TEXTURE_2D);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    stbi_image_free(pixels);
+  }
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+bool MeshRenderer::hasTexture() const {
+  return std::any_of(textures_.begin(), textures_.end(), [](GLuint texture) { return texture != 0; });
 }
 
 MeshRenderer::~MeshRenderer() {
+  for (const GLuint texture : textures_) {
+    if (texture != 0) glDeleteTextures(1, &texture);
+  }
+  const GLuint surfaceBuffers[] = {surfacePositionBuffer_, surfaceNormalBuffer_, texCoordBuffer_, colorBuffer_,
+                                   surfaceIndexBuffer_};
+  for (const GLuint buffer : surfaceBuffers) {
+    if (buffer != 0) glDeleteBuffers(1, &buffer);
+  }
+  glDeleteVertexArrays(1, &surfaceVao_);
   glDeleteBuffers(3, markerBuffers_);
   glDeleteBuffers(1, &overlayBuffer_);
   glDeleteBuffers(1, &indexBuffer_);
@@ -104,6 +203,18 @@ void MeshRenderer::updatePositions(const Positions& positions) {
   glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof(float) * scratchPositions_.size(), scratchPositions_.data());
   glBindBuffer(GL_ARRAY_BUFFER, normalBuffer_);
   glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof(float) * scratchNormals_.size(), scratchNormals_.data());
+  if (appearance_.sharesMeshVertices()) return;
+  // The split vertices take their mesh vertex's position and normal: the surface stays smooth across seams.
+  const std::vector<int>& meshVertex = appearance_.meshVertex;
+  scratchSurface_.resize(3 * meshVertex.size());
+  for (const auto& [source, buffer] : {std::pair{&scratchPositions_, surfacePositionBuffer_},
+                                       std::pair{&scratchNormals_, surfaceNormalBuffer_}}) {
+    for (std::size_t d = 0; d < meshVertex.size(); ++d) {
+      for (int k = 0; k < 3; ++k) scratchSurface_[3 * d + k] = (*source)[3 * meshVertex[d] + k];
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof(float) * scratchSurface_.size(), scratchSurface_.data());
+  }
 }
 
 void MeshRenderer::updateMarkers(const MarkerSets& markers) {
@@ -130,7 +241,7 @@ void MeshRenderer::drawMarkers(GLuint buffer, GLsizei count, const glm::vec3& co
   glDrawElements(GL_POINTS, count, GL_UNSIGNED_INT, nullptr);
 }
 
-void MeshRenderer::draw(const Camera& camera, bool wireframe, float markerSize) {
+void MeshRenderer::draw(const Camera& camera, bool wireframe, float markerSize, SurfaceShading shading) {
   const glm::mat4 modelView(camera.viewMatrix());
   const glm::mat4 projection(camera.projectionMatrix());
   glEnable(GL_DEPTH_TEST);
@@ -141,8 +252,19 @@ void MeshRenderer::draw(const Camera& camera, bool wireframe, float markerSize) 
   programs_.surface.set("u_projection", projection);
   programs_.surface.set("u_normalMatrix", glm::mat3(glm::inverseTranspose(modelView)));
   programs_.surface.set("u_color", kSurfaceColor);
+  programs_.surface.set("u_shading", shadingUniform(shading));
+  programs_.surface.set("u_texture", 0);
+  glActiveTexture(GL_TEXTURE0);
+  glBindVertexArray(surfaceVao_);
+  for (const SurfaceAppearance::Range& range : appearance_.ranges) {
+    const GLuint texture = range.material >= 0 ? textures_[range.material] : 0;
+    programs_.surface.set("u_hasTexture", texture != 0 ? 1 : 0);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glDrawElements(GL_TRIANGLES, 3 * range.triangleCount, GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(sizeof(unsigned) * 3 * static_cast<std::size_t>(range.firstTriangle)));
+  }
+  glBindTexture(GL_TEXTURE_2D, 0);
   glBindVertexArray(vao_);
-  glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);
 
   if (wireframe) {
     programs_.line.use();

@@ -1,15 +1,19 @@
 #pragma once
-/// Draws the mesh (lit surface, optional wireframe), the constrained vertices as markers, and screen overlays (brush
-/// circle, selection box). Owns the GPU buffers; needs a current OpenGL 3.3 context.
+/// Draws the mesh (lit surface, with its texture or colours, optional wireframe), the constrained vertices as markers,
+/// and screen overlays (brush circle, selection box). Owns the GPU buffers and textures; needs a current OpenGL 3.3
+/// context.
 
 #include <epoxy/gl.h>
 
 #include <glm/glm.hpp>
 #include <vector>
 
+#include <string>
+
 #include "arap/mesh.h"
 #include "camera.h"
 #include "gl_program.h"
+#include "surface_appearance.h"
 
 namespace arap::viewer {
 
@@ -23,9 +27,10 @@ struct MarkerSets {
 /// GPU state of one mesh.
 class MeshRenderer {
  public:
-  /// Creates the buffers for `triangles` (#F by 3) over `vertexCount` vertices and compiles the shaders (throws
-  /// std::runtime_error naming the shader file when one fails).
-  MeshRenderer(const Triangles& triangles, int vertexCount);
+  /// Creates the buffers for `triangles` (#F by 3) over `vertexCount` vertices, drawn as `appearance` says (its
+  /// textures are read now: one that cannot be read is a sentence in textureProblems(), and its material is drawn in
+  /// its colour), and compiles the shaders (throws std::runtime_error naming the shader file when one fails).
+  MeshRenderer(const Triangles& triangles, int vertexCount, SurfaceAppearance appearance);
   ~MeshRenderer();
   MeshRenderer(const MeshRenderer&) = delete;
   MeshRenderer& operator=(const MeshRenderer&) = delete;
@@ -39,8 +44,14 @@ class MeshRenderer {
   /// Re-uploads the marker index lists (only when the selection changed).
   void updateMarkers(const MarkerSets& markers);
 
-  /// Draws the surface (and its wireframe when `wireframe`), then the markers, with `camera`'s matrices.
-  void draw(const Camera& camera, bool wireframe, float markerSize);
+  /// Draws the surface shaded as `shading` (and its wireframe when `wireframe`), then the markers, with `camera`'s
+  /// matrices.
+  void draw(const Camera& camera, bool wireframe, float markerSize, SurfaceShading shading);
+
+  /// The textures that could not be read, one sentence each (the file and why).
+  const std::vector<std::string>& textureProblems() const { return textureProblems_; }
+  /// Whether some material's texture was read.
+  bool hasTexture() const;
   /// Draws `points` (in the space `transform` maps to clip space) as a GL_LINE_LOOP or GL_LINES, without depth test.
   void drawOverlay(const std::vector<glm::vec3>& points, GLenum mode, const glm::mat4& transform,
                    const glm::vec4& color);
@@ -55,13 +66,22 @@ class MeshRenderer {
   void drawMarkers(GLuint buffer, GLsizei count, const glm::vec3& color, float size, const glm::mat4& modelView,
                    const glm::mat4& projection);
 
+  void createSurface();
+  void loadTextures();
+
   Programs programs_;
   int vertexCount_ = 0;
   GLsizei indexCount_ = 0;
-  GLuint vao_ = 0;
+  GLuint vao_ = 0;  // The mesh's own vertices: the wireframe (and the surface, when it shares them).
   GLuint positionBuffer_ = 0;
   GLuint normalBuffer_ = 0;
   GLuint indexBuffer_ = 0;
+  SurfaceAppearance appearance_;
+  GLuint surfaceVao_ = 0;  // The drawn vertices of appearance_, split at seams.
+  GLuint surfacePositionBuffer_ = 0, surfaceNormalBuffer_ = 0, texCoordBuffer_ = 0, colorBuffer_ = 0;
+  GLuint surfaceIndexBuffer_ = 0;
+  std::vector<GLuint> textures_;  // Per material; 0 where it has none or it could not be read.
+  std::vector<std::string> textureProblems_;
   GLuint markerVao_ = 0;
   GLuint markerBuffers_[3] = {0, 0, 0};  // stable, handles, current handles
   GLsizei markerCounts_[3] = {0, 0, 0};
@@ -70,6 +90,7 @@ class MeshRenderer {
   Triangles triangles_;
   std::vector<float> scratchPositions_;
   std::vector<float> scratchNormals_;
+  std::vector<float> scratchSurface_;
 };
 
 }  // namespace arap::viewer

@@ -167,6 +167,22 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
     ImGui::Checkbox("wireframe", &view.wireframe);
     ImGui::SameLine();
     if (ImGui::Button("help (H)")) view.showHelp = !view.showHelp;
+    if (stats.canTexture || stats.canColor) {
+      // What the file holds, shown or not: the texture, its colours, or the plain material.
+      int shading = static_cast<int>(view.shading);
+      ImGui::TextUnformatted("surface:");
+      if (stats.canTexture) {
+        ImGui::SameLine();
+        ImGui::RadioButton("texture", &shading, static_cast<int>(SurfaceShading::Texture));
+      }
+      if (stats.canColor) {
+        ImGui::SameLine();
+        ImGui::RadioButton("colours", &shading, static_cast<int>(SurfaceShading::Colors));
+      }
+      ImGui::SameLine();
+      ImGui::RadioButton("plain", &shading, static_cast<int>(SurfaceShading::Plain));
+      view.shading = static_cast<SurfaceShading>(shading);
+    }
   }
 
   if (ImGui::CollapsingHeader("Messages", ImGuiTreeNodeFlags_DefaultOpen)) {

@@ -8,6 +8,7 @@
 #include "arap/solver_options.h"
 #include "interaction_state.h"
 #include "solver_worker.h"
+#include "surface_appearance.h"
 
 namespace arap::viewer {
 
@@ -17,6 +18,7 @@ struct ViewSettings {
   bool wireframe = false;   ///< Draw the triangle edges.
   bool showHelp = false;    ///< Show the key reference.
   float markerSize = 9.f;   ///< Marker diameter in pixels.
+  SurfaceShading shading = SurfaceShading::Plain;  ///< The texture, the file's colours, or the plain material.
 };
 
 /// Where saving writes (Ctrl+S, Ctrl+Shift+S and the buttons). The panel edits both, so that after a failed save
@@ -32,6 +34,8 @@ struct SavePaths {
 struct PanelStats {
   int vertices = 0;             ///< #V.
   int faces = 0;                ///< #F.
+  bool canTexture = false;      ///< A material's texture was read: the panel offers texture shading.
+  bool canColor = false;        ///< The file has colours: the panel offers colour shading.
   double diagonal = 1;          ///< Bounding-box diagonal of the rest pose (scales the brush slider).
   double fps = 0;               ///< Frames drawn per second over the latest half second that drew any (frames
                                 ///< are drawn only when something changes).

@@ -267,8 +267,16 @@ class ViewerApp {
 
     picker_ = std::make_unique<pick::Picker>(session_.mesh.positions, session_.mesh.triangles);
     try {
-      renderer_ = std::make_unique<MeshRenderer>(session_.mesh.triangles, static_cast<int>(session_.mesh.positions.rows()));
+      SurfaceAppearance appearance = SurfaceAppearance::of(session_.mesh);
+      view_.shading = appearance.defaultShading();
+      canColor_ = appearance.hasColors;
+      renderer_ = std::make_unique<MeshRenderer>(session_.mesh.triangles, static_cast<int>(session_.mesh.positions.rows()),
+                                                 std::move(appearance));
       renderer_->updatePositions(positions_);
+      for (const std::string& problem : renderer_->textureProblems()) log(problem);
+      if (view_.shading == SurfaceShading::Texture && !renderer_->hasTexture()) {
+        view_.shading = canColor_ ? SurfaceShading::Colors : SurfaceShading::Plain;
+      }
     } catch (const std::exception& error) {
       // The window stays open to show why nothing is drawn; closing it exits non-zero.
       fatal_ = std::string("The viewer cannot draw the mesh. ") + error.what();
@@ -632,6 +640,8 @@ class ViewerApp {
     PanelStats stats;
     stats.vertices = static_cast<int>(session_.mesh.positions.rows());
     stats.faces = static_cast<int>(session_.mesh.triangles.rows());
+    stats.canTexture = renderer_ && renderer_->hasTexture();
+    stats.canColor = canColor_;
     stats.diagonal = diagonal_;
     stats.fps = fps_;
     stats.frameMs = frameMs_;
@@ -661,7 +671,7 @@ class ViewerApp {
     glClearColor(0.16f, 0.17f, 0.20f, 1.f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glViewport(panelPixels, 0, std::max(width - panelPixels, 1), height);
-    renderer_->draw(camera_, view_.wireframe, view_.markerSize);
+    renderer_->draw(camera_, view_.wireframe, view_.markerSize, view_.shading);
     drawBrushCircle(glm::mat4(camera_.projectionMatrix() * camera_.viewMatrix()));
     drawSelectionBox();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -715,6 +725,7 @@ class ViewerApp {
   Camera camera_;
   std::unique_ptr<pick::Picker> picker_;
   std::unique_ptr<MeshRenderer> renderer_;
+  bool canColor_ = false;  // The file has colours to show (SurfaceAppearance::hasColors).
   std::unique_ptr<SolverWorker> worker_;
   ViewSettings view_;
 
