@@ -24,6 +24,7 @@
 #include "case_files.h"
 #include "median.h"
 #include "peak_memory.h"
+#include "file_io.h"
 #include "settle.h"
 
 namespace {
@@ -225,8 +226,17 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   settleCommand->add_option("--json", settle.jsonPath, "Where to write every number");
 
+  arap::bench::FileIoSettings io;
+  CLI::App* ioCommand = app.add_subcommand(
+      "io", "Time reading and writing the case's mesh as OFF, OBJ and binary PLY, ours against OpenMesh's.");
+  ioCommand->add_option("case", io.spec, "bar:CELLS or a mesh file")->required();
+  ioCommand->add_option("--dir", io.directory, "Folder for the files (removed afterwards)")->required();
+  ioCommand->add_option("-r,--repeats", io.repeats, "Repeats (medians are reported)")->check(CLI::PositiveNumber);
+  ioCommand->add_option("--json", io.jsonPath, "Where to write every raw number");
+
   try {
     app.parse(argc, argv);
+    if (*ioCommand) arap::bench::runFileIo(io);
     if (*settleCommand) arap::bench::runSettle(settle);
     if (*timeCommand) runTime(time);
     if (*exportCommand) runExport(exported);

@@ -7,7 +7,8 @@
 #   src/bench/run.sh [--quick] [--with-cgal] [--peers-at-1m] [--no-viewer] [--iterations K] [--repeats R]
 #                    [--threads N]
 #
-#   --quick        only the 10K and 50K bars (and the time to settle on the small meshes and the 10K bar)
+#   --quick        only the 10K and 50K bars (and the time to settle on the small meshes and the 10K bar; no file
+#                  reading and writing times)
 #   --with-cgal    also build (≈40 s more) and run the CGAL peer
 #   --peers-at-1m  also run the peers on the 1M-vertex bar (minutes each)
 #   --no-viewer    skip the viewer path (`arap view` on the 50K bar under Xvfb, its handle dragged: viewer_path.sh)
@@ -193,6 +194,14 @@ echo "iteration, step for step libigl's). After one W step: the settled shape's 
 echo "viewer's default settings (spokes-and-rims), iterations until each settles again to 1e-4."
 echo
 python3 "$root/src/bench/settle_table.py" "$results" "${settle_entries[@]}"
+if [[ $quick == 0 ]]; then
+  echo
+  echo "Reading and writing the 1M-vertex bar (medians of $repeats): ours (readMesh with its validation; writeMesh of what"
+  echo "it read, back to the same format, shortest round-trip digits) against OpenMesh 9.0's read_mesh and write_mesh"
+  echo "(17 digits) on the same files, written by OpenMesh."
+  echo
+  "$bench" io bar:213 --dir "$results/io" --repeats "$repeats" --json "$results/io.json" | grep '^io'
+fi
 if [[ $viewer == 1 ]]; then
   echo
   viewer_status=0

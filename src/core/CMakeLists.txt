@@ -1,4 +1,4 @@
-# The ARAP core: Eigen and OpenMesh only. No GL, windowing or Embree header may be included here
+# The ARAP core: Eigen and OpenMesh only (OpenMesh privately: the public headers need Eigen alone). No GL, windowing or Embree header may be included here
 # (tests/core_include_check.cmake enforces it).
 add_library(arap_core
   # mesh and its files
@@ -36,7 +36,7 @@ add_library(arap_core
   vertex_order.cpp
 )
 target_include_directories(arap_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(arap_core PUBLIC Eigen3::Eigen OpenMeshCore PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(arap_core PUBLIC Eigen3::Eigen PRIVATE OpenMeshCore nlohmann_json::nlohmann_json)
 # OpenMesh's headers use M_PI and friends.
 target_compile_definitions(arap_core PUBLIC _USE_MATH_DEFINES)
 # The local step and the right-hand side run in parallel when the compiler has OpenMP; results do not depend on it.

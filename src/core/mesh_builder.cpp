@@ -101,7 +101,27 @@ void checkPoints(const PolygonSoup& soup) {
   }
 }
 
-void checkFaces(const TriangleView& view, const Places& places) {
+/// Sorts `items` as std::sort would, when the first part of their order is a vertex index in [0, vertexCount) that
+/// `vertexOf` gives: a counting sort on the vertex, then each vertex's few items sorted. Linear in the mesh, where a
+/// sort of every edge of a million-vertex mesh took most of the time of reading it.
+template <typename T, typename VertexOf>
+void sortByVertex(std::vector<T>& items, std::size_t vertexCount, VertexOf vertexOf) {
+  std::vector<std::size_t> starts(vertexCount + 1, 0);
+  for (const T& item : items) ++starts[static_cast<std::size_t>(vertexOf(item)) + 1];
+  for (std::size_t v = 0; v < vertexCount; ++v) starts[v + 1] += starts[v];
+  std::vector<T> sorted(items.size());
+  std::vector<std::size_t> next(starts.begin(), starts.end() - 1);
+  for (const T& item : items) sorted[next[static_cast<std::size_t>(vertexOf(item))]++] = item;
+  for (std::size_t v = 0; v < vertexCount; ++v) {
+    if (starts[v + 1] - starts[v] > 1) {
+      std::sort(sorted.begin() + static_cast<std::ptrdiff_t>(starts[v]),
+                sorted.begin() + static_cast<std::ptrdiff_t>(starts[v + 1]));
+    }
+  }
+  items = std::move(sorted);
+}
+
+void checkFaces(const TriangleView& view, std::size_t pointCount, const Places& places) {
   if (view.triangles.empty()) {
     throw InputError(places.fileName() + ": the file contains no faces; a mesh to deform needs at least one triangle.");
   }
@@ -116,7 +136,7 @@ void checkFaces(const TriangleView& view, const Places& places) {
     }
     sorted[t] = {key, t};
   }
-  std::sort(sorted.begin(), sorted.end());
+  sortByVertex(sorted, pointCount, [](const std::pair<std::array<int, 3>, int>& item) { return item.first[0]; });
   for (int i = 1; i < count; ++i) {
     if (sorted[i].first != sorted[i - 1].first) continue;
     const auto& key = sorted[i].first;
@@ -152,7 +172,7 @@ void checkManifold(const TriangleView& view, std::size_t pointCount, const Place
       uses.push_back({std::min(a, b), std::max(a, b), t, a < b});
     }
   }
-  std::sort(uses.begin(), uses.end());
+  sortByVertex(uses, pointCount, [](const EdgeUse& use) { return use.low; });
   UnionFind fans(3 * static_cast<std::size_t>(count));
   for (std::size_t begin = 0; begin < uses.size();) {
     std::size_t end = begin + 1;
@@ -280,7 +300,7 @@ LoadedMesh buildMesh(PolygonSoup soup) {
   const TriangleView view = fanTriangles(soup);
   const Places places(soup, view);
   checkPoints(soup);
-  checkFaces(view, places);
+  checkFaces(view, soup.points.size(), places);
   checkManifold(view, soup.points.size(), places);
 
   LoadedMesh loaded;
