@@ -183,6 +183,12 @@ const std::vector<Refusal> kRefusals = {
     refusedMesh("meshes/nan_coordinate.stl", "line 11"),
     refusedMesh("meshes/garbage_coordinate.stl", "line 11"),
     refusedMesh("meshes/nan_coordinate_binary.stl", "vertex 0"),
+    // Attributes the output keeps, refused when they are not what their statement says.
+    refusedMesh("meshes/garbage_texcoord.obj", "line 10"),
+    refusedMesh("meshes/normal_index_out_of_range.obj", "line 11"),
+    refusedMesh("meshes/noff_without_normals.off", "line 3"),
+    refusedMesh("meshes/no_x_property.ply", "line 3"),
+    refusedMesh("meshes/truncated_binary.ply", "face 5"),
     // Non-manifold edges and vertices, inconsistent orientation, duplicate faces.
     refusedMesh("meshes/nonmanifold_edge.off", "line 8"),
     refusedMesh("meshes/nonmanifold_edge.obj", "line 6"),
