@@ -78,6 +78,7 @@ if(ARAP_BUILD_VIEWER)
     viewer/camera_test.cpp
     viewer/handle_drag_test.cpp
     viewer/interaction_state_test.cpp
+    viewer/key_bindings_test.cpp
     viewer/picker_test.cpp
     viewer/shader_library_test.cpp
     viewer/solver_worker_test.cpp
@@ -86,7 +87,8 @@ if(ARAP_BUILD_VIEWER)
   )
   target_link_libraries(arap_viewer_tests PRIVATE arap_viewer_logic arap_pick GTest::gtest_main)
   target_compile_definitions(arap_viewer_tests PRIVATE ARAP_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders"
-    ARAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+    ARAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    ARAP_README_PATH="${PROJECT_SOURCE_DIR}/README.md")
   arap_target_settings(arap_viewer_tests)
   gtest_discover_tests(arap_viewer_tests DISCOVERY_TIMEOUT 60)
 

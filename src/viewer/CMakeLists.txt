@@ -17,6 +17,7 @@ add_library(arap_viewer_logic
   camera.cpp
   handle_drag.cpp
   interaction_state.cpp
+  key_bindings.cpp
   shader_library.cpp
   solver_worker.cpp
   surface_appearance.cpp

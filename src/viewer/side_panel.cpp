@@ -9,37 +9,11 @@
 #include <cstdio>
 #include <string>
 
+#include "key_bindings.h"
+
 namespace arap::viewer {
 
 namespace {
-const char* const kKeyHelp[][2] = {
-    {"1", "pin mode: clicks add stable (red) vertices, held where they are on screen"},
-    {"2", "grab mode: clicks add handle (yellow) vertices"},
-    {"0 / Esc", "camera mode"},
-    {"left-drag on a handle", "grab mode: drag its group, keeping its depth"},
-    {"Shift + left-drag", "box-select every visible vertex inside"},
-    {"Ctrl + click / Ctrl + box", "remove vertices from the constraints"},
-    {"[  ]", "shrink / grow the brush radius (0 = one vertex)"},
-    {"G", "start a new handle group"},
-    {"Tab", "make the next handle group current"},
-    {"W A S D", "move the current group up / left / down / right on screen"},
-    {"Q  E", "rotate it counter-clockwise / clockwise (Shift: 15 deg)"},
-    {"+  -", "double / halve the translation step"},
-    {"Ctrl+Z", "undo"},
-    {"Ctrl+Y / Ctrl+Shift+Z", "redo"},
-    {"R", "reset: handles to their rest places, pins to rest (keeps selections; undoable)"},
-    {"C", "clear all constraints"},
-    {"Ctrl+S", "save the deformed mesh"},
-    {"Ctrl+Shift+S", "save the scene (JSON)"},
-    {"P", "write a PNG screenshot"},
-    {"X", "toggle the wireframe"},
-    {"F", "frame the mesh"},
-    {"F5", "reload shaders from ARAP_SHADER_DIR"},
-    {"H / F1", "show / hide this key list"},
-    {"right-drag", "orbit (also left-drag on empty space)"},
-    {"middle-drag / Shift+right-drag", "pan"},
-    {"scroll", "zoom towards the cursor"},
-};
 
 // One control per solver setting, from the settings table: a combo for a choice, a number field otherwise (applied
 // on Enter, and only when the setting accepts the value). Returns true when a value changed.
@@ -197,12 +171,13 @@ void drawHelpWindow(ViewSettings& view) {
   ImGui::SetNextWindowPos(ImVec2(kSidePanelWidth + 20.f, 20.f), ImGuiCond_FirstUseEver);
   ImGui::Begin("Keys (H or F1 to close)", &view.showHelp, ImGuiWindowFlags_AlwaysAutoResize);
   if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
-    for (const auto& entry : kKeyHelp) {
+    for (const KeyBinding& binding : keyBindings()) {
+      if (binding.keys.empty()) continue;  // Shown with the line before.
       ImGui::TableNextRow();
       ImGui::TableSetColumnIndex(0);
-      ImGui::TextUnformatted(entry[0]);
+      ImGui::TextUnformatted(binding.keys.data(), binding.keys.data() + binding.keys.size());
       ImGui::TableSetColumnIndex(1);
-      ImGui::TextUnformatted(entry[1]);
+      ImGui::TextUnformatted(binding.description.data(), binding.description.data() + binding.description.size());
     }
     ImGui::EndTable();
   }

@@ -31,6 +31,7 @@
 #include "camera.h"
 #include "handle_drag.h"
 #include "interaction_state.h"
+#include "key_bindings.h"
 #include "mesh_renderer.h"
 #include "screenshot.h"
 #include "side_panel.h"
@@ -346,71 +347,98 @@ class ViewerApp {
 
   // ---- input ----
 
+  // The viewer's name of a GLFW key (layout-independent where GLFW's codes are), or nothing for an unbound key.
+  static std::optional<Key> keyOf(int key, bool shift) {
+    switch (key) {
+      case GLFW_KEY_0: return Key::Digit0;
+      case GLFW_KEY_1: return Key::Digit1;
+      case GLFW_KEY_2: return Key::Digit2;
+      case GLFW_KEY_W: return Key::W;
+      case GLFW_KEY_A: return Key::A;
+      case GLFW_KEY_S: return Key::S;
+      case GLFW_KEY_D: return Key::D;
+      case GLFW_KEY_Q: return Key::Q;
+      case GLFW_KEY_E: return Key::E;
+      case GLFW_KEY_G: return Key::G;
+      case GLFW_KEY_TAB: return Key::Tab;
+      case GLFW_KEY_LEFT_BRACKET: return Key::LeftBracket;
+      case GLFW_KEY_RIGHT_BRACKET: return Key::RightBracket;
+      case GLFW_KEY_KP_ADD: return Key::Plus;
+      case GLFW_KEY_EQUAL: return shift ? std::optional<Key>(Key::Plus) : std::nullopt;  // '+' is Shift+'=' (US).
+      case GLFW_KEY_MINUS:
+      case GLFW_KEY_KP_SUBTRACT: return Key::Minus;
+      case GLFW_KEY_Z: return Key::Z;
+      case GLFW_KEY_Y: return Key::Y;
+      case GLFW_KEY_R: return Key::R;
+      case GLFW_KEY_C: return Key::C;
+      case GLFW_KEY_P: return Key::P;
+      case GLFW_KEY_X: return Key::X;
+      case GLFW_KEY_F: return Key::F;
+      case GLFW_KEY_H: return Key::H;
+      case GLFW_KEY_F1: return Key::F1;
+      case GLFW_KEY_F5: return Key::F5;
+      case GLFW_KEY_ESCAPE: return Key::Escape;
+      default: return std::nullopt;
+    }
+  }
+
+  // Keys are looked up in the one table of bindings (key_bindings.cpp), which the help window shows.
   void onKey(int key, int /*scancode*/, int action, int mods) {
     framesToDraw_ = kFramesAfterEvent;
     if (action == GLFW_RELEASE) return;
     if (imguiReady_ && ImGui::GetIO().WantCaptureKeyboard) return;
     const bool ctrl = (mods & GLFW_MOD_CONTROL) != 0;
     const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
-    const bool repeat = action == GLFW_REPEAT;
-    if (ctrl) {
-      if (repeat && key != GLFW_KEY_Z && key != GLFW_KEY_Y) return;
-      switch (key) {
-        case GLFW_KEY_S: shift ? saveScene() : saveMesh(); break;
-        case GLFW_KEY_Z: shift ? state_.redo() : state_.undo(); break;
-        case GLFW_KEY_Y: state_.redo(); break;
-        default: break;
-      }
-      return;
-    }
-    // Moves repeat while the key is held; everything else acts once per press.
-    std::optional<StepKey> step;
-    switch (key) {
-      case GLFW_KEY_W: step = StepKey::Up; break;
-      case GLFW_KEY_A: step = StepKey::Left; break;
-      case GLFW_KEY_S: step = StepKey::Down; break;
-      case GLFW_KEY_D: step = StepKey::Right; break;
-      case GLFW_KEY_Q: step = StepKey::RotateCcw; break;
-      case GLFW_KEY_E: step = StepKey::RotateCw; break;
-      default: break;
-    }
-    if (step) {
-      if (!state_.applyStep(*step, screenFrame(), shift)) log("No handle group to move: grab vertices first (2).");
-      return;
-    }
-    if (key == GLFW_KEY_LEFT_BRACKET || key == GLFW_KEY_RIGHT_BRACKET) {
-      if (key == GLFW_KEY_RIGHT_BRACKET) {
+    const std::optional<Key> named = keyOf(key, shift);
+    if (!named) return;
+    const std::optional<Command> command = commandFor(*named, ctrl, shift, action == GLFW_REPEAT);
+    if (command) carryOut(*command, shift);
+  }
+
+  void step(StepKey key, bool large) {
+    if (!state_.applyStep(key, screenFrame(), large)) log("No handle group to move: grab vertices first (2).");
+  }
+
+  void scaleTranslationStep(double factor) {
+    state_.setTranslationStep(state_.translationStep() * factor);
+    log("Move step: " + std::to_string(state_.translationStep()));
+  }
+
+  // What each command of the key table does; `shift` makes a step or a turn large.
+  void carryOut(Command command, bool shift) {
+    switch (command) {
+      case Command::PinMode: state_.setMode(Mode::Pin); break;
+      case Command::GrabMode: state_.setMode(Mode::Grab); break;
+      case Command::CameraMode: state_.setMode(Mode::Camera); break;
+      case Command::StepUp: step(StepKey::Up, shift); break;
+      case Command::StepLeft: step(StepKey::Left, shift); break;
+      case Command::StepDown: step(StepKey::Down, shift); break;
+      case Command::StepRight: step(StepKey::Right, shift); break;
+      case Command::RotateCcw: step(StepKey::RotateCcw, shift); break;
+      case Command::RotateCw: step(StepKey::RotateCw, shift); break;
+      case Command::GrowBrush:
         view_.brushRadius = view_.brushRadius > 0 ? view_.brushRadius * kBrushGrowth : kFirstBrushFraction * diagonal_;
-      } else {
+        break;
+      case Command::ShrinkBrush:
         view_.brushRadius /= kBrushGrowth;
         if (view_.brushRadius < 0.5 * kFirstBrushFraction * diagonal_) view_.brushRadius = 0;
-      }
-      return;
-    }
-    const bool plus = key == GLFW_KEY_KP_ADD || (key == GLFW_KEY_EQUAL && shift);
-    const bool minus = key == GLFW_KEY_KP_SUBTRACT || key == GLFW_KEY_MINUS;
-    if (plus || minus) {
-      state_.setTranslationStep(state_.translationStep() * (plus ? 2.0 : 0.5));
-      log("Move step: " + std::to_string(state_.translationStep()));
-      return;
-    }
-    if (repeat) return;
-    switch (key) {
-      case GLFW_KEY_1: state_.setMode(Mode::Pin); break;
-      case GLFW_KEY_2: state_.setMode(Mode::Grab); break;
-      case GLFW_KEY_0:
-      case GLFW_KEY_ESCAPE: state_.setMode(Mode::Camera); break;
-      case GLFW_KEY_G: state_.newGroup(); break;
-      case GLFW_KEY_TAB: state_.nextGroup(); break;
-      case GLFW_KEY_X: view_.wireframe = !view_.wireframe; break;
-      case GLFW_KEY_F: camera_.frame(currentBoxLo(), currentBoxHi()); break;
-      case GLFW_KEY_H:
-      case GLFW_KEY_F1: view_.showHelp = !view_.showHelp; break;
-      case GLFW_KEY_R: resetShape(); break;
-      case GLFW_KEY_C: state_.clear(); break;
-      case GLFW_KEY_P: screenshotRequested_ = true; break;
-      case GLFW_KEY_F5: reloadShaders(); break;
-      default: break;
+        break;
+      case Command::NewGroup: state_.newGroup(); break;
+      case Command::NextGroup: state_.nextGroup(); break;
+      case Command::DoubleStep: scaleTranslationStep(2.0); break;
+      case Command::HalveStep: scaleTranslationStep(0.5); break;
+      case Command::Undo: state_.undo(); break;
+      case Command::Redo: state_.redo(); break;
+      case Command::Reset: resetShape(); break;
+      case Command::Clear: state_.clear(); break;
+      case Command::SaveMesh: saveMesh(); break;
+      case Command::SaveScene: saveScene(); break;
+      case Command::Screenshot: screenshotRequested_ = true; break;
+      case Command::ToggleWireframe: view_.wireframe = !view_.wireframe; break;
+      case Command::Frame: camera_.frame(currentBoxLo(), currentBoxHi()); break;
+      case Command::ReloadShaders: reloadShaders(); break;
+      case Command::ToggleHelp: view_.showHelp = !view_.showHelp; break;
+      case Command::Mouse: break;
     }
   }
 

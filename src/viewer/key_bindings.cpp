@@ -1,0 +1,57 @@
+#include "key_bindings.h"
+
+namespace arap::viewer {
+
+const std::vector<KeyBinding>& keyBindings() {
+  using C = Command;
+  using K = Key;
+  constexpr ShiftUse up = ShiftUse::Up, down = ShiftUse::Down;
+  static const std::vector<KeyBinding> table = {
+      {"1", "pin mode: clicks add stable (red) vertices, held where they are on screen", C::PinMode, {{K::Digit1}}},
+      {"2", "grab mode: clicks add handle (yellow) vertices", C::GrabMode, {{K::Digit2}}},
+      {"0 / Esc", "camera mode", C::CameraMode, {{K::Digit0}, {K::Escape}}},
+      {"left-drag on a handle", "grab mode: drag its group, keeping its depth", C::Mouse, {}},
+      {"Shift + left-drag", "box-select every visible vertex inside", C::Mouse, {}},
+      {"Ctrl + click / Ctrl + box", "remove vertices from the constraints", C::Mouse, {}},
+      {"[  ]", "shrink / grow the brush radius (0 = one vertex)", C::ShrinkBrush, {{K::LeftBracket}}, true},
+      {"", "", C::GrowBrush, {{K::RightBracket}}, true},
+      {"G", "start a new handle group", C::NewGroup, {{K::G}}},
+      {"Tab", "make the next handle group current", C::NextGroup, {{K::Tab}}},
+      {"W A S D", "move the current group up / left / down / right on screen", C::StepUp, {{K::W}}, true},
+      {"", "", C::StepLeft, {{K::A}}, true},
+      {"", "", C::StepDown, {{K::S}}, true},
+      {"", "", C::StepRight, {{K::D}}, true},
+      {"Q  E", "rotate it counter-clockwise / clockwise (Shift: 15 deg)", C::RotateCcw, {{K::Q}}, true},
+      {"", "", C::RotateCw, {{K::E}}, true},
+      {"+  -", "double / halve the translation step", C::DoubleStep, {{K::Plus}}, true},
+      {"", "", C::HalveStep, {{K::Minus}}, true},
+      {"Ctrl+Z", "undo", C::Undo, {{K::Z, true, up}}, true},
+      {"Ctrl+Y / Ctrl+Shift+Z", "redo", C::Redo, {{K::Y, true}, {K::Z, true, down}}, true},
+      {"R", "reset: handles to their rest places, pins to rest (keeps selections; undoable)", C::Reset, {{K::R}}},
+      {"C", "clear all constraints", C::Clear, {{K::C}}},
+      {"Ctrl+S", "save the deformed mesh", C::SaveMesh, {{K::S, true, up}}},
+      {"Ctrl+Shift+S", "save the scene (JSON)", C::SaveScene, {{K::S, true, down}}},
+      {"P", "write a PNG screenshot", C::Screenshot, {{K::P}}},
+      {"X", "toggle the wireframe", C::ToggleWireframe, {{K::X}}},
+      {"F", "frame the mesh", C::Frame, {{K::F}}},
+      {"F5", "reload shaders from ARAP_SHADER_DIR", C::ReloadShaders, {{K::F5}}},
+      {"H / F1", "show / hide this key list", C::ToggleHelp, {{K::H}, {K::F1}}},
+      {"right-drag", "orbit (also left-drag on empty space)", C::Mouse, {}},
+      {"middle-drag / Shift+right-drag", "pan", C::Mouse, {}},
+      {"scroll", "zoom towards the cursor", C::Mouse, {}},
+  };
+  return table;
+}
+
+std::optional<Command> commandFor(Key key, bool ctrl, bool shift, bool repeat) {
+  for (const KeyBinding& binding : keyBindings()) {
+    if (repeat && !binding.repeats) continue;
+    for (const Chord& chord : binding.chords) {
+      const bool shiftFits = chord.shift == ShiftUse::Either || shift == (chord.shift == ShiftUse::Down);
+      if (chord.key == key && chord.ctrl == ctrl && shiftFits) return binding.command;
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace arap::viewer
