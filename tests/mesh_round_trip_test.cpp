@@ -8,8 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -155,10 +155,10 @@ TEST(RoundTripObj, KeepsCornerAttributesGroupsAndMaterialsAsRead) {
   const MeshDocument cube = readMesh(meshFixture("round_trip/textured_quads.obj")).mesh;
   EXPECT_EQ(cube.faceCount(), 6);
   EXPECT_EQ(cube.triangleCount(), 12);
-  EXPECT_EQ(cube.cornerTexCoords, (std::vector<int>{0, 3, 2, 1, 0, 1, 2, 3, -1, -1, -1, -1, 0, 1, 2, 3, 0, 1, 2, 3,
-                                                    -1, -1, -1, -1}));
-  EXPECT_EQ(cube.cornerNormals, (std::vector<int>{0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, -1, -1, -1, -1, 4, 4, 4, 4,
-                                                  -1, -1, -1, -1}));
+  EXPECT_EQ(cube.cornerTexCoords,
+            (std::vector<int>{0, 3, 2, 1, 0, 1, 2, 3, -1, -1, -1, -1, 0, 1, 2, 3, 0, 1, 2, 3, -1, -1, -1, -1}));
+  EXPECT_EQ(cube.cornerNormals,
+            (std::vector<int>{0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, -1, -1, -1, -1, 4, 4, 4, 4, -1, -1, -1, -1}));
   EXPECT_EQ(std::vector<int>(cube.cornerVertices.begin() + 16, cube.cornerVertices.begin() + 20),
             (std::vector<int>{2, 3, 7, 6}))
       << "negative indices count back from the last vertex";
@@ -281,7 +281,8 @@ TEST(Convert, AnObjWrittenAsOffKeepsPolygonsAndColoursAndSaysWhatItDrops) {
   const MeshDocument cube = readMesh(meshFixture("round_trip/textured_quads.obj")).mesh;
   const auto warnings = writeMesh(folder.path() / "cube.off", cube);
   ASSERT_EQ(warnings.size(), 1u);
-  test::expectMentions(warnings[0], {"cube.off", "drops 4 texture coordinates, 6 normals, 2 materials and 3 group names"});
+  test::expectMentions(warnings[0],
+                       {"cube.off", "drops 4 texture coordinates, 6 normals, 2 materials and 3 group names"});
   const MeshDocument off = readMesh(folder.path() / "cube.off").mesh;
   EXPECT_EQ(off.faceStarts, cube.faceStarts);
   EXPECT_EQ(off.cornerVertices, cube.cornerVertices);
@@ -423,8 +424,8 @@ TEST(RoundTripStl, AsciiAndBinaryStayAsTheyCameWithFacetNormalsRecomputed) {
   ASSERT_EQ(readText(folder.path() / "binary.stl").size(), 84u + 50u * 12u);
   for (const char* name : {"ascii", "binary"}) {
     SCOPED_TRACE(name);
-    const std::string input = std::string(name) == "ascii" ? meshFixture("cube.stl")
-                                                            : (folder.path() / "binary.stl").string();
+    const std::string input =
+        std::string(name) == "ascii" ? meshFixture("cube.stl") : (folder.path() / "binary.stl").string();
     const fs::path output = folder.path() / (std::string(name) + "_moved.stl");
     const RigidMotion motion;
     const MeshDocument moved = writeMoved(input, output, motion);
@@ -454,7 +455,8 @@ TEST(RoundTripStl, AsciiAndBinaryStayAsTheyCameWithFacetNormalsRecomputed) {
 
 TEST(Convert, AnObjWrittenAsStlSaysItSplitsThePolygons) {
   TemporaryFolder folder;
-  const auto warnings = writeMesh(folder.path() / "cube.stl", readMesh(meshFixture("round_trip/textured_quads.obj")).mesh);
+  const auto warnings =
+      writeMesh(folder.path() / "cube.stl", readMesh(meshFixture("round_trip/textured_quads.obj")).mesh);
   ASSERT_EQ(warnings.size(), 1u);
   test::expectMentions(warnings[0], {"6 polygons (split into triangles)", "8 vertex colours", "2 materials"});
   EXPECT_EQ(readMesh(folder.path() / "cube.stl").mesh.triangleCount(), 12);

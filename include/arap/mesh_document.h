@@ -22,9 +22,9 @@ const char* extensionOf(MeshFormat format);
 
 /// A material of an OBJ's material library, as far as the viewer draws it.
 struct Material {
-  std::string name;                          ///< As `newmtl` and `usemtl` name it.
+  std::string name;                           ///< As `newmtl` and `usemtl` name it.
   Eigen::Vector3f diffuse{0.8f, 0.8f, 0.8f};  ///< `Kd`, linear RGB in [0, 1].
-  std::filesystem::path diffuseTexture;      ///< `map_Kd`, resolved against the library's folder; empty when none.
+  std::filesystem::path diffuseTexture;       ///< `map_Kd`, resolved against the library's folder; empty when none.
 };
 
 /// What a reader kept of a file beyond the document's data (the statements in their order, verbatim text, format
@@ -46,10 +46,10 @@ struct MeshDocument {
   Triangles triangles;
   std::vector<int> triangleFaces;  ///< The polygon each triangle comes from (#T).
 
-  Eigen::MatrixX3d vertexNormals;  ///< #V by 3 stored vertex normals (NOFF, PLY nx ny nz), or empty.
-  Eigen::MatrixX4f vertexColors;   ///< #V by 4 RGBA in [0, 1] (COFF, PLY, OBJ `v x y z r g b`), or empty.
+  Eigen::MatrixX3d vertexNormals;    ///< #V by 3 stored vertex normals (NOFF, PLY nx ny nz), or empty.
+  Eigen::MatrixX4f vertexColors;     ///< #V by 4 RGBA in [0, 1] (COFF, PLY, OBJ `v x y z r g b`), or empty.
   Eigen::MatrixX2d vertexTexCoords;  ///< #V by 2 (STOFF, PLY u v), or empty.
-  Eigen::MatrixX4f faceColors;     ///< #F by 4 RGBA in [0, 1] (OFF, PLY), or empty.
+  Eigen::MatrixX4f faceColors;       ///< #F by 4 RGBA in [0, 1] (OFF, PLY), or empty.
 
   Eigen::MatrixX2d texCoords;        ///< The texture coordinates corners refer to (OBJ `vt`), #VT by 2.
   std::vector<int> cornerTexCoords;  ///< Per corner, a row of texCoords or -1; empty when no corner has one.

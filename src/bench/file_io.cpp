@@ -2,7 +2,6 @@
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
-
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -63,8 +62,8 @@ void runFileIo(const FileIoSettings& settings) {
     const char* extension;
     bool binary;
   };
-  for (const Format& format : {Format{"OFF", ".off", false}, Format{"OBJ", ".obj", false},
-                               Format{"binary PLY", ".ply", true}}) {
+  for (const Format& format :
+       {Format{"OFF", ".off", false}, Format{"OBJ", ".obj", false}, Format{"binary PLY", ".ply", true}}) {
     const auto input = settings.directory / (std::string("input") + format.extension);
     const auto ours = settings.directory / (std::string("ours") + format.extension);
     const auto theirs = settings.directory / (std::string("openmesh") + format.extension);
@@ -85,13 +84,17 @@ void runFileIo(const FileIoSettings& settings) {
     const auto theirWrite =
         timed(settings.repeats, [&] { OpenMesh::IO::write_mesh(mesh, theirs.string(), options, 17); });
     const auto megabytes = static_cast<double>(std::filesystem::file_size(input)) / 1e6;
-    std::printf("io %-14s %-10s %6.1f MB  ours read %8.1f ms, write %8.1f ms   OpenMesh read %8.1f ms, write %8.1f ms"
-                "   (OpenMesh ÷ ours: read %.2f×, write %.2f×)\n",
-                benchCase.name.c_str(), format.name, megabytes, median(ourRead), median(ourWrite), median(theirRead),
-                median(theirWrite), median(theirRead) / median(ourRead), median(theirWrite) / median(ourWrite));
+    std::printf(
+        "io %-14s %-10s %6.1f MB  ours read %8.1f ms, write %8.1f ms   OpenMesh read %8.1f ms, write %8.1f ms"
+        "   (OpenMesh ÷ ours: read %.2f×, write %.2f×)\n",
+        benchCase.name.c_str(), format.name, megabytes, median(ourRead), median(ourWrite), median(theirRead),
+        median(theirWrite), median(theirRead) / median(ourRead), median(theirWrite) / median(ourWrite));
     std::fflush(stdout);
-    json["formats"][format.name] = {{"megabytes", megabytes}, {"ours_read_ms", ourRead}, {"ours_write_ms", ourWrite},
-                                    {"openmesh_read_ms", theirRead}, {"openmesh_write_ms", theirWrite}};
+    json["formats"][format.name] = {{"megabytes", megabytes},
+                                    {"ours_read_ms", ourRead},
+                                    {"ours_write_ms", ourWrite},
+                                    {"openmesh_read_ms", theirRead},
+                                    {"openmesh_write_ms", theirWrite}};
     for (const auto& path : {input, ours, theirs}) std::filesystem::remove(path);
   }
   if (!settings.jsonPath.empty()) std::ofstream(settings.jsonPath) << json.dump(2) << "\n";

@@ -42,9 +42,9 @@ struct ObjLayout {
 
 // An OFF file's header and the values after each vertex's position and each face's indices.
 struct OffLayout {
-  std::string keyword;     // "OFF", "COFF", "NOFF", "STOFF", "CNOFF" … as written.
-  bool normals = false;    // N: each vertex line holds its normal after its position (turned by applyDeformation).
-  std::string edgeCount;   // The header's third count as written, or empty when it had two.
+  std::string keyword;    // "OFF", "COFF", "NOFF", "STOFF", "CNOFF" … as written.
+  bool normals = false;   // N: each vertex line holds its normal after its position (turned by applyDeformation).
+  std::string edgeCount;  // The header's third count as written, or empty when it had two.
   std::vector<TextSpan> vertexTails;  // #V: the tokens after the position (and normal), or empty when none has any.
   std::vector<TextSpan> faceTails;    // #F: the tokens after the indices (a colour), or empty when none has any.
 };
@@ -60,7 +60,7 @@ struct PlyField {
 // property stay as they were, whatever their types.
 struct PlyLayout {
   PlyEncoding encoding = PlyEncoding::Ascii;
-  std::size_t bodyStart = 0;                // The header is text[0, bodyStart).
+  std::size_t bodyStart = 0;               // The header is text[0, bodyStart).
   std::vector<PlyField> positionFields;    // x, y, z of each vertex (3 per vertex).
   std::vector<PlyField> normalFields;      // nx, ny, nz of each vertex, or empty (turned by applyDeformation).
   std::vector<PlyField> faceNormalFields;  // nx, ny, nz of each face, or empty (recomputed).
@@ -70,7 +70,7 @@ struct PlyLayout {
 // The facets are written back in their order with their normals recomputed.
 struct StlLayout {
   bool binary = true;
-  std::string header;                    // Binary: the 80 header bytes. ASCII: the name after `solid`, or empty.
+  std::string header;                     // Binary: the 80 header bytes. ASCII: the name after `solid`, or empty.
   std::vector<std::uint16_t> attributes;  // Binary: the attribute word of each facet (often 0), or empty.
 };
 

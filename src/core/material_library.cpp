@@ -26,10 +26,10 @@ std::vector<Material> readMaterialLibrary(const std::filesystem::path& path, con
   }
   for (const TextLine& line : tokenizedLines(text)) {
     const std::string_view keyword = line.tokens[0];
-    const auto where = path.string() + ": line " + std::to_string(line.number) + ": ";
+    const auto place = path.string() + ": line " + std::to_string(line.number) + ": ";
     if (keyword == "newmtl") {
       if (line.tokens.size() < 2) {
-        warnings.push_back(where + "'newmtl' names no material; the statement is ignored.");
+        warnings.push_back(place + "'newmtl' names no material; the statement is ignored.");
         continue;
       }
       Material material;
@@ -44,7 +44,7 @@ std::vector<Material> readMaterialLibrary(const std::filesystem::path& path, con
         if (valid) colour[k] = static_cast<float>(*value);
       }
       if (!valid) {
-        warnings.push_back(where + "the diffuse colour should be 'Kd r g b', but the line reads " +
+        warnings.push_back(place + "the diffuse colour should be 'Kd r g b', but the line reads " +
                            quoteTokens(line.tokens) + "; the material keeps its default colour.");
         continue;
       }

@@ -7,10 +7,14 @@ namespace arap {
 
 const char* extensionOf(MeshFormat format) {
   switch (format) {
-    case MeshFormat::Off: return ".off";
-    case MeshFormat::Obj: return ".obj";
-    case MeshFormat::Ply: return ".ply";
-    case MeshFormat::Stl: return ".stl";
+    case MeshFormat::Off:
+      return ".off";
+    case MeshFormat::Obj:
+      return ".obj";
+    case MeshFormat::Ply:
+      return ".ply";
+    case MeshFormat::Stl:
+      return ".stl";
   }
   return "";
 }

@@ -16,8 +16,9 @@ namespace {
 /// Statements the project keeps verbatim without reading them: other elements and free-form geometry.
 bool isVerbatimStatement(std::string_view keyword) {
   static const std::string_view kVerbatim[] = {
-      "vp", "s", "mg", "maplib", "usemap", "lod", "bevel", "c_interp", "d_interp", "shadow_obj", "trace_obj", "l", "p",
-      "cstype", "deg", "bmat", "step", "curv", "curv2", "surf", "parm", "trim", "hole", "scrv", "sp", "end", "con"};
+      "vp",         "s",         "mg",   "maplib", "usemap", "lod",  "bevel", "c_interp", "d_interp",
+      "shadow_obj", "trace_obj", "l",    "p",      "cstype", "deg",  "bmat",  "step",     "curv",
+      "curv2",      "surf",      "parm", "trim",   "hole",   "scrv", "sp",    "end",      "con"};
   return std::find(std::begin(kVerbatim), std::end(kVerbatim), keyword) != std::end(kVerbatim);
 }
 
@@ -36,7 +37,9 @@ struct RawCorner {
 
 class ObjParser {
  public:
-  explicit ObjParser(const std::filesystem::path& path) : path_(path), name_(path.string()),
+  explicit ObjParser(const std::filesystem::path& path)
+      : path_(path),
+        name_(path.string()),
         layout_(readLayout(path, ObjLayout{})),
         soup_(startSoup(path, MeshFormat::Obj, 1)) {}
 
@@ -61,8 +64,8 @@ class ObjParser {
           soup_.document.materialLibraries.emplace_back(line.tokens[k]);
           libraryLines_.push_back(line.number);
         }
-        layout.statements.push_back({ObjStatement::Kind::MaterialLibrary, first,
-                                     static_cast<int>(line.tokens.size()) - 1, {}});
+        layout.statements.push_back(
+            {ObjStatement::Kind::MaterialLibrary, first, static_cast<int>(line.tokens.size()) - 1, {}});
       } else if (keyword == "usemtl") {
         currentMaterial_ = line.tokens.size() > 1 ? materialIndex(std::string(line.tokens[1])) : -1;
         keepVerbatim(line, layout);
@@ -135,16 +138,15 @@ class ObjParser {
       allColoured_ = false;
     }
     const TextSpan tail = size > 4 ? spanOf(line.tokens[4], line.tokens.back()) : TextSpan{};
-    layout.statements.push_back(
-        {ObjStatement::Kind::Vertex, static_cast<int>(soup_.points.size()), 0, tail});
+    layout.statements.push_back({ObjStatement::Kind::Vertex, static_cast<int>(soup_.points.size()), 0, tail});
     soup_.points.push_back(point);
     soup_.pointLines.push_back(line.number);
   }
 
   void readTexCoord(const TextLine& line) {
     if (line.tokens.size() < 2 || line.tokens.size() > 4) {
-      fail(line.number, "a texture coordinate should be 'vt u [v [w]]', but the line reads " +
-                            quoteTokens(line.tokens) + ".");
+      fail(line.number,
+           "a texture coordinate should be 'vt u [v [w]]', but the line reads " + quoteTokens(line.tokens) + ".");
     }
     const std::string what = "texture coordinate " + std::to_string(texCoords_.size() + 1);
     Eigen::Vector2d uv(number(line, 1, what), 0.0);
@@ -163,8 +165,8 @@ class ObjParser {
 
   /// The 0-based index that the corner part `part` (1-based, or negative counting back) names in `pool`; a
   /// positive index is checked once the whole file is read, so that the message can give the final count.
-  std::int64_t cornerIndex(const TextLine& line, std::string_view corner, std::string_view part,
-                           const IndexPool& pool, int face) const {
+  std::int64_t cornerIndex(const TextLine& line, std::string_view corner, std::string_view part, const IndexPool& pool,
+                           int face) const {
     const auto index = parseInteger(part);
     if (!index) {
       fail(line.number, "face " + std::to_string(face) + " has the vertex '" + std::string(corner) +
@@ -177,10 +179,11 @@ class ObjParser {
     if (*index > 0) return *index - 1;
     // Compared as index < -defined: negating the index itself overflows for INT64_MIN.
     if (*index < -pool.defined) {
-      fail(line.number, "face " + std::to_string(face) + " refers to " + pool.element + " " + std::to_string(*index) +
-                            " (counting back), but only " + std::to_string(pool.defined) + " " +
-                            (pool.defined == 1 ? std::string(pool.element) + " is" : std::string(pool.plural) + " are") +
-                            " defined before this line.");
+      fail(line.number,
+           "face " + std::to_string(face) + " refers to " + pool.element + " " + std::to_string(*index) +
+               " (counting back), but only " + std::to_string(pool.defined) + " " +
+               (pool.defined == 1 ? std::string(pool.element) + " is" : std::string(pool.plural) + " are") +
+               " defined before this line.");
     }
     return pool.defined + *index;
   }
@@ -193,7 +196,8 @@ class ObjParser {
                             ", but a face needs at least 3.");
     }
     const IndexPool vertices{"vertex", "vertices", static_cast<std::int64_t>(soup_.points.size())};
-    const IndexPool texCoords{"texture coordinate", "texture coordinates", static_cast<std::int64_t>(texCoords_.size())};
+    const IndexPool texCoords{"texture coordinate", "texture coordinates",
+                              static_cast<std::int64_t>(texCoords_.size())};
     const IndexPool normals{"normal", "normals", static_cast<std::int64_t>(normals_.size())};
     for (std::size_t k = 1; k < line.tokens.size(); ++k) {
       const std::string_view corner = line.tokens[k];
@@ -202,12 +206,12 @@ class ObjParser {
       const std::string_view vertexPart = corner.substr(0, first);
       const std::string_view texPart =
           first == std::string_view::npos ? std::string_view() : corner.substr(first + 1, second - first - 1);
-      const std::string_view normalPart = second == std::string_view::npos ? std::string_view()
-                                                                           : corner.substr(second + 1);
+      const std::string_view normalPart =
+          second == std::string_view::npos ? std::string_view() : corner.substr(second + 1);
       // Only the texture part may be empty (a//c); a third slash is not OBJ.
-      const bool wellFormed = (first == std::string_view::npos || !texPart.empty() || second != std::string_view::npos) &&
-                              (second == std::string_view::npos ||
-                               (!normalPart.empty() && normalPart.find('/') == std::string_view::npos));
+      const bool wellFormed =
+          (first == std::string_view::npos || !texPart.empty() || second != std::string_view::npos) &&
+          (second == std::string_view::npos || (!normalPart.empty() && normalPart.find('/') == std::string_view::npos));
       if (!wellFormed) {
         fail(line.number, "face " + std::to_string(face) + " has the vertex '" + std::string(corner) +
                               "', which is not of the form a, a/b, a/b/c or a//c with whole numbers.");
@@ -259,8 +263,8 @@ class ObjParser {
         check(line, corner.normal, normals_.size(), normals, face);
         const int vertex = static_cast<int>(corner.vertex);
         if (std::find(polygon.begin(), polygon.end(), vertex) != polygon.end()) {
-          fail(line, "face " + std::to_string(face) + " uses vertex " + std::to_string(vertex + 1) +
-                         " more than once.");
+          fail(line,
+               "face " + std::to_string(face) + " uses vertex " + std::to_string(vertex + 1) + " more than once.");
         }
         polygon.push_back(vertex);
         document.cornerTexCoords.push_back(static_cast<int>(corner.texCoord));

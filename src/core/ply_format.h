@@ -15,11 +15,20 @@ enum class PlyEncoding : std::uint8_t { Ascii, BinaryLittleEndian, BinaryBigEndi
 // Bytes of a value of `type` in a binary body (0 for None).
 inline int plyTypeBytes(PlyType type) {
   switch (type) {
-    case PlyType::Int8: case PlyType::UInt8: return 1;
-    case PlyType::Int16: case PlyType::UInt16: return 2;
-    case PlyType::Int32: case PlyType::UInt32: case PlyType::Float32: return 4;
-    case PlyType::Float64: return 8;
-    case PlyType::None: return 0;
+    case PlyType::Int8:
+    case PlyType::UInt8:
+      return 1;
+    case PlyType::Int16:
+    case PlyType::UInt16:
+      return 2;
+    case PlyType::Int32:
+    case PlyType::UInt32:
+    case PlyType::Float32:
+      return 4;
+    case PlyType::Float64:
+      return 8;
+    case PlyType::None:
+      return 0;
   }
   return 0;
 }
@@ -32,15 +41,45 @@ inline double decodePlyValue(const char* bytes, PlyType type, bool swap) {
   const int size = plyTypeBytes(type);
   for (int k = 0; k < size; ++k) raw[k] = static_cast<unsigned char>(bytes[swap ? size - 1 - k : k]);
   switch (type) {
-    case PlyType::Int8: { std::int8_t v; std::memcpy(&v, raw, 1); return v; }
-    case PlyType::UInt8: return raw[0];
-    case PlyType::Int16: { std::int16_t v; std::memcpy(&v, raw, 2); return v; }
-    case PlyType::UInt16: { std::uint16_t v; std::memcpy(&v, raw, 2); return v; }
-    case PlyType::Int32: { std::int32_t v; std::memcpy(&v, raw, 4); return v; }
-    case PlyType::UInt32: { std::uint32_t v; std::memcpy(&v, raw, 4); return v; }
-    case PlyType::Float32: { float v; std::memcpy(&v, raw, 4); return v; }
-    case PlyType::Float64: { double v; std::memcpy(&v, raw, 8); return v; }
-    case PlyType::None: return 0;
+    case PlyType::Int8: {
+      std::int8_t v;
+      std::memcpy(&v, raw, 1);
+      return v;
+    }
+    case PlyType::UInt8:
+      return raw[0];
+    case PlyType::Int16: {
+      std::int16_t v;
+      std::memcpy(&v, raw, 2);
+      return v;
+    }
+    case PlyType::UInt16: {
+      std::uint16_t v;
+      std::memcpy(&v, raw, 2);
+      return v;
+    }
+    case PlyType::Int32: {
+      std::int32_t v;
+      std::memcpy(&v, raw, 4);
+      return v;
+    }
+    case PlyType::UInt32: {
+      std::uint32_t v;
+      std::memcpy(&v, raw, 4);
+      return v;
+    }
+    case PlyType::Float32: {
+      float v;
+      std::memcpy(&v, raw, 4);
+      return v;
+    }
+    case PlyType::Float64: {
+      double v;
+      std::memcpy(&v, raw, 8);
+      return v;
+    }
+    case PlyType::None:
+      return 0;
   }
   return 0;
 }
@@ -50,15 +89,46 @@ inline void encodePlyValue(double value, PlyType type, bool swap, char* bytes) {
   unsigned char raw[8] = {};
   const auto integer = static_cast<long long>(std::llround(value));
   switch (type) {
-    case PlyType::Int8: { const auto v = static_cast<std::int8_t>(integer); std::memcpy(raw, &v, 1); break; }
-    case PlyType::UInt8: { const auto v = static_cast<std::uint8_t>(integer); std::memcpy(raw, &v, 1); break; }
-    case PlyType::Int16: { const auto v = static_cast<std::int16_t>(integer); std::memcpy(raw, &v, 2); break; }
-    case PlyType::UInt16: { const auto v = static_cast<std::uint16_t>(integer); std::memcpy(raw, &v, 2); break; }
-    case PlyType::Int32: { const auto v = static_cast<std::int32_t>(integer); std::memcpy(raw, &v, 4); break; }
-    case PlyType::UInt32: { const auto v = static_cast<std::uint32_t>(integer); std::memcpy(raw, &v, 4); break; }
-    case PlyType::Float32: { const auto v = static_cast<float>(value); std::memcpy(raw, &v, 4); break; }
-    case PlyType::Float64: std::memcpy(raw, &value, 8); break;
-    case PlyType::None: break;
+    case PlyType::Int8: {
+      const auto v = static_cast<std::int8_t>(integer);
+      std::memcpy(raw, &v, 1);
+      break;
+    }
+    case PlyType::UInt8: {
+      const auto v = static_cast<std::uint8_t>(integer);
+      std::memcpy(raw, &v, 1);
+      break;
+    }
+    case PlyType::Int16: {
+      const auto v = static_cast<std::int16_t>(integer);
+      std::memcpy(raw, &v, 2);
+      break;
+    }
+    case PlyType::UInt16: {
+      const auto v = static_cast<std::uint16_t>(integer);
+      std::memcpy(raw, &v, 2);
+      break;
+    }
+    case PlyType::Int32: {
+      const auto v = static_cast<std::int32_t>(integer);
+      std::memcpy(raw, &v, 4);
+      break;
+    }
+    case PlyType::UInt32: {
+      const auto v = static_cast<std::uint32_t>(integer);
+      std::memcpy(raw, &v, 4);
+      break;
+    }
+    case PlyType::Float32: {
+      const auto v = static_cast<float>(value);
+      std::memcpy(raw, &v, 4);
+      break;
+    }
+    case PlyType::Float64:
+      std::memcpy(raw, &value, 8);
+      break;
+    case PlyType::None:
+      break;
   }
   const int size = plyTypeBytes(type);
   for (int k = 0; k < size; ++k) bytes[k] = static_cast<char>(raw[swap ? size - 1 - k : k]);

@@ -12,10 +12,9 @@
 namespace arap {
 namespace {
 
-
 struct PlyProperty {
   std::string name;
-  PlyType type = PlyType::Float64;   // The value type (of the items, for a list).
+  PlyType type = PlyType::Float64;    // The value type (of the items, for a list).
   PlyType countType = PlyType::None;  // The count type of a list; None for a scalar.
 };
 
@@ -64,9 +63,8 @@ struct FaceRoles {
 
 class PlyParser {
  public:
-  explicit PlyParser(const std::filesystem::path& path) : name_(path.string()),
-        layout_(readLayout(path, PlyLayout{})),
-        soup_(startSoup(path, MeshFormat::Ply, 0)) {}
+  explicit PlyParser(const std::filesystem::path& path)
+      : name_(path.string()), layout_(readLayout(path, PlyLayout{})), soup_(startSoup(path, MeshFormat::Ply, 0)) {}
 
   PolygonSoup parse() {
     readHeader();
@@ -132,8 +130,8 @@ class PlyParser {
       } else if (tokens[0] == "element") {
         const auto count = tokens.size() == 3 ? parseInteger(tokens[2]) : std::nullopt;
         if (!count || *count < 0) {
-          fail(line, "the element line reads " + quoteTokens(tokens) +
-                         ", not 'element NAME COUNT' with a whole COUNT >= 0.");
+          fail(line,
+               "the element line reads " + quoteTokens(tokens) + ", not 'element NAME COUNT' with a whole COUNT >= 0.");
         }
         elements_.push_back({std::string(tokens[1]), *count, line, {}});
       } else if (tokens[0] == "property") {
@@ -201,12 +199,14 @@ class PlyParser {
         r.normal[2] = element.find({"nz"});
         r.texCoords = element.findList({"texcoord"});
         if (r.indices < 0) {
-          fail(element.line, "the face element has no 'vertex_indices' (or 'vertex_index') list; a mesh needs the "
-                             "vertices of each face.");
+          fail(element.line,
+               "the face element has no 'vertex_indices' (or 'vertex_index') list; a mesh needs the "
+               "vertices of each face.");
         }
       }
     }
-    hasNormals_ = std::all_of(std::begin(vertexRoles_.normal), std::end(vertexRoles_.normal), [](int k) { return k >= 0; });
+    hasNormals_ =
+        std::all_of(std::begin(vertexRoles_.normal), std::end(vertexRoles_.normal), [](int k) { return k >= 0; });
     hasFaceNormals_ =
         std::all_of(std::begin(faceRoles_.normal), std::end(faceRoles_.normal), [](int k) { return k >= 0; });
     hasColours_ = vertexRoles_.colour[0] >= 0 && vertexRoles_.colour[1] >= 0 && vertexRoles_.colour[2] >= 0;
@@ -222,7 +222,7 @@ class PlyParser {
   /// Takes what the document reads from row `values` (one per property; lists are stored as they come) of element
   /// `e`, whose fields in the file are `fields`.
   void finishRow(int e, const std::vector<double>& values, const std::vector<PlyField>& fields) {
-    const auto colourOf = [&](const int (&roles)[4]) {
+    const auto colourOf = [&](const int(&roles)[4]) {
       Eigen::Vector4f colour(0, 0, 0, 1);
       for (int k = 0; k < 4; ++k) {
         if (roles[k] < 0) continue;
@@ -297,10 +297,9 @@ class PlyParser {
         auto value = [&](const PlyProperty& property, PlyType type, PlyField& field) {
           const auto word = words.next();
           if (!word) {
-            fail(words.line(), "the file ends after " + std::to_string(i) + " of the " +
-                                   std::to_string(element.count) + " " + element.name +
-                                   " elements that the header declares on line " + std::to_string(element.line) +
-                                   "; it is truncated or the counts are wrong.");
+            fail(words.line(), "the file ends after " + std::to_string(i) + " of the " + std::to_string(element.count) +
+                                   " " + element.name + " elements that the header declares on line " +
+                                   std::to_string(element.line) + "; it is truncated or the counts are wrong.");
           }
           field = {static_cast<std::size_t>(word->data() - text().data()), static_cast<std::uint32_t>(word->size()),
                    type};
@@ -308,15 +307,15 @@ class PlyParser {
           if (type == PlyType::Float32 || type == PlyType::Float64) {
             const auto number = parseFiniteDouble(*word);
             if (!number) {
-              fail(words.line(), at + " has " + quoteTokens({*word}) + " for " + property.name +
-                                     ", which is not a finite number.");
+              fail(words.line(),
+                   at + " has " + quoteTokens({*word}) + " for " + property.name + ", which is not a finite number.");
             }
             return *number;
           }
           const auto integer = parseInteger(*word);
           if (!integer) {
-            fail(words.line(), at + " has " + quoteTokens({*word}) + " for " + property.name +
-                                   ", which is not a whole number.");
+            fail(words.line(),
+                 at + " has " + quoteTokens({*word}) + " for " + property.name + ", which is not a whole number.");
           }
           return static_cast<double>(*integer);
         };
@@ -330,8 +329,8 @@ class PlyParser {
           const double n = value(property, property.countType, field);
           const int line = words.line();
           if (n < 0) {
-            fail(line, element.name + " " + std::to_string(i) + " has a list of " + std::to_string(n) +
-                           " values for " + property.name + ".");
+            fail(line, element.name + " " + std::to_string(i) + " has a list of " + std::to_string(n) + " values for " +
+                           property.name + ".");
           }
           items.clear();
           for (std::int64_t k = 0; k < static_cast<std::int64_t>(n); ++k) {
@@ -398,8 +397,7 @@ class PlyParser {
             values[p] = read(property.type, element, i, fields[p]);
             if (!std::isfinite(values[p])) {
               throw InputError(name_ + ": " + element.name + " " + std::to_string(i) + " has " +
-                               std::to_string(values[p]) + " for " + property.name +
-                               ", which is not a finite number.");
+                               std::to_string(values[p]) + " for " + property.name + ", which is not a finite number.");
             }
             continue;
           }
@@ -444,11 +442,11 @@ class PlyParser {
       for (int f = 0; f < faceCount; ++f) document.faceColors.row(f) = faceColours_[f].transpose();
     }
     // MeshLab's texcoord list: u v per corner. Used only when every face has one of the right length.
-    bool cornerTexCoords = !cornerTexCoordLists_.empty() &&
-                           cornerTexCoordLists_.size() == static_cast<std::size_t>(faceCount);
+    bool cornerTexCoords =
+        !cornerTexCoordLists_.empty() && cornerTexCoordLists_.size() == static_cast<std::size_t>(faceCount);
     for (int f = 0; cornerTexCoords && f < faceCount; ++f) {
-      cornerTexCoords = cornerTexCoordLists_[f].size() == 2 * static_cast<std::size_t>(soup_.faceStarts[f + 1] -
-                                                                                       soup_.faceStarts[f]);
+      cornerTexCoords =
+          cornerTexCoordLists_[f].size() == 2 * static_cast<std::size_t>(soup_.faceStarts[f + 1] - soup_.faceStarts[f]);
     }
     if (cornerTexCoords) {
       const int corners = soup_.faceStarts.back();

@@ -34,6 +34,10 @@ add_library(arap_viewer
   screenshot.cpp
   side_panel.cpp
   viewer_app.cpp
+  viewer_drawing.cpp
+  viewer_input.cpp
+  viewer_saving.cpp
+  viewer_window.cpp
 )
 target_include_directories(arap_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(arap_viewer

@@ -31,10 +31,11 @@ SurfaceAppearance SurfaceAppearance::of(const MeshDocument& document) {
   const bool cornerTex = !document.cornerTexCoords.empty();
   const bool vertexTex = !cornerTex && document.vertexTexCoords.rows() == vertexCount;
   appearance.hasTexCoords = cornerTex || vertexTex;
-  appearance.hasColors = vertexColours || faceColours ||
-                         std::any_of(document.materials.begin(), document.materials.end(), [](const Material& m) {
-                           return m.diffuse != Eigen::Vector3f(0.8f, 0.8f, 0.8f) && m.diffuse != Eigen::Vector3f(1, 1, 1);
-                         });
+  appearance.hasColors =
+      vertexColours || faceColours ||
+      std::any_of(document.materials.begin(), document.materials.end(), [](const Material& m) {
+        return m.diffuse != Eigen::Vector3f(0.8f, 0.8f, 0.8f) && m.diffuse != Eigen::Vector3f(1, 1, 1);
+      });
 
   // The corner of each triangle: the triangle's polygon fan from its first corner (MeshDocument::triangles).
   const int triangleCount = document.triangleCount();

@@ -24,15 +24,15 @@ struct SurfaceAppearance {
     int material = -1;
   };
 
-  std::vector<int> meshVertex;   ///< Per drawn vertex: the mesh vertex it shows (positions and normals follow it).
-  std::vector<float> texCoords;  ///< 2 per drawn vertex: its texture coordinate, (0, 0) where the file has none.
-  std::vector<float> colors;     ///< 4 per drawn vertex: the vertex's or face's colour or the material's diffuse,
-                                 ///< white where the file has none.
+  std::vector<int> meshVertex;    ///< Per drawn vertex: the mesh vertex it shows (positions and normals follow it).
+  std::vector<float> texCoords;   ///< 2 per drawn vertex: its texture coordinate, (0, 0) where the file has none.
+  std::vector<float> colors;      ///< 4 per drawn vertex: the vertex's or face's colour or the material's diffuse,
+                                  ///< white where the file has none.
   std::vector<unsigned> indices;  ///< 3 per triangle, into the drawn vertices, ordered by material.
   std::vector<Range> ranges;      ///< The triangles of each material, in order.
   std::vector<std::filesystem::path> textures;  ///< Per material, its diffuse texture (empty when none).
-  bool hasTexCoords = false;  ///< Some corner has a texture coordinate.
-  bool hasColors = false;     ///< The file has vertex or face colours, or materials of their own colours.
+  bool hasTexCoords = false;                    ///< Some corner has a texture coordinate.
+  bool hasColors = false;  ///< The file has vertex or face colours, or materials of their own colours.
   /// True when the drawn vertices are the mesh's own, one for one (nothing to split).
   bool sharesMeshVertices() const { return static_cast<int>(meshVertex.size()) == meshVertexCount; }
   int meshVertexCount = 0;

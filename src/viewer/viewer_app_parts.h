@@ -1,0 +1,185 @@
+#pragma once
+// The viewer application: one object per window, whose member functions are defined by job in
+//   viewer_app.cpp      its life and the frame loop (pacing, --stats, the solver thread),
+//   viewer_window.cpp   the GLFW window, ImGui and the GPU set-up,
+//   viewer_input.cpp    keys (through key_bindings.cpp) and mouse gestures,
+//   viewer_saving.cpp   saving the mesh and the scene,
+//   viewer_drawing.cpp  drawing a frame: the panel, the mesh, the overlays, screenshots.
+// Internal to src/viewer.
+
+#include <chrono>
+#include <cstdint>
+#include <deque>
+#include <glm/glm.hpp>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "arap/pick/picker.h"
+#include "camera.h"
+#include "handle_drag.h"
+#include "interaction_state.h"
+#include "key_bindings.h"
+#include "mesh_renderer.h"
+#include "side_panel.h"
+#include "solver_worker.h"
+#include "vertex_selection.h"
+#include "viewer_app.h"
+
+struct GLFWwindow;
+
+namespace arap::viewer {
+
+// Frame cap, so the render loop leaves the cores to the solver.
+inline constexpr double kFrameSeconds = 1.0 / 60.0;
+// Event wait when nothing moves.
+inline constexpr double kIdleWaitSeconds = 0.1;
+// Panel refresh while the solver works and nothing else changes.
+inline constexpr double kBusyRedrawSeconds = 0.25;
+// Frames drawn are counted over this window.
+inline constexpr double kFpsWindowSeconds = 0.5;
+// Factor of one `]` press.
+inline constexpr double kBrushGrowth = 1.5;
+// `]` from radius 0 gives 2% of the diagonal.
+inline constexpr double kFirstBrushFraction = 0.02;
+// × diagonal: how far before a vertex a box-select ray may stop.
+inline constexpr double kOcclusionSlack = 1e-3;
+// A press and release closer than this is a click, not a drag.
+inline constexpr double kClickPixels = 3.0;
+inline constexpr int kCircleSegments = 64;
+inline constexpr size_t kLogLines = 8;
+// ImGui needs a few frames to settle hover and focus after an event.
+inline constexpr int kFramesAfterEvent = 3;
+// --stats prints one line per this much wall time of work.
+inline constexpr double kStatsSeconds = 1.0;
+// Longest wait for the solver thread on close.
+inline constexpr auto kClosePatience = std::chrono::milliseconds(500);
+
+inline Eigen::Vector3d toEigen(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+inline glm::dvec3 toGlm(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+/// What a mouse button is doing between press and release.
+enum class Gesture { None, Orbit, Pan, Drag, Box, Click };
+
+/// The viewer's window and everything it shows and edits (runViewer makes one).
+class ViewerApp {
+ public:
+  explicit ViewerApp(const ViewerSession& session);
+  ~ViewerApp();
+  int run();
+
+ private:
+  // The window goes at once. The solver thread stops after its current iteration; inside the weights or a
+  // factorization, which cannot be interrupted, the process ends without waiting (every save has completed by now).
+  void close();
+
+  // --stats: one line per second of work, and one whenever the solver thread's stage changes.
+  void printRates(double seconds, int frames, std::uint64_t iterations) const;
+  void printStageChange();
+
+  // ---- set-up ----
+
+  void openWindow();
+  static void redraw(GLFWwindow* window);
+  void setUpGraphics();
+
+  // The 3-D view fills the window right of the side panel; camera pixels are relative to its top-left corner.
+  void updateViewport();
+  static glm::dvec2 toViewPixel(double x, double y) { return {x - kSidePanelWidth, y}; }
+  glm::dvec2 cursorInView() const;
+
+  // ---- messages ----
+
+  void log(const std::string& line);
+  void report(const std::string& line);
+  void reportError(const std::string& line);
+
+  // ---- picking ----
+
+  std::optional<pick::RayHit> pickAt(const glm::dvec2& pixel) const;
+  std::vector<int> brushAt(const pick::RayHit& hit) const;
+  void applySelection(const std::vector<int>& vertices, bool remove);
+  ScreenFrame screenFrame() const;
+
+  // ---- input ----
+
+  // The viewer's name of a GLFW key (layout-independent where GLFW's codes are), or nothing for an unbound key.
+  static std::optional<Key> keyOf(int key, bool shift);
+
+  // Keys are looked up in the one table of bindings (key_bindings.cpp), which the help window shows.
+  void onKey(int key, int /*scancode*/, int action, int mods);
+  void step(StepKey key, bool large);
+  void scaleTranslationStep(double factor);
+
+  // What each command of the key table does; `shift` makes a step or a turn large.
+  void carryOut(Command command, bool shift);
+  void onMouseButton(int button, int action, int mods);
+  void finishGesture(const glm::dvec2& cursor);
+  void onCursor(double x, double y);
+  void onScroll(double /*dx*/, double dy);
+
+  // ---- actions ----
+
+  glm::dvec3 currentBoxLo() const;
+  glm::dvec3 currentBoxHi() const;
+
+  // Every motion back to the identity and every pin back to rest, selections kept (one undo step). The solve starts
+  // from the rest pose, which these constraints hold exactly, instead of unwinding the deformation iteratively.
+  // With the constraints already at rest the solve is still restarted from rest: a shape warm-started back from a
+  // deformation (e.g. after undoing every move) stops at the tolerance, a little away from the rest pose.
+  void resetShape();
+
+  // A failed save changes nothing on disk or on screen; the panel's "Save to" fields let the user try elsewhere.
+  static constexpr const char* kKeptAfterFailedSave =
+      " Your work is kept: type another path under \"Save to\" and press Enter.";
+  void saveMesh();
+  static std::filesystem::path requireSavePath(const std::string& path, const std::string& what);
+  void saveScene();
+  void reloadShaders();
+
+  // ---- per frame ----
+
+  void syncWithSolver();
+  void drawBrushCircle(const glm::mat4& clipFromWorld);
+  void drawSelectionBox();
+  void frame();
+  void drawFatal();
+
+  const ViewerSession& session_;
+  InteractionState state_;
+  SolverOptions options_;
+  SavePaths savePaths_;
+  Positions positions_;  // The shape on screen (#V by 3), as last published by the solver thread.
+  std::uint64_t positionsVersion_ = 1;
+  VertexAdjacency adjacency_;
+  double diagonal_ = 1;
+  glm::dvec3 boxLo_{0.0}, boxHi_{1.0};
+  GLFWwindow* window_ = nullptr;
+  bool imguiReady_ = false;
+  Camera camera_;
+  std::unique_ptr<pick::Picker> picker_;
+  std::unique_ptr<MeshRenderer> renderer_;
+  bool canColor_ = false;  // The file has colours to show (SurfaceAppearance::hasColors).
+  std::unique_ptr<SolverWorker> worker_;
+  ViewSettings view_;
+  std::uint64_t sentRevision_ = 0;
+  std::uint64_t markersRevision_ = ~std::uint64_t{0};
+  Gesture gesture_ = Gesture::None;
+  int gestureButton_ = -1;
+  bool removing_ = false;
+  glm::dvec2 pressCursor_{0.0}, lastCursor_{0.0};
+  bool cursorKnown_ = false;
+  std::optional<HandleDrag> drag_;
+  bool screenshotRequested_ = false;
+  double fps_ = 0;
+  double frameMs_ = 0;  // Wall time of the latest frame drawn.
+  int framesToDraw_ = kFramesAfterEvent;
+  std::deque<std::string> log_;
+  std::string printedStage_;  // --stats: the solver stage printed last.
+  std::string error_;
+  std::string fatal_;
+  int exitCode_ = 0;
+};
+
+}  // namespace arap::viewer

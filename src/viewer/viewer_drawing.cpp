@@ -1,0 +1,141 @@
+// Drawing one frame of the viewer: the side panel, the mesh, the brush circle and the selection box, and a
+// screenshot when one was asked for.
+
+#include "viewer_app_parts.h"
+
+// GLFW after epoxy (viewer_app_parts.h), which provides the GL declarations.
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "screenshot.h"
+
+namespace arap::viewer {
+
+void ViewerApp::reloadShaders() {
+  if (!renderer_) return;
+  try {
+    renderer_->reloadShaders();
+    error_.clear();
+    log("Reloaded the shaders.");
+  } catch (const std::exception& error) {
+    reportError(std::string("Kept the previous shaders: ") + error.what());
+  }
+}
+
+void ViewerApp::drawBrushCircle(const glm::mat4& clipFromWorld) {
+  if (state_.mode() == Mode::Camera || gesture_ != Gesture::None) return;
+  if (imguiReady_ && ImGui::GetIO().WantCaptureMouse) return;
+  const auto hit = pickAt(lastCursor_);
+  if (!hit) return;
+  const glm::dvec3 center = toGlm(hit->point);
+  const double radius = view_.brushRadius > 0 ? view_.brushRadius : 6.0 * camera_.worldPerPixelAt(center);
+  std::vector<glm::vec3> circle;
+  for (int i = 0; i < kCircleSegments; ++i) {
+    const double angle = 2.0 * M_PI * i / kCircleSegments;
+    circle.emplace_back(center + radius * (std::cos(angle) * camera_.right() + std::sin(angle) * camera_.up()));
+  }
+  const glm::vec4 color =
+      state_.mode() == Mode::Pin ? glm::vec4(1.f, 0.3f, 0.25f, 1.f) : glm::vec4(1.f, 0.9f, 0.2f, 1.f);
+  renderer_->drawOverlay(circle, GL_LINE_LOOP, clipFromWorld, color);
+}
+
+void ViewerApp::drawSelectionBox() {
+  if (gesture_ != Gesture::Box) return;
+  const glm::mat4 pixels =
+      glm::ortho(0.f, static_cast<float>(camera_.width()), static_cast<float>(camera_.height()), 0.f, -1.f, 1.f);
+  const glm::vec3 a(pressCursor_, 0.0);
+  const glm::vec3 b(lastCursor_, 0.0);
+  const std::vector<glm::vec3> box = {a, {b.x, a.y, 0.f}, b, {a.x, b.y, 0.f}};
+  renderer_->drawOverlay(box, GL_LINE_LOOP, pixels,
+                         removing_ ? glm::vec4(1.f, 0.4f, 0.4f, 1.f) : glm::vec4(0.9f, 0.9f, 1.f, 1.f));
+}
+
+void ViewerApp::frame() {
+  updateViewport();
+  if (!fatal_.empty()) {
+    drawFatal();
+    return;
+  }
+  syncWithSolver();
+
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  PanelStats stats;
+  stats.vertices = static_cast<int>(session_.mesh.positions.rows());
+  stats.faces = static_cast<int>(session_.mesh.triangles.rows());
+  stats.canTexture = renderer_ && renderer_->hasTexture();
+  stats.canColor = canColor_;
+  stats.diagonal = diagonal_;
+  stats.fps = fps_;
+  stats.frameMs = frameMs_;
+  stats.solver = worker_->status();
+  stats.log.assign(log_.begin(), log_.end());
+  stats.error = error_;
+  const PanelActions actions = drawSidePanel(state_, options_, view_, savePaths_, stats);
+  drawHelpWindow(view_);
+  ImGui::Render();
+
+  if (actions.undo) state_.undo();
+  if (actions.redo) state_.redo();
+  if (actions.reset) resetShape();
+  if (actions.clear) state_.clear();
+  if (actions.frame) camera_.frame(currentBoxLo(), currentBoxHi());
+  if (actions.saveMesh) saveMesh();
+  if (actions.saveScene) saveScene();
+  if (actions.screenshot) screenshotRequested_ = true;
+  if (actions.optionsChanged) worker_->setOptions(options_);
+
+  int width = 1, height = 1;
+  glfwGetFramebufferSize(window_, &width, &height);
+  int windowWidth = 1, windowHeight = 1;
+  glfwGetWindowSize(window_, &windowWidth, &windowHeight);
+  const int panelPixels = static_cast<int>(kSidePanelWidth * width / std::max(windowWidth, 1));
+  glViewport(0, 0, width, height);
+  glClearColor(0.16f, 0.17f, 0.20f, 1.f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glViewport(panelPixels, 0, std::max(width - panelPixels, 1), height);
+  renderer_->draw(camera_, view_.wireframe, view_.markerSize, view_.shading);
+  drawBrushCircle(glm::mat4(camera_.projectionMatrix() * camera_.viewMatrix()));
+  drawSelectionBox();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+  if (screenshotRequested_) {
+    screenshotRequested_ = false;
+    try {
+      const std::filesystem::path path = std::filesystem::absolute(nextScreenshotPath(std::filesystem::current_path()));
+      writeScreenshot(path, width, height);
+      report("wrote screenshot " + path.string());
+    } catch (const std::exception& error) {
+      reportError(error.what());
+    }
+  }
+  glfwSwapBuffers(window_);
+}
+
+void ViewerApp::drawFatal() {
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  ImGui::SetNextWindowPos(ImVec2(40, 40));
+  ImGui::SetNextWindowSize(ImVec2(700, 0));
+  ImGui::Begin("arap view cannot continue", nullptr, ImGuiWindowFlags_NoCollapse);
+  ImGui::TextWrapped("%s", fatal_.c_str());
+  ImGui::TextWrapped("Close the window to exit.");
+  ImGui::End();
+  ImGui::Render();
+  int width = 1, height = 1;
+  glfwGetFramebufferSize(window_, &width, &height);
+  glViewport(0, 0, width, height);
+  glClearColor(0.25f, 0.08f, 0.08f, 1.f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  glfwSwapBuffers(window_);
+}
+
+}  // namespace arap::viewer

@@ -1,0 +1,310 @@
+// The viewer's input: keys, looked up in the one table of bindings (key_bindings.cpp), and the mouse gestures
+// (orbit, pan, click, box select, handle drag).
+
+#include "viewer_app_parts.h"
+
+// GLFW after epoxy (viewer_app_parts.h), which provides the GL declarations.
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+namespace arap::viewer {
+
+std::optional<pick::RayHit> ViewerApp::pickAt(const glm::dvec2& pixel) const {
+  const Ray ray = camera_.rayThroughPixel(pixel);
+  return picker_->intersect(toEigen(ray.origin), toEigen(ray.direction));
+}
+
+std::vector<int> ViewerApp::brushAt(const pick::RayHit& hit) const {
+  return brushSelect(positions_, adjacency_, hit.nearestVertex, hit.point, view_.brushRadius);
+}
+
+void ViewerApp::applySelection(const std::vector<int>& vertices, bool remove) {
+  if (vertices.empty()) return;
+  if (remove) {
+    state_.removeVertices(vertices);
+  } else if (state_.mode() == Mode::Pin) {
+    state_.addStable(vertices, positions_);  // Held where it is on screen, not at its rest position.
+  } else if (state_.mode() == Mode::Grab) {
+    state_.addHandles(vertices);
+  }
+}
+
+ScreenFrame ViewerApp::screenFrame() const {
+  return {toEigen(camera_.right()), toEigen(camera_.up()), toEigen(-camera_.forward())};
+}
+
+std::optional<Key> ViewerApp::keyOf(int key, bool shift) {
+  switch (key) {
+    case GLFW_KEY_0:
+      return Key::Digit0;
+    case GLFW_KEY_1:
+      return Key::Digit1;
+    case GLFW_KEY_2:
+      return Key::Digit2;
+    case GLFW_KEY_W:
+      return Key::W;
+    case GLFW_KEY_A:
+      return Key::A;
+    case GLFW_KEY_S:
+      return Key::S;
+    case GLFW_KEY_D:
+      return Key::D;
+    case GLFW_KEY_Q:
+      return Key::Q;
+    case GLFW_KEY_E:
+      return Key::E;
+    case GLFW_KEY_G:
+      return Key::G;
+    case GLFW_KEY_TAB:
+      return Key::Tab;
+    case GLFW_KEY_LEFT_BRACKET:
+      return Key::LeftBracket;
+    case GLFW_KEY_RIGHT_BRACKET:
+      return Key::RightBracket;
+    case GLFW_KEY_KP_ADD:
+      return Key::Plus;
+    case GLFW_KEY_EQUAL:
+      return shift ? std::optional<Key>(Key::Plus) : std::nullopt;  // '+' is Shift+'=' (US).
+    case GLFW_KEY_MINUS:
+    case GLFW_KEY_KP_SUBTRACT:
+      return Key::Minus;
+    case GLFW_KEY_Z:
+      return Key::Z;
+    case GLFW_KEY_Y:
+      return Key::Y;
+    case GLFW_KEY_R:
+      return Key::R;
+    case GLFW_KEY_C:
+      return Key::C;
+    case GLFW_KEY_P:
+      return Key::P;
+    case GLFW_KEY_X:
+      return Key::X;
+    case GLFW_KEY_F:
+      return Key::F;
+    case GLFW_KEY_H:
+      return Key::H;
+    case GLFW_KEY_F1:
+      return Key::F1;
+    case GLFW_KEY_F5:
+      return Key::F5;
+    case GLFW_KEY_ESCAPE:
+      return Key::Escape;
+    default:
+      return std::nullopt;
+  }
+}
+
+void ViewerApp::onKey(int key, int /*scancode*/, int action, int mods) {
+  framesToDraw_ = kFramesAfterEvent;
+  if (action == GLFW_RELEASE) return;
+  if (imguiReady_ && ImGui::GetIO().WantCaptureKeyboard) return;
+  const bool ctrl = (mods & GLFW_MOD_CONTROL) != 0;
+  const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
+  const std::optional<Key> named = keyOf(key, shift);
+  if (!named) return;
+  const std::optional<Command> command = commandFor(*named, ctrl, shift, action == GLFW_REPEAT);
+  if (command) carryOut(*command, shift);
+}
+
+void ViewerApp::step(StepKey key, bool large) {
+  if (!state_.applyStep(key, screenFrame(), large)) log("No handle group to move: grab vertices first (2).");
+}
+
+void ViewerApp::scaleTranslationStep(double factor) {
+  state_.setTranslationStep(state_.translationStep() * factor);
+  log("Move step: " + std::to_string(state_.translationStep()));
+}
+
+void ViewerApp::carryOut(Command command, bool shift) {
+  switch (command) {
+    case Command::PinMode:
+      state_.setMode(Mode::Pin);
+      break;
+    case Command::GrabMode:
+      state_.setMode(Mode::Grab);
+      break;
+    case Command::CameraMode:
+      state_.setMode(Mode::Camera);
+      break;
+    case Command::StepUp:
+      step(StepKey::Up, shift);
+      break;
+    case Command::StepLeft:
+      step(StepKey::Left, shift);
+      break;
+    case Command::StepDown:
+      step(StepKey::Down, shift);
+      break;
+    case Command::StepRight:
+      step(StepKey::Right, shift);
+      break;
+    case Command::RotateCcw:
+      step(StepKey::RotateCcw, shift);
+      break;
+    case Command::RotateCw:
+      step(StepKey::RotateCw, shift);
+      break;
+    case Command::GrowBrush:
+      view_.brushRadius = view_.brushRadius > 0 ? view_.brushRadius * kBrushGrowth : kFirstBrushFraction * diagonal_;
+      break;
+    case Command::ShrinkBrush:
+      view_.brushRadius /= kBrushGrowth;
+      if (view_.brushRadius < 0.5 * kFirstBrushFraction * diagonal_) view_.brushRadius = 0;
+      break;
+    case Command::NewGroup:
+      state_.newGroup();
+      break;
+    case Command::NextGroup:
+      state_.nextGroup();
+      break;
+    case Command::DoubleStep:
+      scaleTranslationStep(2.0);
+      break;
+    case Command::HalveStep:
+      scaleTranslationStep(0.5);
+      break;
+    case Command::Undo:
+      state_.undo();
+      break;
+    case Command::Redo:
+      state_.redo();
+      break;
+    case Command::Reset:
+      resetShape();
+      break;
+    case Command::Clear:
+      state_.clear();
+      break;
+    case Command::SaveMesh:
+      saveMesh();
+      break;
+    case Command::SaveScene:
+      saveScene();
+      break;
+    case Command::Screenshot:
+      screenshotRequested_ = true;
+      break;
+    case Command::ToggleWireframe:
+      view_.wireframe = !view_.wireframe;
+      break;
+    case Command::Frame:
+      camera_.frame(currentBoxLo(), currentBoxHi());
+      break;
+    case Command::ReloadShaders:
+      reloadShaders();
+      break;
+    case Command::ToggleHelp:
+      view_.showHelp = !view_.showHelp;
+      break;
+    case Command::Mouse:
+      break;
+  }
+}
+
+void ViewerApp::onMouseButton(int button, int action, int mods) {
+  framesToDraw_ = kFramesAfterEvent;
+  // The position of the latest motion event, not the pointer's position now: when frames are slow, events arrive
+  // in batches and the pointer may already be elsewhere.
+  const glm::dvec2 cursor = cursorKnown_ ? lastCursor_ : cursorInView();
+  if (action == GLFW_RELEASE) {
+    if (button == gestureButton_) finishGesture(cursor);
+    return;
+  }
+  if (gesture_ != Gesture::None) return;
+  if (imguiReady_ && ImGui::GetIO().WantCaptureMouse) return;
+  const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
+  const bool ctrl = (mods & GLFW_MOD_CONTROL) != 0;
+  pressCursor_ = lastCursor_ = cursor;
+  cursorKnown_ = true;
+  gestureButton_ = button;
+  removing_ = ctrl;
+  if (button == GLFW_MOUSE_BUTTON_MIDDLE || (button == GLFW_MOUSE_BUTTON_RIGHT && shift)) {
+    gesture_ = Gesture::Pan;
+  } else if (button == GLFW_MOUSE_BUTTON_RIGHT) {
+    gesture_ = Gesture::Orbit;
+  } else if (button == GLFW_MOUSE_BUTTON_LEFT) {
+    if (state_.mode() == Mode::Camera) {
+      gesture_ = Gesture::Orbit;
+    } else if (shift) {
+      gesture_ = Gesture::Box;
+    } else if (const auto hit = pickAt(cursor)) {
+      const int group = state_.mode() == Mode::Grab && !ctrl ? state_.groupOf(hit->nearestVertex) : -1;
+      if (group >= 0) {
+        state_.beginDrag(group);
+        drag_.emplace(camera_, toGlm(hit->point));
+        gesture_ = Gesture::Drag;
+      } else {
+        applySelection(brushAt(*hit), ctrl);
+        gesture_ = Gesture::Click;
+      }
+    } else {
+      gesture_ = Gesture::Orbit;  // Left-drag on empty space orbits in every mode.
+    }
+  }
+}
+
+void ViewerApp::finishGesture(const glm::dvec2& cursor) {
+  if (gesture_ == Gesture::Drag) {
+    state_.endDrag();
+    drag_.reset();
+  }
+  if (gesture_ == Gesture::Box) {
+    const PixelBox box{pressCursor_, cursor};
+    if (glm::length(cursor - pressCursor_) >= kClickPixels) {
+      const glm::dvec3 eye = camera_.eye();
+      const double slack = kOcclusionSlack * diagonal_;
+      const auto visible = [&](int v) {
+        return !picker_->occluded(toEigen(eye), positions_.row(v).transpose(), slack);
+      };
+      applySelection(boxSelect(positions_, camera_, box, visible), removing_);
+    }
+  }
+  gesture_ = Gesture::None;
+}
+
+void ViewerApp::onCursor(double x, double y) {
+  framesToDraw_ = kFramesAfterEvent;
+  const glm::dvec2 cursor = toViewPixel(x, y);
+  const glm::dvec2 delta = cursorKnown_ ? cursor - lastCursor_ : glm::dvec2(0.0);
+  lastCursor_ = cursor;
+  cursorKnown_ = true;
+  switch (gesture_) {
+    case Gesture::Orbit:
+      camera_.orbit(delta.x, delta.y);
+      break;
+    case Gesture::Pan:
+      camera_.pan(delta.x, delta.y);
+      break;
+    case Gesture::Drag:
+      state_.translateCurrentGroup(drag_->moveTo(camera_, cursor));
+      break;
+    default:
+      break;
+  }
+}
+
+void ViewerApp::onScroll(double /*dx*/, double dy) {
+  framesToDraw_ = kFramesAfterEvent;
+  if (imguiReady_ && ImGui::GetIO().WantCaptureMouse) return;
+  camera_.zoomTowards(cursorKnown_ ? lastCursor_ : cursorInView(), dy);
+}
+
+glm::dvec3 ViewerApp::currentBoxLo() const {
+  const Eigen::RowVector3d lo = positions_.colwise().minCoeff();
+  return {lo.x(), lo.y(), lo.z()};
+}
+
+glm::dvec3 ViewerApp::currentBoxHi() const {
+  const Eigen::RowVector3d hi = positions_.colwise().maxCoeff();
+  return {hi.x(), hi.y(), hi.z()};
+}
+
+void ViewerApp::resetShape() {
+  const bool changed = state_.resetPose();
+  worker_->submit(state_.constraints(), /*fromRest=*/true);
+  sentRevision_ = state_.revision();
+  log(changed ? "Reset the shape to the rest pose (Ctrl+Z undoes it)." : "Re-solved from the rest pose.");
+}
+
+}  // namespace arap::viewer

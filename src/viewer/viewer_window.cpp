@@ -1,0 +1,126 @@
+// The viewer's window: GLFW with an OpenGL 3.3 core context, the event callbacks, ImGui, and the GPU objects of the
+// mesh.
+
+#include "viewer_app_parts.h"
+
+// GLFW after epoxy (viewer_app_parts.h), which provides the GL declarations.
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <iostream>
+
+namespace arap::viewer {
+
+namespace {
+
+std::string lastGlfwError;
+
+void onGlfwError(int code, const char* description) {
+  lastGlfwError = description ? description : "unknown error";
+  (void)code;
+}
+
+}  // namespace
+
+void ViewerApp::openWindow() {
+  glfwSetErrorCallback(onGlfwError);
+  if (!glfwInit()) {
+    throw ViewerError("The viewer cannot open a window: " + lastGlfwError +
+                      ". Is a display available (DISPLAY set, an X server or Xvfb running)? "
+                      "For batch work without a display use `arap deform`.");
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_SAMPLES, 4);
+  const std::string title = "arap view: " + session_.input.filename().string();
+  window_ = glfwCreateWindow(1280, 800, title.c_str(), nullptr, nullptr);
+  if (!window_) {
+    throw ViewerError("The viewer needs OpenGL 3.3 core, which this display does not provide (" + lastGlfwError +
+                      "). Update the graphics driver, or try LIBGL_ALWAYS_SOFTWARE=1 for Mesa's software renderer.");
+  }
+  glfwMakeContextCurrent(window_);
+  glfwSwapInterval(1);
+  glfwSetWindowUserPointer(window_, this);
+  // Our callbacks go in first; ImGui's backend chains to them after updating its own input state.
+  glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int scancode, int action, int mods) {
+    static_cast<ViewerApp*>(glfwGetWindowUserPointer(w))->onKey(key, scancode, action, mods);
+  });
+  glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int mods) {
+    static_cast<ViewerApp*>(glfwGetWindowUserPointer(w))->onMouseButton(button, action, mods);
+  });
+  glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) {
+    static_cast<ViewerApp*>(glfwGetWindowUserPointer(w))->onCursor(x, y);
+  });
+  glfwSetScrollCallback(window_, [](GLFWwindow* w, double dx, double dy) {
+    static_cast<ViewerApp*>(glfwGetWindowUserPointer(w))->onScroll(dx, dy);
+  });
+  // Any other event only asks for a redraw (ImGui's backend chains to the ones it also handles).
+  glfwSetCharCallback(window_, [](GLFWwindow* w, unsigned) { redraw(w); });
+  glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int) { redraw(w); });
+  glfwSetWindowFocusCallback(window_, [](GLFWwindow* w, int) { redraw(w); });
+  glfwSetWindowRefreshCallback(window_, [](GLFWwindow* w) { redraw(w); });
+  glfwSetWindowSizeCallback(window_, [](GLFWwindow* w, int, int) { redraw(w); });
+}
+
+void ViewerApp::redraw(GLFWwindow* window) {
+  static_cast<ViewerApp*>(glfwGetWindowUserPointer(window))->framesToDraw_ = kFramesAfterEvent;
+}
+
+void ViewerApp::setUpGraphics() {
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // No imgui.ini littering the working directory.
+  ImGui::StyleColorsDark();
+  ImGui_ImplGlfw_InitForOpenGL(window_, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  imguiReady_ = true;
+  if (session_.printStats) {
+    const auto text = [](GLenum name) { return reinterpret_cast<const char*>(glGetString(name)); };
+    std::cout << "arap view: stats: OpenGL " << text(GL_VERSION) << ", renderer " << text(GL_RENDERER) << std::endl;
+  }
+
+  updateViewport();
+  const Eigen::RowVector3d lo = session_.mesh.positions.colwise().minCoeff();
+  const Eigen::RowVector3d hi = session_.mesh.positions.colwise().maxCoeff();
+  boxLo_ = glm::dvec3(lo.x(), lo.y(), lo.z());
+  boxHi_ = glm::dvec3(hi.x(), hi.y(), hi.z());
+  camera_.resetOrientation();
+  camera_.frame(boxLo_, boxHi_);
+
+  picker_ = std::make_unique<pick::Picker>(session_.mesh.positions, session_.mesh.triangles);
+  try {
+    SurfaceAppearance appearance = SurfaceAppearance::of(session_.mesh);
+    view_.shading = appearance.defaultShading();
+    canColor_ = appearance.hasColors;
+    renderer_ = std::make_unique<MeshRenderer>(session_.mesh.triangles,
+                                               static_cast<int>(session_.mesh.positions.rows()), std::move(appearance));
+    renderer_->updatePositions(positions_);
+    for (const std::string& problem : renderer_->textureProblems()) log(problem);
+    if (view_.shading == SurfaceShading::Texture && !renderer_->hasTexture()) {
+      view_.shading = canColor_ ? SurfaceShading::Colors : SurfaceShading::Plain;
+    }
+  } catch (const std::exception& error) {
+    // The window stays open to show why nothing is drawn; closing it exits non-zero.
+    fatal_ = std::string("The viewer cannot draw the mesh. ") + error.what();
+    std::cerr << "arap view: " << fatal_ << "\n";
+    exitCode_ = 4;
+  }
+}
+
+void ViewerApp::updateViewport() {
+  int width = 1, height = 1;
+  glfwGetWindowSize(window_, &width, &height);
+  camera_.setViewport(width - static_cast<int>(kSidePanelWidth), height);
+}
+
+glm::dvec2 ViewerApp::cursorInView() const {
+  double x = 0, y = 0;
+  glfwGetCursorPos(window_, &x, &y);
+  return toViewPixel(x, y);
+}
+
+}  // namespace arap::viewer
