@@ -282,8 +282,24 @@ void MeshRenderer::draw(const Camera& camera, bool wireframe, float markerSize, 
   glBindVertexArray(0);
 }
 
-void MeshRenderer::drawOverlay(const std::vector<glm::vec3>& points, GLenum mode, const glm::mat4& transform,
+void MeshRenderer::beginFrame(int width, int height, int left, const glm::vec3& color) {
+  glViewport(0, 0, width, height);
+  glClearColor(color.r, color.g, color.b, 1.f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glViewport(left, 0, std::max(width - left, 1), height);
+}
+
+std::string MeshRenderer::contextDescription() {
+  const auto text = [](GLenum name) {
+    const auto* value = reinterpret_cast<const char*>(glGetString(name));
+    return std::string(value ? value : "unknown");
+  };
+  return text(GL_VERSION) + ", renderer " + text(GL_RENDERER);
+}
+
+void MeshRenderer::drawOverlay(const std::vector<glm::vec3>& points, OverlayShape shape, const glm::mat4& transform,
                                const glm::vec4& color) {
+  const GLenum mode = shape == OverlayShape::Loop ? GL_LINE_LOOP : GL_LINES;
   if (points.empty()) return;
   glDisable(GL_DEPTH_TEST);
   programs_.line.use();

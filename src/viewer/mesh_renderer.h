@@ -24,9 +24,19 @@ struct MarkerSets {
   std::vector<int> currentHandles;  ///< Vertices of the current handle group, drawn larger in bright yellow.
 };
 
+/// How overlay points are joined: a closed loop, or separate segments (pairs of points).
+enum class OverlayShape { Loop, Segments };
+
 /// GPU state of one mesh.
 class MeshRenderer {
  public:
+  /// Clears the whole framebuffer (`width` by `height` pixels) to `color`, then confines drawing to the part right of
+  /// `left` pixels (the side panel's). Call once per frame before draw().
+  static void beginFrame(int width, int height, int left, const glm::vec3& color);
+
+  /// The OpenGL version and renderer strings of the current context ("4.5 (Core Profile) Mesa 22.3.6", "llvmpipe").
+  static std::string contextDescription();
+
   /// Creates the buffers for `triangles` (#F by 3) over `vertexCount` vertices, drawn as `appearance` says (its
   /// textures are read now: one that cannot be read is a sentence in textureProblems(), and its material is drawn in
   /// its colour), and compiles the shaders (throws std::runtime_error naming the shader file when one fails).
@@ -52,8 +62,8 @@ class MeshRenderer {
   const std::vector<std::string>& textureProblems() const { return textureProblems_; }
   /// Whether some material's texture was read.
   bool hasTexture() const;
-  /// Draws `points` (in the space `transform` maps to clip space) as a GL_LINE_LOOP or GL_LINES, without depth test.
-  void drawOverlay(const std::vector<glm::vec3>& points, GLenum mode, const glm::mat4& transform,
+  /// Draws `points` (in the space `transform` maps to clip space) as lines joined as `shape` says, over everything.
+  void drawOverlay(const std::vector<glm::vec3>& points, OverlayShape shape, const glm::mat4& transform,
                    const glm::vec4& color);
 
  private:

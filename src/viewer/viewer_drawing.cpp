@@ -41,7 +41,7 @@ void ViewerApp::drawBrushCircle(const glm::mat4& clipFromWorld) {
   }
   const glm::vec4 color =
       state_.mode() == Mode::Pin ? glm::vec4(1.f, 0.3f, 0.25f, 1.f) : glm::vec4(1.f, 0.9f, 0.2f, 1.f);
-  renderer_->drawOverlay(circle, GL_LINE_LOOP, clipFromWorld, color);
+  renderer_->drawOverlay(circle, OverlayShape::Loop, clipFromWorld, color);
 }
 
 void ViewerApp::drawSelectionBox() {
@@ -51,7 +51,7 @@ void ViewerApp::drawSelectionBox() {
   const glm::vec3 a(pressCursor_, 0.0);
   const glm::vec3 b(lastCursor_, 0.0);
   const std::vector<glm::vec3> box = {a, {b.x, a.y, 0.f}, b, {a.x, b.y, 0.f}};
-  renderer_->drawOverlay(box, GL_LINE_LOOP, pixels,
+  renderer_->drawOverlay(box, OverlayShape::Loop, pixels,
                          removing_ ? glm::vec4(1.f, 0.4f, 0.4f, 1.f) : glm::vec4(0.9f, 0.9f, 1.f, 1.f));
 }
 
@@ -96,10 +96,7 @@ void ViewerApp::frame() {
   int windowWidth = 1, windowHeight = 1;
   glfwGetWindowSize(window_, &windowWidth, &windowHeight);
   const int panelPixels = static_cast<int>(kSidePanelWidth * width / std::max(windowWidth, 1));
-  glViewport(0, 0, width, height);
-  glClearColor(0.16f, 0.17f, 0.20f, 1.f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glViewport(panelPixels, 0, std::max(width - panelPixels, 1), height);
+  MeshRenderer::beginFrame(width, height, panelPixels, glm::vec3(0.16f, 0.17f, 0.20f));
   renderer_->draw(camera_, view_.wireframe, view_.markerSize, view_.shading);
   drawBrushCircle(glm::mat4(camera_.projectionMatrix() * camera_.viewMatrix()));
   drawSelectionBox();
@@ -131,9 +128,7 @@ void ViewerApp::drawFatal() {
   ImGui::Render();
   int width = 1, height = 1;
   glfwGetFramebufferSize(window_, &width, &height);
-  glViewport(0, 0, width, height);
-  glClearColor(0.25f, 0.08f, 0.08f, 1.f);
-  glClear(GL_COLOR_BUFFER_BIT);
+  MeshRenderer::beginFrame(width, height, 0, glm::vec3(0.25f, 0.08f, 0.08f));
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   glfwSwapBuffers(window_);
 }

@@ -79,8 +79,7 @@ void ViewerApp::setUpGraphics() {
   ImGui_ImplOpenGL3_Init("#version 330 core");
   imguiReady_ = true;
   if (session_.printStats) {
-    const auto text = [](GLenum name) { return reinterpret_cast<const char*>(glGetString(name)); };
-    std::cout << "arap view: stats: OpenGL " << text(GL_VERSION) << ", renderer " << text(GL_RENDERER) << std::endl;
+    std::cout << "arap view: stats: OpenGL " << MeshRenderer::contextDescription() << std::endl;
   }
 
   updateViewport();
