@@ -110,6 +110,12 @@ if(ARAP_BUILD_VIEWER)
                    ${CMAKE_CURRENT_BINARY_DIR}/viewer_texture)
   set_tests_properties(ViewerDrawsTextures PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 RUN_SERIAL TRUE)
 
+  # Ctrl+S saves an OBJ as the OBJ it was, with its vertices moved, beside it.
+  add_test(NAME ViewerSavesInTheInputsFormat
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_save_e2e.sh $<TARGET_FILE:arap>
+                   ${CMAKE_CURRENT_BINARY_DIR}/viewer_save)
+  set_tests_properties(ViewerSavesInTheInputsFormat PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 RUN_SERIAL TRUE)
+
   # Without a display `arap view` says so and exits 4.
   add_test(NAME ViewerWithoutDisplayExplains
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/no_display_check.sh $<TARGET_FILE:arap>
