@@ -79,4 +79,14 @@ TEST(ReadMeshStl, DropsDegenerateFacetsWithAWarningAndWritesBackWhatItRead) {
   EXPECT_EQ(again.mesh.positions, loaded.mesh.positions);
 }
 
+TEST(ReadMeshPly, RefusesAFloatPropertyBeyondTheRangeOfFloat) {
+  // ply_fuzzer: "property float x" with the value 2.2e68, read as a double, was written back as float's inf, which
+  // the reader then refused: what is read must be writable in its own type.
+  const std::string path = findingPath("ply_fuzzer", "float_out_of_range.ply");
+  const std::string message = inputErrorOf([&] { arap::readMesh(path); });
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("line 17: vertex 7 has"), std::string::npos) << message;
+  EXPECT_NE(message.find("beyond the range of its type, float"), std::string::npos) << message;
+}
+
 }  // namespace

@@ -132,10 +132,15 @@ void checkMeshOutputPath(const std::filesystem::path& path) {
 std::vector<std::string> writeMesh(const std::filesystem::path& path, const MeshDocument& document) {
   const MeshFormat format = outputFormatFor(path);
   checkWritable(path, document);
-  const std::string text = format == MeshFormat::Obj   ? objText(document, path)
-                           : format == MeshFormat::Off ? offText(document)
-                           : format == MeshFormat::Ply ? plyText(document)
-                                                       : stlText(document);
+  std::string text;
+  try {
+    text = format == MeshFormat::Obj   ? objText(document, path)
+           : format == MeshFormat::Off ? offText(document)
+           : format == MeshFormat::Ply ? plyText(document)
+                                       : stlText(document);
+  } catch (const OutputError& problem) {
+    refuseToWrite(path, problem.what());
+  }
   writeFileAtomically(path, [&](std::ostream& stream) {
     stream.write(text.data(), static_cast<std::streamsize>(text.size()));
   });

@@ -35,6 +35,39 @@ inline int plyTypeBytes(PlyType type) {
 
 inline bool isPlyFloat(PlyType type) { return type == PlyType::Float32 || type == PlyType::Float64; }
 
+// Whether `value` can be stored as `type` (a float within float's range, an integer within its type's), so that
+// what is read can be written back.
+inline bool fitsPlyType(double value, PlyType type) {
+  switch (type) {
+    case PlyType::Int8: return value >= -128 && value <= 127;
+    case PlyType::UInt8: return value >= 0 && value <= 255;
+    case PlyType::Int16: return value >= -32768 && value <= 32767;
+    case PlyType::UInt16: return value >= 0 && value <= 65535;
+    case PlyType::Int32: return value >= -2147483648.0 && value <= 2147483647.0;
+    case PlyType::UInt32: return value >= 0 && value <= 4294967295.0;
+    case PlyType::Float32: return std::abs(value) <= 3.4028234663852886e38;
+    case PlyType::Float64: return std::isfinite(value);
+    case PlyType::None: return false;
+  }
+  return false;
+}
+
+// The name of `type` as a PLY header writes it.
+inline const char* plyTypeName(PlyType type) {
+  switch (type) {
+    case PlyType::Int8: return "char";
+    case PlyType::UInt8: return "uchar";
+    case PlyType::Int16: return "short";
+    case PlyType::UInt16: return "ushort";
+    case PlyType::Int32: return "int";
+    case PlyType::UInt32: return "uint";
+    case PlyType::Float32: return "float";
+    case PlyType::Float64: return "double";
+    case PlyType::None: return "none";
+  }
+  return "none";
+}
+
 // The value of `type` stored at `bytes`, in the file's byte order (`swap`: big-endian on this little-endian host).
 inline double decodePlyValue(const char* bytes, PlyType type, bool swap) {
   unsigned char raw[8];

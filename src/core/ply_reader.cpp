@@ -310,12 +310,20 @@ class PlyParser {
               fail(words.line(),
                    at + " has " + quoteTokens({*word}) + " for " + property.name + ", which is not a finite number.");
             }
+            if (!fitsPlyType(*number, type)) {
+              fail(words.line(), at + " has " + quoteTokens({*word}) + " for " + property.name +
+                                     ", beyond the range of its type, " + plyTypeName(type) + ".");
+            }
             return *number;
           }
           const auto integer = parseInteger(*word);
           if (!integer) {
             fail(words.line(),
                  at + " has " + quoteTokens({*word}) + " for " + property.name + ", which is not a whole number.");
+          }
+          if (!fitsPlyType(static_cast<double>(*integer), type)) {
+            fail(words.line(), at + " has " + quoteTokens({*word}) + " for " + property.name +
+                                   ", beyond the range of its type, " + plyTypeName(type) + ".");
           }
           return static_cast<double>(*integer);
         };

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "arap/errors.h"
 #include "file_layout.h"
 #include "mesh_writers.h"
 
@@ -54,6 +55,13 @@ std::string sameFileText(const MeshDocument& document, const FileLayout& layout)
   for (std::size_t f = 0; 3 * f < ply.faceNormalFields.size(); ++f) {
     const Eigen::Vector3d normal = faceNormal(document, static_cast<int>(f));
     for (int k = 0; k < 3; ++k) replacements.push_back({ply.faceNormalFields[3 * f + k], normal[k]});
+  }
+  for (const Replacement& r : replacements) {
+    if (!fitsPlyType(r.value, r.field.type)) {
+      throw OutputError("a deformed position or normal, " + std::to_string(r.value) +
+                        ", is beyond the range of the file's " + plyTypeName(r.field.type) +
+                        " property; write the result as .off or .obj instead");
+    }
   }
   if (ply.encoding != PlyEncoding::Ascii) {
     std::string out = layout.text;
