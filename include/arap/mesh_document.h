@@ -73,6 +73,10 @@ struct MeshDocument {
   bool storesNormals() const { return vertexNormals.rows() > 0 || !cornerNormals.empty(); }
 };
 
+/// The corners (indices into MeshDocument::cornerVertices) of the triangles that split the polygons of
+/// `faceStarts`: each polygon fanned from its first corner, in the order of MeshDocument::triangles (#T by 3).
+Triangles fanCorners(const std::vector<int>& faceStarts);
+
 /// A document of `positions` (#V by 3) and `triangles` (#F by 3), with no attributes, as if read from an OFF file.
 MeshDocument fromTriangles(const Positions& positions, const Triangles& triangles);
 

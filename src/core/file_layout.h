@@ -79,6 +79,11 @@ struct FileLayout {
   std::variant<ObjLayout, OffLayout, PlyLayout, StlLayout> details;
 
   std::string_view view(TextSpan span) const { return std::string_view(text).substr(span.begin, span.size); }
+  // The span from the start of `first` to the end of `last`, two views into `text`.
+  TextSpan spanOf(std::string_view first, std::string_view last) const {
+    return {static_cast<std::size_t>(first.data() - text.data()),
+            static_cast<std::size_t>(last.data() + last.size() - first.data())};
+  }
 };
 
 // A layout of the given kind holding the whole text of the file at `path` (readWholeFile; throws InputError).

@@ -43,16 +43,17 @@ struct TriangleView {
 
 TriangleView fanTriangles(const PolygonSoup& soup) {
   TriangleView view;
+  const Triangles corners = fanCorners(soup.faceStarts);
+  view.triangles.resize(static_cast<std::size_t>(corners.rows()));
+  for (Eigen::Index t = 0; t < corners.rows(); ++t) {
+    for (int k = 0; k < 3; ++k) view.triangles[t][k] = soup.cornerVertices[corners(t, k)];
+  }
   const int faceCount = static_cast<int>(soup.faceStarts.size()) - 1;
-  view.triangles.reserve(soup.cornerVertices.size() - 2 * static_cast<std::size_t>(faceCount));
-  view.triangleFaces.reserve(view.triangles.capacity());
+  view.triangleFaces.reserve(view.triangles.size());
   for (int f = 0; f < faceCount; ++f) {
-    const int first = soup.faceStarts[f], end = soup.faceStarts[f + 1];
-    for (int k = first + 1; k + 1 < end; ++k) {
-      view.triangles.push_back({soup.cornerVertices[first], soup.cornerVertices[k], soup.cornerVertices[k + 1]});
-      view.triangleFaces.push_back(f);
-    }
-    if (end - first > 3) ++view.splitPolygonCount;
+    const int size = soup.faceStarts[f + 1] - soup.faceStarts[f];
+    view.triangleFaces.insert(view.triangleFaces.end(), static_cast<std::size_t>(size - 2), f);
+    if (size > 3) ++view.splitPolygonCount;
   }
   return view;
 }
@@ -317,10 +318,7 @@ LoadedMesh buildMesh(PolygonSoup soup) {
 
   MeshDocument& document = loaded.mesh;
   document = std::move(soup.document);
-  document.positions.resize(static_cast<Eigen::Index>(soup.points.size()), 3);
-  for (std::size_t v = 0; v < soup.points.size(); ++v) {
-    document.positions.row(static_cast<Eigen::Index>(v)) = soup.points[v].transpose();
-  }
+  document.positions = stackedRows<Positions>(soup.points);
   document.faceStarts = std::move(soup.faceStarts);
   document.cornerVertices = std::move(soup.cornerVertices);
   document.triangles.resize(static_cast<Eigen::Index>(view.triangles.size()), 3);

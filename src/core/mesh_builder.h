@@ -34,6 +34,14 @@ struct PolygonSoup {
 /// size of the soup (plus a sort of the edges).
 LoadedMesh buildMesh(PolygonSoup soup);
 
+/// `rows` (fixed-size Eigen vectors) as the rows of a matrix: the attributes a reader gathers line by line.
+template <typename Matrix, typename Vector>
+Matrix stackedRows(const std::vector<Vector>& rows) {
+  Matrix matrix(static_cast<Eigen::Index>(rows.size()), Vector::SizeAtCompileTime);
+  for (std::size_t k = 0; k < rows.size(); ++k) matrix.row(static_cast<Eigen::Index>(k)) = rows[k].transpose();
+  return matrix;
+}
+
 /// An empty soup for the file at `path`, read as `format` with indices from `indexBase` in its messages.
 PolygonSoup startSoup(const std::filesystem::path& path, MeshFormat format, int indexBase);
 

@@ -19,6 +19,16 @@ const char* extensionOf(MeshFormat format) {
   return "";
 }
 
+Triangles fanCorners(const std::vector<int>& faceStarts) {
+  const int faceCount = static_cast<int>(faceStarts.size()) - 1;
+  Triangles corners(faceStarts.back() - 2 * faceCount, 3);
+  Eigen::Index t = 0;
+  for (int f = 0; f < faceCount; ++f) {
+    for (int c = faceStarts[f] + 1; c + 1 < faceStarts[f + 1]; ++c) corners.row(t++) << faceStarts[f], c, c + 1;
+  }
+  return corners;
+}
+
 MeshDocument fromTriangles(const Positions& positions, const Triangles& triangles) {
   MeshDocument document;
   document.positions = positions;

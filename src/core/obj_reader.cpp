@@ -90,15 +90,10 @@ class ObjParser {
     throw InputError(name_ + ": line " + std::to_string(line) + ": " + problem);
   }
 
-  TextSpan spanOf(std::string_view first, std::string_view last) const {
-    const auto begin = static_cast<std::size_t>(first.data() - layout_->text.data());
-    return {begin, static_cast<std::size_t>(last.data() + last.size() - first.data())};
-  }
-
   /// Keeps the statement as written, without its comment; a run of such statements is one span (comments and
   /// blank lines between them included), so that a million faces cost one entry.
   void keepVerbatim(const TextLine& line, ObjLayout& layout) {
-    const TextSpan span = spanOf(line.tokens.front(), line.tokens.back());
+    const TextSpan span = layout_->spanOf(line.tokens.front(), line.tokens.back());
     if (!layout.statements.empty() && layout.statements.back().kind == ObjStatement::Kind::Verbatim) {
       TextSpan& previous = layout.statements.back().text;
       previous.size = span.begin + span.size - previous.begin;
@@ -137,7 +132,7 @@ class ObjParser {
     } else {
       allColoured_ = false;
     }
-    const TextSpan tail = size > 4 ? spanOf(line.tokens[4], line.tokens.back()) : TextSpan{};
+    const TextSpan tail = size > 4 ? layout_->spanOf(line.tokens[4], line.tokens.back()) : TextSpan{};
     layout.statements.push_back({ObjStatement::Kind::Vertex, static_cast<int>(soup_.points.size()), 0, tail});
     soup_.points.push_back(point);
     soup_.pointLines.push_back(line.number);
@@ -287,13 +282,10 @@ class ObjParser {
   /// library defines (drawn in the default colour), with the faces' indices renumbered into that list.
   void finishAttributes() {
     MeshDocument& document = soup_.document;
-    document.texCoords.resize(static_cast<Eigen::Index>(texCoords_.size()), 2);
-    for (std::size_t k = 0; k < texCoords_.size(); ++k) document.texCoords.row(k) = texCoords_[k].transpose();
-    document.normals.resize(static_cast<Eigen::Index>(normals_.size()), 3);
-    for (std::size_t k = 0; k < normals_.size(); ++k) document.normals.row(k) = normals_[k].transpose();
+    document.texCoords = stackedRows<Eigen::MatrixX2d>(texCoords_);
+    document.normals = stackedRows<Eigen::MatrixX3d>(normals_);
     if (allColoured_ && !colours_.empty()) {
-      document.vertexColors.resize(static_cast<Eigen::Index>(colours_.size()), 4);
-      for (std::size_t k = 0; k < colours_.size(); ++k) document.vertexColors.row(k) = colours_[k].transpose();
+      document.vertexColors = stackedRows<Eigen::MatrixX4f>(colours_);
     }
     for (std::size_t k = 0; k < document.materialLibraries.size(); ++k) {
       const std::string where = name_ + ": line " + std::to_string(libraryLines_[k]);

@@ -137,9 +137,7 @@ class OffParser {
   /// The span of the tokens from `first` to the end of the line, or an empty span.
   TextSpan tailOf(const TextLine& line, std::size_t first) const {
     if (first >= line.tokens.size()) return {};
-    const std::string_view from = line.tokens[first], to = line.tokens.back();
-    return {static_cast<std::size_t>(from.data() - layout_->text.data()),
-            static_cast<std::size_t>(to.data() + to.size() - from.data())};
+    return layout_->spanOf(line.tokens[first], line.tokens.back());
   }
 
   /// The colour in tokens [first, end) when they are 3 or 4 numbers: integers above 1 are read as 0–255.
@@ -204,20 +202,16 @@ class OffParser {
     MeshDocument& document = soup_.document;
     const auto vertexCount = static_cast<std::size_t>(vertexCount_);
     if (hasNormals_) {
-      document.vertexNormals.resize(vertexCount_, 3);
-      for (std::size_t v = 0; v < vertexCount; ++v) document.vertexNormals.row(v) = normals_[v].transpose();
+      document.vertexNormals = stackedRows<Eigen::MatrixX3d>(normals_);
     }
     if (hasColours_ && allColours_ && colours_.size() == vertexCount) {
-      document.vertexColors.resize(vertexCount_, 4);
-      for (std::size_t v = 0; v < vertexCount; ++v) document.vertexColors.row(v) = colours_[v].transpose();
+      document.vertexColors = stackedRows<Eigen::MatrixX4f>(colours_);
     }
     if (hasTexCoords_ && allTexCoords_ && texCoords_.size() == vertexCount) {
-      document.vertexTexCoords.resize(vertexCount_, 2);
-      for (std::size_t v = 0; v < vertexCount; ++v) document.vertexTexCoords.row(v) = texCoords_[v].transpose();
+      document.vertexTexCoords = stackedRows<Eigen::MatrixX2d>(texCoords_);
     }
     if (!faceColours_.empty() && faceColours_.size() == static_cast<std::size_t>(faceCount_)) {
-      document.faceColors.resize(faceCount_, 4);
-      for (int f = 0; f < faceCount_; ++f) document.faceColors.row(f) = faceColours_[f].transpose();
+      document.faceColors = stackedRows<Eigen::MatrixX4f>(faceColours_);
     }
   }
 

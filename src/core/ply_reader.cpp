@@ -433,21 +433,17 @@ class PlyParser {
     MeshDocument& document = soup_.document;
     const auto vertexCount = static_cast<Eigen::Index>(soup_.points.size());
     if (hasNormals_) {
-      document.vertexNormals.resize(vertexCount, 3);
-      for (Eigen::Index v = 0; v < vertexCount; ++v) document.vertexNormals.row(v) = normals_[v].transpose();
+      document.vertexNormals = stackedRows<Eigen::MatrixX3d>(normals_);
     }
     if (hasColours_) {
-      document.vertexColors.resize(vertexCount, 4);
-      for (Eigen::Index v = 0; v < vertexCount; ++v) document.vertexColors.row(v) = colours_[v].transpose();
+      document.vertexColors = stackedRows<Eigen::MatrixX4f>(colours_);
     }
     if (hasTexCoords_) {
-      document.vertexTexCoords.resize(vertexCount, 2);
-      for (Eigen::Index v = 0; v < vertexCount; ++v) document.vertexTexCoords.row(v) = texCoords_[v].transpose();
+      document.vertexTexCoords = stackedRows<Eigen::MatrixX2d>(texCoords_);
     }
     const int faceCount = static_cast<int>(soup_.faceStarts.size()) - 1;
     if (hasFaceColours_) {
-      document.faceColors.resize(faceCount, 4);
-      for (int f = 0; f < faceCount; ++f) document.faceColors.row(f) = faceColours_[f].transpose();
+      document.faceColors = stackedRows<Eigen::MatrixX4f>(faceColours_);
     }
     // MeshLab's texcoord list: u v per corner. Used only when every face has one of the right length.
     bool cornerTexCoords =

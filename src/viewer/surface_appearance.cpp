@@ -37,24 +37,12 @@ SurfaceAppearance SurfaceAppearance::of(const MeshDocument& document) {
         return m.diffuse != Eigen::Vector3f(0.8f, 0.8f, 0.8f) && m.diffuse != Eigen::Vector3f(1, 1, 1);
       });
 
-  // The corner of each triangle: the triangle's polygon fan from its first corner (MeshDocument::triangles).
   const int triangleCount = document.triangleCount();
-  std::vector<int> triangleCorners(3 * static_cast<std::size_t>(triangleCount));
-  {
-    int t = 0;
-    for (int f = 0; f < document.faceCount(); ++f) {
-      const int first = document.faceStarts[f];
-      for (int c = first + 1; c + 1 < document.faceStarts[f + 1]; ++c, ++t) {
-        triangleCorners[3 * t] = first;
-        triangleCorners[3 * t + 1] = c;
-        triangleCorners[3 * t + 2] = c + 1;
-      }
-    }
-  }
+  const Triangles triangleCorners = fanCorners(document.faceStarts);
   const auto faceOf = [&](int t) { return document.triangleFaces[t]; };
   const auto materialOf = [&](int t) { return materials ? document.faceMaterials[faceOf(t)] : -1; };
   const auto keyOf = [&](int t, int k) {
-    const int corner = triangleCorners[3 * t + k];
+    const int corner = triangleCorners(t, k);
     const int vertex = document.cornerVertices[corner];
     const int tex = cornerTex ? document.cornerTexCoords[corner] : -1;
     const int colour = faceColours ? faceOf(t) : (!vertexColours && materials) ? materialOf(t) : -1;
