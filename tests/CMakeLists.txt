@@ -116,6 +116,12 @@ if(ARAP_BUILD_VIEWER)
                    ${CMAKE_CURRENT_BINARY_DIR}/viewer_save)
   set_tests_properties(ViewerSavesInTheInputsFormat PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 RUN_SERIAL TRUE)
 
+  # A handle added on a deformed shape starts where it is drawn (issue 12, defect 2).
+  add_test(NAME ViewerNewHandleStartsInPlace
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_new_handle_e2e.sh $<TARGET_FILE:arap>
+                   ${CMAKE_CURRENT_BINARY_DIR}/viewer_new_handle)
+  set_tests_properties(ViewerNewHandleStartsInPlace PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 RUN_SERIAL TRUE)
+
   # Without a display `arap view` says so and exits 4.
   add_test(NAME ViewerWithoutDisplayExplains
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/no_display_check.sh $<TARGET_FILE:arap>

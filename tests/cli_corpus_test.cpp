@@ -249,6 +249,7 @@ const std::vector<Refusal> kRefusals = {
     refusedScene("scenes/center_without_matrix.json", "handles[0].center"),
     refusedScene("scenes/fixed_positions_wrong_length.json", "fixed_positions"),
     refusedScene("scenes/fixed_positions_with_selection.json", "fixed_positions"),
+    refusedScene("scenes/start_positions_wrong_length.json", "handles[0].start_positions"),
     refusedScene("scenes/group_without_selection.json", "handles[0].group"),
     refusedScene("scenes/group_not_in_selection.json", "handles[0].group"),
     refusedScene("scenes/group_twice.json", "handles[1].group"),

@@ -83,7 +83,7 @@ TEST(Constraints, HoldStableVerticesAtTheirGivenPositions) {
   EXPECT_EQ(targets.row(0), Eigen::RowVector3d(-1, 0, 0));
   EXPECT_EQ(targets.row(1), Eigen::RowVector3d(5, 5, 5));
   c.stablePositions.pop_back();
-  EXPECT_NE(refusal(c, 3).find("1 positions are given for 2 stable vertices"), std::string::npos) << refusal(c, 3);
+  EXPECT_NE(refusal(c, 3).find("1 positions are given for the 2 stable vertices"), std::string::npos) << refusal(c, 3);
   c.stablePositions = {Eigen::Vector3d(5, 5, 5), Eigen::Vector3d(0, std::nan(""), 0)};
   EXPECT_NE(refusal(c, 3).find("stable vertex 0"), std::string::npos) << refusal(c, 3);
 }
@@ -114,6 +114,28 @@ TEST(Constraints, TargetsRotateAboutTheCentroidThenTranslate) {
   c.handles[0].motion.center = Eigen::Vector3d(0, 0, 0);  // An explicit centre.
   const Positions about = c.targets(rest);
   EXPECT_LT((about.row(1) - Eigen::RowVector3d(0, 2, 1)).norm(), kRoundOff);
+}
+
+TEST(Constraints, MoveHandlesFromTheirStartPositions) {
+  Positions rest(3, 3);
+  rest << 0, 0, 0, 2, 0, 0, 9, 9, 9;
+  Constraints c;
+  HandleGroup group{{0, 1}, {}};
+  group.startPositions = {Eigen::Vector3d(0, 4, 0), Eigen::Vector3d(2, 4, 0)};  // Where a deformation left them.
+  group.motion.linear = HandleMotion::rotationAboutAxis({0, 0, 1}, 90);
+  c.handles.push_back(group);
+  EXPECT_EQ(refusal(c, 3), "");
+  EXPECT_EQ(startCentroid(c.handles[0], rest), Eigen::Vector3d(1, 4, 0));
+  // About the start centroid (1, 4, 0): vertex 0 at (-1, 0, 0) from it turns to (0, -1, 0).
+  const Positions targets = c.targets(rest);
+  EXPECT_LT((targets.row(0) - Eigen::RowVector3d(1, 3, 0)).norm(), kRoundOff);
+  EXPECT_LT((targets.row(1) - Eigen::RowVector3d(1, 5, 0)).norm(), kRoundOff);
+
+  c.handles[0].startPositions.pop_back();
+  EXPECT_NE(refusal(c, 3).find("1 positions are given for the 2 vertices of handle group 0"), std::string::npos)
+      << refusal(c, 3);
+  c.handles[0].startPositions = {Eigen::Vector3d(0, 4, 0), Eigen::Vector3d(INFINITY, 4, 0)};
+  EXPECT_NE(refusal(c, 3).find("start position in handle group 0 of vertex 1"), std::string::npos) << refusal(c, 3);
 }
 
 }  // namespace

@@ -182,6 +182,8 @@ TEST(ReadScene, RefusesEachBrokenFixtureNamingTheFileAndTheJsonPath) {
       {"no_such_scene.json", ": cannot open the scene file"},
       {"fixed_positions_wrong_length.json", ": fixed_positions: expected an array of 2 points, one per \"fixed\""},
       {"fixed_positions_with_selection.json", ": fixed_positions: cannot be combined with a \"selection\""},
+      {"start_positions_wrong_length.json",
+       ": handles[0].start_positions: expected an array of 2 points, one per vertex of the handle, found an array of 1"},
   };
   for (const auto& [name, expected] : cases) {
     SCOPED_TRACE(name);
@@ -319,6 +321,21 @@ TEST(WriteScene, RoundTripsFixedPositionsExactly) {
   const arap::Scene read = arap::readScene(path);
   EXPECT_EQ(read.constraints.stable, written.constraints.stable);
   EXPECT_EQ(read.constraints.stablePositions, written.constraints.stablePositions);
+}
+
+TEST(WriteScene, RoundTripsHandleStartPositionsExactly) {
+  arap::test::TemporaryFolder folder;
+  arap::Scene written;
+  written.constraints.handles.push_back({{7, 3}, {}, {Eigen::Vector3d(0.1, -2.5e-7, 3e8), Eigen::Vector3d(1.0 / 3, 0, 2)}});
+  written.constraints.handles.push_back({{5}, {}});  // From rest: no "start_positions".
+  const auto path = folder.path() / "grabbed.json";
+  arap::writeScene(path, written);
+  const arap::Scene read = arap::readScene(path);
+  ASSERT_EQ(read.constraints.handles.size(), 2u);
+  EXPECT_EQ(read.constraints.handles[0].vertices, written.constraints.handles[0].vertices);
+  EXPECT_EQ(read.constraints.handles[0].startPositions, written.constraints.handles[0].startPositions);
+  EXPECT_TRUE(read.constraints.handles[1].startPositions.empty());
+  EXPECT_EQ(fileText(path).find("start_positions"), fileText(path).rfind("start_positions"));
 }
 
 TEST(WriteScene, WritesRotationsAsAxisAndDegreesAndOtherLinearPartsAsMatrices) {

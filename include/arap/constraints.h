@@ -1,6 +1,6 @@
 #pragma once
 /// Positional constraints of an ARAP deformation: vertices that never move ("stable") and groups of handle
-/// vertices, each moved by one rigid motion of its rest positions.
+/// vertices, each moved by one rigid motion of its start positions (by default its rest positions).
 
 #include <Eigen/Core>
 #include <optional>
@@ -16,7 +16,7 @@ namespace arap {
 /// 3 by 3 matrix, which is then applied as it is.
 struct HandleMotion {
   Eigen::Matrix3d linear = Eigen::Matrix3d::Identity();  ///< Rotation (or the .def file's linear part).
-  std::optional<Eigen::Vector3d> center;                 ///< Centre of the rotation; unset = the group's rest centroid.
+  std::optional<Eigen::Vector3d> center;                 ///< Centre of the rotation; unset = the group's start centroid.
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();  ///< Applied after the rotation.
 
   /// The rotation by `degrees` counter-clockwise about `axis` (need not be unit length; throws InputError when zero
@@ -27,7 +27,13 @@ struct HandleMotion {
 /// A group of handle vertices that move together.
 struct HandleGroup {
   std::vector<int> vertices;  ///< Vertex indices, each in [0, #V).
-  HandleMotion motion;        ///< Where the group goes, relative to its rest positions.
+  HandleMotion motion;        ///< Where the group goes, relative to its start positions.
+  /// Where the motion starts from, aligned with `vertices`; empty = their rest positions. The viewer grabs a vertex
+  /// where it is on screen, which after a deformation is not its rest position.
+  std::vector<Eigen::Vector3d> startPositions;
+
+  /// The start position of vertices[k]. `rest` is #V by 3.
+  Eigen::Vector3d start(std::size_t k, const Positions& rest) const;
 };
 
 /// The constraint set of a deformation.
@@ -43,19 +49,21 @@ struct Constraints {
 
   /// Checks the constraints against a mesh of `vertexCount` vertices; throws InputError naming `source` (a file
   /// name, or a description) and the offending id or group: an id out of range or negative, a vertex both stable
-  /// and handle (or in two handle groups), an empty handle group, a non-finite motion, stablePositions neither empty
-  /// nor one per stable vertex, or not finite. A vertex repeated within one list is harmless and accepted.
+  /// and handle (or in two handle groups), an empty handle group, a non-finite motion, stablePositions (or a group's
+  /// startPositions) neither empty nor one per vertex, or not finite. A vertex repeated within one list is harmless
+  /// and accepted.
   void validate(int vertexCount, const std::string& source) const;
 
   /// Sorted, duplicate-free indices of every constrained vertex (stable and handle).
   std::vector<int> constrainedVertices() const;
 
   /// The target of every constrained vertex, in the order of constrainedVertices(): stable vertices at their
-  /// stablePositions (or rest positions), handle vertices at their group's motion applied to their rest positions. `rest` is #V by 3.
+  /// stablePositions (or rest positions), handle vertices at their group's motion applied to their start positions.
+  /// `rest` is #V by 3.
   Positions targets(const Positions& rest) const;
 };
 
-/// The rest centroid of a handle group (the default centre of its rotation). `rest` is #V by 3.
-Eigen::Vector3d restCentroid(const HandleGroup& group, const Positions& rest);
+/// The centroid of a handle group's start positions (the default centre of its rotation). `rest` is #V by 3.
+Eigen::Vector3d startCentroid(const HandleGroup& group, const Positions& rest);
 
 }  // namespace arap

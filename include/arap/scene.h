@@ -24,6 +24,9 @@
 /// - "handles": an array of handle objects (empty when absent). Each has exactly one of
 ///   - "vertices": a non-empty array of vertex ids, or
 ///   - "group": a group number k >= 0 of the scene's "selection" (see below),
+///   optionally "start_positions": one point [x, y, z] per vertex of the handle, in the order of "vertices" (or of
+///   ascending id for "group"): where the motion starts from instead of the rest positions (the viewer writes it for
+///   a handle grabbed after a deformation);
 ///   and a motion x -> L·(x − c) + c + t where
 ///   - "translate": t, three finite numbers (default 0);
 ///   - "rotate": { "axis": three finite numbers, not all zero (need not be unit length), "degrees": a finite number
@@ -32,7 +35,7 @@
 ///   - "matrix": L written as three rows of three finite numbers, for a linear part that is not a rotation (such as
 ///     a deformation-survey `.def` motion); "rotate" and "matrix" exclude each other. With "matrix", the centre is the
 ///     handle-level key "center" (optional); "center" is refused at the handle level without "matrix".
-///   L is the identity when neither is given. When c is absent the centre is the group's rest centroid.
+///   L is the identity when neither is given. When c is absent the centre is the centroid of the start positions.
 /// - "selection": the path (relative to the scene file's folder) of a libigl ASCII `.dmat` vector with one entry per
 ///   mesh vertex: −1 free, k >= 0 handle group k (readDmatSelection). With a selection:
 ///   - a handle {"group": k} moves every vertex whose entry is k (in ascending id order); k must occur in the

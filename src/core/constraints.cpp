@@ -23,6 +23,22 @@ void checkId(int id, int vertexCount, const std::string& source, const std::stri
   }
 }
 
+// `positions` is empty or gives one finite point per id of `ids`. Messages call the list `listName` ("the 2 stable
+// vertices") and one of its points `pointName` followed by the id ("the position of stable vertex").
+void checkPositions(const std::vector<Eigen::Vector3d>& positions, const std::vector<int>& ids,
+                    const std::string& source, const std::string& listName, const std::string& pointName) {
+  if (positions.empty()) return;
+  if (positions.size() != ids.size()) {
+    throw InputError(source + ": " + std::to_string(positions.size()) + " positions are given for the " +
+                     std::to_string(ids.size()) + " " + listName + "; give one per vertex, or none.");
+  }
+  for (std::size_t k = 0; k < positions.size(); ++k) {
+    if (!positions[k].allFinite()) {
+      throw InputError(source + ": " + pointName + " " + std::to_string(ids[k]) + " has a number that is not finite.");
+    }
+  }
+}
+
 }  // namespace
 
 Eigen::Matrix3d HandleMotion::rotationAboutAxis(const Eigen::Vector3d& axis, double degrees) {
@@ -50,23 +66,14 @@ void Constraints::validate(int vertexCount, const std::string& source) const {
     }
   };
   for (const int id : stable) claim(id, -1, "the stable set");
-  if (!stablePositions.empty()) {
-    if (stablePositions.size() != stable.size()) {
-      throw InputError(source + ": " + std::to_string(stablePositions.size()) + " positions are given for " +
-                       std::to_string(stable.size()) + " stable vertices; give one per stable vertex, or none.");
-    }
-    for (std::size_t k = 0; k < stablePositions.size(); ++k) {
-      if (!stablePositions[k].allFinite()) {
-        throw InputError(source + ": the position of stable vertex " + std::to_string(stable[k]) +
-                         " has a number that is not finite.");
-      }
-    }
-  }
+  checkPositions(stablePositions, stable, source, "stable vertices", "the position of stable vertex");
   for (std::size_t k = 0; k < handles.size(); ++k) {
     const auto& group = handles[k];
     const std::string name = "handle group " + std::to_string(k);
     if (group.vertices.empty()) throw InputError(source + ": " + name + " has no vertices.");
     for (const int id : group.vertices) claim(id, static_cast<int>(k), name);
+    checkPositions(group.startPositions, group.vertices, source, "vertices of " + name,
+                   "the start position in " + name + " of vertex");
     const auto& motion = group.motion;
     if (!motion.linear.allFinite() || !motion.translation.allFinite() ||
         (motion.center && !motion.center->allFinite())) {
@@ -83,9 +90,13 @@ std::vector<int> Constraints::constrainedVertices() const {
   return ids;
 }
 
-Eigen::Vector3d restCentroid(const HandleGroup& group, const Positions& rest) {
+Eigen::Vector3d HandleGroup::start(std::size_t k, const Positions& rest) const {
+  return startPositions.empty() ? Eigen::Vector3d(rest.row(vertices[k]).transpose()) : startPositions[k];
+}
+
+Eigen::Vector3d startCentroid(const HandleGroup& group, const Positions& rest) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (const int id : group.vertices) sum += rest.row(id).transpose();
+  for (std::size_t k = 0; k < group.vertices.size(); ++k) sum += group.start(k, rest);
   return group.vertices.empty() ? sum : Eigen::Vector3d(sum / static_cast<double>(group.vertices.size()));
 }
 
@@ -95,10 +106,9 @@ Positions Constraints::targets(const Positions& rest) const {
     target[stable[k]] = stablePositions.empty() ? Eigen::Vector3d(rest.row(stable[k]).transpose()) : stablePositions[k];
   }
   for (const auto& group : handles) {
-    const Eigen::Vector3d center = group.motion.center ? *group.motion.center : restCentroid(group, rest);
-    for (const int id : group.vertices) {
-      const Eigen::Vector3d p = rest.row(id).transpose();
-      target[id] = group.motion.linear * (p - center) + center + group.motion.translation;
+    const Eigen::Vector3d center = group.motion.center ? *group.motion.center : startCentroid(group, rest);
+    for (std::size_t k = 0; k < group.vertices.size(); ++k) {
+      target[group.vertices[k]] = group.motion.linear * (group.start(k, rest) - center) + center + group.motion.translation;
     }
   }
   const auto ids = constrainedVertices();

@@ -330,6 +330,17 @@ void requireFinite(bool finite, const std::filesystem::path& path, const std::st
 
 OrderedJson vectorJson(const Eigen::Vector3d& v) { return OrderedJson::array({v.x(), v.y(), v.z()}); }
 
+/// An array of points [x, y, z]; refuses a point that is not finite, calling it `what`.
+OrderedJson pointsJson(const std::vector<Eigen::Vector3d>& points, const std::filesystem::path& path,
+                       const std::string& what) {
+  OrderedJson array = OrderedJson::array();
+  for (const auto& p : points) {
+    requireFinite(p.allFinite(), path, what);
+    array.push_back(vectorJson(p));
+  }
+  return array;
+}
+
 /// `value` rounded to `digits` significant decimal digits.
 double roundToDigits(double value, int digits) {
   std::ostringstream text;
@@ -456,7 +467,8 @@ Scene readScene(const std::filesystem::path& path) {
       const Json& handle = handles[i];
       const std::string place = "handles[" + std::to_string(i) + "]";
       reader.requireObject(handle, place, "a handle");
-      reader.checkKeys(handle, place, {"vertices", "group", "translate", "rotate", "matrix", "center"});
+      reader.checkKeys(handle, place,
+                       {"vertices", "group", "start_positions", "translate", "rotate", "matrix", "center"});
       const bool listed = handle.contains("vertices");
       const bool grouped = handle.contains("group");
       if (listed == grouped) {
@@ -489,6 +501,17 @@ Scene readScene(const std::filesystem::path& path) {
                                             std::to_string(k) + ".");
         }
       }
+      if (handle.contains("start_positions")) {
+        const Json& positions = handle["start_positions"];
+        const std::string key = place + ".start_positions";
+        if (!positions.is_array() || positions.size() != group.vertices.size()) {
+          reader.fail(key, "expected an array of " + std::to_string(group.vertices.size()) +
+                               " points, one per vertex of the handle, found " + describe(positions) + ".");
+        }
+        for (std::size_t k = 0; k < positions.size(); ++k) {
+          group.startPositions.push_back(reader.vector3(positions[k], key + "[" + std::to_string(k) + "]"));
+        }
+      }
       group.motion = reader.motion(handle, place);
       scene.constraints.handles.push_back(std::move(group));
     }
@@ -519,12 +542,7 @@ void writeScene(const std::filesystem::path& path, const Scene& scene) {
   }
   root["fixed"] = scene.constraints.stable;
   if (!scene.constraints.stablePositions.empty()) {
-    OrderedJson positions = OrderedJson::array();
-    for (const auto& p : scene.constraints.stablePositions) {
-      requireFinite(p.allFinite(), path, "a fixed position");
-      positions.push_back(vectorJson(p));
-    }
-    root["fixed_positions"] = std::move(positions);
+    root["fixed_positions"] = pointsJson(scene.constraints.stablePositions, path, "a fixed position");
   }
   OrderedJson handles = OrderedJson::array();
   for (std::size_t i = 0; i < scene.constraints.handles.size(); ++i) {
@@ -536,6 +554,9 @@ void writeScene(const std::filesystem::path& path, const Scene& scene) {
                   path, name);
     OrderedJson handle = OrderedJson::object();
     handle["vertices"] = group.vertices;
+    if (!group.startPositions.empty()) {
+      handle["start_positions"] = pointsJson(group.startPositions, path, "a start position of handle " + std::to_string(i));
+    }
     if (!motion.translation.isZero(0)) handle["translate"] = vectorJson(motion.translation);
     if (motion.linear != Eigen::Matrix3d::Identity() || motion.center) {
       if (const auto rotation = asRotation(motion.linear)) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 
 namespace arap::viewer {
@@ -20,6 +21,15 @@ constexpr double kRestSnapFraction = 1e-9;
 
 bool isIdentityMotion(const HandleMotion& motion) {
   return motion.linear.isIdentity(0.0) && motion.translation.isZero(0.0);
+}
+
+// Sorts a group's vertices by id, keeping each one's start position with it.
+void sortGroup(HandleGroup& group) {
+  std::vector<std::pair<int, Eigen::Vector3d>> entries;
+  entries.reserve(group.vertices.size());
+  for (size_t k = 0; k < group.vertices.size(); ++k) entries.emplace_back(group.vertices[k], group.startPositions[k]);
+  std::stable_sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (size_t k = 0; k < entries.size(); ++k) std::tie(group.vertices[k], group.startPositions[k]) = entries[k];
 }
 
 std::vector<char> maskOf(const std::vector<int>& vertices, Eigen::Index vertexCount) {
@@ -65,16 +75,34 @@ void InteractionState::removeFromAll(const std::vector<char>& mask) {
   stable_.resize(kept);
   stablePositions_.resize(kept);
   for (auto& group : groups_) {
-    group.vertices.erase(std::remove_if(group.vertices.begin(), group.vertices.end(), masked), group.vertices.end());
+    kept = 0;
+    for (size_t k = 0; k < group.vertices.size(); ++k) {
+      if (masked(group.vertices[k])) continue;
+      group.vertices[kept] = group.vertices[k];
+      group.startPositions[kept] = group.startPositions[k];
+      ++kept;
+    }
+    group.vertices.resize(kept);
+    group.startPositions.resize(kept);
   }
 }
 
-void InteractionState::addStable(const std::vector<int>& vertices, const Positions& current) {
+void InteractionState::requireShapeOf(const Positions& current, const char* caller) const {
   if (current.rows() != rest_.rows() || current.cols() != 3) {
-    throw std::invalid_argument("InteractionState::addStable: the current positions are " +
+    throw std::invalid_argument(std::string("InteractionState::") + caller + ": the current positions are " +
                                 std::to_string(current.rows()) + " by " + std::to_string(current.cols()) +
                                 ", expected " + std::to_string(rest_.rows()) + " by 3.");
   }
+}
+
+Eigen::Vector3d InteractionState::heldAt(int vertex, const Positions& current) const {
+  const Eigen::Vector3d restPosition = rest_.row(vertex).transpose();
+  const Eigen::Vector3d now = current.row(vertex).transpose();
+  return (now - restPosition).norm() <= kRestSnapFraction * diagonal_ ? restPosition : now;
+}
+
+void InteractionState::addStable(const std::vector<int>& vertices, const Positions& current) {
+  requireShapeOf(current, "addStable");
   if (vertices.empty()) return;
   record();
   auto mask = maskOf(vertices, rest_.rows());
@@ -86,17 +114,14 @@ void InteractionState::addStable(const std::vector<int>& vertices, const Positio
   stable.reserve(stable_.size() + vertices.size());
   positions.reserve(stable.capacity());
   size_t k = 0;
-  const double snap = kRestSnapFraction * diagonal_;
   for (Eigen::Index v = 0; v < rest_.rows(); ++v) {
     if (k < stable_.size() && stable_[k] == v) {
       stable.push_back(stable_[k]);
       positions.push_back(stablePositions_[k]);
       ++k;
     } else if (mask[v]) {
-      const Eigen::Vector3d restPosition = rest_.row(v).transpose();
-      const Eigen::Vector3d now = current.row(v).transpose();
       stable.push_back(static_cast<int>(v));
-      positions.push_back((now - restPosition).norm() <= snap ? restPosition : now);
+      positions.push_back(heldAt(static_cast<int>(v), current));
     }
   }
   stable_ = std::move(stable);
@@ -104,7 +129,8 @@ void InteractionState::addStable(const std::vector<int>& vertices, const Positio
   changed();
 }
 
-void InteractionState::addHandles(const std::vector<int>& vertices) {
+void InteractionState::addHandles(const std::vector<int>& vertices, const Positions& current) {
+  requireShapeOf(current, "addHandles");
   if (vertices.empty()) return;
   record();
   const auto mask = maskOf(vertices, rest_.rows());
@@ -115,11 +141,13 @@ void InteractionState::addHandles(const std::vector<int>& vertices) {
     current_ = static_cast<int>(groups_.size()) - 1;
   }
   removeFromAll(mask);
-  auto& group = groups_[current_].vertices;
+  HandleGroup& group = groups_[current_];
   for (Eigen::Index v = 0; v < rest_.rows(); ++v) {
-    if (mask[v]) group.push_back(static_cast<int>(v));
+    if (!mask[v]) continue;
+    group.vertices.push_back(static_cast<int>(v));
+    group.startPositions.push_back(heldAt(static_cast<int>(v), current));
   }
-  std::sort(group.begin(), group.end());
+  sortGroup(group);
   changed();
 }
 
@@ -173,7 +201,12 @@ void InteractionState::load(const Constraints& constraints) {
     stablePositions_.push_back(position);
   }
   groups_ = constraints.handles;
-  for (auto& group : groups_) std::sort(group.vertices.begin(), group.vertices.end());
+  for (auto& group : groups_) {
+    if (group.startPositions.empty()) {
+      for (const int v : group.vertices) group.startPositions.push_back(rest_.row(v).transpose());
+    }
+    sortGroup(group);
+  }
   current_ = groups_.empty() ? -1 : 0;
   undo_.clear();
   redo_.clear();
@@ -185,7 +218,7 @@ bool InteractionState::resetPose() {
   for (size_t k = 0; k < stable_.size() && atRest; ++k) {
     atRest = stablePositions_[k] == Eigen::Vector3d(rest_.row(stable_[k]).transpose());
   }
-  for (const auto& group : groups_) atRest = atRest && isIdentityMotion(group.motion);
+  for (const auto& group : groups_) atRest = atRest && isIdentityMotion(group.motion) && startsAtRest(group);
   if (atRest) return false;
   record();
   for (size_t k = 0; k < stable_.size(); ++k) stablePositions_[k] = rest_.row(stable_[k]).transpose();
@@ -193,21 +226,28 @@ bool InteractionState::resetPose() {
     // The centre is kept: with the identity it does not move anything, and later rotations stay about it.
     group.motion.linear.setIdentity();
     group.motion.translation.setZero();
+    for (size_t k = 0; k < group.vertices.size(); ++k) group.startPositions[k] = rest_.row(group.vertices[k]).transpose();
   }
   changed();
   return true;
 }
 
+bool InteractionState::startsAtRest(const HandleGroup& group) const {
+  for (size_t k = 0; k < group.vertices.size(); ++k) {
+    if (group.startPositions[k] != Eigen::Vector3d(rest_.row(group.vertices[k]).transpose())) return false;
+  }
+  return true;
+}
+
 Eigen::Vector3d InteractionState::centerOf(const HandleGroup& group) const {
-  return group.motion.center.value_or(restCentroid(group, rest_));
+  return group.motion.center.value_or(startCentroid(group, rest_));
 }
 
 Eigen::Vector3d InteractionState::currentCentroid(int group) const {
   const HandleGroup& g = groups_.at(static_cast<size_t>(group));
   if (g.vertices.empty()) return Eigen::Vector3d::Zero();
   const Eigen::Vector3d c = centerOf(g);
-  const Eigen::Vector3d restCenter = restCentroid(g, rest_);
-  return g.motion.linear * (restCenter - c) + c + g.motion.translation;
+  return g.motion.linear * (startCentroid(g, rest_) - c) + c + g.motion.translation;
 }
 
 bool InteractionState::translateCurrentGroup(const Eigen::Vector3d& delta) {
@@ -282,7 +322,9 @@ Constraints InteractionState::constraints() const {
     }
   }
   for (const auto& group : groups_) {
-    if (!group.vertices.empty()) constraints.handles.push_back(group);
+    if (group.vertices.empty()) continue;
+    constraints.handles.push_back(group);
+    if (startsAtRest(group)) constraints.handles.back().startPositions.clear();
   }
   return constraints;
 }

@@ -52,9 +52,12 @@ class InteractionState {
   /// position. A position within round-off of the rest position is taken as the rest position. Recorded for undo.
   /// Throws std::invalid_argument when `current` does not have #V rows. Cost: O(#V).
   void addStable(const std::vector<int>& vertices, const Positions& current);
-  /// Adds `vertices` to the current handle group (taking them out of the stable set and of other groups). When the
-  /// current group has already been moved, a new group is started first so the new vertices do not jump.
-  void addHandles(const std::vector<int>& vertices);
+  /// Adds `vertices` to the current handle group (taking them out of the stable set and of other groups), each
+  /// starting where `current` (#V by 3, the shape on screen) has it, so nothing moves when it is added (snapped to
+  /// the rest position within round-off, as addStable). When the current group has already been moved, a new group
+  /// is started first so the new vertices do not jump. Recorded for undo. Throws std::invalid_argument when
+  /// `current` does not have #V rows. Cost: O(#V).
+  void addHandles(const std::vector<int>& vertices, const Positions& current);
   /// Removes `vertices` from every constraint. Recorded for undo.
   void removeVertices(const std::vector<int>& vertices);
   /// Starts a new, empty handle group and makes it current (does nothing when the current group is still empty).
@@ -66,8 +69,8 @@ class InteractionState {
   /// Replaces the whole state with `constraints` (e.g. loaded from a scene, with its stablePositions when given);
   /// clears the history.
   void load(const Constraints& constraints);
-  /// Returns to the rest pose without losing any selection: every group's motion becomes the identity and every
-  /// stable vertex is held at its rest position; the stable set, the groups and the current group stay. Recorded
+  /// Returns to the rest pose without losing any selection: every group's motion becomes the identity from its
+  /// vertices' rest positions and every stable vertex is held at its rest position; the stable set, the groups and the current group stay. Recorded
   /// for undo; returns false (and records nothing) when the state is already at rest.
   bool resetPose();
 
@@ -93,8 +96,9 @@ class InteractionState {
   bool canUndo() const { return !undo_.empty(); }
   bool canRedo() const { return !redo_.empty(); }
 
-  /// The constraints for the solver (empty groups left out, stable vertices sorted). stablePositions is left empty
-  /// when every stable vertex is held at its rest position, so a scene saved from a fresh session stays minimal.
+  /// The constraints for the solver (empty groups left out, stable vertices sorted). stablePositions (a group's
+  /// startPositions) is left empty when every stable vertex is held at (every vertex of the group starts from) its
+  /// rest position, so a scene saved from a fresh session stays minimal.
   Constraints constraints() const;
   /// Increases on every change, so a caller can tell when to resend constraints().
   std::uint64_t revision() const { return revision_; }
@@ -103,13 +107,13 @@ class InteractionState {
   const std::vector<int>& stable() const { return stable_; }
   /// Where each stable vertex is held (mesh coordinates), aligned with stable().
   const std::vector<Eigen::Vector3d>& stablePositions() const { return stablePositions_; }
-  /// All groups, including an empty current one.
+  /// All groups, including an empty current one; each with its startPositions filled in.
   const std::vector<HandleGroup>& groups() const { return groups_; }
   /// Index into groups() of the current group (-1 when there is none).
   int currentGroup() const { return current_; }
   /// The group a vertex belongs to, or -1. Cost: O(total handle vertices).
   int groupOf(int vertex) const;
-  /// Where a group's rest centroid is now (the centre its next rotation turns about).
+  /// Where a group's start centroid is now (the centre its next rotation turns about).
   Eigen::Vector3d currentCentroid(int group) const;
 
   /// Translation step in mesh units (default 1% of the bounding-box diagonal); `+`/`-` double and halve it.
@@ -135,6 +139,11 @@ class InteractionState {
   void changed() { ++revision_; }
   void removeFromAll(const std::vector<char>& mask);
   Eigen::Vector3d centerOf(const HandleGroup& group) const;
+  bool startsAtRest(const HandleGroup& group) const;
+  // Throws std::invalid_argument unless `current` is #V by 3.
+  void requireShapeOf(const Positions& current, const char* caller) const;
+  // Where a vertex is held or starts when selected on the shape `current`: there, or at rest within round-off.
+  Eigen::Vector3d heldAt(int vertex, const Positions& current) const;
 
   Positions rest_;
   double diagonal_ = 0;

@@ -25,7 +25,7 @@ void ViewerApp::applySelection(const std::vector<int>& vertices, bool remove) {
   } else if (state_.mode() == Mode::Pin) {
     state_.addStable(vertices, positions_);  // Held where it is on screen, not at its rest position.
   } else if (state_.mode() == Mode::Grab) {
-    state_.addHandles(vertices);
+    state_.addHandles(vertices, positions_);  // Starts where it is on screen, so nothing jumps.
   }
 }
 

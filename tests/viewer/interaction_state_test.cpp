@@ -45,7 +45,7 @@ class InteractionStateTest : public ::testing::Test {
     state.setMode(Mode::Pin);
     state.addStable(bottom, bar.positions);
     state.setMode(Mode::Grab);
-    state.addHandles(top);
+    state.addHandles(top, bar.positions);
   }
 
   // Targets of the single handle group, in the group's vertex order (after the stable rows).
@@ -53,9 +53,9 @@ class InteractionStateTest : public ::testing::Test {
     const Constraints constraints = state.constraints();
     Positions targets(static_cast<Eigen::Index>(top.size()), 3);
     const auto& group = constraints.handles.at(0);
-    const Eigen::Vector3d c = group.motion.center.value_or(restCentroid(group, bar.positions));
+    const Eigen::Vector3d c = group.motion.center.value_or(startCentroid(group, bar.positions));
     for (size_t i = 0; i < group.vertices.size(); ++i) {
-      const Eigen::Vector3d x = bar.positions.row(group.vertices[i]);
+      const Eigen::Vector3d x = group.start(i, bar.positions);
       targets.row(static_cast<Eigen::Index>(i)) = group.motion.linear * (x - c) + c + group.motion.translation;
     }
     return targets;
@@ -143,7 +143,7 @@ TEST_F(InteractionStateTest, ADragIsOneUndoStep) {
 TEST_F(InteractionStateTest, GroupsKeepTheirOwnMotions) {
   state.applyStep(StepKey::Up, ScreenFrame{});
   // Adding to a moved group starts a new one, so the new vertices do not jump.
-  state.addHandles({bottom[0]});
+  state.addHandles({bottom[0]}, bar.positions);
   ASSERT_EQ(state.constraints().handles.size(), 2u);
   EXPECT_EQ(state.currentGroup(), 1);
   EXPECT_TRUE(state.constraints().handles[1].motion.translation.isZero());
@@ -190,6 +190,17 @@ Positions solveFrom(const MeshData& bar, const InteractionState& state, const Po
   return solver.positions();
 }
 
+// `constraints` written as Ctrl+Shift+S writes a scene, and read back as `arap deform --scene` reads it.
+Constraints throughSceneFile(const Constraints& constraints) {
+  const auto path = std::filesystem::temp_directory_path() / "arap_interaction_state_scene.json";
+  Scene scene;
+  scene.constraints = constraints;
+  writeScene(path, scene);
+  const Scene read = readScene(path);
+  std::filesystem::remove(path);
+  return read.constraints;
+}
+
 // Index of `vertex` in a sorted stable list.
 size_t indexIn(const std::vector<int>& stable, int vertex) {
   return static_cast<size_t>(std::lower_bound(stable.begin(), stable.end(), vertex) - stable.begin());
@@ -228,6 +239,43 @@ TEST_F(InteractionStateTest, PinningAfterAMoveHoldsTheVertexWhereItIsOnScreen) {
   // Pinning it again (already stable) keeps where it was first pinned.
   state.addStable({v}, after + Positions::Constant(after.rows(), 3, 1.0));
   EXPECT_EQ(state.constraints().stablePositions[indexIn(pinned.stable, v)], Eigen::Vector3d(bent.row(v).transpose()));
+}
+
+TEST_F(InteractionStateTest, AHandleGrabbedAfterAMoveStartsWhereItIsOnScreen) {
+  for (int i = 0; i < 10; ++i) state.applyStep(StepKey::Right, ScreenFrame{});
+  const Positions bent = solveFrom(bar, state, bar.positions);
+  const int v = middle.front();
+  ASSERT_GT((bent.row(v) - bar.positions.row(v)).norm(), 0.05) << "the test needs the middle to have moved";
+  EXPECT_THROW(state.addHandles(middle, Positions(3, 3)), std::invalid_argument);
+
+  // Grabbed on the bent bar: a new group (the current one has moved), starting at the bent positions, so the solver
+  // keeps the shape.
+  state.addHandles(middle, bent);
+  const Constraints grabbed = state.constraints();
+  ASSERT_EQ(grabbed.handles.size(), 2u);
+  ASSERT_EQ(grabbed.handles[1].startPositions.size(), middle.size());
+  EXPECT_EQ(grabbed.handles[1].startPositions[indexIn(grabbed.handles[1].vertices, v)],
+            Eigen::Vector3d(bent.row(v).transpose()));
+  EXPECT_TRUE(grabbed.handles[0].startPositions.empty());  // The first group was grabbed at rest.
+  const Positions held = solveFrom(bar, state, bent);
+  for (const int m : middle) EXPECT_LT((held.row(m) - bent.row(m)).norm(), kSolveTolerance) << "vertex " << m;
+
+  // Its steps and turns start from there, about the centroid of where it started.
+  const Eigen::Vector3d centroid = state.currentCentroid(1);
+  state.applyStep(StepKey::Up, ScreenFrame{});
+  const Positions targets = state.constraints().targets(bar.positions);
+  const auto row = static_cast<Eigen::Index>(indexIn(state.constraints().constrainedVertices(), v));
+  EXPECT_LT((targets.row(row) - bent.row(v) - state.translationStep() * Eigen::RowVector3d::UnitY()).norm(),
+            kTolerance);
+  EXPECT_LT((state.currentCentroid(1) - centroid - state.translationStep() * Eigen::Vector3d::UnitY()).norm(),
+            kTolerance);
+
+  // Undo, and a scene that records the start positions, give them back.
+  ASSERT_TRUE(state.undo());
+  EXPECT_EQ(state.constraints().handles[1].startPositions, grabbed.handles[1].startPositions);
+  InteractionState loaded(bar.positions);
+  loaded.load(throughSceneFile(state.constraints()));
+  EXPECT_EQ(loaded.constraints().handles[1].startPositions, grabbed.handles[1].startPositions);
 }
 
 TEST_F(InteractionStateTest, UndoRedoRemoveAndLoadKeepPinPositions) {
@@ -275,18 +323,12 @@ TEST_F(InteractionStateTest, ASavedSceneReplaysWithThePinsInPlace) {
   const Positions bent = solveFrom(bar, state, bar.positions);
   state.addStable(middle, bent);
 
-  // What Ctrl+Shift+S writes and `arap deform --scene` reads.
-  const auto path = std::filesystem::temp_directory_path() / "arap_interaction_state_scene.json";
-  Scene scene;
-  scene.constraints = state.constraints();
-  writeScene(path, scene);
-  const Scene read = readScene(path);
-  std::filesystem::remove(path);
-  ASSERT_EQ(read.constraints.stable, scene.constraints.stable);
-  ASSERT_EQ(read.constraints.stablePositions.size(), scene.constraints.stable.size());
+  const Constraints read = throughSceneFile(state.constraints());
+  ASSERT_EQ(read.stable, state.constraints().stable);
+  ASSERT_EQ(read.stablePositions.size(), read.stable.size());
 
   Positions replay;
-  deform(bar.positions, bar.triangles, read.constraints, SolverOptions{}, replay);
+  deform(bar.positions, bar.triangles, read, SolverOptions{}, replay);
   for (const int m : middle) EXPECT_LT((replay.row(m) - bent.row(m)).norm(), kSolveTolerance) << "vertex " << m;
   for (const int b : bottom) EXPECT_LT((replay.row(b) - bar.positions.row(b)).norm(), kSolveTolerance);
 }
@@ -297,7 +339,7 @@ TEST_F(InteractionStateTest, ResetPoseReturnsToRestKeepingTheSelections) {
   const Positions bent = solveFrom(bar, state, bar.positions);
   state.addStable(middle, bent);
   state.newGroup();
-  state.addHandles({middle.back() + 1});  // A second, unmoved group.
+  state.addHandles({middle.back() + 1}, bent);  // A second, unmoved group, grabbed on the bent bar.
   state.nextGroup();
   const Constraints before = state.constraints();
   const int current = state.currentGroup();
@@ -311,6 +353,7 @@ TEST_F(InteractionStateTest, ResetPoseReturnsToRestKeepingTheSelections) {
     EXPECT_EQ(reset.handles[g].vertices, before.handles[g].vertices);
     EXPECT_TRUE(reset.handles[g].motion.linear.isIdentity(0.0));
     EXPECT_TRUE(reset.handles[g].motion.translation.isZero(0.0));
+    EXPECT_TRUE(reset.handles[g].startPositions.empty());  // Every handle from rest.
   }
   EXPECT_EQ(state.currentGroup(), current);
   EXPECT_FALSE(state.resetPose());  // Already at rest: nothing recorded.

@@ -156,9 +156,13 @@ else:
         failures.append("the handle moved by %s, the keys asked for %s" % (translate, expected))
     if abs(scene["handles"][0].get("rotate", {}).get("degrees", 0)) > 1e-6:
         failures.append("110 Q and 110 E left a rotation: %s" % scene["handles"][0]["rotate"])
+# A handle starts where it was grabbed: on the shape the previous steps left, within the solver tolerance of rest.
+group = scene["handles"][0] if scene["handles"] else {}
+start = dict(zip(group.get("vertices", []), group.get("start_positions", [])))
 for v in handles:
-    if off_by(mesh[v], (rest[v][0] + 20 * step, rest[v][1] + 100 * step, rest[v][2])) > 1e-6 * diagonal:
-        failures.append("handle vertex %d is at %s" % (v, mesh[v])); break'
+    p = start.get(v, rest[v])
+    if off_by(mesh[v], (p[0] + 20 * step, p[1] + 100 * step, p[2])) > 1e-6 * diagonal:
+        failures.append("handle vertex %d is at %s, grabbed at %s" % (v, mesh[v], p)); break'
 
 # 6. A save that fails (a folder where the mesh should go) keeps the previous file and the work, and another path
 # typed under "Save to" then takes it.
