@@ -12,6 +12,7 @@ uniform vec3 u_color;
 uniform int u_shading;
 uniform int u_hasTexture;
 uniform sampler2D u_texture;
+uniform float u_alpha;  // 1, or less in x-ray.
 
 out vec4 fragColor;
 
@@ -29,5 +30,5 @@ void main() {
   float diffuse = max(dot(n, key), 0.0) + 0.3 * max(dot(n, fill), 0.0);
   float specular = pow(max(dot(n, normalize(key + toEye)), 0.0), 48.0);
   vec3 color = base * (0.18 + 0.82 * diffuse) + vec3(0.25 * specular);
-  fragColor = vec4(color, 1.0);
+  fragColor = vec4(color, u_alpha);
 }

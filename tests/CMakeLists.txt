@@ -76,6 +76,7 @@ if(ARAP_BUILD_VIEWER)
   # GL-free viewer logic and the Embree picker: no display needed.
   add_executable(arap_viewer_tests
     viewer/camera_test.cpp
+    viewer/click_pick_test.cpp
     viewer/handle_drag_test.cpp
     viewer/interaction_state_test.cpp
     viewer/key_bindings_test.cpp
@@ -121,6 +122,12 @@ if(ARAP_BUILD_VIEWER)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_new_handle_e2e.sh $<TARGET_FILE:arap>
                    ${CMAKE_CURRENT_BINARY_DIR}/viewer_new_handle)
   set_tests_properties(ViewerNewHandleStartsInPlace PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 RUN_SERIAL TRUE)
+
+  # A click selects only vertices visible at its pixel; markers are selectable where drawn (issue 12, defect 1).
+  add_test(NAME ViewerPicksOnlyWhatIsVisible
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_pick_e2e.sh $<TARGET_FILE:arap>
+                   ${CMAKE_CURRENT_BINARY_DIR}/viewer_pick)
+  set_tests_properties(ViewerPicksOnlyWhatIsVisible PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 RUN_SERIAL TRUE)
 
   # Without a display `arap view` says so and exits 4.
   add_test(NAME ViewerWithoutDisplayExplains

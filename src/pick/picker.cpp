@@ -41,7 +41,9 @@ Picker::Picker(const Positions& positions, const Triangles& triangles) : impl_(s
                              "), so picking is unavailable.");
   }
   impl.scene = rtcNewScene(impl.device);
-  rtcSetSceneFlags(impl.scene, RTC_SCENE_FLAG_DYNAMIC);
+  // Robust: watertight intersection, so a ray along a shared edge (a view straight down a grid line of a scan or
+  // the demo bar) cannot slip between two triangles and report a hidden vertex as visible.
+  rtcSetSceneFlags(impl.scene, RTC_SCENE_FLAG_DYNAMIC | RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(impl.scene, RTC_BUILD_QUALITY_LOW);
   impl.geometry = rtcNewGeometry(impl.device, RTC_GEOMETRY_TYPE_TRIANGLE);
   rtcSetGeometryBuildQuality(impl.geometry, RTC_BUILD_QUALITY_REFIT);

@@ -1,6 +1,6 @@
-# The viewer, in two libraries: arap_viewer_logic is GL-free (camera, selections, drags, interaction state, solver
-# thread, embedded shader sources) so it is unit-tested without a display; arap_viewer holds every GL, GLFW and ImGui
-# call.
+# The viewer, in two libraries: arap_viewer_logic is GL-free (camera, picking, selections, drags, interaction state,
+# solver thread, embedded shader sources) so it is unit-tested without a display; arap_viewer holds every GL, GLFW and
+# ImGui call.
 
 # shaders/*.{vert,frag} become string literals in embedded_shaders.cpp, regenerated when a shader changes.
 file(GLOB ARAP_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag)
@@ -15,6 +15,7 @@ add_custom_command(
 
 add_library(arap_viewer_logic
   camera.cpp
+  click_pick.cpp
   handle_drag.cpp
   interaction_state.cpp
   key_bindings.cpp
@@ -25,7 +26,7 @@ add_library(arap_viewer_logic
   ${ARAP_EMBEDDED_SHADERS}
 )
 target_include_directories(arap_viewer_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(arap_viewer_logic PUBLIC arap_core glm::glm Threads::Threads)
+target_link_libraries(arap_viewer_logic PUBLIC arap_core arap_pick glm::glm Threads::Threads)
 arap_target_settings(arap_viewer_logic)
 
 add_library(arap_viewer
@@ -42,5 +43,5 @@ add_library(arap_viewer
 target_include_directories(arap_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(arap_viewer
   PUBLIC arap_viewer_logic arap_core
-  PRIVATE arap_pick glfw PkgConfig::EPOXY PkgConfig::IMGUI ${CMAKE_DL_LIBS})
+  PRIVATE glfw PkgConfig::EPOXY PkgConfig::IMGUI ${CMAKE_DL_LIBS})
 arap_target_settings(arap_viewer)

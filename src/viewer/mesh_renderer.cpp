@@ -14,6 +14,7 @@ namespace arap::viewer {
 
 namespace {
 const glm::vec3 kSurfaceColor(0.62f, 0.70f, 0.82f);
+constexpr float kXrayAlpha = 0.35f;  // Opacity of the surface in x-ray.
 const glm::vec3 kStableColor(0.92f, 0.12f, 0.10f);
 const glm::vec3 kHandleColor(0.95f, 0.80f, 0.10f);
 const glm::vec3 kCurrentHandleColor(1.0f, 1.0f, 0.25f);
@@ -241,7 +242,7 @@ void MeshRenderer::drawMarkers(GLuint buffer, GLsizei count, const glm::vec3& co
   glDrawElements(GL_POINTS, count, GL_UNSIGNED_INT, nullptr);
 }
 
-void MeshRenderer::draw(const Camera& camera, bool wireframe, float markerSize, SurfaceShading shading) {
+void MeshRenderer::draw(const Camera& camera, const DrawStyle& style) {
   const glm::mat4 modelView(camera.viewMatrix());
   const glm::mat4 projection(camera.projectionMatrix());
   glEnable(GL_DEPTH_TEST);
@@ -252,7 +253,13 @@ void MeshRenderer::draw(const Camera& camera, bool wireframe, float markerSize, 
   programs_.surface.set("u_projection", projection);
   programs_.surface.set("u_normalMatrix", glm::mat3(glm::inverseTranspose(modelView)));
   programs_.surface.set("u_color", kSurfaceColor);
-  programs_.surface.set("u_shading", shadingUniform(shading));
+  programs_.surface.set("u_shading", shadingUniform(style.shading));
+  programs_.surface.set("u_alpha", style.xray ? kXrayAlpha : 1.f);
+  if (style.xray) {  // Blended over whatever is behind, hiding nothing.
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+  }
   programs_.surface.set("u_texture", 0);
   glActiveTexture(GL_TEXTURE0);
   glBindVertexArray(surfaceVao_);
@@ -264,9 +271,11 @@ void MeshRenderer::draw(const Camera& camera, bool wireframe, float markerSize, 
                    reinterpret_cast<const void*>(sizeof(unsigned) * 3 * static_cast<std::size_t>(range.firstTriangle)));
   }
   glBindTexture(GL_TEXTURE_2D, 0);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
   glBindVertexArray(vao_);
 
-  if (wireframe) {
+  if (style.wireframe) {
     programs_.line.use();
     programs_.line.set("u_transform", projection * modelView);
     programs_.line.set("u_depthBias", kWireDepthBias);
@@ -276,9 +285,12 @@ void MeshRenderer::draw(const Camera& camera, bool wireframe, float markerSize, 
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   }
 
-  drawMarkers(markerBuffers_[0], markerCounts_[0], kStableColor, markerSize, modelView, projection);
-  drawMarkers(markerBuffers_[1], markerCounts_[1], kHandleColor, markerSize, modelView, projection);
-  drawMarkers(markerBuffers_[2], markerCounts_[2], kCurrentHandleColor, 1.4f * markerSize, modelView, projection);
+  if (style.xray) glDisable(GL_DEPTH_TEST);
+  const float size = style.markerSize;
+  drawMarkers(markerBuffers_[0], markerCounts_[0], kStableColor, size, modelView, projection);
+  drawMarkers(markerBuffers_[1], markerCounts_[1], kHandleColor, size, modelView, projection);
+  drawMarkers(markerBuffers_[2], markerCounts_[2], kCurrentHandleColor, kCurrentMarkerScale * size, modelView, projection);
+  glEnable(GL_DEPTH_TEST);
   glBindVertexArray(0);
 }
 

@@ -24,6 +24,17 @@ struct MarkerSets {
   std::vector<int> currentHandles;  ///< Vertices of the current handle group, drawn larger in bright yellow.
 };
 
+/// How much larger than the others the current group's markers are drawn.
+inline constexpr float kCurrentMarkerScale = 1.4f;
+
+/// How the surface and the markers are drawn.
+struct DrawStyle {
+  bool wireframe = false;  ///< Triangle edges over the surface.
+  float markerSize = 9.f;  ///< Marker diameter in pixels.
+  SurfaceShading shading = SurfaceShading::Plain;  ///< What colours the surface.
+  bool xray = false;  ///< The surface see-through (drawn without hiding anything) and every marker on top.
+};
+
 /// How overlay points are joined: a closed loop, or separate segments (pairs of points).
 enum class OverlayShape { Loop, Segments };
 
@@ -54,9 +65,8 @@ class MeshRenderer {
   /// Re-uploads the marker index lists (only when the selection changed).
   void updateMarkers(const MarkerSets& markers);
 
-  /// Draws the surface shaded as `shading` (and its wireframe when `wireframe`), then the markers, with `camera`'s
-  /// matrices.
-  void draw(const Camera& camera, bool wireframe, float markerSize, SurfaceShading shading);
+  /// Draws the surface as `style` says, then the markers, with `camera`'s matrices.
+  void draw(const Camera& camera, const DrawStyle& style);
 
   /// The textures that could not be read, one sentence each (the file and why).
   const std::vector<std::string>& textureProblems() const { return textureProblems_; }

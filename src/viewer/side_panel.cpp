@@ -140,6 +140,9 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
     ImGui::SameLine();
     ImGui::Checkbox("wireframe", &view.wireframe);
     ImGui::SameLine();
+    ImGui::Checkbox("x-ray (V)", &view.xray);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("See through the surface; selections reach hidden vertices.");
+    ImGui::SameLine();
     if (ImGui::Button("help (H)")) view.showHelp = !view.showHelp;
     if (stats.canTexture || stats.canColor) {
       // What the file holds, shown or not: the texture, its colours, or the plain material.

@@ -16,6 +16,7 @@ namespace arap::viewer {
 struct ViewSettings {
   double brushRadius = 0;   ///< Mesh units; 0 picks single vertices.
   bool wireframe = false;   ///< Draw the triangle edges.
+  bool xray = false;        ///< See through the surface, and select hidden vertices too.
   bool showHelp = false;    ///< Show the key reference.
   float markerSize = 9.f;   ///< Marker diameter in pixels.
   SurfaceShading shading = SurfaceShading::Plain;  ///< The texture, the file's colours, or the plain material.

@@ -18,6 +18,7 @@
 
 #include "arap/pick/picker.h"
 #include "camera.h"
+#include "click_pick.h"
 #include "handle_drag.h"
 #include "interaction_state.h"
 #include "key_bindings.h"
@@ -98,7 +99,10 @@ class ViewerApp {
   // ---- picking ----
 
   std::optional<pick::RayHit> pickAt(const glm::dvec2& pixel) const;
-  std::vector<int> brushAt(const pick::RayHit& hit) const;
+  // The vertex a click at `pixel` selects (never a hidden one; markers first), and what a brush there covers.
+  std::optional<VertexPick> pickVertexAt(const glm::dvec2& pixel) const;
+  std::vector<int> brushAt(const VertexPick& pick) const;
+  VisibilityTest visibility() const;
   void applySelection(const std::vector<int>& vertices, bool remove);
   ScreenFrame screenFrame() const;
 

@@ -30,9 +30,9 @@ void ViewerApp::reloadShaders() {
 void ViewerApp::drawBrushCircle(const glm::mat4& clipFromWorld) {
   if (state_.mode() == Mode::Camera || gesture_ != Gesture::None) return;
   if (imguiReady_ && ImGui::GetIO().WantCaptureMouse) return;
-  const auto hit = pickAt(lastCursor_);
-  if (!hit) return;
-  const glm::dvec3 center = toGlm(hit->point);
+  const auto pick = pickVertexAt(lastCursor_);  // No circle where a click would select nothing.
+  if (!pick) return;
+  const glm::dvec3 center = toGlm(pick->point);
   const double radius = view_.brushRadius > 0 ? view_.brushRadius : 6.0 * camera_.worldPerPixelAt(center);
   std::vector<glm::vec3> circle;
   for (int i = 0; i < kCircleSegments; ++i) {
@@ -97,7 +97,7 @@ void ViewerApp::frame() {
   glfwGetWindowSize(window_, &windowWidth, &windowHeight);
   const int panelPixels = static_cast<int>(kSidePanelWidth * width / std::max(windowWidth, 1));
   MeshRenderer::beginFrame(width, height, panelPixels, glm::vec3(0.16f, 0.17f, 0.20f));
-  renderer_->draw(camera_, view_.wireframe, view_.markerSize, view_.shading);
+  renderer_->draw(camera_, {view_.wireframe, view_.markerSize, view_.shading, view_.xray});
   drawBrushCircle(glm::mat4(camera_.projectionMatrix() * camera_.viewMatrix()));
   drawSelectionBox();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

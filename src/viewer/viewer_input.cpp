@@ -14,8 +14,25 @@ std::optional<pick::RayHit> ViewerApp::pickAt(const glm::dvec2& pixel) const {
   return picker_->intersect(toEigen(ray.origin), toEigen(ray.direction));
 }
 
-std::vector<int> ViewerApp::brushAt(const pick::RayHit& hit) const {
-  return brushSelect(positions_, adjacency_, hit.nearestVertex, hit.point, view_.brushRadius);
+VisibilityTest ViewerApp::visibility() const {
+  return {*picker_, toEigen(camera_.eye()), kOcclusionSlack * diagonal_, view_.xray};
+}
+
+std::optional<VertexPick> ViewerApp::pickVertexAt(const glm::dvec2& pixel) const {
+  // The markers as the renderer draws them: discs of the marker size, the current group's larger.
+  std::vector<MarkerDisc> markers;
+  const double radius = 0.5 * view_.markerSize;
+  for (const int v : state_.stable()) markers.push_back({v, radius});
+  for (int g = 0; g < static_cast<int>(state_.groups().size()); ++g) {
+    const double r = g == state_.currentGroup() ? kCurrentMarkerScale * radius : radius;
+    for (const int v : state_.groups()[g].vertices) markers.push_back({v, r});
+  }
+  return pickVertex(camera_, positions_, markers, pixel, visibility());
+}
+
+std::vector<int> ViewerApp::brushAt(const VertexPick& pick) const {
+  return keepVisible(brushSelect(positions_, adjacency_, pick.vertex, pick.point, view_.brushRadius), positions_,
+                     visibility());
 }
 
 void ViewerApp::applySelection(const std::vector<int>& vertices, bool remove) {
@@ -80,6 +97,8 @@ std::optional<Key> ViewerApp::keyOf(int key, bool shift) {
       return Key::P;
     case GLFW_KEY_X:
       return Key::X;
+    case GLFW_KEY_V:
+      return Key::V;
     case GLFW_KEY_F:
       return Key::F;
     case GLFW_KEY_H:
@@ -188,6 +207,10 @@ void ViewerApp::carryOut(Command command, bool shift) {
     case Command::ToggleWireframe:
       view_.wireframe = !view_.wireframe;
       break;
+    case Command::ToggleXray:
+      view_.xray = !view_.xray;
+      log(view_.xray ? "X-ray on: selections reach hidden vertices (V turns it off)." : "X-ray off.");
+      break;
     case Command::Frame:
       camera_.frame(currentBoxLo(), currentBoxHi());
       break;
@@ -228,16 +251,18 @@ void ViewerApp::onMouseButton(int button, int action, int mods) {
       gesture_ = Gesture::Orbit;
     } else if (shift) {
       gesture_ = Gesture::Box;
-    } else if (const auto hit = pickAt(cursor)) {
-      const int group = state_.mode() == Mode::Grab && !ctrl ? state_.groupOf(hit->nearestVertex) : -1;
+    } else if (const auto pick = pickVertexAt(cursor)) {
+      const int group = state_.mode() == Mode::Grab && !ctrl ? state_.groupOf(pick->vertex) : -1;
       if (group >= 0) {
         state_.beginDrag(group);
-        drag_.emplace(camera_, toGlm(hit->point));
+        drag_.emplace(camera_, toGlm(pick->point));
         gesture_ = Gesture::Drag;
       } else {
-        applySelection(brushAt(*hit), ctrl);
+        applySelection(brushAt(*pick), ctrl);
         gesture_ = Gesture::Click;
       }
+    } else if (pickAt(cursor)) {
+      gesture_ = Gesture::Click;  // On the surface, but its nearest vertex there is hidden: nothing to select.
     } else {
       gesture_ = Gesture::Orbit;  // Left-drag on empty space orbits in every mode.
     }
@@ -252,12 +277,9 @@ void ViewerApp::finishGesture(const glm::dvec2& cursor) {
   if (gesture_ == Gesture::Box) {
     const PixelBox box{pressCursor_, cursor};
     if (glm::length(cursor - pressCursor_) >= kClickPixels) {
-      const glm::dvec3 eye = camera_.eye();
-      const double slack = kOcclusionSlack * diagonal_;
-      const auto visible = [&](int v) {
-        return !picker_->occluded(toEigen(eye), positions_.row(v).transpose(), slack);
-      };
-      applySelection(boxSelect(positions_, camera_, box, visible), removing_);
+      const VisibilityTest visible = visibility();
+      const auto isVisible = [&](int v) { return visible(positions_.row(v).transpose()); };
+      applySelection(boxSelect(positions_, camera_, box, isVisible), removing_);
     }
   }
   gesture_ = Gesture::None;

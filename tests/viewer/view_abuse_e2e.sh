@@ -102,11 +102,12 @@ if any("translate" in h or "rotate" in h for h in scene["handles"]): failures.ap
 moved = max(off_by(p, q) for p, q in zip(mesh, rest))
 if moved > 1e-6 * diagonal: failures.append("the bar moved by %.3g" % moved)'
 
-# 4. Pin every vertex (a brush far larger than the bar), then grab one of them and move it 2 steps up: that vertex
-# moves, every other one stays exactly where it was pinned.
-xdotool key c 1
+# 4. Pin every vertex (in x-ray, with a brush far larger than the bar), then, x-ray off, grab one of them and move
+# it 2 steps up: that vertex moves, every other one stays exactly where it was pinned.
+xdotool key c 1 v
 press bracketright 12
 click "${middle[0]}" "${middle[1]}"
+xdotool key v
 wait_idle
 save 3
 check "pin every vertex" '
