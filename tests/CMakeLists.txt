@@ -129,6 +129,12 @@ if(ARAP_BUILD_VIEWER)
                    ${CMAKE_CURRENT_BINARY_DIR}/viewer_pick)
   set_tests_properties(ViewerPicksOnlyWhatIsVisible PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 RUN_SERIAL TRUE)
 
+  # The panel's messages scroll to the newest one, read back from a screenshot with OCR (issue 12, defect 5).
+  add_test(NAME ViewerShowsTheNewestMessage
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_messages_e2e.sh $<TARGET_FILE:arap>
+                   ${CMAKE_CURRENT_BINARY_DIR}/viewer_messages)
+  set_tests_properties(ViewerShowsTheNewestMessage PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 RUN_SERIAL TRUE)
+
   # Without a display `arap view` says so and exits 4.
   add_test(NAME ViewerWithoutDisplayExplains
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/no_display_check.sh $<TARGET_FILE:arap>

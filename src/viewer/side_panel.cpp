@@ -15,6 +15,8 @@ namespace arap::viewer {
 
 namespace {
 
+constexpr float kMinMessageLines = 5.f;  // The messages' area is never shorter, even in a short window.
+
 // One control per solver setting, from the settings table: a combo for a choice, a number field otherwise (applied
 // on Enter, and only when the setting accepts the value). Returns true when a value changed.
 bool settingControl(const SolverSetting& setting, SolverOptions& options) {
@@ -163,7 +165,17 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
   }
 
   if (ImGui::CollapsingHeader("Messages", ImGuiTreeNodeFlags_DefaultOpen)) {
+    // The rest of the panel's height (at least a few lines), scrolled to the newest message whenever one arrives;
+    // the user can scroll back through the older ones.
+    const float lines = ImGui::GetTextLineHeightWithSpacing();
+    const float height = std::max(ImGui::GetContentRegionAvail().y, kMinMessageLines * lines);
+    ImGui::BeginChild("messages", ImVec2(0, height));
     for (const auto& line : stats.log) ImGui::TextWrapped("%s", line.c_str());
+    if (stats.logCount != view.messagesSeen) {
+      ImGui::SetScrollHereY(1.0f);
+      view.messagesSeen = stats.logCount;
+    }
+    ImGui::EndChild();
   }
   ImGui::End();
   return actions;

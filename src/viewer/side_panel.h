@@ -2,6 +2,7 @@
 /// The Dear ImGui side panel (mode, brush, steps, solver settings, statistics, actions) and the help window.
 /// Call between ImGui::NewFrame() and ImGui::Render().
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@ struct ViewSettings {
   bool showHelp = false;    ///< Show the key reference.
   float markerSize = 9.f;   ///< Marker diameter in pixels.
   SurfaceShading shading = SurfaceShading::Plain;  ///< The texture, the file's colours, or the plain material.
+  std::uint64_t messagesSeen = 0;  ///< PanelStats::logCount when the panel last scrolled to the newest message.
 };
 
 /// Where saving writes (Ctrl+S, Ctrl+Shift+S and the buttons). The panel edits both, so that after a failed save
@@ -43,6 +45,7 @@ struct PanelStats {
   double frameMs = 0;           ///< Wall time of the latest frame drawn, in milliseconds.
   SolverStatus solver;          ///< The solver thread's status.
   std::vector<std::string> log;  ///< Recent messages, oldest first.
+  std::uint64_t logCount = 0;    ///< Messages logged since the start; the panel scrolls to the newest when it grows.
   std::string error;            ///< A message to show in red (empty for none).
 };
 

@@ -141,6 +141,7 @@ void ViewerApp::printStageChange() {
 
 void ViewerApp::log(const std::string& line) {
   log_.push_back(line);
+  ++logCount_;
   while (log_.size() > kLogLines) log_.pop_front();
 }
 

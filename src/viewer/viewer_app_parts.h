@@ -49,7 +49,8 @@ inline constexpr double kOcclusionSlack = 1e-3;
 // A press and release closer than this is a click, not a drag.
 inline constexpr double kClickPixels = 3.0;
 inline constexpr int kCircleSegments = 64;
-inline constexpr size_t kLogLines = 8;
+// Messages the panel keeps (it scrolls through them).
+inline constexpr size_t kLogLines = 200;
 // ImGui needs a few frames to settle hover and focus after an event.
 inline constexpr int kFramesAfterEvent = 3;
 // --stats prints one line per this much wall time of work.
@@ -180,6 +181,7 @@ class ViewerApp {
   double frameMs_ = 0;  // Wall time of the latest frame drawn.
   int framesToDraw_ = kFramesAfterEvent;
   std::deque<std::string> log_;
+  std::uint64_t logCount_ = 0;  // Messages ever logged, so the panel knows when one is new.
   std::string printedStage_;  // --stats: the solver stage printed last.
   std::string error_;
   std::string fatal_;

@@ -76,6 +76,7 @@ void ViewerApp::frame() {
   stats.frameMs = frameMs_;
   stats.solver = worker_->status();
   stats.log.assign(log_.begin(), log_.end());
+  stats.logCount = logCount_;
   stats.error = error_;
   const PanelActions actions = drawSidePanel(state_, options_, view_, savePaths_, stats);
   drawHelpWindow(view_);
