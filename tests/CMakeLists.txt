@@ -78,6 +78,7 @@ if(ARAP_BUILD_VIEWER)
     viewer/camera_test.cpp
     viewer/click_pick_test.cpp
     viewer/handle_drag_test.cpp
+    viewer/input_queue_test.cpp
     viewer/interaction_state_test.cpp
     viewer/key_bindings_test.cpp
     viewer/picker_test.cpp
@@ -134,6 +135,12 @@ if(ARAP_BUILD_VIEWER)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_messages_e2e.sh $<TARGET_FILE:arap>
                    ${CMAKE_CURRENT_BINARY_DIR}/viewer_messages)
   set_tests_properties(ViewerShowsTheNewestMessage PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 RUN_SERIAL TRUE)
+
+  # Typing into a panel field loses no keystroke while frames are slow (issue 12, defect 4).
+  add_test(NAME ViewerLosesNoKeystroke
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_typing_e2e.sh $<TARGET_FILE:arap>
+                   $<TARGET_FILE:arap_make_demo_meshes> ${CMAKE_CURRENT_BINARY_DIR}/viewer_typing)
+  set_tests_properties(ViewerLosesNoKeystroke PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RUN_SERIAL TRUE)
 
   # Without a display `arap view` says so and exits 4.
   add_test(NAME ViewerWithoutDisplayExplains

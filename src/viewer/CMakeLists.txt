@@ -17,6 +17,7 @@ add_library(arap_viewer_logic
   camera.cpp
   click_pick.cpp
   handle_drag.cpp
+  input_queue.cpp
   interaction_state.cpp
   key_bindings.cpp
   shader_library.cpp
@@ -36,6 +37,7 @@ add_library(arap_viewer
   side_panel.cpp
   viewer_app.cpp
   viewer_drawing.cpp
+  viewer_events.cpp
   viewer_input.cpp
   viewer_saving.cpp
   viewer_window.cpp

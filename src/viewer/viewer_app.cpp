@@ -71,6 +71,7 @@ int ViewerApp::run() {
     for (double since = secondsSince(lastFrame); since < kFrameSeconds; since = secondsSince(lastFrame)) {
       glfwWaitEventsTimeout(kFrameSeconds - since);
     }
+    processInput();
     lastFrame = Clock::now();
     // Draw only when something changed: an event, an edit, a new shape from the solver, or (while it works) a
     // slow heartbeat for the panel's progress. A frame of a big mesh costs hundreds of milliseconds in software

@@ -2,11 +2,13 @@
 // The viewer application: one object per window, whose member functions are defined by job in
 //   viewer_app.cpp      its life and the frame loop (pacing, --stats, the solver thread),
 //   viewer_window.cpp   the GLFW window, ImGui and the GPU set-up,
+//   viewer_events.cpp   the input queue: events handed to the viewer and to the panel, one state change a frame,
 //   viewer_input.cpp    keys (through key_bindings.cpp) and mouse gestures,
 //   viewer_saving.cpp   saving the mesh and the scene,
 //   viewer_drawing.cpp  drawing a frame: the panel, the mesh, the overlays, screenshots.
 // Internal to src/viewer.
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <deque>
@@ -20,6 +22,7 @@
 #include "camera.h"
 #include "click_pick.h"
 #include "handle_drag.h"
+#include "input_queue.h"
 #include "interaction_state.h"
 #include "key_bindings.h"
 #include "mesh_renderer.h"
@@ -84,6 +87,7 @@ class ViewerApp {
 
   void openWindow();
   static void redraw(GLFWwindow* window);
+  static void queueEvent(GLFWwindow* window, const InputEvent& event);
   void setUpGraphics();
 
   // The 3-D view fills the window right of the side panel; camera pixels are relative to its top-left corner.
@@ -143,11 +147,25 @@ class ViewerApp {
   void saveScene();
   void reloadShaders();
 
+  // ---- events ----
+
+  // Every event queued by the callbacks, in batches (InputQueue::takeBatch): each is handed to the viewer's handlers
+  // (which leave to the panel what it captures) and to the panel, and a panel-only frame follows each batch, so
+  // nothing typed or clicked is lost or reordered however slow the drawn frames are.
+  void processInput();
+  void feedPanel(const InputEvent& event);
+  void handToViewer(const InputEvent& event);
+  // ImGui's frame start with the queued pointer and buttons (not the live ones, which may be ahead of the queue).
+  void beginPanelFrame();
+  void panelOnlyFrame();
+
   // ---- per frame ----
 
   void syncWithSolver();
   void drawBrushCircle(const glm::mat4& clipFromWorld);
   void drawSelectionBox();
+  PanelActions drawPanels();
+  void carryOutPanel(const PanelActions& actions);
   void frame();
   void drawFatal();
 
@@ -180,6 +198,10 @@ class ViewerApp {
   double fps_ = 0;
   double frameMs_ = 0;  // Wall time of the latest frame drawn.
   int framesToDraw_ = kFramesAfterEvent;
+  InputQueue input_;
+  glm::dvec2 panelCursor_{0.0};  // Window coordinates, as far as the queue has been handed on.
+  bool panelCursorKnown_ = false;
+  std::array<bool, 5> panelButtons_{};  // ImGui's first mouse buttons, likewise.
   std::deque<std::string> log_;
   std::uint64_t logCount_ = 0;  // Messages ever logged, so the panel knows when one is new.
   std::string printedStage_;  // --stats: the solver stage printed last.

@@ -55,17 +55,7 @@ void ViewerApp::drawSelectionBox() {
                          removing_ ? glm::vec4(1.f, 0.4f, 0.4f, 1.f) : glm::vec4(0.9f, 0.9f, 1.f, 1.f));
 }
 
-void ViewerApp::frame() {
-  updateViewport();
-  if (!fatal_.empty()) {
-    drawFatal();
-    return;
-  }
-  syncWithSolver();
-
-  ImGui_ImplOpenGL3_NewFrame();
-  ImGui_ImplGlfw_NewFrame();
-  ImGui::NewFrame();
+PanelActions ViewerApp::drawPanels() {
   PanelStats stats;
   stats.vertices = static_cast<int>(session_.mesh.positions.rows());
   stats.faces = static_cast<int>(session_.mesh.triangles.rows());
@@ -80,8 +70,10 @@ void ViewerApp::frame() {
   stats.error = error_;
   const PanelActions actions = drawSidePanel(state_, options_, view_, savePaths_, stats);
   drawHelpWindow(view_);
-  ImGui::Render();
+  return actions;
+}
 
+void ViewerApp::carryOutPanel(const PanelActions& actions) {
   if (actions.undo) state_.undo();
   if (actions.redo) state_.redo();
   if (actions.reset) resetShape();
@@ -91,6 +83,20 @@ void ViewerApp::frame() {
   if (actions.saveScene) saveScene();
   if (actions.screenshot) screenshotRequested_ = true;
   if (actions.optionsChanged) worker_->setOptions(options_);
+}
+
+void ViewerApp::frame() {
+  updateViewport();
+  if (!fatal_.empty()) {
+    drawFatal();
+    return;
+  }
+  syncWithSolver();
+
+  beginPanelFrame();
+  const PanelActions actions = drawPanels();
+  ImGui::Render();
+  carryOutPanel(actions);
 
   int width = 1, height = 1;
   glfwGetFramebufferSize(window_, &width, &height);
@@ -117,9 +123,7 @@ void ViewerApp::frame() {
 }
 
 void ViewerApp::drawFatal() {
-  ImGui_ImplOpenGL3_NewFrame();
-  ImGui_ImplGlfw_NewFrame();
-  ImGui::NewFrame();
+  beginPanelFrame();
   ImGui::SetNextWindowPos(ImVec2(40, 40));
   ImGui::SetNextWindowSize(ImVec2(700, 0));
   ImGui::Begin("arap view cannot continue", nullptr, ImGuiWindowFlags_NoCollapse);

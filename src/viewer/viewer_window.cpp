@@ -45,25 +45,45 @@ void ViewerApp::openWindow() {
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(1);
   glfwSetWindowUserPointer(window_, this);
-  // Our callbacks go in first; ImGui's backend chains to them after updating its own input state.
+  // Input is queued, and handed to the viewer and the panel by processInput() (viewer_events.cpp).
   glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int scancode, int action, int mods) {
-    static_cast<ViewerApp*>(glfwGetWindowUserPointer(w))->onKey(key, scancode, action, mods);
+    queueEvent(w, {InputEvent::Kind::Key, key, scancode, action, mods});
+  });
+  glfwSetCharCallback(window_, [](GLFWwindow* w, unsigned codepoint) {
+    InputEvent event{InputEvent::Kind::Char};
+    event.codepoint = codepoint;
+    queueEvent(w, event);
   });
   glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int mods) {
-    static_cast<ViewerApp*>(glfwGetWindowUserPointer(w))->onMouseButton(button, action, mods);
+    queueEvent(w, {InputEvent::Kind::MouseButton, button, 0, action, mods});
   });
   glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) {
-    static_cast<ViewerApp*>(glfwGetWindowUserPointer(w))->onCursor(x, y);
+    queueEvent(w, {InputEvent::Kind::Cursor, 0, 0, 0, 0, 0, x, y});
   });
   glfwSetScrollCallback(window_, [](GLFWwindow* w, double dx, double dy) {
-    static_cast<ViewerApp*>(glfwGetWindowUserPointer(w))->onScroll(dx, dy);
+    queueEvent(w, {InputEvent::Kind::Scroll, 0, 0, 0, 0, 0, dx, dy});
   });
-  // Any other event only asks for a redraw (ImGui's backend chains to the ones it also handles).
-  glfwSetCharCallback(window_, [](GLFWwindow* w, unsigned) { redraw(w); });
-  glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int) { redraw(w); });
-  glfwSetWindowFocusCallback(window_, [](GLFWwindow* w, int) { redraw(w); });
+  // Hovering and focus go to ImGui's backend at once (they carry no order that matters).
+  glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int entered) {
+    if (static_cast<ViewerApp*>(glfwGetWindowUserPointer(w))->imguiReady_) {
+      ImGui_ImplGlfw_CursorEnterCallback(w, entered);
+    }
+    redraw(w);
+  });
+  glfwSetWindowFocusCallback(window_, [](GLFWwindow* w, int focused) {
+    if (static_cast<ViewerApp*>(glfwGetWindowUserPointer(w))->imguiReady_) {
+      ImGui_ImplGlfw_WindowFocusCallback(w, focused);
+    }
+    redraw(w);
+  });
   glfwSetWindowRefreshCallback(window_, [](GLFWwindow* w) { redraw(w); });
   glfwSetWindowSizeCallback(window_, [](GLFWwindow* w, int, int) { redraw(w); });
+}
+
+void ViewerApp::queueEvent(GLFWwindow* window, const InputEvent& event) {
+  auto* app = static_cast<ViewerApp*>(glfwGetWindowUserPointer(window));
+  app->input_.push(event);
+  app->framesToDraw_ = kFramesAfterEvent;
 }
 
 void ViewerApp::redraw(GLFWwindow* window) {
@@ -75,7 +95,7 @@ void ViewerApp::setUpGraphics() {
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // No imgui.ini littering the working directory.
   ImGui::StyleColorsDark();
-  ImGui_ImplGlfw_InitForOpenGL(window_, true);
+  ImGui_ImplGlfw_InitForOpenGL(window_, /*install_callbacks=*/false);  // The input queue feeds it.
   ImGui_ImplOpenGL3_Init("#version 330 core");
   imguiReady_ = true;
   if (session_.printStats) {
