@@ -142,6 +142,12 @@ if(ARAP_BUILD_VIEWER)
                    $<TARGET_FILE:arap_make_demo_meshes> ${CMAKE_CURRENT_BINARY_DIR}/viewer_typing)
   set_tests_properties(ViewerLosesNoKeystroke PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RUN_SERIAL TRUE)
 
+  # Closing with unsaved changes asks Save / Discard / Cancel (issue 12, defect 3).
+  add_test(NAME ViewerAsksBeforeLosingEdits
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_close_e2e.sh $<TARGET_FILE:arap>
+                   ${CMAKE_CURRENT_BINARY_DIR}/viewer_close)
+  set_tests_properties(ViewerAsksBeforeLosingEdits PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 RUN_SERIAL TRUE)
+
   # Without a display `arap view` says so and exits 4.
   add_test(NAME ViewerWithoutDisplayExplains
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/no_display_check.sh $<TARGET_FILE:arap>

@@ -38,6 +38,8 @@ const std::vector<KeyBinding>& keyBindings() {
       {"F", "frame the mesh", C::Frame, {{K::F}}},
       {"F5", "reload shaders from ARAP_SHADER_DIR", C::ReloadShaders, {{K::F5}}},
       {"H / F1", "show / hide this key list", C::ToggleHelp, {{K::H}, {K::F1}}},
+      {"Ctrl+Q", "quit (with unsaved changes: Save / Discard / Cancel first, as the close button)", C::Quit,
+       {{K::Q, true}}},
       {"right-drag", "orbit (also left-drag on empty space)", C::Mouse, {}},
       {"middle-drag / Shift+right-drag", "pan", C::Mouse, {}},
       {"scroll", "zoom towards the cursor", C::Mouse, {}},

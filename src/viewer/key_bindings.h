@@ -19,7 +19,7 @@ enum class Key {
 enum class Command {
   PinMode, GrabMode, CameraMode, StepUp, StepLeft, StepDown, StepRight, RotateCcw, RotateCw, ShrinkBrush, GrowBrush,
   NewGroup, NextGroup, DoubleStep, HalveStep, Undo, Redo, Reset, Clear, SaveMesh, SaveScene, Screenshot,
-  ToggleWireframe, ToggleXray, Frame, ReloadShaders, ToggleHelp,
+  ToggleWireframe, ToggleXray, Frame, ReloadShaders, ToggleHelp, Quit,
   Mouse,  ///< A mouse gesture, handled by the mouse callbacks; listed for the help only.
 };
 

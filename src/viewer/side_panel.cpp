@@ -15,7 +15,7 @@ namespace arap::viewer {
 
 namespace {
 
-constexpr float kMinMessageLines = 5.f;  // The messages' area is never shorter, even in a short window.
+constexpr float kMinMessageLines = 3.f;  // The messages' area is never shorter, even in a short window.
 
 // One control per solver setting, from the settings table: a combo for a choice, a number field otherwise (applied
 // on Enter, and only when the setting accepts the value). Returns true when a value changed.
@@ -108,9 +108,12 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
     ImGui::Text("vertices %d, faces %d", stats.vertices, stats.faces);
     ImGui::Text("stable %d, handles %d", static_cast<int>(constraints.stable.size()), handleCount);
     ImGui::Text("solver: %s", stats.solver.stage.c_str());
+    // Two lines whatever the summary's length, so the fields below do not move under the pointer as it changes.
+    const float top = ImGui::GetCursorPosY();
     ImGui::TextWrapped("%s", settlingSummary(stats.solver).c_str());
-    ImGui::Text("energy %.6g", stats.solver.energy);
-    ImGui::Text("%.3f ms per iteration", stats.solver.msPerIteration);
+    const float reserved = 2.f * ImGui::GetTextLineHeightWithSpacing();
+    if (ImGui::GetCursorPosY() - top < reserved) ImGui::Dummy(ImVec2(0.f, reserved - (ImGui::GetCursorPosY() - top)));
+    ImGui::Text("energy %.4g, %.3f ms/iteration", stats.solver.energy, stats.solver.msPerIteration);
     ImGui::Text("factorizations %d (last %.1f ms)", stats.solver.factorizations, stats.solver.factorMs);
     ImGui::Text("%.1f fps, last frame %.0f ms", stats.fps, stats.frameMs);
     if (!stats.solver.error.empty()) {
@@ -179,6 +182,28 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
   }
   ImGui::End();
   return actions;
+}
+
+CloseChoice drawCloseQuestion(bool open, const std::string& meshPath) {
+  constexpr const char* kTitle = "Unsaved changes";
+  if (!open) return CloseChoice::None;
+  if (!ImGui::IsPopupOpen(kTitle)) ImGui::OpenPopup(kTitle);
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(0.5f * (io.DisplaySize.x + kSidePanelWidth), 0.5f * io.DisplaySize.y),
+                          ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  CloseChoice choice = CloseChoice::None;
+  if (ImGui::BeginPopupModal(kTitle, nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove)) {
+    ImGui::TextUnformatted("The deformed mesh has changes that are not saved.");
+    ImGui::Text("Save writes it to %s.", meshPath.empty() ? "(no path: type one under \"Save to\")" : meshPath.c_str());
+    ImGui::Spacing();
+    if (ImGui::Button("Save and close (Enter)")) choice = CloseChoice::Save;
+    ImGui::SameLine();
+    if (ImGui::Button("Discard (D)")) choice = CloseChoice::Discard;
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel (Esc)")) choice = CloseChoice::Cancel;
+    ImGui::EndPopup();
+  }
+  return choice;
 }
 
 void drawHelpWindow(ViewSettings& view) {

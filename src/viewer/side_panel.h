@@ -49,6 +49,9 @@ struct PanelStats {
   std::string error;            ///< A message to show in red (empty for none).
 };
 
+/// The answer to "close with unsaved changes?".
+enum class CloseChoice { None, Save, Discard, Cancel };
+
 /// What the user asked for through the panel this frame.
 struct PanelActions {
   bool saveMesh = false;        ///< Ctrl+S, or Enter in the mesh path field.
@@ -60,12 +63,17 @@ struct PanelActions {
   bool clear = false;           ///< C.
   bool frame = false;           ///< F.
   bool optionsChanged = false;  ///< The solver settings were edited.
+  CloseChoice closeChoice = CloseChoice::None;  ///< A button of the close question.
 };
 
 /// Draws the side panel at the window's left edge; edits `state`, `options`, `view` and `paths` in place. Cost: a
 /// few hundred ImGui calls per frame.
 PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, ViewSettings& view, SavePaths& paths,
                            const PanelStats& stats);
+
+/// While `open`, draws the modal question asked on closing with unsaved changes, naming `meshPath` (where Save
+/// writes); returns the button pressed. The keys Enter, D and Esc answer it too (the viewer handles those).
+CloseChoice drawCloseQuestion(bool open, const std::string& meshPath);
 
 /// Draws the help window listing every key and mouse action while `view.showHelp` is set.
 void drawHelpWindow(ViewSettings& view);

@@ -60,7 +60,14 @@ int ViewerApp::run() {
   auto statsStart = lastFrame;
   int statsFrames = 0;
   std::uint64_t statsIterations = worker_->iterationsDone();
-  while (!glfwWindowShouldClose(window_)) {
+  savedRevision_ = state_.revision();
+  savedShapeVersion_ = positionsVersion_;
+  while (!quit_) {
+    if (glfwWindowShouldClose(window_)) {
+      glfwSetWindowShouldClose(window_, GLFW_FALSE);
+      requestClose();
+      if (quit_) break;
+    }
     // Idle: sleep until an event (or a slow heartbeat). Solving or interacting: wake every kFrameSeconds. Either
     // way events that arrive early do not make frames come faster than that, so drawing leaves the cores to the
     // solver.
@@ -111,6 +118,26 @@ int ViewerApp::run() {
   }
   close();
   return exitCode_;
+}
+
+bool ViewerApp::hasUnsavedChanges() const {
+  return state_.revision() != savedRevision_ || positionsVersion_ != savedShapeVersion_;
+}
+
+void ViewerApp::requestClose() {
+  if (!fatal_.empty() || !hasUnsavedChanges()) {
+    quit_ = true;
+    return;
+  }
+  closeQuestionOpen_ = true;
+  framesToDraw_ = kFramesAfterEvent;
+}
+
+void ViewerApp::answerClose(CloseChoice choice) {
+  closeQuestionOpen_ = false;
+  framesToDraw_ = kFramesAfterEvent;
+  if (choice == CloseChoice::Discard || (choice == CloseChoice::Save && saveMesh())) quit_ = true;
+  if (choice == CloseChoice::Cancel) log("Not closed: the session goes on.");
 }
 
 void ViewerApp::close() {

@@ -78,6 +78,11 @@ class ViewerApp {
   // The window goes at once. The solver thread stops after its current iteration; inside the weights or a
   // factorization, which cannot be interrupted, the process ends without waiting (every save has completed by now).
   void close();
+  // The window's close button and Ctrl+Q: quit at once when nothing is unsaved, else ask Save / Discard / Cancel.
+  void requestClose();
+  void answerClose(CloseChoice choice);
+  // The constraints or the shape on screen changed since the mesh was last saved (or since the start).
+  bool hasUnsavedChanges() const;
 
   // --stats: one line per second of work, and one whenever the solver thread's stage changes.
   void printRates(double seconds, int frames, std::uint64_t iterations) const;
@@ -142,7 +147,7 @@ class ViewerApp {
   // A failed save changes nothing on disk or on screen; the panel's "Save to" fields let the user try elsewhere.
   static constexpr const char* kKeptAfterFailedSave =
       " Your work is kept: type another path under \"Save to\" and press Enter.";
-  void saveMesh();
+  bool saveMesh();  // True when saved.
   static std::filesystem::path requireSavePath(const std::string& path, const std::string& what);
   void saveScene();
   void reloadShaders();
@@ -208,6 +213,10 @@ class ViewerApp {
   std::string error_;
   std::string fatal_;
   int exitCode_ = 0;
+  bool quit_ = false;               // The frame loop ends.
+  bool closeQuestionOpen_ = false;  // Asking Save / Discard / Cancel.
+  std::uint64_t savedRevision_ = 0;      // state_.revision() when the mesh was last saved, or at the start.
+  std::uint64_t savedShapeVersion_ = 1;  // positionsVersion_ likewise.
 };
 
 }  // namespace arap::viewer

@@ -68,8 +68,9 @@ PanelActions ViewerApp::drawPanels() {
   stats.log.assign(log_.begin(), log_.end());
   stats.logCount = logCount_;
   stats.error = error_;
-  const PanelActions actions = drawSidePanel(state_, options_, view_, savePaths_, stats);
+  PanelActions actions = drawSidePanel(state_, options_, view_, savePaths_, stats);
   drawHelpWindow(view_);
+  actions.closeChoice = drawCloseQuestion(closeQuestionOpen_, savePaths_.mesh);
   return actions;
 }
 
@@ -83,6 +84,7 @@ void ViewerApp::carryOutPanel(const PanelActions& actions) {
   if (actions.saveScene) saveScene();
   if (actions.screenshot) screenshotRequested_ = true;
   if (actions.optionsChanged) worker_->setOptions(options_);
+  if (actions.closeChoice != CloseChoice::None) answerClose(actions.closeChoice);
 }
 
 void ViewerApp::frame() {

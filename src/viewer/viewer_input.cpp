@@ -117,6 +117,13 @@ std::optional<Key> ViewerApp::keyOf(int key, bool shift) {
 void ViewerApp::onKey(int key, int /*scancode*/, int action, int mods) {
   framesToDraw_ = kFramesAfterEvent;
   if (action == GLFW_RELEASE) return;
+  if (closeQuestionOpen_) {  // Its keys; nothing else happens while it is asked.
+    if (action != GLFW_PRESS) return;
+    if (key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER) answerClose(CloseChoice::Save);
+    if (key == GLFW_KEY_D) answerClose(CloseChoice::Discard);
+    if (key == GLFW_KEY_ESCAPE) answerClose(CloseChoice::Cancel);
+    return;
+  }
   if (imguiReady_ && ImGui::GetIO().WantCaptureKeyboard) return;
   const bool ctrl = (mods & GLFW_MOD_CONTROL) != 0;
   const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
@@ -219,6 +226,9 @@ void ViewerApp::carryOut(Command command, bool shift) {
       break;
     case Command::ToggleHelp:
       view_.showHelp = !view_.showHelp;
+      break;
+    case Command::Quit:
+      requestClose();
       break;
     case Command::Mouse:
       break;

@@ -12,7 +12,7 @@
 
 namespace arap::viewer {
 
-void ViewerApp::saveMesh() {
+bool ViewerApp::saveMesh() {
   try {
     const std::filesystem::path path = requireSavePath(savePaths_.mesh, "mesh");
     refuseToOverwriteInput(path, session_.input, session_.overwriteInput);
@@ -25,9 +25,13 @@ void ViewerApp::saveMesh() {
     error_.clear();
     report("saved the deformed mesh to " + path.string());
     for (const std::string& line : dropped) log(line);
+    savedRevision_ = state_.revision();
+    savedShapeVersion_ = positionsVersion_;
+    return true;
   } catch (const std::exception& error) {
     reportError(std::string("The mesh was not saved: ") + error.what() + kKeptAfterFailedSave);
     savePaths_.focusMesh = true;
+    return false;
   }
 }
 

@@ -217,8 +217,12 @@ alive "resizing back"
 shot=$(sed -n 's/^arap view: wrote screenshot //p' viewer.out | tail -n 1)
 "$here/screenshot_check.py" "$shot" 1280 800 || { cat viewer.out viewer.err; exit 1; }
 
-# 8. Closing the window (the window manager's close button) ends the viewer cleanly.
+# 8. Closing the window (the window manager's close button) with unsaved edits asks first; D discards them and the
+# viewer ends cleanly.
 python3 "$here/close_window.py" "$window"
+sleep 1
+alive "the close button with unsaved changes"
+xdotool key d
 for _ in $(seq 100); do kill -0 "$viewer_pid" 2>/dev/null || break; sleep 0.1; done
 status=0
 wait "$viewer_pid" || status=$?
@@ -237,8 +241,8 @@ scene["solver"] = {"backend": "lu"}
 json.dump(scene, open("big/bar_130_lu.json", "w"))'
 start_viewer big/bar_130.off --scene big/bar_130_lu.json --stats
 focus_viewer
-xdotool key w q 2
-click "${middle[0]}" "${middle[1]}"
+xdotool key x f x  # Keys that change the view, not the edit, so the close asks nothing.
+click "${middle[0]}" "${middle[1]}"  # Camera mode: an orbit.
 wait_for "solver factoring" 1 60
 python3 "$here/close_window.py" "$window"
 closed=$(date +%s%N)
