@@ -148,6 +148,12 @@ if(ARAP_BUILD_VIEWER)
                    ${CMAKE_CURRENT_BINARY_DIR}/viewer_close)
   set_tests_properties(ViewerAsksBeforeLosingEdits PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 RUN_SERIAL TRUE)
 
+  # Axis views, the orthographic view and framing the selection, judged from screenshots.
+  add_test(NAME ViewerViewPresets
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_presets_e2e.sh $<TARGET_FILE:arap>
+                   ${CMAKE_CURRENT_BINARY_DIR}/viewer_presets)
+  set_tests_properties(ViewerViewPresets PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 RUN_SERIAL TRUE)
+
   # Without a display `arap view` says so and exits 4.
   add_test(NAME ViewerWithoutDisplayExplains
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/no_display_check.sh $<TARGET_FILE:arap>

@@ -20,17 +20,36 @@ void Camera::setViewport(int width, int height) {
 }
 
 void Camera::frame(const glm::dvec3& lo, const glm::dvec3& hi) {
-  target_ = 0.5 * (lo + hi);
+  sceneCenter_ = 0.5 * (lo + hi);
   sceneRadius_ = std::max(0.5 * glm::length(hi - lo), 1e-12);
+  focus(lo, hi);
+}
+
+void Camera::focus(const glm::dvec3& lo, const glm::dvec3& hi) {
+  target_ = 0.5 * (lo + hi);
+  const double radius = std::max(0.5 * glm::length(hi - lo), 1e-9 * sceneRadius_);
   // The bounding sphere must fit the narrower of the two fields of view.
   const double aspect = static_cast<double>(width_) / height_;
   const double halfVertical = 0.5 * kFieldOfView;
   const double halfHorizontal = std::atan(std::tan(halfVertical) * aspect);
   const double half = std::min(halfVertical, halfHorizontal);
-  distance_ = kFramingMargin * sceneRadius_ / std::sin(half);
+  distance_ = kFramingMargin * radius / std::sin(half);
 }
 
 void Camera::resetOrientation() { orientation_ = glm::dquat(1.0, 0.0, 0.0, 0.0); }
+
+void Camera::setView(ViewPreset preset) {
+  const double quarter = 0.5 * M_PI;
+  const glm::dvec3 x(1, 0, 0), y(0, 1, 0);
+  switch (preset) {
+    case ViewPreset::Front: orientation_ = glm::dquat(1.0, 0.0, 0.0, 0.0); break;
+    case ViewPreset::Back: orientation_ = glm::angleAxis(2.0 * quarter, y); break;
+    case ViewPreset::Right: orientation_ = glm::angleAxis(quarter, y); break;
+    case ViewPreset::Left: orientation_ = glm::angleAxis(-quarter, y); break;
+    case ViewPreset::Top: orientation_ = glm::angleAxis(-quarter, x); break;
+    case ViewPreset::Bottom: orientation_ = glm::angleAxis(quarter, x); break;
+  }
+}
 
 void Camera::orbit(double dx, double dy) {
   const glm::dquat yaw = glm::angleAxis(-dx * kRadiansPerPixel, glm::dvec3(0, 1, 0));
@@ -61,18 +80,30 @@ glm::dvec3 Camera::eye() const { return target_ - distance_ * forward(); }
 glm::dmat4 Camera::viewMatrix() const { return glm::lookAt(eye(), target_, up()); }
 
 glm::dmat4 Camera::projectionMatrix() const {
-  // Near and far planes hug the scene's bounding sphere, with a floor so the eye may enter it.
-  const double zNear = std::max(distance_ - 2.0 * sceneRadius_, 1e-3 * distance_);
-  const double zFar = distance_ + 2.0 * sceneRadius_;
-  return glm::perspective(kFieldOfView, static_cast<double>(width_) / height_, zNear, zFar);
+  // Near and far planes hug the scene's bounding sphere (doubled: the shape deforms), with a floor so the eye may
+  // enter it.
+  const double centerDepth = glm::dot(sceneCenter_ - eye(), forward());
+  const double zNear = std::max(centerDepth - 2.0 * sceneRadius_, 1e-3 * distance_);
+  const double zFar = std::max(centerDepth + 2.0 * sceneRadius_, 2.0 * zNear);
+  const double aspect = static_cast<double>(width_) / height_;
+  if (orthographic_) {
+    const double halfHeight = distance_ * std::tan(0.5 * kFieldOfView);
+    return glm::ortho(-halfHeight * aspect, halfHeight * aspect, -halfHeight, halfHeight, zNear, zFar);
+  }
+  return glm::perspective(kFieldOfView, aspect, zNear, zFar);
 }
 
 Ray Camera::rayThroughPixel(const glm::dvec2& pixel) const {
   const glm::dvec3 onFar = unproject(glm::dvec3(pixel, 1.0));
   Ray ray;
-  ray.origin = eye();
-  ray.direction = glm::normalize(onFar - ray.origin);
+  ray.origin = viewpointOf(onFar);
+  ray.direction = orthographic_ ? forward() : glm::normalize(onFar - ray.origin);
   return ray;
+}
+
+glm::dvec3 Camera::viewpointOf(const glm::dvec3& point) const {
+  if (!orthographic_) return eye();
+  return point - glm::dot(point - eye(), forward()) * forward();
 }
 
 glm::dvec3 Camera::project(const glm::dvec3& point) const {
@@ -89,7 +120,7 @@ glm::dvec3 Camera::unproject(const glm::dvec3& pixelAndDepth) const {
 }
 
 double Camera::worldPerPixelAt(const glm::dvec3& point) const {
-  const double depth = std::max(glm::dot(point - eye(), forward()), 1e-12);
+  const double depth = orthographic_ ? distance_ : std::max(glm::dot(point - eye(), forward()), 1e-12);
   return 2.0 * depth * std::tan(0.5 * kFieldOfView) / height_;
 }
 

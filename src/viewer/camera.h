@@ -1,5 +1,6 @@
 #pragma once
-/// An orbiting perspective camera for the viewer, in mesh coordinates. GL-free (GLM only) so it is unit-tested.
+/// An orbiting camera for the viewer, perspective or orthographic, in mesh coordinates. GL-free (GLM only) so it is
+/// unit-tested.
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -12,7 +13,17 @@ struct Ray {
   glm::dvec3 direction{0.0};  ///< Unit direction through the pixel.
 };
 
-/// A perspective camera orbiting a target point. Pixels are window coordinates: x to the right, y down, (0, 0) at
+/// The six axis views, named as a modeller names them for a mesh with +Y up and +Z towards the viewer.
+enum class ViewPreset {
+  Front,   ///< From +Z, looking along −Z, +Y up (the first view).
+  Back,    ///< From −Z.
+  Left,    ///< From −X.
+  Right,   ///< From +X.
+  Top,     ///< From +Y, looking down, −Z up.
+  Bottom,  ///< From −Y, looking up, +Z up.
+};
+
+/// A camera orbiting a target point. Pixels are window coordinates: x to the right, y down, (0, 0) at
 /// the top-left corner of the viewport, as GLFW reports the cursor.
 class Camera {
  public:
@@ -22,10 +33,21 @@ class Camera {
   int width() const { return width_; }
   int height() const { return height_; }
 
-  /// Frames the axis-aligned box [lo, hi] so all of it is visible, keeping the viewing direction.
+  /// Frames the axis-aligned box [lo, hi] so all of it is visible, keeping the viewing direction; the box is the
+  /// scene, whose bounding sphere (doubled) sets the near and far planes.
   void frame(const glm::dvec3& lo, const glm::dvec3& hi);
+  /// Frames the box [lo, hi] as frame() does, keeping the scene (and its near and far planes): for zooming onto a
+  /// part of the mesh without clipping the rest.
+  void focus(const glm::dvec3& lo, const glm::dvec3& hi);
   /// Looks along −Z with +Y up (the first view).
   void resetOrientation();
+  /// Looks from one of the six axis directions at the same target and distance.
+  void setView(ViewPreset preset);
+
+  /// Orthographic: parallel rays, showing at the target's distance what the perspective view shows there (so
+  /// toggling keeps the framing at the target). Default perspective.
+  bool orthographic() const { return orthographic_; }
+  void setOrthographic(bool orthographic) { orthographic_ = orthographic; }
 
   /// Turntable orbit about the target by a cursor motion of (dx, dy) pixels: yaw about world +Y, pitch about the
   /// camera's right axis.
@@ -49,8 +71,10 @@ class Camera {
   /// Distance from the eye to the target, in mesh units.
   double distance() const { return distance_; }
 
-  /// The ray from the eye through `pixel`.
+  /// The ray from the eye through `pixel` (orthographic: from the eye's plane, along forward()).
   Ray rayThroughPixel(const glm::dvec2& pixel) const;
+  /// Where the line of sight to `point` starts: the eye, or (orthographic) the point's foot on the eye's plane.
+  glm::dvec3 viewpointOf(const glm::dvec3& point) const;
   /// The pixel of a point and its window depth in [0, 1] (0 at the near plane); depth outside [0, 1] means the
   /// point is clipped.
   glm::dvec3 project(const glm::dvec3& point) const;
@@ -65,10 +89,12 @@ class Camera {
  private:
   glm::dvec3 target_{0.0};
   double distance_ = 3.0;
+  glm::dvec3 sceneCenter_{0.0};
   double sceneRadius_ = 1.0;
   glm::dquat orientation_{1.0, 0.0, 0.0, 0.0};  // Camera-to-world rotation; identity looks along −Z.
   int width_ = 1;
   int height_ = 1;
+  bool orthographic_ = false;
 };
 
 }  // namespace arap::viewer

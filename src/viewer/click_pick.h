@@ -25,17 +25,20 @@ struct VertexPick {
   bool onMarker = false;                            ///< Selected through its marker.
 };
 
-/// How the viewer tells a visible vertex from a hidden one: the eye sees it when the segment from the eye to it,
-/// shortened by `slack` (mesh units), meets no triangle of `picker`; in x-ray every vertex counts as seen.
+/// How the viewer tells a visible vertex from a hidden one: the camera sees it when its line of sight (from
+/// Camera::viewpointOf), shortened by `slack` (mesh units), meets no triangle of `picker`; in x-ray every vertex
+/// counts as seen.
 struct VisibilityTest {
   const pick::Picker& picker;  ///< Over the shape on screen.
-  Eigen::Vector3d eye;         ///< The camera's eye.
+  const Camera& camera;        ///< The view.
   double slack = 0;            ///< Mesh units.
   bool xray = false;           ///< See through the surface.
 
   /// True when a vertex at `position` can be seen (or x-ray is on). Cost: O(log #F).
   bool operator()(const Eigen::Vector3d& position) const {
-    return xray || !picker.occluded(eye, position, slack);
+    if (xray) return true;
+    const glm::dvec3 from = camera.viewpointOf({position.x(), position.y(), position.z()});
+    return !picker.occluded({from.x, from.y, from.z}, position, slack);
   }
 };
 

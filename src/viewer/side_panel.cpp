@@ -97,7 +97,7 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
     if (ImGui::Button("next group (Tab)")) state.nextGroup();
   }
 
-  if (ImGui::CollapsingHeader("Solver", ImGuiTreeNodeFlags_DefaultOpen)) {
+  if (ImGui::CollapsingHeader("Solver")) {  // Closed at first: the defaults suit most meshes.
     for (const SolverSetting& setting : solverSettings()) actions.optionsChanged |= settingControl(setting, options);
   }
 
@@ -141,14 +141,8 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
     actions.saveScene |= ImGui::Button("save scene");
     ImGui::SameLine();
     actions.screenshot = ImGui::Button("screenshot");
-    actions.frame = ImGui::Button("frame (F)");
     ImGui::SameLine();
-    ImGui::Checkbox("wireframe", &view.wireframe);
-    ImGui::SameLine();
-    ImGui::Checkbox("x-ray (V)", &view.xray);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("See through the surface; selections reach hidden vertices.");
-    ImGui::SameLine();
-    if (ImGui::Button("help (H)")) view.showHelp = !view.showHelp;
+    if (ImGui::Button("help")) view.showHelp = !view.showHelp;
     if (stats.canTexture || stats.canColor) {
       // What the file holds, shown or not: the texture, its colours, or the plain material.
       int shading = static_cast<int>(view.shading);
@@ -165,6 +159,27 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
       ImGui::RadioButton("plain", &shading, static_cast<int>(SurfaceShading::Plain));
       view.shading = static_cast<SurfaceShading>(shading);
     }
+  }
+
+  if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) {
+    // The numpad's views (1, 3, 7; with Ctrl the opposite side), for keyboards without one.
+    constexpr std::pair<const char*, ViewPreset> kViews[] = {
+        {"front", ViewPreset::Front}, {"back", ViewPreset::Back}, {"left", ViewPreset::Left},
+        {"right", ViewPreset::Right}, {"top", ViewPreset::Top},   {"bottom", ViewPreset::Bottom}};
+    for (const auto& [label, preset] : kViews) {
+      if (preset != ViewPreset::Front) ImGui::SameLine();
+      if (ImGui::SmallButton(label)) actions.view = preset;
+    }
+    actions.frame = ImGui::Button("frame (F)");
+    ImGui::SameLine();
+    actions.frameSelection = ImGui::Button("selection (.)");
+    ImGui::SameLine();
+    bool orthographic = stats.orthographic;
+    actions.toggleOrthographic = ImGui::Checkbox("ortho (5)", &orthographic);
+    ImGui::Checkbox("wireframe (X)", &view.wireframe);
+    ImGui::SameLine();
+    ImGui::Checkbox("x-ray (V)", &view.xray);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("See through the surface; selections reach hidden vertices.");
   }
 
   if (ImGui::CollapsingHeader("Messages", ImGuiTreeNodeFlags_DefaultOpen)) {

@@ -3,10 +3,12 @@
 /// Call between ImGui::NewFrame() and ImGui::Render().
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "arap/solver_options.h"
+#include "camera.h"
 #include "interaction_state.h"
 #include "solver_worker.h"
 #include "surface_appearance.h"
@@ -39,6 +41,7 @@ struct PanelStats {
   int faces = 0;                ///< #F.
   bool canTexture = false;      ///< A material's texture was read: the panel offers texture shading.
   bool canColor = false;        ///< The file has colours: the panel offers colour shading.
+  bool orthographic = false;    ///< The camera is orthographic.
   double diagonal = 1;          ///< Bounding-box diagonal of the rest pose (scales the brush slider).
   double fps = 0;               ///< Frames drawn per second over the latest half second that drew any (frames
                                 ///< are drawn only when something changes).
@@ -62,6 +65,9 @@ struct PanelActions {
   bool reset = false;           ///< R.
   bool clear = false;           ///< C.
   bool frame = false;           ///< F.
+  bool frameSelection = false;  ///< Numpad '.'.
+  std::optional<ViewPreset> view;  ///< An axis view button.
+  bool toggleOrthographic = false;  ///< Numpad 5.
   bool optionsChanged = false;  ///< The solver settings were edited.
   CloseChoice closeChoice = CloseChoice::None;  ///< A button of the close question.
 };

@@ -136,6 +136,8 @@ class ViewerApp {
   // ---- actions ----
 
   glm::dvec3 currentBoxLo() const;
+  // Focuses the camera on the current group (else every constrained vertex), keeping the scene's clipping.
+  void frameSelection();
   glm::dvec3 currentBoxHi() const;
 
   // Every motion back to the identity and every pin back to rest, selections kept (one undo step). The solve starts

@@ -61,6 +61,7 @@ PanelActions ViewerApp::drawPanels() {
   stats.faces = static_cast<int>(session_.mesh.triangles.rows());
   stats.canTexture = renderer_ && renderer_->hasTexture();
   stats.canColor = canColor_;
+  stats.orthographic = camera_.orthographic();
   stats.diagonal = diagonal_;
   stats.fps = fps_;
   stats.frameMs = frameMs_;
@@ -80,6 +81,9 @@ void ViewerApp::carryOutPanel(const PanelActions& actions) {
   if (actions.reset) resetShape();
   if (actions.clear) state_.clear();
   if (actions.frame) camera_.frame(currentBoxLo(), currentBoxHi());
+  if (actions.frameSelection) frameSelection();
+  if (actions.view) camera_.setView(*actions.view);
+  if (actions.toggleOrthographic) camera_.setOrthographic(!camera_.orthographic());
   if (actions.saveMesh) saveMesh();
   if (actions.saveScene) saveScene();
   if (actions.screenshot) screenshotRequested_ = true;

@@ -15,7 +15,7 @@ std::optional<pick::RayHit> ViewerApp::pickAt(const glm::dvec2& pixel) const {
 }
 
 VisibilityTest ViewerApp::visibility() const {
-  return {*picker_, toEigen(camera_.eye()), kOcclusionSlack * diagonal_, view_.xray};
+  return {*picker_, camera_, kOcclusionSlack * diagonal_, view_.xray};
 }
 
 std::optional<VertexPick> ViewerApp::pickVertexAt(const glm::dvec2& pixel) const {
@@ -109,6 +109,18 @@ std::optional<Key> ViewerApp::keyOf(int key, bool shift) {
       return Key::F5;
     case GLFW_KEY_ESCAPE:
       return Key::Escape;
+    case GLFW_KEY_HOME:
+      return Key::Home;
+    case GLFW_KEY_KP_1:
+      return Key::Keypad1;
+    case GLFW_KEY_KP_3:
+      return Key::Keypad3;
+    case GLFW_KEY_KP_5:
+      return Key::Keypad5;
+    case GLFW_KEY_KP_7:
+      return Key::Keypad7;
+    case GLFW_KEY_KP_DECIMAL:
+      return Key::KeypadDecimal;
     default:
       return std::nullopt;
   }
@@ -221,6 +233,30 @@ void ViewerApp::carryOut(Command command, bool shift) {
     case Command::Frame:
       camera_.frame(currentBoxLo(), currentBoxHi());
       break;
+    case Command::FrameSelection:
+      frameSelection();
+      break;
+    case Command::ViewFront:
+      camera_.setView(ViewPreset::Front);
+      break;
+    case Command::ViewBack:
+      camera_.setView(ViewPreset::Back);
+      break;
+    case Command::ViewRight:
+      camera_.setView(ViewPreset::Right);
+      break;
+    case Command::ViewLeft:
+      camera_.setView(ViewPreset::Left);
+      break;
+    case Command::ViewTop:
+      camera_.setView(ViewPreset::Top);
+      break;
+    case Command::ViewBottom:
+      camera_.setView(ViewPreset::Bottom);
+      break;
+    case Command::ToggleOrthographic:
+      camera_.setOrthographic(!camera_.orthographic());
+      break;
     case Command::ReloadShaders:
       reloadShaders();
       break;
@@ -330,6 +366,28 @@ glm::dvec3 ViewerApp::currentBoxLo() const {
 glm::dvec3 ViewerApp::currentBoxHi() const {
   const Eigen::RowVector3d hi = positions_.colwise().maxCoeff();
   return {hi.x(), hi.y(), hi.z()};
+}
+
+void ViewerApp::frameSelection() {
+  std::vector<int> vertices;
+  const int current = state_.currentGroup();
+  if (current >= 0) vertices = state_.groups()[current].vertices;
+  if (vertices.empty()) {
+    const Constraints constraints = state_.constraints();
+    vertices = constraints.constrainedVertices();
+  }
+  if (vertices.empty()) {
+    log("Nothing to frame: pin (1) or grab (2) vertices first; F frames the whole mesh.");
+    return;
+  }
+  Eigen::RowVector3d lo = positions_.row(vertices[0]), hi = lo;
+  for (const int v : vertices) {
+    lo = lo.cwiseMin(positions_.row(v));
+    hi = hi.cwiseMax(positions_.row(v));
+  }
+  // A single vertex gets the room of a brush around it.
+  const Eigen::RowVector3d margin = Eigen::RowVector3d::Constant(0.5 * kFirstBrushFraction * diagonal_);
+  camera_.focus(toGlm((lo - margin).transpose()), toGlm((hi + margin).transpose()));
 }
 
 void ViewerApp::resetShape() {

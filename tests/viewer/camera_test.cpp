@@ -1,4 +1,4 @@
-// The orbit camera: pixel rays, project/unproject, framing and zoom.
+// The orbit camera: pixel rays, project/unproject, framing, zoom, the axis views and the orthographic view.
 
 #include "camera.h"
 
@@ -99,6 +99,53 @@ TEST(Camera, OrbitKeepsTheFrameOrthonormal) {
   EXPECT_NEAR(glm::dot(camera.right(), camera.up()), 0, 1e-9);
   EXPECT_NEAR(glm::dot(camera.up(), camera.forward()), 0, 1e-9);
   EXPECT_NEAR(glm::length(camera.eye() - camera.target()), camera.distance(), 1e-9);
+}
+
+TEST(Camera, AxisViewsLookFromTheirAxisWithAnUprightFrame) {
+  Camera camera = framedCamera();
+  struct Expected {
+    ViewPreset preset;
+    glm::dvec3 forward, up;
+  };
+  const Expected views[] = {
+      {ViewPreset::Front, {0, 0, -1}, {0, 1, 0}}, {ViewPreset::Back, {0, 0, 1}, {0, 1, 0}},
+      {ViewPreset::Right, {-1, 0, 0}, {0, 1, 0}}, {ViewPreset::Left, {1, 0, 0}, {0, 1, 0}},
+      {ViewPreset::Top, {0, -1, 0}, {0, 0, -1}},  {ViewPreset::Bottom, {0, 1, 0}, {0, 0, 1}},
+  };
+  for (const Expected& view : views) {
+    SCOPED_TRACE(static_cast<int>(view.preset));
+    camera.orbit(37, -12);  // From anywhere.
+    camera.setView(view.preset);
+    expectNear(camera.forward(), view.forward, kTolerance);
+    expectNear(camera.up(), view.up, kTolerance);
+    expectNear(glm::cross(camera.right(), camera.up()), -camera.forward(), kTolerance);  // Right-handed.
+    expectNear(camera.eye(), camera.target() - camera.distance() * view.forward, kTolerance);
+  }
+}
+
+TEST(Camera, OrthographicRaysAreParallelAndHitWhatIsProjectedUnderThem) {
+  Camera camera = framedCamera();
+  camera.orbit(25, 40);
+  const double perspectiveScale = camera.worldPerPixelAt(camera.target());
+  camera.setOrthographic(true);
+  // The same scale at the target, and at any depth.
+  EXPECT_NEAR(camera.worldPerPixelAt(camera.target()), perspectiveScale, kTolerance);
+  EXPECT_NEAR(camera.worldPerPixelAt(camera.target() + 0.7 * camera.forward()), perspectiveScale, kTolerance);
+  for (const glm::dvec3& point : {glm::dvec3(0.2, 1.5, 0.1), glm::dvec3(1, 0, 0.5), glm::dvec3(0.5, 1, 0.25)}) {
+    const glm::dvec3 pixel = camera.project(point);
+    const Ray ray = camera.rayThroughPixel({pixel.x, pixel.y});
+    expectNear(ray.direction, camera.forward(), kTolerance);
+    // The ray passes through the point, starting from the point's foot on the eye's plane.
+    const glm::dvec3 offset = point - ray.origin;
+    expectNear(offset - glm::dot(offset, ray.direction) * ray.direction, {0, 0, 0}, 1e-9);
+    expectNear(camera.viewpointOf(point), ray.origin, 1e-9);
+    // Moving the point along the view keeps its pixel.
+    const glm::dvec3 deeper = camera.project(point + 0.3 * camera.forward());
+    EXPECT_NEAR(deeper.x, pixel.x, 1e-6);
+    EXPECT_NEAR(deeper.y, pixel.y, 1e-6);
+  }
+  camera.setOrthographic(false);
+  expectNear(camera.viewpointOf({1, 2, 3}), camera.eye(), kTolerance);
 }
 
 }  // namespace

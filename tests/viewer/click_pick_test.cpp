@@ -24,8 +24,7 @@ class ClickPickTest : public ::testing::Test {
     camera.frame({0, 0, 0}, {30, 150, 30});
   }
   VisibilityTest visible() const {
-    const glm::dvec3 eye = camera.eye();
-    return {picker, {eye.x, eye.y, eye.z}, kSlackFraction * diagonal};
+    return {picker, camera, kSlackFraction * diagonal};
   }
   glm::dvec2 pixelOf(int vertex) const {
     return glm::dvec2(camera.project({bar.positions(vertex, 0), bar.positions(vertex, 1), bar.positions(vertex, 2)}));
