@@ -77,6 +77,7 @@ if(ARAP_BUILD_VIEWER)
   add_executable(arap_viewer_tests
     viewer/camera_test.cpp
     viewer/click_pick_test.cpp
+    viewer/gizmo_test.cpp
     viewer/handle_drag_test.cpp
     viewer/input_queue_test.cpp
     viewer/interaction_state_test.cpp
@@ -153,6 +154,12 @@ if(ARAP_BUILD_VIEWER)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_presets_e2e.sh $<TARGET_FILE:arap>
                    ${CMAKE_CURRENT_BINARY_DIR}/viewer_presets)
   set_tests_properties(ViewerViewPresets PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 RUN_SERIAL TRUE)
+
+  # The gizmo's arrow and ring, and the typed move (its field found with OCR).
+  add_test(NAME ViewerGizmoAndTypedMoves
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_gizmo_e2e.sh $<TARGET_FILE:arap>
+                   ${CMAKE_CURRENT_BINARY_DIR}/viewer_gizmo)
+  set_tests_properties(ViewerGizmoAndTypedMoves PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 RUN_SERIAL TRUE)
 
   # Without a display `arap view` says so and exits 4.
   add_test(NAME ViewerWithoutDisplayExplains

@@ -16,6 +16,7 @@ add_custom_command(
 add_library(arap_viewer_logic
   camera.cpp
   click_pick.cpp
+  gizmo.cpp
   handle_drag.cpp
   input_queue.cpp
   interaction_state.cpp

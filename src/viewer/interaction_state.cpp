@@ -250,6 +250,11 @@ Eigen::Vector3d InteractionState::currentCentroid(int group) const {
   return g.motion.linear * (startCentroid(g, rest_) - c) + c + g.motion.translation;
 }
 
+Eigen::Vector3d InteractionState::displacement(int group) const {
+  const HandleGroup& g = groups_.at(static_cast<size_t>(group));
+  return g.vertices.empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(currentCentroid(group) - startCentroid(g, rest_));
+}
+
 bool InteractionState::translateCurrentGroup(const Eigen::Vector3d& delta) {
   if (current_ < 0 || groups_[current_].vertices.empty()) return false;
   record();

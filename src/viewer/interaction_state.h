@@ -115,6 +115,8 @@ class InteractionState {
   int groupOf(int vertex) const;
   /// Where a group's start centroid is now (the centre its next rotation turns about).
   Eigen::Vector3d currentCentroid(int group) const;
+  /// How far a group's start centroid has moved (currentCentroid minus where it started).
+  Eigen::Vector3d displacement(int group) const;
 
   /// Translation step in mesh units (default 1% of the bounding-box diagonal); `+`/`-` double and halve it.
   double translationStep() const { return translationStep_; }

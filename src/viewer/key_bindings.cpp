@@ -23,6 +23,8 @@ const std::vector<KeyBinding>& keyBindings() {
       {"", "", C::StepRight, {{K::D}}, true},
       {"Q  E", "rotate it counter-clockwise / clockwise (Shift: 15 deg)", C::RotateCcw, {{K::Q}}, true},
       {"", "", C::RotateCw, {{K::E}}, true},
+      {"T", "show / hide the gizmo on the current group (grab mode): drag an arrow, a square or a ring", C::ToggleGizmo,
+       {{K::T}}},
       {"+  -", "double / halve the translation step", C::DoubleStep, {{K::Plus}}, true},
       {"", "", C::HalveStep, {{K::Minus}}, true},
       {"Ctrl+Z", "undo", C::Undo, {{K::Z, true, up}}, true},

@@ -5,6 +5,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cstdio>
 #include <string>
@@ -50,6 +51,38 @@ bool settingControl(const SolverSetting& setting, SolverOptions& options) {
   return setting.get(options) != current;
 }
 
+// The current group's motion in numbers, and a move or a turn typed in (Enter or the button applies it, undoably).
+void typedTransform(InteractionState& state, ViewSettings& view, const Eigen::Vector3d& towardsViewer) {
+  const int current = state.currentGroup();
+  if (current < 0 || state.groups()[current].vertices.empty()) {
+    ImGui::TextDisabled("no current group: grab vertices (2)");
+    return;
+  }
+  const Eigen::Vector3d moved = state.displacement(current);
+  const Eigen::AngleAxisd turned(state.groups()[current].motion.linear);
+  ImGui::Text("moved %.4g %.4g %.4g, turned %.4g deg", moved.x(), moved.y(), moved.z(),
+              turned.angle() * 180.0 / M_PI);
+  ImGui::SetNextItemWidth(200.f);
+  bool move = ImGui::InputScalarN("##move", ImGuiDataType_Double, view.typedMove, 3, nullptr, nullptr, "%.4g",
+                                  ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::SameLine();
+  move |= ImGui::Button("move by");
+  if (move) state.translateCurrentGroup(Eigen::Vector3d(view.typedMove[0], view.typedMove[1], view.typedMove[2]));
+  ImGui::SetNextItemWidth(70.f);
+  bool turn = ImGui::InputDouble("##degrees", &view.typedDegrees, 0, 0, "%.4g", ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::SameLine();
+  ImGui::TextUnformatted("deg about");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(60.f);
+  ImGui::Combo("##axis", &view.typedAxis, "x\0y\0z\0view\0");
+  ImGui::SameLine();
+  turn |= ImGui::Button("turn");
+  if (turn) {
+    const Eigen::Vector3d axis = view.typedAxis < 3 ? Eigen::Vector3d::Unit(view.typedAxis) : towardsViewer;
+    state.rotateCurrentGroup(axis, view.typedDegrees);
+  }
+}
+
 // An editable path; returns true when Enter is pressed in it. `focus` puts the keyboard there (once).
 bool pathField(const char* label, std::string& path, bool& focus) {
   if (focus) ImGui::SetKeyboardFocusHere();
@@ -92,9 +125,12 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
     double angle = state.rotationStepDegrees();
     if (ImGui::InputDouble("turn step (deg)", &angle, 0, 0, "%.3g")) state.setRotationStepDegrees(angle);
     ImGui::Text("groups: %d, current: %d", static_cast<int>(state.groups().size()), state.currentGroup() + 1);
+    ImGui::SameLine();
+    ImGui::Checkbox("gizmo (T)", &view.gizmo);
     if (ImGui::Button("new group (G)")) state.newGroup();
     ImGui::SameLine();
     if (ImGui::Button("next group (Tab)")) state.nextGroup();
+    typedTransform(state, view, stats.towardsViewer);
   }
 
   if (ImGui::CollapsingHeader("Solver")) {  // Closed at first: the defaults suit most meshes.
@@ -161,7 +197,7 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
     }
   }
 
-  if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) {
+  if (ImGui::CollapsingHeader("View")) {  // Closed at first: the numpad and X, V do the same.
     // The numpad's views (1, 3, 7; with Ctrl the opposite side), for keyboards without one.
     constexpr std::pair<const char*, ViewPreset> kViews[] = {
         {"front", ViewPreset::Front}, {"back", ViewPreset::Back}, {"left", ViewPreset::Left},

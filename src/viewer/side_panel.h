@@ -20,10 +20,14 @@ struct ViewSettings {
   double brushRadius = 0;   ///< Mesh units; 0 picks single vertices.
   bool wireframe = false;   ///< Draw the triangle edges.
   bool xray = false;        ///< See through the surface, and select hidden vertices too.
+  bool gizmo = false;       ///< The gizmo on the current group in grab mode (off: clicks there select).
   bool showHelp = false;    ///< Show the key reference.
   float markerSize = 9.f;   ///< Marker diameter in pixels.
   SurfaceShading shading = SurfaceShading::Plain;  ///< The texture, the file's colours, or the plain material.
-  std::uint64_t messagesSeen = 0;  ///< PanelStats::logCount when the panel last scrolled to the newest message.
+  std::uint64_t messagesSeen = 0;
+  double typedMove[3] = {0, 0, 0};  ///< The panel's "move by" fields (mesh units).
+  double typedDegrees = 90;          ///< The panel's "turn by" field.
+  int typedAxis = 3;                 ///< Its axis: 0 x, 1 y, 2 z, 3 towards the viewer.  ///< PanelStats::logCount when the panel last scrolled to the newest message.
 };
 
 /// Where saving writes (Ctrl+S, Ctrl+Shift+S and the buttons). The panel edits both, so that after a failed save
@@ -42,6 +46,7 @@ struct PanelStats {
   bool canTexture = false;      ///< A material's texture was read: the panel offers texture shading.
   bool canColor = false;        ///< The file has colours: the panel offers colour shading.
   bool orthographic = false;    ///< The camera is orthographic.
+  Eigen::Vector3d towardsViewer = Eigen::Vector3d::UnitZ();  ///< The "view" axis of a typed turn.
   double diagonal = 1;          ///< Bounding-box diagonal of the rest pose (scales the brush slider).
   double fps = 0;               ///< Frames drawn per second over the latest half second that drew any (frames
                                 ///< are drawn only when something changes).

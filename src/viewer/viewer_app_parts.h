@@ -21,6 +21,7 @@
 #include "arap/pick/picker.h"
 #include "camera.h"
 #include "click_pick.h"
+#include "gizmo.h"
 #include "handle_drag.h"
 #include "input_queue.h"
 #include "interaction_state.h"
@@ -52,6 +53,8 @@ inline constexpr double kOcclusionSlack = 1e-3;
 // A press and release closer than this is a click, not a drag.
 inline constexpr double kClickPixels = 3.0;
 inline constexpr int kCircleSegments = 64;
+// The gizmo's arrows on screen, in pixels.
+inline constexpr double kGizmoArmPixels = 90.0;
 // Messages the panel keeps (it scrolls through them).
 inline constexpr size_t kLogLines = 200;
 // ImGui needs a few frames to settle hover and focus after an event.
@@ -65,7 +68,7 @@ inline Eigen::Vector3d toEigen(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
 inline glm::dvec3 toGlm(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 /// What a mouse button is doing between press and release.
-enum class Gesture { None, Orbit, Pan, Drag, Box, Click };
+enum class Gesture { None, Orbit, Pan, Drag, Box, Click, Gizmo };
 
 /// The viewer's window and everything it shows and edits (runViewer makes one).
 class ViewerApp {
@@ -114,6 +117,10 @@ class ViewerApp {
   std::vector<int> brushAt(const VertexPick& pick) const;
   VisibilityTest visibility() const;
   void applySelection(const std::vector<int>& vertices, bool remove);
+  // The gizmo, in grab mode on a non-empty current group, at its centroid; and its part under a pixel.
+  std::optional<GizmoPlacement> gizmoPlacement() const;
+  std::optional<GizmoPart> gizmoAt(const glm::dvec2& pixel) const;
+  void dragGizmo(const glm::dvec2& cursor);
   ScreenFrame screenFrame() const;
 
   // ---- input ----
@@ -171,6 +178,9 @@ class ViewerApp {
   void syncWithSolver();
   void drawBrushCircle(const glm::mat4& clipFromWorld);
   void drawSelectionBox();
+  void drawGizmo(const glm::mat4& clipFromWorld);
+  // While a gizmo drag goes on, its numbers beside the pointer.
+  void drawGizmoNumbers();
   PanelActions drawPanels();
   void carryOutPanel(const PanelActions& actions);
   void frame();
@@ -201,6 +211,8 @@ class ViewerApp {
   glm::dvec2 pressCursor_{0.0}, lastCursor_{0.0};
   bool cursorKnown_ = false;
   std::optional<HandleDrag> drag_;
+  std::optional<GizmoDrag> gizmoDrag_;
+  std::optional<GizmoPart> gizmoHover_;  // The part under the pointer, drawn brighter.
   bool screenshotRequested_ = false;
   double fps_ = 0;
   double frameMs_ = 0;  // Wall time of the latest frame drawn.

@@ -10,6 +10,7 @@
 #include <imgui.h>
 
 #include <cmath>
+#include <cstdio>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "screenshot.h"
@@ -28,7 +29,7 @@ void ViewerApp::reloadShaders() {
 }
 
 void ViewerApp::drawBrushCircle(const glm::mat4& clipFromWorld) {
-  if (state_.mode() == Mode::Camera || gesture_ != Gesture::None) return;
+  if (state_.mode() == Mode::Camera || gesture_ != Gesture::None || gizmoHover_) return;
   if (imguiReady_ && ImGui::GetIO().WantCaptureMouse) return;
   const auto pick = pickVertexAt(lastCursor_);  // No circle where a click would select nothing.
   if (!pick) return;
@@ -42,6 +43,42 @@ void ViewerApp::drawBrushCircle(const glm::mat4& clipFromWorld) {
   const glm::vec4 color =
       state_.mode() == Mode::Pin ? glm::vec4(1.f, 0.3f, 0.25f, 1.f) : glm::vec4(1.f, 0.9f, 0.2f, 1.f);
   renderer_->drawOverlay(circle, OverlayShape::Loop, clipFromWorld, color);
+}
+
+void ViewerApp::drawGizmo(const glm::mat4& clipFromWorld) {
+  const auto placement = gizmoPlacement();
+  if (!placement) return;
+  const std::optional<GizmoPart> lit = gizmoDrag_ ? std::optional<GizmoPart>(gizmoDrag_->part()) : gizmoHover_;
+  // One overlay per colour: x red, y green, z blue, the part under the pointer (or dragged) in yellow.
+  const glm::vec4 colors[3] = {{0.95f, 0.3f, 0.3f, 1.f}, {0.4f, 0.9f, 0.35f, 1.f}, {0.35f, 0.55f, 1.f, 1.f}};
+  const glm::vec4 litColor(1.f, 0.95f, 0.3f, 1.f);
+  std::vector<glm::vec3> lines[4];
+  for (const GizmoSegment& segment : gizmoSegments(camera_, *placement, lit)) {
+    auto& list = lines[segment.highlighted ? 3 : segment.axis];
+    list.emplace_back(toGlm(segment.a));
+    list.emplace_back(toGlm(segment.b));
+  }
+  for (int k = 0; k < 4; ++k) {
+    renderer_->drawOverlay(lines[k], OverlayShape::Segments, clipFromWorld, k < 3 ? colors[k] : litColor);
+  }
+}
+
+void ViewerApp::drawGizmoNumbers() {
+  if (!gizmoDrag_) return;
+  const GizmoMotion& total = gizmoDrag_->total();
+  const char axis = "xyz"[gizmoDrag_->part().axis];
+  char text[96];
+  if (gizmoDrag_->part().kind == GizmoPart::Kind::Ring) {
+    std::snprintf(text, sizeof text, "turn %+.2f deg about %c", total.degrees, axis);
+  } else {
+    std::snprintf(text, sizeof text, "move %+.4g %+.4g %+.4g", total.translation.x(), total.translation.y(),
+                  total.translation.z());
+  }
+  const ImVec2 at(static_cast<float>(lastCursor_.x + kSidePanelWidth + 18), static_cast<float>(lastCursor_.y + 12));
+  ImDrawList* draw = ImGui::GetForegroundDrawList();
+  const ImVec2 size = ImGui::CalcTextSize(text);
+  draw->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + size.x + 4, at.y + size.y + 2), IM_COL32(0, 0, 0, 170));
+  draw->AddText(at, IM_COL32(255, 240, 120, 255), text);
 }
 
 void ViewerApp::drawSelectionBox() {
@@ -62,6 +99,7 @@ PanelActions ViewerApp::drawPanels() {
   stats.canTexture = renderer_ && renderer_->hasTexture();
   stats.canColor = canColor_;
   stats.orthographic = camera_.orthographic();
+  stats.towardsViewer = toEigen(-camera_.forward());
   stats.diagonal = diagonal_;
   stats.fps = fps_;
   stats.frameMs = frameMs_;
@@ -71,6 +109,7 @@ PanelActions ViewerApp::drawPanels() {
   stats.error = error_;
   PanelActions actions = drawSidePanel(state_, options_, view_, savePaths_, stats);
   drawHelpWindow(view_);
+  drawGizmoNumbers();
   actions.closeChoice = drawCloseQuestion(closeQuestionOpen_, savePaths_.mesh);
   return actions;
 }
@@ -112,6 +151,7 @@ void ViewerApp::frame() {
   MeshRenderer::beginFrame(width, height, panelPixels, glm::vec3(0.16f, 0.17f, 0.20f));
   renderer_->draw(camera_, {view_.wireframe, view_.markerSize, view_.shading, view_.xray});
   drawBrushCircle(glm::mat4(camera_.projectionMatrix() * camera_.viewMatrix()));
+  drawGizmo(glm::mat4(camera_.projectionMatrix() * camera_.viewMatrix()));
   drawSelectionBox();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 

@@ -46,6 +46,25 @@ void ViewerApp::applySelection(const std::vector<int>& vertices, bool remove) {
   }
 }
 
+std::optional<GizmoPlacement> ViewerApp::gizmoPlacement() const {
+  const int current = state_.currentGroup();
+  if (!view_.gizmo || state_.mode() != Mode::Grab || current < 0 || state_.groups()[current].vertices.empty()) {
+    return std::nullopt;
+  }
+  return GizmoPlacement{state_.currentCentroid(current), kGizmoArmPixels};
+}
+
+std::optional<GizmoPart> ViewerApp::gizmoAt(const glm::dvec2& pixel) const {
+  const auto placement = gizmoPlacement();
+  return placement ? hitGizmo(camera_, *placement, pixel) : std::nullopt;
+}
+
+void ViewerApp::dragGizmo(const glm::dvec2& cursor) {
+  const GizmoMotion motion = gizmoDrag_->moveTo(camera_, cursor);
+  if (!motion.translation.isZero(0.0)) state_.translateCurrentGroup(motion.translation);
+  if (motion.degrees != 0) state_.rotateCurrentGroup(motion.axis, motion.degrees);
+}
+
 ScreenFrame ViewerApp::screenFrame() const {
   return {toEigen(camera_.right()), toEigen(camera_.up()), toEigen(-camera_.forward())};
 }
@@ -99,6 +118,8 @@ std::optional<Key> ViewerApp::keyOf(int key, bool shift) {
       return Key::X;
     case GLFW_KEY_V:
       return Key::V;
+    case GLFW_KEY_T:
+      return Key::T;
     case GLFW_KEY_F:
       return Key::F;
     case GLFW_KEY_H:
@@ -226,6 +247,10 @@ void ViewerApp::carryOut(Command command, bool shift) {
     case Command::ToggleWireframe:
       view_.wireframe = !view_.wireframe;
       break;
+    case Command::ToggleGizmo:
+      view_.gizmo = !view_.gizmo;
+      if (view_.gizmo && !gizmoPlacement()) log("The gizmo shows on the current group in grab mode (2).");
+      break;
     case Command::ToggleXray:
       view_.xray = !view_.xray;
       log(view_.xray ? "X-ray on: selections reach hidden vertices (V turns it off)." : "X-ray off.");
@@ -293,8 +318,13 @@ void ViewerApp::onMouseButton(int button, int action, int mods) {
   } else if (button == GLFW_MOUSE_BUTTON_RIGHT) {
     gesture_ = Gesture::Orbit;
   } else if (button == GLFW_MOUSE_BUTTON_LEFT) {
+    const auto part = shift || ctrl ? std::nullopt : gizmoAt(cursor);
     if (state_.mode() == Mode::Camera) {
       gesture_ = Gesture::Orbit;
+    } else if (part) {
+      state_.beginDrag(state_.currentGroup());  // The whole drag is one undo step.
+      gizmoDrag_.emplace(camera_, *gizmoPlacement(), *part, cursor);
+      gesture_ = Gesture::Gizmo;
     } else if (shift) {
       gesture_ = Gesture::Box;
     } else if (const auto pick = pickVertexAt(cursor)) {
@@ -316,9 +346,10 @@ void ViewerApp::onMouseButton(int button, int action, int mods) {
 }
 
 void ViewerApp::finishGesture(const glm::dvec2& cursor) {
-  if (gesture_ == Gesture::Drag) {
+  if (gesture_ == Gesture::Drag || gesture_ == Gesture::Gizmo) {
     state_.endDrag();
     drag_.reset();
+    gizmoDrag_.reset();
   }
   if (gesture_ == Gesture::Box) {
     const PixelBox box{pressCursor_, cursor};
@@ -346,6 +377,12 @@ void ViewerApp::onCursor(double x, double y) {
       break;
     case Gesture::Drag:
       state_.translateCurrentGroup(drag_->moveTo(camera_, cursor));
+      break;
+    case Gesture::Gizmo:
+      dragGizmo(cursor);
+      break;
+    case Gesture::None:
+      gizmoHover_ = gizmoAt(cursor);
       break;
     default:
       break;
