@@ -33,13 +33,7 @@ sleep 0.5
 # Pin mode: three clicks along the bottom with a brush, then a box over the bottom rows.
 xdotool key 1 bracketright bracketright bracketright bracketright
 for i in 0 2 4; do click "${bottom[i]}" "${bottom[i+1]}"; done
-xdotool mousemove --window "$window" "${box[0]}" "${box[1]}"
-xdotool keydown shift; sleep 0.1
-xdotool mousedown 1; sleep 0.1
-xdotool mousemove --window "$window" "$(( (box[0] + box[2]) / 2 ))" "$(( (box[1] + box[3]) / 2 ))"; sleep 0.1
-xdotool mousemove --window "$window" "${box[2]}" "${box[3]}"; sleep 0.1
-xdotool mouseup 1; sleep 0.1
-xdotool keyup shift
+box_select "${box[@]}"
 # Grab mode: three clicks along the top; then five steps up and one counter-clockwise turn.
 xdotool key 2
 for i in 0 2 4; do click "${top[i]}" "${top[i+1]}"; done

@@ -30,12 +30,7 @@ start_viewer bar.off -o out.off --stats
 focus_viewer
 sleep 0.5
 xdotool key 1
-xdotool mousemove --window "$window" "${box[0]}" "${box[1]}"
-xdotool keydown shift; sleep 0.1
-xdotool mousedown 1; sleep 0.1
-xdotool mousemove --window "$window" "${box[2]}" "${box[3]}"; sleep 0.1
-xdotool mouseup 1; sleep 0.1
-xdotool keyup shift
+box_select "${box[@]}"
 xdotool key 2
 for (( i = 0; i < ${#top[@]}; i += 2 )); do click "${top[i]}" "${top[i+1]}"; done
 away
@@ -84,20 +79,8 @@ cp bar_scene.json dragged.json
 xdotool key p
 wait_for "wrote screenshot" 2
 shot=$(sed -n 's/^arap view: wrote screenshot //p' viewer.out | tail -n 1)
-convert "$shot" -crop 320x800+0+0 +repage -scale 300% -colorspace gray -negate panel.png
-tesseract panel.png panel tsv >/dev/null 2>&1
-python3 - >field.txt <<'EOF'
-import csv
-rows = list(csv.DictReader(open("panel.tsv"), delimiter="\t", quoting=csv.QUOTE_NONE))
-words = [r for r in rows if r.get("text", "").strip()]
-for a, b in zip(words, words[1:]):
-    if a["text"].lower() == "move" and b["text"].lower() == "by" and a["line_num"] == b["line_num"]:
-        print(35, (int(a["top"]) + int(a["height"]) // 2) // 3)
-        break
-else:
-    print(-1, -1)
-EOF
-read -r field_x field_y <field.txt
+field_x=35
+field_y=$(panel_row "$shot" move by)
 (( field_y > 0 )) || { echo "FAIL: OCR found no \"move by\" row in the panel."; exit 1; }
 click "$field_x" "$field_y"
 xdotool key ctrl+a

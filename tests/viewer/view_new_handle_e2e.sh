@@ -26,12 +26,7 @@ focus_viewer
 sleep 0.5
 # Pin the bottom rows with a box; grab the top; lift it by eight steps and turn it.
 xdotool key 1
-xdotool mousemove --window "$window" "${box[0]}" "${box[1]}"
-xdotool keydown shift; sleep 0.1
-xdotool mousedown 1; sleep 0.1
-xdotool mousemove --window "$window" "${box[2]}" "${box[3]}"; sleep 0.1
-xdotool mouseup 1; sleep 0.1
-xdotool keyup shift
+box_select "${box[@]}"
 xdotool key 2 bracketright bracketright
 for i in 0 2 4; do click "${top[i]}" "${top[i+1]}"; done
 away

@@ -25,21 +25,9 @@ wait_for "solver iterating" 1 60
 xdotool key p
 wait_for "wrote screenshot" 1
 shot=$(sed -n 's/^arap view: wrote screenshot //p' viewer.out | head -n 1)
-# The field is left of its label "mesh file": OCR the panel (three times larger) for the label's line.
-convert "$shot" -crop 320x800+0+0 +repage -scale 300% -colorspace gray -negate panel.png
-tesseract panel.png panel tsv >/dev/null 2>&1
-python3 - >field.txt <<'EOF'
-import csv
-rows = list(csv.DictReader(open("panel.tsv"), delimiter="\t", quoting=csv.QUOTE_NONE))
-words = [r for r in rows if r.get("text", "").strip()]
-for a, b in zip(words, words[1:]):
-    if a["text"].lower() == "mesh" and b["text"].lower().startswith("file") and a["line_num"] == b["line_num"]:
-        print(100, (int(a["top"]) + int(a["height"]) // 2) // 3)
-        break
-else:
-    print(-1, -1)
-EOF
-read -r field_x field_y <field.txt
+# The field is left of its label "mesh file", found with OCR.
+field_x=100
+field_y=$(panel_row "$shot" mesh file)
 (( field_y > 0 )) || { echo "FAIL: OCR found no \"mesh file\" field in the panel."; exit 1; }
 echo "the mesh file field is at ($field_x, $field_y)"
 

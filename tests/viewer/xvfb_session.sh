@@ -96,3 +96,33 @@ alive() {
   wait "$viewer_pid" || status=$?
   echo "FAIL: the viewer exited (status $status) after $1."; cat viewer.out viewer.err; exit 1
 }
+
+# box_select X0 Y0 X1 Y1: Shift + left-drag from one corner to the other (selects in pin or grab mode).
+box_select() {
+  xdotool mousemove --window "$window" "$1" "$2"
+  xdotool keydown shift; sleep 0.1
+  xdotool mousedown 1; sleep 0.1
+  xdotool mousemove --window "$window" "$(( ($1 + $3) / 2 ))" "$(( ($2 + $4) / 2 ))"; sleep 0.1
+  xdotool mousemove --window "$window" "$3" "$4"; sleep 0.1
+  xdotool mouseup 1; sleep 0.1
+  xdotool keyup shift
+}
+
+# panel_row PNG WORD1 WORD2: the window y of the side panel's line where WORD1 is followed by WORD2 (read with
+# tesseract from the screenshot PNG, the panel three times larger), or -1. Needs tesseract.
+panel_row() {
+  convert "$1" -crop 320x800+0+0 +repage -scale 300% -colorspace gray -negate panel_ocr.png
+  tesseract panel_ocr.png panel_ocr tsv >/dev/null 2>&1
+  python3 - "$2" "$3" <<'EOF'
+import csv, sys
+first, second = sys.argv[1].lower(), sys.argv[2].lower()
+rows = list(csv.DictReader(open("panel_ocr.tsv"), delimiter="\t", quoting=csv.QUOTE_NONE))
+words = [r for r in rows if r.get("text", "").strip()]
+for a, b in zip(words, words[1:]):
+    if a["text"].lower() == first and b["text"].lower().startswith(second) and a["line_num"] == b["line_num"]:
+        print((int(a["top"]) + int(a["height"]) // 2) // 3)
+        break
+else:
+    print(-1)
+EOF
+}
