@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <utility>
 
 #include "arap/atomic_file.h"
 #include "arap/mesh_io.h"
@@ -13,8 +14,6 @@
 namespace arap::app {
 namespace {
 
-namespace fs = std::filesystem;
-
 struct ViewArguments {
   std::string input;
   std::string output;
@@ -23,22 +22,9 @@ struct ViewArguments {
   bool stats = false;
 };
 
-// Beside the input: `<stem><suffix>`.
-fs::path besideInput(const fs::path& input, const std::string& suffix) {
-  return input.parent_path() / (input.stem().string() + suffix);
-}
-
 int runView(const ViewArguments& args) {
-  viewer::ViewerSession session;
-  session.input = args.input;
-  LoadedMesh loaded = readMesh(session.input);  // Throws InputError; main prints it and exits 2.
-  session.mesh = std::move(loaded.mesh);
-  session.messages = loaded.warnings;
-  session.messages.insert(session.messages.end(), loaded.notices.begin(), loaded.notices.end());
-  // The input's own format, so that the saved file is the input with the vertices moved.
-  const std::string format = extensionOf(session.mesh.format);
-  session.meshOutput = args.output.empty() ? besideInput(session.input, "_deformed" + format) : fs::path(args.output);
-  session.sceneOutput = besideInput(session.input, "_scene.json");
+  viewer::ViewerSession session = viewer::sessionFor(args.input);  // Throws InputError; main prints it, exits 2.
+  if (!args.output.empty()) session.meshOutput = args.output;
   session.overwriteInput = args.force;
   session.printStats = args.stats;
   refuseToOverwriteInput(session.meshOutput, session.input, args.force);  // Throws OutputError before any work.
@@ -53,7 +39,7 @@ int runView(const ViewArguments& args) {
   }
 
   try {
-    return viewer::runViewer(session);
+    return viewer::runViewer(std::move(session));
   } catch (const viewer::ViewerError& error) {
     std::cerr << "arap: " << error.what() << "\n";
     return 4;

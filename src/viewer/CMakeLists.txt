@@ -41,6 +41,7 @@ add_library(arap_viewer
   viewer_events.cpp
   viewer_input.cpp
   viewer_saving.cpp
+  viewer_session.cpp
   viewer_window.cpp
 )
 target_include_directories(arap_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

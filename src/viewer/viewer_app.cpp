@@ -17,18 +17,8 @@
 
 namespace arap::viewer {
 
-ViewerApp::ViewerApp(const ViewerSession& session)
-    : session_(session),
-      state_(session.mesh.positions),
-      options_(session.options),
-      savePaths_{session.meshOutput.string(), session.sceneOutput.string()},
-      positions_(session.mesh.positions),
-      adjacency_(
-          VertexAdjacency::fromTriangles(session.mesh.triangles, static_cast<int>(session.mesh.positions.rows()))) {
-  diagonal_ = boundingBoxDiagonal(session.mesh.positions);
-  if (!(diagonal_ > 0)) diagonal_ = 1;
-  for (const auto& message : session.messages) log(message);
-}
+ViewerApp::ViewerApp(ViewerSession session)
+    : session_(std::move(session)), state_(session_.mesh.positions), options_(session_.options) {}
 
 ViewerApp::~ViewerApp() {
   worker_.reset();
@@ -45,10 +35,7 @@ ViewerApp::~ViewerApp() {
 int ViewerApp::run() {
   openWindow();
   setUpGraphics();
-  worker_ = std::make_unique<SolverWorker>(session_.mesh.positions, session_.mesh.triangles, options_);
-  state_.load(session_.constraints);
-  sentRevision_ = session_.constraints.empty() ? state_.revision() : 0;
-  if (!session_.constraints.empty()) log("Loaded the scene's constraints; solving.");
+  showMesh();
 
   using Clock = std::chrono::steady_clock;
   const auto secondsSince = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
@@ -60,8 +47,6 @@ int ViewerApp::run() {
   auto statsStart = lastFrame;
   int statsFrames = 0;
   std::uint64_t statsIterations = worker_->iterationsDone();
-  savedRevision_ = state_.revision();
-  savedShapeVersion_ = positionsVersion_;
   while (!quit_) {
     if (glfwWindowShouldClose(window_)) {
       glfwSetWindowShouldClose(window_, GLFW_FALSE);
@@ -206,8 +191,8 @@ void ViewerApp::syncWithSolver() {
   }
 }
 
-int runViewer(const ViewerSession& session) {
-  ViewerApp app(session);
+int runViewer(ViewerSession session) {
+  ViewerApp app(std::move(session));
   return app.run();
 }
 

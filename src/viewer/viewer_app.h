@@ -32,11 +32,16 @@ struct ViewerSession {
   bool printStats = false;              ///< --stats: print solver iterations/s and frames/s every second of work.
 };
 
+/// The session for the mesh file `input`, as `arap view INPUT` starts it: the mesh read whole (its warnings and
+/// notices as messages), Ctrl+S writing `<stem>_deformed` in its own format beside it and Ctrl+Shift+S
+/// `<stem>_scene.json`, no constraints, default solver settings. Throws InputError naming the file and the problem.
+ViewerSession sessionFor(const std::filesystem::path& input);
+
 /// Opens the window and runs until it is closed. Returns the exit code (0, or 4 when the window opened but the
 /// shaders could not be built, after showing why). Throws ViewerError when no window can be opened. Closed while
 /// the solver computes weights or factors, which cannot be interrupted, it hides the window and ends the process
 /// at once with std::quick_exit (output flushed; nothing is unsaved then, since every save completes before the
 /// next event).
-int runViewer(const ViewerSession& session);
+int runViewer(ViewerSession session);
 
 }  // namespace arap::viewer

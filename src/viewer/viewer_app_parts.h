@@ -73,7 +73,7 @@ enum class Gesture { None, Orbit, Pan, Drag, Box, Click, Gizmo };
 /// The viewer's window and everything it shows and edits (runViewer makes one).
 class ViewerApp {
  public:
-  explicit ViewerApp(const ViewerSession& session);
+  explicit ViewerApp(ViewerSession session);
   ~ViewerApp();
   int run();
 
@@ -97,6 +97,9 @@ class ViewerApp {
   static void redraw(GLFWwindow* window);
   static void queueEvent(GLFWwindow* window, const InputEvent& event);
   void setUpGraphics();
+  // Everything that belongs to the mesh of session_: the shape, selections, camera framing, picker, GPU buffers,
+  // solver thread, save paths and window title. At the start and whenever another mesh is opened.
+  void showMesh();
 
   // The 3-D view fills the window right of the side panel; camera pixels are relative to its top-left corner.
   void updateViewport();
@@ -186,7 +189,7 @@ class ViewerApp {
   void frame();
   void drawFatal();
 
-  const ViewerSession& session_;
+  ViewerSession session_;  // The mesh shown now (replaced when another is opened).
   InteractionState state_;
   SolverOptions options_;
   SavePaths savePaths_;

@@ -101,22 +101,42 @@ void ViewerApp::setUpGraphics() {
   if (session_.printStats) {
     std::cout << "arap view: stats: OpenGL " << MeshRenderer::contextDescription() << std::endl;
   }
+}
+
+void ViewerApp::showMesh() {
+  const MeshDocument& mesh = session_.mesh;
+  state_ = InteractionState(mesh.positions);
+  savePaths_ = SavePaths{session_.meshOutput.string(), session_.sceneOutput.string()};
+  positions_ = mesh.positions;
+  positionsVersion_ = 1;
+  adjacency_ = VertexAdjacency::fromTriangles(mesh.triangles, static_cast<int>(mesh.positions.rows()));
+  diagonal_ = boundingBoxDiagonal(mesh.positions);
+  if (!(diagonal_ > 0)) diagonal_ = 1;
+  gesture_ = Gesture::None;
+  drag_.reset();
+  gizmoDrag_.reset();
+  gizmoHover_.reset();
+  markersRevision_ = ~std::uint64_t{0};
+  for (const auto& message : session_.messages) log(message);
+  const std::string title = "arap view: " + session_.input.filename().string();
+  glfwSetWindowTitle(window_, title.c_str());
 
   updateViewport();
-  const Eigen::RowVector3d lo = session_.mesh.positions.colwise().minCoeff();
-  const Eigen::RowVector3d hi = session_.mesh.positions.colwise().maxCoeff();
+  const Eigen::RowVector3d lo = mesh.positions.colwise().minCoeff();
+  const Eigen::RowVector3d hi = mesh.positions.colwise().maxCoeff();
   boxLo_ = glm::dvec3(lo.x(), lo.y(), lo.z());
   boxHi_ = glm::dvec3(hi.x(), hi.y(), hi.z());
   camera_.resetOrientation();
   camera_.frame(boxLo_, boxHi_);
 
-  picker_ = std::make_unique<pick::Picker>(session_.mesh.positions, session_.mesh.triangles);
+  picker_ = std::make_unique<pick::Picker>(mesh.positions, mesh.triangles);
+  renderer_.reset();  // Its GPU buffers go before the next mesh's are made.
   try {
-    SurfaceAppearance appearance = SurfaceAppearance::of(session_.mesh);
+    SurfaceAppearance appearance = SurfaceAppearance::of(mesh);
     view_.shading = appearance.defaultShading();
     canColor_ = appearance.hasColors;
-    renderer_ = std::make_unique<MeshRenderer>(session_.mesh.triangles,
-                                               static_cast<int>(session_.mesh.positions.rows()), std::move(appearance));
+    renderer_ = std::make_unique<MeshRenderer>(mesh.triangles, static_cast<int>(mesh.positions.rows()),
+                                               std::move(appearance));
     renderer_->updatePositions(positions_);
     for (const std::string& problem : renderer_->textureProblems()) log(problem);
     if (view_.shading == SurfaceShading::Texture && !renderer_->hasTexture()) {
@@ -128,6 +148,13 @@ void ViewerApp::setUpGraphics() {
     std::cerr << "arap view: " << fatal_ << "\n";
     exitCode_ = 4;
   }
+
+  worker_ = std::make_unique<SolverWorker>(mesh.positions, mesh.triangles, options_);
+  state_.load(session_.constraints);
+  sentRevision_ = session_.constraints.empty() ? state_.revision() : 0;
+  if (!session_.constraints.empty()) log("Loaded the scene's constraints; solving.");
+  savedRevision_ = state_.revision();
+  savedShapeVersion_ = positionsVersion_;
 }
 
 void ViewerApp::updateViewport() {
