@@ -82,6 +82,7 @@ if(ARAP_BUILD_VIEWER)
     viewer/input_queue_test.cpp
     viewer/interaction_state_test.cpp
     viewer/key_bindings_test.cpp
+    viewer/mesh_files_test.cpp
     viewer/picker_test.cpp
     viewer/shader_library_test.cpp
     viewer/solver_worker_test.cpp
@@ -160,6 +161,12 @@ if(ARAP_BUILD_VIEWER)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_gizmo_e2e.sh $<TARGET_FILE:arap>
                    ${CMAKE_CURRENT_BINARY_DIR}/viewer_gizmo)
   set_tests_properties(ViewerGizmoAndTypedMoves PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 RUN_SERIAL TRUE)
+
+  # Opening another mesh: dropped on the window (XDND), typed, browsed, and the recent list; asking about unsaved edits.
+  add_test(NAME ViewerOpensMeshes
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_open_e2e.sh $<TARGET_FILE:arap>
+                   ${CMAKE_CURRENT_BINARY_DIR}/viewer_open)
+  set_tests_properties(ViewerOpensMeshes PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RUN_SERIAL TRUE)
 
   # Without a display `arap view` says so and exits 4.
   add_test(NAME ViewerWithoutDisplayExplains

@@ -21,6 +21,7 @@ add_library(arap_viewer_logic
   input_queue.cpp
   interaction_state.cpp
   key_bindings.cpp
+  mesh_files.cpp
   shader_library.cpp
   solver_worker.cpp
   surface_appearance.cpp

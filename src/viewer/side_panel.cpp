@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "key_bindings.h"
@@ -83,6 +84,38 @@ void typedTransform(InteractionState& state, ViewSettings& view, const Eigen::Ve
   }
 }
 
+// The file browser: the folder's parent, sub-folders and meshes; a click on a folder goes there, on a mesh opens it.
+std::optional<std::filesystem::path> drawFileBrowser(OpenPanel& open) {
+  constexpr const char* kTitle = "Open a mesh";
+  if (!open.browsing) return std::nullopt;
+  if (!ImGui::IsPopupOpen(kTitle)) ImGui::OpenPopup(kTitle);
+  std::optional<std::filesystem::path> chosen;
+  ImGui::SetNextWindowSize(ImVec2(520.f, 420.f), ImGuiCond_Appearing);
+  if (ImGui::BeginPopupModal(kTitle, nullptr, ImGuiWindowFlags_NoSavedSettings)) {
+    ImGui::TextWrapped("%s", open.listing.folder.string().c_str());
+    if (!open.listing.error.empty()) ImGui::TextColored(ImVec4(1.f, 0.35f, 0.3f, 1.f), "%s", open.listing.error.c_str());
+    ImGui::BeginChild("entries", ImVec2(0, -ImGui::GetFrameHeightWithSpacing()), true);
+    std::optional<std::filesystem::path> folder;
+    if (ImGui::Selectable("../")) folder = open.listing.folder.parent_path();
+    for (const auto& sub : open.listing.folders) {
+      if (ImGui::Selectable((sub.filename().string() + "/").c_str())) folder = sub;
+    }
+    for (const auto& mesh : open.listing.meshes) {
+      if (ImGui::Selectable(mesh.filename().string().c_str())) chosen = mesh;
+    }
+    ImGui::EndChild();
+    if (ImGui::Button("cancel")) open.browsing = false;
+    if (folder) open.listing = listFolder(*folder);
+    if (chosen) {
+      open.browsing = false;
+      open.path = chosen->string();
+    }
+    if (!open.browsing) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+  return chosen;
+}
+
 // An editable path; returns true when Enter is pressed in it. `focus` puts the keyboard there (once).
 bool pathField(const char* label, std::string& path, bool& focus) {
   if (focus) ImGui::SetKeyboardFocusHere();
@@ -92,7 +125,7 @@ bool pathField(const char* label, std::string& path, bool& focus) {
 }  // namespace
 
 PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, ViewSettings& view, SavePaths& paths,
-                           const PanelStats& stats) {
+                           OpenPanel& open, const PanelStats& stats) {
   PanelActions actions;
   const ImGuiIO& io = ImGui::GetIO();
   ImGui::SetNextWindowPos(ImVec2(0, 0));
@@ -197,6 +230,32 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
     }
   }
 
+  if (ImGui::CollapsingHeader("Open a mesh")) {  // Also: drop a file on the window.
+    ImGui::SetNextItemWidth(170.f);
+    bool go = ImGui::InputText("##open", &open.path, ImGuiInputTextFlags_EnterReturnsTrue);
+    ImGui::SameLine();
+    go |= ImGui::Button("open");
+    if (go && !open.path.empty()) actions.open = std::filesystem::path(open.path);
+    ImGui::SameLine();
+    if (ImGui::Button("browse")) {
+      open.browsing = true;
+      // The folder of the path in the field (the current mesh's at first), or the field itself if it is a folder.
+      const std::filesystem::path typed(open.path);
+      std::error_code error;
+      open.listing = listFolder(std::filesystem::is_directory(typed, error) ? typed : typed.parent_path());
+    }
+    if (!open.recent.empty()) {
+      ImGui::SetNextItemWidth(240.f);
+      if (ImGui::BeginCombo("recent", open.recent.front().filename().string().c_str())) {
+        for (const auto& file : open.recent) {
+          if (ImGui::Selectable(file.string().c_str())) actions.open = file;
+        }
+        ImGui::EndCombo();
+      }
+    }
+  }
+  if (const auto chosen = drawFileBrowser(open)) actions.open = *chosen;
+
   if (ImGui::CollapsingHeader("View")) {  // Closed at first: the numpad and X, V do the same.
     // The numpad's views (1, 3, 7; with Ctrl the opposite side), for keyboards without one.
     constexpr std::pair<const char*, ViewPreset> kViews[] = {
@@ -235,7 +294,7 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
   return actions;
 }
 
-CloseChoice drawCloseQuestion(bool open, const std::string& meshPath) {
+CloseChoice drawUnsavedQuestion(bool open, const std::string& meshPath, const std::string& next) {
   constexpr const char* kTitle = "Unsaved changes";
   if (!open) return CloseChoice::None;
   if (!ImGui::IsPopupOpen(kTitle)) ImGui::OpenPopup(kTitle);
@@ -247,7 +306,8 @@ CloseChoice drawCloseQuestion(bool open, const std::string& meshPath) {
     ImGui::TextUnformatted("The deformed mesh has changes that are not saved.");
     ImGui::Text("Save writes it to %s.", meshPath.empty() ? "(no path: type one under \"Save to\")" : meshPath.c_str());
     ImGui::Spacing();
-    if (ImGui::Button("Save and close (Enter)")) choice = CloseChoice::Save;
+    const std::string save = "Save and " + next + " (Enter)";
+    if (ImGui::Button(save.c_str())) choice = CloseChoice::Save;
     ImGui::SameLine();
     if (ImGui::Button("Discard (D)")) choice = CloseChoice::Discard;
     ImGui::SameLine();

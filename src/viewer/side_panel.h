@@ -10,6 +10,7 @@
 #include "arap/solver_options.h"
 #include "camera.h"
 #include "interaction_state.h"
+#include "mesh_files.h"
 #include "solver_worker.h"
 #include "surface_appearance.h"
 
@@ -37,6 +38,14 @@ struct SavePaths {
   std::string scene;         ///< The scene JSON.
   bool focusMesh = false;    ///< Put the keyboard in the mesh field on the next frame (after its save failed).
   bool focusScene = false;   ///< The same for the scene field.
+};
+
+/// The panel's "Open a mesh" section: a path typed in, the file browser, the recent meshes.
+struct OpenPanel {
+  std::string path;                            ///< Typed in (Enter opens it).
+  bool browsing = false;                       ///< The file browser is open.
+  FolderListing listing;                       ///< The folder it shows.
+  std::vector<std::filesystem::path> recent;   ///< Newest first.
 };
 
 /// Read-only figures shown by the panel.
@@ -74,17 +83,19 @@ struct PanelActions {
   std::optional<ViewPreset> view;  ///< An axis view button.
   bool toggleOrthographic = false;  ///< Numpad 5.
   bool optionsChanged = false;  ///< The solver settings were edited.
-  CloseChoice closeChoice = CloseChoice::None;  ///< A button of the close question.
+  CloseChoice closeChoice = CloseChoice::None;  ///< A button of the unsaved-changes question.
+  std::optional<std::filesystem::path> open;    ///< A mesh to open (typed, browsed or recent).
 };
 
 /// Draws the side panel at the window's left edge; edits `state`, `options`, `view` and `paths` in place. Cost: a
 /// few hundred ImGui calls per frame.
 PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, ViewSettings& view, SavePaths& paths,
-                           const PanelStats& stats);
+                           OpenPanel& open, const PanelStats& stats);
 
-/// While `open`, draws the modal question asked on closing with unsaved changes, naming `meshPath` (where Save
-/// writes); returns the button pressed. The keys Enter, D and Esc answer it too (the viewer handles those).
-CloseChoice drawCloseQuestion(bool open, const std::string& meshPath);
+/// While `open`, draws the modal question asked before closing (or opening another mesh, `next` says which: "close",
+/// "open spot.obj") with unsaved changes, naming `meshPath` (where Save writes); returns the button pressed. The
+/// keys Enter, D and Esc answer it too (the viewer handles those).
+CloseChoice drawUnsavedQuestion(bool open, const std::string& meshPath, const std::string& next);
 
 /// Draws the help window listing every key and mouse action while `view.showHelp` is set.
 void drawHelpWindow(ViewSettings& view);

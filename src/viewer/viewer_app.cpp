@@ -36,6 +36,7 @@ int ViewerApp::run() {
   openWindow();
   setUpGraphics();
   showMesh();
+  if (const std::string problem = recent_.add(session_.input); !problem.empty()) log(problem);
 
   using Clock = std::chrono::steady_clock;
   const auto secondsSince = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
@@ -114,15 +115,55 @@ void ViewerApp::requestClose() {
     quit_ = true;
     return;
   }
-  closeQuestionOpen_ = true;
+  unsavedQuestionOpen_ = true;
   framesToDraw_ = kFramesAfterEvent;
 }
 
-void ViewerApp::answerClose(CloseChoice choice) {
-  closeQuestionOpen_ = false;
+void ViewerApp::answerUnsavedQuestion(CloseChoice choice) {
+  unsavedQuestionOpen_ = false;
   framesToDraw_ = kFramesAfterEvent;
-  if (choice == CloseChoice::Discard || (choice == CloseChoice::Save && saveMesh())) quit_ = true;
-  if (choice == CloseChoice::Cancel) log("Not closed: the session goes on.");
+  const std::optional<std::filesystem::path> next = std::move(pendingOpen_);
+  pendingOpen_.reset();
+  if (choice == CloseChoice::Cancel) {
+    log(next ? "Not opened: the session goes on." : "Not closed: the session goes on.");
+    return;
+  }
+  if (choice == CloseChoice::Save && !saveMesh()) return;  // The error is shown; nothing is lost.
+  if (next) {
+    openMesh(*next);
+  } else {
+    quit_ = true;
+  }
+}
+
+void ViewerApp::requestOpen(const std::filesystem::path& mesh) {
+  if (!hasUnsavedChanges()) {
+    openMesh(mesh);
+    return;
+  }
+  pendingOpen_ = mesh;
+  unsavedQuestionOpen_ = true;
+  framesToDraw_ = kFramesAfterEvent;
+}
+
+void ViewerApp::openMesh(const std::filesystem::path& mesh) {
+  ViewerSession next;
+  try {
+    next = sessionFor(mesh);
+  } catch (const std::exception& error) {
+    reportError(std::string("Did not open it: ") + error.what() + " The current mesh stays as it was.");
+    return;
+  }
+  if (!worker_->stop(kClosePatience)) {
+    report("Waiting for the factorization of the previous mesh to end before opening " + mesh.string() + ".");
+  }
+  worker_.reset();
+  next.printStats = session_.printStats;
+  session_ = std::move(next);
+  error_.clear();
+  showMesh();
+  report("opened " + mesh.string());
+  if (const std::string problem = recent_.add(mesh); !problem.empty()) log(problem);
 }
 
 void ViewerApp::close() {

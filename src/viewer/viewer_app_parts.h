@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdint>
 #include <deque>
+#include <filesystem>
 #include <glm/glm.hpp>
 #include <memory>
 #include <optional>
@@ -83,7 +84,11 @@ class ViewerApp {
   void close();
   // The window's close button and Ctrl+Q: quit at once when nothing is unsaved, else ask Save / Discard / Cancel.
   void requestClose();
-  void answerClose(CloseChoice choice);
+  void answerUnsavedQuestion(CloseChoice choice);
+  // Opening another mesh (the panel, a recent file, a file dropped on the window): asks first as a close does.
+  void requestOpen(const std::filesystem::path& mesh);
+  // Reads `mesh` and shows it in place of the current one; a mesh that cannot be read changes nothing.
+  void openMesh(const std::filesystem::path& mesh);
   // The constraints or the shape on screen changed since the mesh was last saved (or since the start).
   bool hasUnsavedChanges() const;
 
@@ -231,7 +236,11 @@ class ViewerApp {
   std::string fatal_;
   int exitCode_ = 0;
   bool quit_ = false;               // The frame loop ends.
-  bool closeQuestionOpen_ = false;  // Asking Save / Discard / Cancel.
+  bool unsavedQuestionOpen_ = false;  // Asking Save / Discard / Cancel.
+  std::optional<std::filesystem::path> pendingOpen_;  // What the question is asked for; none: for closing.
+  std::optional<std::filesystem::path> dropped_;      // A mesh dropped on the window, opened by the frame loop.
+  OpenPanel openPanel_;
+  RecentFiles recent_{RecentFiles::defaultStore()};
   std::uint64_t savedRevision_ = 0;      // state_.revision() when the mesh was last saved, or at the start.
   std::uint64_t savedShapeVersion_ = 1;  // positionsVersion_ likewise.
 };

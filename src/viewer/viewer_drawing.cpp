@@ -107,10 +107,12 @@ PanelActions ViewerApp::drawPanels() {
   stats.log.assign(log_.begin(), log_.end());
   stats.logCount = logCount_;
   stats.error = error_;
-  PanelActions actions = drawSidePanel(state_, options_, view_, savePaths_, stats);
+  openPanel_.recent = recent_.files();
+  PanelActions actions = drawSidePanel(state_, options_, view_, savePaths_, openPanel_, stats);
   drawHelpWindow(view_);
   drawGizmoNumbers();
-  actions.closeChoice = drawCloseQuestion(closeQuestionOpen_, savePaths_.mesh);
+  const std::string next = pendingOpen_ ? "open " + pendingOpen_->filename().string() : std::string("close");
+  actions.closeChoice = drawUnsavedQuestion(unsavedQuestionOpen_, savePaths_.mesh, next);
   return actions;
 }
 
@@ -127,7 +129,8 @@ void ViewerApp::carryOutPanel(const PanelActions& actions) {
   if (actions.saveScene) saveScene();
   if (actions.screenshot) screenshotRequested_ = true;
   if (actions.optionsChanged) worker_->setOptions(options_);
-  if (actions.closeChoice != CloseChoice::None) answerClose(actions.closeChoice);
+  if (actions.closeChoice != CloseChoice::None) answerUnsavedQuestion(actions.closeChoice);
+  if (actions.open) requestOpen(*actions.open);
 }
 
 void ViewerApp::frame() {

@@ -25,6 +25,11 @@ void ViewerApp::processInput() {
     }
     if (imguiReady_ && fatal_.empty()) panelOnlyFrame();
   }
+  if (dropped_) {
+    const std::filesystem::path mesh = std::move(*dropped_);
+    dropped_.reset();
+    requestOpen(mesh);
+  }
 }
 
 void ViewerApp::handToViewer(const InputEvent& event) {

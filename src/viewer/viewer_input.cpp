@@ -150,11 +150,11 @@ std::optional<Key> ViewerApp::keyOf(int key, bool shift) {
 void ViewerApp::onKey(int key, int /*scancode*/, int action, int mods) {
   framesToDraw_ = kFramesAfterEvent;
   if (action == GLFW_RELEASE) return;
-  if (closeQuestionOpen_) {  // Its keys; nothing else happens while it is asked.
+  if (unsavedQuestionOpen_) {  // Its keys; nothing else happens while it is asked.
     if (action != GLFW_PRESS) return;
-    if (key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER) answerClose(CloseChoice::Save);
-    if (key == GLFW_KEY_D) answerClose(CloseChoice::Discard);
-    if (key == GLFW_KEY_ESCAPE) answerClose(CloseChoice::Cancel);
+    if (key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER) answerUnsavedQuestion(CloseChoice::Save);
+    if (key == GLFW_KEY_D) answerUnsavedQuestion(CloseChoice::Discard);
+    if (key == GLFW_KEY_ESCAPE) answerUnsavedQuestion(CloseChoice::Cancel);
     return;
   }
   if (imguiReady_ && ImGui::GetIO().WantCaptureKeyboard) return;

@@ -63,6 +63,18 @@ void ViewerApp::openWindow() {
   glfwSetScrollCallback(window_, [](GLFWwindow* w, double dx, double dy) {
     queueEvent(w, {InputEvent::Kind::Scroll, 0, 0, 0, 0, 0, dx, dy});
   });
+  // Files dropped on the window: the first mesh among them is opened (asking first when there are unsaved changes).
+  glfwSetDropCallback(window_, [](GLFWwindow* w, int count, const char** paths) {
+    auto* app = static_cast<ViewerApp*>(glfwGetWindowUserPointer(w));
+    for (int i = 0; i < count; ++i) {
+      if (isMeshFile(paths[i])) {
+        app->dropped_ = std::filesystem::path(paths[i]);
+        app->framesToDraw_ = kFramesAfterEvent;
+        return;
+      }
+    }
+    app->log("Nothing to open among the files dropped: the viewer opens .off, .obj, .ply and .stl meshes.");
+  });
   // Hovering and focus go to ImGui's backend at once (they carry no order that matters).
   glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int entered) {
     if (static_cast<ViewerApp*>(glfwGetWindowUserPointer(w))->imguiReady_) {
@@ -107,6 +119,7 @@ void ViewerApp::showMesh() {
   const MeshDocument& mesh = session_.mesh;
   state_ = InteractionState(mesh.positions);
   savePaths_ = SavePaths{session_.meshOutput.string(), session_.sceneOutput.string()};
+  openPanel_.path = session_.input.string();  // The browser starts in its folder.
   positions_ = mesh.positions;
   positionsVersion_ = 1;
   adjacency_ = VertexAdjacency::fromTriangles(mesh.triangles, static_cast<int>(mesh.positions.rows()));

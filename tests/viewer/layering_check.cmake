@@ -21,7 +21,7 @@ list(FILTER outside_viewer EXCLUDE REGEX "/src/viewer/")
 check_files("GL, windowing or ImGui outside src/viewer" "GL/|GLFW|epoxy|imgui|backends/|stb_" ${outside_viewer})
 
 set(logic_files "")
-foreach(name camera click_pick gizmo handle_drag input_queue interaction_state key_bindings shader_library surface_appearance vertex_selection
+foreach(name camera click_pick gizmo handle_drag input_queue mesh_files interaction_state key_bindings shader_library surface_appearance vertex_selection
              solver_worker)
   list(APPEND logic_files "${ROOT}/src/viewer/${name}.h" "${ROOT}/src/viewer/${name}.cpp")
 endforeach()

@@ -11,10 +11,7 @@ here=$(dirname "$(realpath "$0")")
 arap=$(realpath "$1")
 work=$(realpath -m "$2")
 mesh=$(realpath "$here/../../data/bar.off")
-if ! command -v tesseract >/dev/null 2>&1; then
-  echo "SKIP: tesseract is not installed, so the panel's fields cannot be found."
-  exit 77
-fi
+needs_ocr=1
 source "$here/xvfb_session.sh"
 
 python3 - <<'EOF'

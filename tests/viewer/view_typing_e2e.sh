@@ -12,10 +12,7 @@ arap=$(realpath "$1")
 make_meshes=$(realpath "$2")
 work=$(realpath -m "$3")
 mesh=$(realpath "$here/../../data/bar.off")
-if ! command -v tesseract >/dev/null 2>&1; then
-  echo "SKIP: tesseract is not installed, so the panel's fields cannot be found."
-  exit 77
-fi
+needs_ocr=1
 source "$here/xvfb_session.sh"
 
 "$make_meshes" --bar 80 big >/dev/null

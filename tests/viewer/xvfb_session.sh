@@ -1,23 +1,26 @@
 # Sourced by the viewer's end-to-end tests: a virtual display, the viewer started on it, and the xdotool steps they
-# share. Exits 77 (CTest: skipped) when Xvfb, xdotool, ImageMagick or python3 is missing.
+# share. Exits 77 (CTest: skipped) when Xvfb, xdotool, ImageMagick or python3 (or, with needs_ocr=1, tesseract) is
+# missing.
 # Before sourcing, set $arap (the executable), $work (a folder, emptied) and $mesh (linked there as bar.off, which
 # first_view.py reads; the viewer saves its scene beside its input, so data/ stays clean).
 # After sourcing: the working directory is $work, $DISPLAY is set, python3 finds first_view.py; start_viewer ARGS...
 # runs `$arap view ARGS...` with stdout in viewer.out and stderr in viewer.err, sets $viewer_pid and $window;
 # everything started is killed on exit.
 
-for tool in Xvfb xdotool convert python3; do
+# With needs_ocr=1 set before sourcing, tesseract is required too (for tests that read the panel back).
+for tool in Xvfb xdotool convert python3 ${needs_ocr:+tesseract}; do
   if ! command -v "$tool" >/dev/null 2>&1; then
     echo "SKIP: $tool is not installed, so the viewer cannot be driven under a virtual display."
     exit 77
   fi
 done
 
-export PYTHONPATH
+export PYTHONPATH XDG_CONFIG_HOME
 PYTHONPATH=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)  # first_view.py
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
+XDG_CONFIG_HOME="$work/config"  # The viewer's list of recent meshes goes there, not into the user's home.
 ln -s "$mesh" bar.off
 
 # A free display number: no socket and no lock file.
