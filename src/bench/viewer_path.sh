@@ -2,7 +2,8 @@
 # The viewer path of the benchmark: `arap view --stats` on the benchmark's bar under Xvfb, its top handle dragged
 # with the mouse in circles (real X events, xdotool) for a fixed time. Prints the solver thread's iterations per
 # second and the frames drawn per second while dragging (medians of the per-second figures), and the OpenGL
-# renderer, which under Xvfb is Mesa's software rasterizer (llvmpipe) sharing the cores with the solver.
+# renderer, which under Xvfb is Mesa's software rasterizer (llvmpipe) sharing the cores with the solver; then the
+# same scene solved by `arap deform` (the batch path), and the viewer's time per iteration against the batch's.
 #
 #   src/bench/viewer_path.sh ARAP MAKE_DEMO_MESHES WORK_DIR [CELLS] [SECONDS]
 #
@@ -59,8 +60,10 @@ end_line=$(wc -l <viewer.out)
 xdotool mouseup 1
 wait_idle
 
+"$arap" deform bar.off --scene "$meshes/bar_$cells.json" -o batch.off --report batch.json -q
+
 python3 - "$start_line" "$end_line" "$cells" "$seconds" <<'EOF'
-import re, statistics, sys
+import json, re, statistics, sys
 start, end, cells, seconds = int(sys.argv[1]), int(sys.argv[2]), sys.argv[3], sys.argv[4]
 lines = open("viewer.out").read().splitlines()
 renderer = next((l.split("stats: ", 1)[1] for l in lines if "stats: OpenGL" in l), "OpenGL ?")
@@ -77,5 +80,10 @@ print("Viewer path: bar:%s (%s vertices), its top handle dragged in circles for 
 print("Medians of %d one-second figures: %.1f iterations/s on the solver thread, %.1f frames/s drawn, %.0f ms per "
       "frame." % (len(rates), statistics.median(r[0] for r in rates), statistics.median(r[1] for r in rates),
                   statistics.median(r[2] for r in rates)))
+batch = json.load(open("batch.json"))
+batch_ms = batch["timings_ms"]["solve"] / max(batch["iterations"], 1)
+viewer_ms = 1000 / statistics.median(r[0] for r in rates)
+print("Per iteration: %.1f ms on the viewer's solver thread while dragging, %.1f ms in arap deform on the same scene "
+      "(%d iterations): %.2fx." % (viewer_ms, batch_ms, batch["iterations"], viewer_ms / batch_ms))
 EOF
 python3 "$root/tests/viewer/close_window.py" "$window"

@@ -72,7 +72,13 @@ int ViewerApp::run() {
     const bool interacting = state_.revision() != sentRevision_ || gesture_ != Gesture::None;
     const bool newShape = worker_->publishedVersion() > positionsVersion_;
     const bool heartbeat = solving && secondsSince(lastDraw) >= kBusyRedrawSeconds;
-    if (interacting || newShape || heartbeat || solving != solvingWhenDrawn || framesToDraw_ > 0) {
+    sendConstraints();  // At once, drawn or not: the solver works on the newest edit.
+    // While the solver works, frames take at most a share of the time: a software renderer (llvmpipe) takes both
+    // cores for hundreds of milliseconds a frame and would starve the solver. Input is taken meanwhile (the panel
+    // frames of processInput); only the picture waits.
+    const bool yieldToSolver = solving && secondsSince(lastDraw) < kSolverShareOfFrame * frameMs_ / 1000.0;
+    if (!yieldToSolver &&
+        (interacting || newShape || heartbeat || solving != solvingWhenDrawn || framesToDraw_ > 0)) {
       if (framesToDraw_ > 0) --framesToDraw_;
       solvingWhenDrawn = solving;
       const auto start = Clock::now();
@@ -210,11 +216,14 @@ void ViewerApp::reportError(const std::string& line) {
   log(line);
 }
 
+void ViewerApp::sendConstraints() {
+  if (state_.revision() == sentRevision_) return;
+  worker_->submit(state_.constraints());
+  sentRevision_ = state_.revision();
+}
+
 void ViewerApp::syncWithSolver() {
-  if (state_.revision() != sentRevision_) {
-    worker_->submit(state_.constraints());
-    sentRevision_ = state_.revision();
-  }
+  sendConstraints();
   if (worker_->takePositions(positions_, positionsVersion_)) {
     if (renderer_) renderer_->updatePositions(positions_);
     picker_->refit(positions_);  // Picking follows the deformed surface.

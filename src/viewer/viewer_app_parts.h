@@ -41,6 +41,9 @@ namespace arap::viewer {
 inline constexpr double kFrameSeconds = 1.0 / 60.0;
 // Event wait when nothing moves.
 inline constexpr double kIdleWaitSeconds = 0.1;
+// While the solver works, the wait after a frame is at least this many times the frame's own time (a frame takes at
+// most 1 / (1 + this) of the wall time).
+inline constexpr double kSolverShareOfFrame = 3.0;
 // Panel refresh while the solver works and nothing else changes.
 inline constexpr double kBusyRedrawSeconds = 0.25;
 // Frames drawn are counted over this window.
@@ -183,6 +186,7 @@ class ViewerApp {
 
   // ---- per frame ----
 
+  void sendConstraints();
   void syncWithSolver();
   void drawBrushCircle(const glm::mat4& clipFromWorld);
   void drawSelectionBox();
