@@ -15,7 +15,7 @@ constexpr double kPlaneNear = 0.25, kPlaneFar = 0.45;  // The squares, as fracti
 constexpr double kRingRadius = 0.8;                    // Of the arm.
 constexpr int kRingSegments = 48;
 constexpr double kHeadLength = 0.18, kHeadWidth = 0.07;  // Arrow heads, of the arm.
-constexpr double kParallel = 1e-3;  // |cos| below which a ray is taken as parallel to a plane.
+constexpr double kParallel = 1e-3;                       // |cos| below which a ray is taken as parallel to a plane.
 
 glm::dvec3 toGlm(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 Eigen::Vector3d toEigen(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
@@ -89,8 +89,8 @@ std::vector<GizmoSegment> gizmoSegments(const Camera& camera, const GizmoPlaceme
     const bool ringLit = lit(GizmoPart::Kind::Ring, axis);
     for (int i = 0; i < kRingSegments; ++i) {
       const double t0 = 2 * M_PI * i / kRingSegments, t1 = 2 * M_PI * (i + 1) / kRingSegments;
-      segments.push_back({ringPoint(c, axis, kRingRadius * arm, t0), ringPoint(c, axis, kRingRadius * arm, t1), axis,
-                          ringLit});
+      segments.push_back(
+          {ringPoint(c, axis, kRingRadius * arm, t0), ringPoint(c, axis, kRingRadius * arm, t1), axis, ringLit});
     }
   }
   return segments;

@@ -31,7 +31,7 @@ struct GizmoPlacement {
 /// A coloured line segment of the gizmo, in mesh coordinates.
 struct GizmoSegment {
   Eigen::Vector3d a, b;
-  int axis = 0;            ///< Colour by axis: x red, y green, z blue.
+  int axis = 0;              ///< Colour by axis: x red, y green, z blue.
   bool highlighted = false;  ///< The part under the pointer or being dragged.
 };
 

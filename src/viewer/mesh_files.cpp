@@ -60,7 +60,8 @@ FolderListing listFolder(const fs::path& folder) {
   FolderListing listing;
   std::error_code error;
   listing.folder = fs::absolute(folder.empty() ? fs::path(".") : folder, error).lexically_normal();
-  if (!listing.folder.has_filename() && listing.folder.has_parent_path() && listing.folder != listing.folder.root_path()) {
+  if (!listing.folder.has_filename() && listing.folder.has_parent_path() &&
+      listing.folder != listing.folder.root_path()) {
     listing.folder = listing.folder.parent_path();  // "/a/b/" (from "/a/b/.") as "/a/b".
   }
   fs::directory_iterator entries(listing.folder, fs::directory_options::skip_permission_denied, error);

@@ -35,10 +35,10 @@ class RecentFiles {
 
 /// What the file browser shows of a folder.
 struct FolderListing {
-  std::filesystem::path folder;                   ///< Absolute, normalised.
-  std::vector<std::filesystem::path> folders;     ///< Sub-folders, by name (hidden ones left out).
-  std::vector<std::filesystem::path> meshes;      ///< Files isMeshFile accepts, by name.
-  std::string error;                              ///< Why the folder could not be read ("" when it could).
+  std::filesystem::path folder;                ///< Absolute, normalised.
+  std::vector<std::filesystem::path> folders;  ///< Sub-folders, by name (hidden ones left out).
+  std::vector<std::filesystem::path> meshes;   ///< Files isMeshFile accepts, by name.
+  std::string error;                           ///< Why the folder could not be read ("" when it could).
 };
 
 /// Lists `folder` (empty: the working folder). Cost: one directory read.

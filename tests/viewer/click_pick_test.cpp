@@ -23,9 +23,7 @@ class ClickPickTest : public ::testing::Test {
     camera.setViewport(960, 800);
     camera.frame({0, 0, 0}, {30, 150, 30});
   }
-  VisibilityTest visible() const {
-    return {picker, camera, kSlackFraction * diagonal};
-  }
+  VisibilityTest visible() const { return {picker, camera, kSlackFraction * diagonal}; }
   glm::dvec2 pixelOf(int vertex) const {
     return glm::dvec2(camera.project({bar.positions(vertex, 0), bar.positions(vertex, 1), bar.positions(vertex, 2)}));
   }

@@ -18,9 +18,7 @@ class GizmoTest : public ::testing::Test {
     camera.frame({-1, -1, -1}, {1, 1, 1});
     placement.center = Eigen::Vector3d(0.2, -0.1, 0.3);
   }
-  glm::dvec2 pixelOf(const Eigen::Vector3d& p) const {
-    return glm::dvec2(camera.project({p.x(), p.y(), p.z()}));
-  }
+  glm::dvec2 pixelOf(const Eigen::Vector3d& p) const { return glm::dvec2(camera.project({p.x(), p.y(), p.z()})); }
   double arm() const { return placement.armLength(camera); }
 };
 
@@ -77,7 +75,8 @@ TEST_F(GizmoTest, ARingDragTurnsByTheAngleSweptCounterClockwise) {
   // A quarter turn up, in two steps, then one step back: +90 − 30 = +60 degrees about +z.
   drag.moveTo(camera, pixelOf(c + r * Eigen::Vector3d(std::cos(0.7), std::sin(0.7), 0)));
   drag.moveTo(camera, pixelOf(c + r * Eigen::Vector3d::UnitY()));
-  const GizmoMotion back = drag.moveTo(camera, pixelOf(c + r * Eigen::Vector3d(std::cos(M_PI / 3), std::sin(M_PI / 3), 0)));
+  const GizmoMotion back =
+      drag.moveTo(camera, pixelOf(c + r * Eigen::Vector3d(std::cos(M_PI / 3), std::sin(M_PI / 3), 0)));
   EXPECT_NEAR(back.degrees, -30, 1e-6);  // Degrees.
   EXPECT_NEAR(drag.total().degrees, 60, 1e-6);
   EXPECT_EQ(drag.total().axis, Eigen::Vector3d::UnitZ());

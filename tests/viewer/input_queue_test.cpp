@@ -41,11 +41,21 @@ std::string describe(const std::vector<InputEvent>& batch) {
   std::string text;
   for (const InputEvent& e : batch) {
     switch (e.kind) {
-      case InputEvent::Kind::Key: text += e.action == 0 ? 'k' : 'K'; break;
-      case InputEvent::Kind::Char: text += static_cast<char>(e.codepoint); break;
-      case InputEvent::Kind::Cursor: text += 'C'; break;
-      case InputEvent::Kind::MouseButton: text += e.action == 0 ? 'b' : 'B'; break;
-      case InputEvent::Kind::Scroll: text += 'S'; break;
+      case InputEvent::Kind::Key:
+        text += e.action == 0 ? 'k' : 'K';
+        break;
+      case InputEvent::Kind::Char:
+        text += static_cast<char>(e.codepoint);
+        break;
+      case InputEvent::Kind::Cursor:
+        text += 'C';
+        break;
+      case InputEvent::Kind::MouseButton:
+        text += e.action == 0 ? 'b' : 'B';
+        break;
+      case InputEvent::Kind::Scroll:
+        text += 'S';
+        break;
     }
   }
   return text;

@@ -3,7 +3,6 @@
 #include "mesh_files.h"
 
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <fstream>
