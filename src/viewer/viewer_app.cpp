@@ -121,8 +121,13 @@ void ViewerApp::requestClose() {
     quit_ = true;
     return;
   }
+  askAboutUnsavedChanges("closing");
+}
+
+void ViewerApp::askAboutUnsavedChanges(const std::string& before) {
   unsavedQuestionOpen_ = true;
   framesToDraw_ = kFramesAfterEvent;
+  report("unsaved changes: asking whether to save them before " + before + ".");
 }
 
 void ViewerApp::answerUnsavedQuestion(CloseChoice choice) {
@@ -148,8 +153,7 @@ void ViewerApp::requestOpen(const std::filesystem::path& mesh) {
     return;
   }
   pendingOpen_ = mesh;
-  unsavedQuestionOpen_ = true;
-  framesToDraw_ = kFramesAfterEvent;
+  askAboutUnsavedChanges("opening " + mesh.string());
 }
 
 void ViewerApp::openMesh(const std::filesystem::path& mesh) {

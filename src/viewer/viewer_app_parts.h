@@ -88,6 +88,7 @@ class ViewerApp {
   // The window's close button and Ctrl+Q: quit at once when nothing is unsaved, else ask Save / Discard / Cancel.
   void requestClose();
   void answerUnsavedQuestion(CloseChoice choice);
+  void askAboutUnsavedChanges(const std::string& before);  // Opens the question; says so on stdout.
   // Opening another mesh (the panel, a recent file, a file dropped on the window): asks first as a close does.
   void requestOpen(const std::filesystem::path& mesh);
   // Reads `mesh` and shows it in place of the current one; a mesh that cannot be read changes nothing.

@@ -220,7 +220,7 @@ shot=$(sed -n 's/^arap view: wrote screenshot //p' viewer.out | tail -n 1)
 # 8. Closing the window (the window manager's close button) with unsaved edits asks first; D discards them and the
 # viewer ends cleanly.
 python3 "$here/close_window.py" "$window"
-sleep 1
+wait_for "unsaved changes: asking" 1
 alive "the close button with unsaved changes"
 xdotool key d
 for _ in $(seq 100); do kill -0 "$viewer_pid" 2>/dev/null || break; sleep 0.1; done

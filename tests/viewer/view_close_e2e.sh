@@ -45,7 +45,8 @@ focus_viewer
 sleep 0.5
 grab_and_lift
 python3 "$here/close_window.py" "$window"
-sleep 1.5
+wait_for "unsaved changes: asking" 1
+sleep 0.5
 alive "the close button with unsaved changes"
 import -window root asked.png
 [[ ! -e out.off ]] || { echo "FAIL: closing wrote out.off before an answer."; exit 1; }
@@ -62,7 +63,7 @@ cp out.off saved.off
 xdotool key w
 wait_idle
 python3 "$here/close_window.py" "$window"
-sleep 1
+wait_for "unsaved changes: asking" 2
 alive "the second close"
 xdotool key d
 ended 10
@@ -75,7 +76,7 @@ focus_viewer
 sleep 0.5
 grab_and_lift
 xdotool key ctrl+q
-sleep 1
+wait_for "unsaved changes: asking" 1
 alive "Ctrl+Q with unsaved changes"
 xdotool key Return
 ended 10

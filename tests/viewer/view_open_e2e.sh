@@ -52,13 +52,13 @@ away
 xdotool key w
 wait_idle
 python3 "$here/drop_files.py" "$window" sphere.off
-sleep 1
+wait_for "unsaved changes: asking whether to save them before opening" 1
 title_is bar.off "a drop with unsaved changes"
 xdotool key Escape
 sleep 0.5
 title_is bar.off "Cancel"
 python3 "$here/drop_files.py" "$window" notes.txt sphere.off
-sleep 1
+wait_for "unsaved changes: asking whether to save them before opening" 2
 xdotool key d
 title_is sphere.off "a drop answered with Discard"
 
