@@ -2,6 +2,7 @@
 
 #include "click_pick.h"
 
+#include <cmath>
 #include <limits>
 
 namespace arap::viewer {
@@ -16,12 +17,17 @@ std::optional<VertexPick> pickVertex(const Camera& camera, const Positions& posi
                                      const VisibilityTest& visible) {
   std::optional<VertexPick> best;
   double bestDistance = std::numeric_limits<double>::infinity();
+  // One matrix for every marker (Camera::project rebuilds both matrices per call); this runs every frame for the
+  // brush circle.
+  const glm::dmat4 clipFromWorld = camera.projectionMatrix() * camera.viewMatrix();
   for (const MarkerDisc& marker : markers) {
     if (marker.vertex < 0 || marker.vertex >= positions.rows()) continue;
     const Eigen::Vector3d p = rowOf(positions, marker.vertex);
-    const glm::dvec3 projected = camera.project({p.x(), p.y(), p.z()});
-    if (projected.z < 0.0 || projected.z > 1.0) continue;  // Clipped: not drawn.
-    const double distance = glm::length(glm::dvec2(projected) - pixel);
+    const glm::dvec4 clip = clipFromWorld * glm::dvec4(p.x(), p.y(), p.z(), 1.0);
+    if (clip.w <= 0 || std::abs(clip.z / clip.w) > 1.0) continue;  // Clipped: not drawn.
+    const glm::dvec2 projected(0.5 * (clip.x / clip.w + 1.0) * camera.width(),
+                               0.5 * (1.0 - clip.y / clip.w) * camera.height());
+    const double distance = glm::length(projected - pixel);
     if (distance > marker.radius || distance >= bestDistance || !visible(p)) continue;
     best = VertexPick{marker.vertex, p, true};
     bestDistance = distance;
