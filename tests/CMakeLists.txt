@@ -96,77 +96,50 @@ if(ARAP_BUILD_VIEWER)
   arap_target_settings(arap_viewer_tests)
   gtest_discover_tests(arap_viewer_tests DISCOVERY_TIMEOUT 60)
 
+  # One `arap view` end-to-end test: tests/viewer/SCRIPT.sh run as SCRIPT.sh ARAP [EXTRA...] WORK_DIR, alone (one
+  # display, the cores to itself), skipped (exit 77) when Xvfb, xdotool or what the script needs is missing.
+  function(add_viewer_e2e_test name script work timeout)
+    add_test(NAME ${name}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/${script}.sh $<TARGET_FILE:arap> ${ARGN}
+                     ${CMAKE_CURRENT_BINARY_DIR}/${work})
+    set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT ${timeout} RUN_SERIAL TRUE)
+  endfunction()
+
   # `arap view` driven by xdotool under Xvfb; exits 77 (skipped) when Xvfb or xdotool is missing.
-  add_test(NAME ViewerEndToEnd
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_e2e.sh $<TARGET_FILE:arap>
-                   ${CMAKE_CURRENT_BINARY_DIR}/viewer_e2e)
-  set_tests_properties(ViewerEndToEnd PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 RUN_SERIAL TRUE)
+  add_viewer_e2e_test(ViewerEndToEnd view_e2e viewer_e2e 90)
 
   # The viewer under abuse: early input, 1000 keys, pin all, a failed save, a 1 x 1 window, close mid-factorization.
-  add_test(NAME ViewerUnderAbuse
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_abuse_e2e.sh $<TARGET_FILE:arap>
-                   $<TARGET_FILE:arap_make_demo_meshes> ${CMAKE_CURRENT_BINARY_DIR}/viewer_abuse)
-  set_tests_properties(ViewerUnderAbuse PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 240 RUN_SERIAL TRUE)
+  add_viewer_e2e_test(ViewerUnderAbuse view_abuse_e2e viewer_abuse 240 $<TARGET_FILE:arap_make_demo_meshes>)
 
   # The viewer draws a mesh's texture: a checker the test writes, and Spot's from ../shared when it is there.
-  add_test(NAME ViewerDrawsTextures
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_texture_e2e.sh $<TARGET_FILE:arap>
-                   ${CMAKE_CURRENT_BINARY_DIR}/viewer_texture)
-  set_tests_properties(ViewerDrawsTextures PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 RUN_SERIAL TRUE)
+  add_viewer_e2e_test(ViewerDrawsTextures view_texture_e2e viewer_texture 90)
 
   # Ctrl+S saves an OBJ as the OBJ it was, with its vertices moved, beside it.
-  add_test(NAME ViewerSavesInTheInputsFormat
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_save_e2e.sh $<TARGET_FILE:arap>
-                   ${CMAKE_CURRENT_BINARY_DIR}/viewer_save)
-  set_tests_properties(ViewerSavesInTheInputsFormat PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 RUN_SERIAL TRUE)
+  add_viewer_e2e_test(ViewerSavesInTheInputsFormat view_save_e2e viewer_save 60)
 
   # A handle added on a deformed shape starts where it is drawn (issue 12, defect 2).
-  add_test(NAME ViewerNewHandleStartsInPlace
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_new_handle_e2e.sh $<TARGET_FILE:arap>
-                   ${CMAKE_CURRENT_BINARY_DIR}/viewer_new_handle)
-  set_tests_properties(ViewerNewHandleStartsInPlace PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 RUN_SERIAL TRUE)
+  add_viewer_e2e_test(ViewerNewHandleStartsInPlace view_new_handle_e2e viewer_new_handle 90)
 
   # A click selects only vertices visible at its pixel; markers are selectable where drawn (issue 12, defect 1).
-  add_test(NAME ViewerPicksOnlyWhatIsVisible
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_pick_e2e.sh $<TARGET_FILE:arap>
-                   ${CMAKE_CURRENT_BINARY_DIR}/viewer_pick)
-  set_tests_properties(ViewerPicksOnlyWhatIsVisible PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 RUN_SERIAL TRUE)
+  add_viewer_e2e_test(ViewerPicksOnlyWhatIsVisible view_pick_e2e viewer_pick 90)
 
   # The panel's messages scroll to the newest one, read back from a screenshot with OCR (issue 12, defect 5).
-  add_test(NAME ViewerShowsTheNewestMessage
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_messages_e2e.sh $<TARGET_FILE:arap>
-                   ${CMAKE_CURRENT_BINARY_DIR}/viewer_messages)
-  set_tests_properties(ViewerShowsTheNewestMessage PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 RUN_SERIAL TRUE)
+  add_viewer_e2e_test(ViewerShowsTheNewestMessage view_messages_e2e viewer_messages 60)
 
   # Typing into a panel field loses no keystroke while frames are slow (issue 12, defect 4).
-  add_test(NAME ViewerLosesNoKeystroke
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_typing_e2e.sh $<TARGET_FILE:arap>
-                   $<TARGET_FILE:arap_make_demo_meshes> ${CMAKE_CURRENT_BINARY_DIR}/viewer_typing)
-  set_tests_properties(ViewerLosesNoKeystroke PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RUN_SERIAL TRUE)
+  add_viewer_e2e_test(ViewerLosesNoKeystroke view_typing_e2e viewer_typing 120 $<TARGET_FILE:arap_make_demo_meshes>)
 
   # Closing with unsaved changes asks Save / Discard / Cancel (issue 12, defect 3).
-  add_test(NAME ViewerAsksBeforeLosingEdits
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_close_e2e.sh $<TARGET_FILE:arap>
-                   ${CMAKE_CURRENT_BINARY_DIR}/viewer_close)
-  set_tests_properties(ViewerAsksBeforeLosingEdits PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 RUN_SERIAL TRUE)
+  add_viewer_e2e_test(ViewerAsksBeforeLosingEdits view_close_e2e viewer_close 90)
 
   # Axis views, the orthographic view and framing the selection, judged from screenshots.
-  add_test(NAME ViewerViewPresets
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_presets_e2e.sh $<TARGET_FILE:arap>
-                   ${CMAKE_CURRENT_BINARY_DIR}/viewer_presets)
-  set_tests_properties(ViewerViewPresets PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 RUN_SERIAL TRUE)
+  add_viewer_e2e_test(ViewerViewPresets view_presets_e2e viewer_presets 60)
 
   # The gizmo's arrow and ring, and the typed move (its field found with OCR).
-  add_test(NAME ViewerGizmoAndTypedMoves
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_gizmo_e2e.sh $<TARGET_FILE:arap>
-                   ${CMAKE_CURRENT_BINARY_DIR}/viewer_gizmo)
-  set_tests_properties(ViewerGizmoAndTypedMoves PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 RUN_SERIAL TRUE)
+  add_viewer_e2e_test(ViewerGizmoAndTypedMoves view_gizmo_e2e viewer_gizmo 60)
 
   # Opening another mesh: dropped on the window (XDND), typed, browsed, and the recent list; asking about unsaved edits.
-  add_test(NAME ViewerOpensMeshes
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_open_e2e.sh $<TARGET_FILE:arap>
-                   ${CMAKE_CURRENT_BINARY_DIR}/viewer_open)
-  set_tests_properties(ViewerOpensMeshes PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RUN_SERIAL TRUE)
+  add_viewer_e2e_test(ViewerOpensMeshes view_open_e2e viewer_open 120)
 
   # Without a display `arap view` says so and exits 4.
   add_test(NAME ViewerWithoutDisplayExplains
