@@ -19,6 +19,7 @@ add_executable(arap_core_tests
   hard_numerics_test.cpp
   constraints_test.cpp
   cotan_weights_test.cpp
+  region_test.cpp
   rotations_test.cpp
   solver_test.cpp
 )

@@ -107,6 +107,52 @@ TEST_F(ArapCli, DeformsTheDemoBarAndWritesTheResultAndReport) {
   EXPECT_TRUE(report["converged"].is_boolean());
 }
 
+TEST_F(ArapCli, DeformsOnlyTheRegionAndSaysHowLargeItIs) {
+  const LoadedMesh rest = readMesh(kDemoBar);
+  const Scene demo = readScene(kDemoBarScene);
+  const Positions& before = rest.mesh.positions;
+  // The region: the upper half of the bar (the demo handle at its top); the lower half holds it.
+  const double middle = (before.col(1).minCoeff() + before.col(1).maxCoeff()) / 2;
+  nlohmann::json region = nlohmann::json::array();
+  std::vector<int> outside;
+  for (int v = 0; v < before.rows(); ++v) {
+    if (before(v, 1) >= middle) {
+      region.push_back(v);
+    } else {
+      outside.push_back(v);
+    }
+  }
+  nlohmann::json scene = {{"handles", {{{"vertices", demo.constraints.handles[0].vertices},
+                                        {"translate", {40, -20, 0}}}}},
+                          {"region", region}};
+  write("region.json", scene.dump());
+  const RunResult result = run("deform " + kDemoBar.string() + " --scene " + path("region.json").string() + " -o " +
+                               path("out.off").string() + " --report " + path("report.json").string());
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_NE(result.err.find("in a region of " + std::to_string(region.size()) + " vertices (the solve works on "),
+            std::string::npos)
+      << result.err;
+  const Positions after = readMesh(path("out.off")).mesh.positions;
+  for (const int v : outside) ASSERT_TRUE(after.row(v) == before.row(v)) << "vertex " << v << " is outside the region";
+  EXPECT_GT((after - before).rowwise().norm().maxCoeff(), 10.0);
+  const auto report = nlohmann::json::parse(readText(path("report.json")));
+  EXPECT_EQ(report["region_vertices"], region.size());
+  EXPECT_LT(report["domain_vertices"].get<int>(), rest.mesh.vertexCount());
+  EXPECT_GT(report["free_vertices"].get<int>(), 0);
+
+  // A handle outside the region is refused, naming the scene, and nothing is written.
+  scene["handles"][0]["vertices"].push_back(outside.front());
+  write("outside.json", scene.dump());
+  const RunResult refused = run("deform " + kDemoBar.string() + " --scene " + path("outside.json").string() +
+                                " -o " + path("refused.off").string());
+  EXPECT_EQ(refused.exitCode, 2) << refused.err;
+  EXPECT_NE(refused.err.find("outside.json: handle group 0 lists vertex " + std::to_string(outside.front()) +
+                             ", which is outside the region"),
+            std::string::npos)
+      << refused.err;
+  EXPECT_FALSE(fs::exists(path("refused.off")));
+}
+
 TEST_F(ArapCli, QuietPrintsNothingOnSuccess) {
   const RunResult result = run("deform --scene " + kDemoBarScene.string() + " -o " + path("out.obj").string() + " -q");
   EXPECT_EQ(result.exitCode, 0) << result.err;

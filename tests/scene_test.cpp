@@ -145,7 +145,7 @@ TEST(ReadScene, NamesTheKnightGroupsAsLibiglsTutorial405Does) {
 TEST(ReadScene, RefusesEachBrokenFixtureNamingTheFileAndTheJsonPath) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"unknown_key_rotate.json", ": handles[1].rotate: unknown key \"angle\"; expected axis, degrees, center."},
-      {"unknown_top_key.json", ": top level: unknown key \"handle\"; expected mesh, selection, fixed, fixed_positions, handles, solver"},
+      {"unknown_top_key.json", ": top level: unknown key \"handle\"; expected mesh, selection, fixed, fixed_positions, handles, region, solver"},
       {"unknown_solver_key.json", ": solver: unknown key \"iterations\"; expected max_iterations, tolerance,"},
       {"malformed.json", ": line 2, column 34: syntax error"},
       {"duplicate_key.json", ": handles[0]: the key \"translate\" is written twice"},
@@ -210,6 +210,71 @@ TEST(SceneValidate, RefusesIdsBeyondTheMeshAndVerticesConstrainedTwice) {
   const std::string both = inputErrorOf([&] { twice.validate(10, sceneFixture("stable_and_handle.json")); });
   EXPECT_NE(both.find("stable_and_handle.json"), std::string::npos) << both;
   EXPECT_NE(both.find("vertex 1"), std::string::npos) << both;
+}
+
+TEST(ReadScene, ReadsARegionAsIdsOrAsASelectionGroupWithTheConstrainedVertices) {
+  arap::test::TemporaryFolder folder;
+  const auto listed = folder.path() / "listed.json";
+  std::ofstream(listed) << R"({ "fixed": [2], "handles": [ { "vertices": [5], "translate": [1, 0, 0] } ],
+                                "region": [2, 3, 4, 5] })";
+  const auto scene = arap::readScene(listed);
+  ASSERT_TRUE(scene.constraints.region);
+  EXPECT_EQ(*scene.constraints.region, (std::vector<int>{2, 3, 4, 5}));
+  EXPECT_NO_THROW(scene.validate(8, listed));
+
+  // eight_vertices.dmat is -1 0 0 1 1 2 -1 2: group 2 is the region, group 1 the handle, group 0 stays stable.
+  const auto grouped = folder.path() / "grouped.json";
+  std::ofstream(grouped) << "{ \"selection\": \"" << fixturePath("selections/eight_vertices.dmat")
+                         << R"(", "handles": [ { "group": 1, "translate": [1, 0, 0] } ], "region": { "group": 2 } })";
+  const auto fromGroup = arap::readScene(grouped);
+  ASSERT_TRUE(fromGroup.constraints.region);
+  EXPECT_EQ(fromGroup.constraints.stable, (std::vector<int>{1, 2}));
+  EXPECT_EQ(*fromGroup.constraints.region, (std::vector<int>{1, 2, 3, 4, 5, 7}));
+  EXPECT_NO_THROW(fromGroup.validate(8, grouped));
+}
+
+TEST(ReadScene, RefusesARegionItCannotUse) {
+  arap::test::TemporaryFolder folder;
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {R"({ "region": 3 })", "region: expected an array of vertex ids, found the number 3."},
+      {R"({ "region": [1, 1] })", "region[1]: vertex 1 is listed twice (also at region[0])."},
+      {R"({ "region": { "group": 0 } })", "region.group: the scene has no \"selection\" to take group 0 from"},
+      {R"({ "region": { "ids": [0] } })", "region: unknown key \"ids\"; expected group."},
+  };
+  for (const auto& [text, expected] : cases) {
+    SCOPED_TRACE(text);
+    const auto path = folder.path() / "region.json";
+    std::ofstream(path) << text;
+    const std::string message = inputErrorOf([&] { arap::readScene(path); });
+    EXPECT_NE(message.find("region.json: " + expected), std::string::npos) << message;
+  }
+  const auto moved = folder.path() / "moved.json";
+  std::ofstream(moved) << "{ \"selection\": \"" << fixturePath("selections/eight_vertices.dmat")
+                       << R"(", "handles": [ { "group": 1 } ], "region": { "group": 1 } })";
+  const std::string message = inputErrorOf([&] { arap::readScene(moved); });
+  EXPECT_NE(message.find("moved.json: region.group: group 1 is moved by handles[0]"), std::string::npos) << message;
+  // A pin outside the region is the constraints' refusal, naming the scene.
+  const auto outside = folder.path() / "outside.json";
+  std::ofstream(outside) << R"({ "fixed": [0], "region": [1, 2] })";
+  const auto scene = arap::readScene(outside);
+  const std::string refused = inputErrorOf([&] { scene.validate(8, outside); });
+  EXPECT_NE(refused.find("outside.json: the stable set lists vertex 0, which is outside the region"),
+            std::string::npos)
+      << refused;
+}
+
+TEST(WriteScene, RoundTripsTheRegion) {
+  arap::test::TemporaryFolder folder;
+  arap::Scene written;
+  written.constraints.stable = {4};
+  written.constraints.region = std::vector<int>{9, 4, 6};
+  const auto path = folder.path() / "region.json";
+  arap::writeScene(path, written);
+  const arap::Scene read = arap::readScene(path);
+  ASSERT_TRUE(read.constraints.region);
+  EXPECT_EQ(*read.constraints.region, *written.constraints.region);
+  arap::writeScene(path, arap::Scene{});
+  EXPECT_FALSE(arap::readScene(path).constraints.region);
 }
 
 TEST(SolverOverrides, CopiesOnlyTheSettingsThatAreGiven) {

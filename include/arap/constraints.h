@@ -43,6 +43,10 @@ struct Constraints {
   /// convention). The viewer pins a vertex where it is on screen, which after a deformation is not its rest position.
   std::vector<Eigen::Vector3d> stablePositions;
   std::vector<HandleGroup> handles;  ///< Handle groups; a vertex is in at most one group.
+  /// The region of interest: the only vertices that may move (each stable or handle vertex must be one of them);
+  /// every other vertex stays exactly where it is, and the solver's work follows the region's size. Unset = every
+  /// vertex may move.
+  std::optional<std::vector<int>> region;
 
   /// True when no vertex is constrained.
   bool empty() const;
@@ -50,8 +54,8 @@ struct Constraints {
   /// Checks the constraints against a mesh of `vertexCount` vertices; throws InputError naming `source` (a file
   /// name, or a description) and the offending id or group: an id out of range or negative, a vertex both stable
   /// and handle (or in two handle groups), an empty handle group, a non-finite motion, stablePositions (or a group's
-  /// startPositions) neither empty nor one per vertex, or not finite. A vertex repeated within one list is harmless
-  /// and accepted.
+  /// startPositions) neither empty nor one per vertex, or not finite, a region id out of range, a stable or handle
+  /// vertex outside the region. A vertex repeated within one list is harmless and accepted. Cost O(#V + #listed).
   void validate(int vertexCount, const std::string& source) const;
 
   /// Sorted, duplicate-free indices of every constrained vertex (stable and handle).

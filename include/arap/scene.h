@@ -46,6 +46,10 @@
 ///   - "fixed" and "vertices" lists may still be given; a vertex in two of the resulting lists (stable and a
 ///     handle, or two handles) is refused by Scene::validate().
 ///   A handle with "group" in a scene without "selection" is refused.
+/// - "region": the region of interest, the only vertices that may move (every other vertex stays exactly where it
+///   is, and the solve costs what the region costs): an array of distinct vertex ids, which must include every
+///   "fixed" and handle vertex; or {"group": k}, the vertices of group k of the scene's "selection" together with
+///   every constrained vertex (group k then is not made stable, and no handle may name it). Absent: every vertex.
 /// - "solver": an object whose keys are those of solverSettings() ("max_iterations" an integer >= 0, "tolerance" a
 ///   finite number >= 0, "acceleration", "energy", "weights" and "backend" one of their names as strings); each key
 ///   given overrides that setting.
@@ -102,8 +106,9 @@ Scene readScene(const std::filesystem::path& path);
 /// same constraints (to 1e-12) and solver overrides:
 /// - "mesh" is written relative to the scene file's folder when the two share a folder below the root (/work/a.json
 ///   and /work/meshes/bar.off give "meshes/bar.off"), absolute otherwise;
-/// - stable vertices are written as "fixed" and each handle as "vertices" (a selection is not written back, so
-///   `selectionLength` is dropped and the written scene does not depend on the .dmat file);
+/// - stable vertices are written as "fixed", each handle as "vertices" and the region, when set, as an id list (a
+///   selection is not written back, so `selectionLength` is dropped and the written scene does not depend on the
+///   .dmat file);
 /// - a handle's linear part is written as "rotate" (axis + degrees from Eigen::AngleAxisd, in the fewest digits,
 ///   from 6 up, that still rebuild it; "center" when set) when rotationAboutAxis() rebuilds it to 1e-12, as "matrix"
 ///   (with a handle-level "center" when set) otherwise, and not at all when it is exactly the identity and no centre

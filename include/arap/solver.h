@@ -18,7 +18,9 @@ namespace arap {
 
 /// What one local/global iteration did.
 struct IterationStats {
-  double energy = 0;    ///< ARAP energy of the new positions with this iteration's rotations.
+  /// ARAP energy of the new positions with this iteration's rotations, summed over the cells that have a free
+  /// vertex (a cell whose vertices are all constrained or outside the region cannot change and is left out).
+  double energy = 0;
   double maxStep = 0;   ///< Largest distance a vertex moved in this iteration.
   /// Estimated distance from this iterate to the settled shape (infinite while it cannot be estimated).
   double settledDistance = 0;
@@ -41,7 +43,7 @@ struct SolveReport {
 
 /// Wall-clock cost of the precomputation.
 struct PrecomputeTimings {
-  double weightsMs = 0;    ///< Cotangent weights and Laplacian assembly.
+  double weightsMs = 0;    ///< The latest domain: its numbering, cotangent weights and Laplacian assembly.
   double factorMs = 0;     ///< The latest factorization (ordering included).
   int factorizations = 0;  ///< How many times the free block has been factored.
 };
@@ -56,8 +58,9 @@ using ProgressCallback = std::function<void(const std::string& stage)>;
 /// ARAP deformation of one triangle mesh.
 class ArapSolver {
  public:
-  /// Computes the edge weights of the mesh given by `rest` (#V by 3) and `triangles` (#F by 3 indices into
-  /// `rest`). Throws InputError for an index out of range. Cost: O(#F).
+  /// Takes the mesh given by `rest` (#V by 3) and `triangles` (#F by 3 indices into `rest`). Throws InputError for
+  /// an index out of range or a position that is not finite. Cost: O(#F) for the triangles around each vertex; the
+  /// weights come with the constraints, for the part of the mesh they leave movable.
   ArapSolver(Positions rest, Triangles triangles, SolverOptions options = {}, ProgressCallback progress = {});
   ~ArapSolver();
   ArapSolver(ArapSolver&&) noexcept;
@@ -68,10 +71,14 @@ class ArapSolver {
   void setOptions(const SolverOptions& options);
   const SolverOptions& options() const { return options_; }
 
-  /// Sets the constraints (validated; throws InputError naming `source`). When the constrained vertex set differs
-  /// from the previous one the free block is refactored (throws NumericalError if that fails); otherwise only the
-  /// targets change. The constrained vertices of the current positions are moved to their targets. A connected
-  /// component with no constrained vertex is held rigidly where it is, and a warning says so.
+  /// Sets the constraints (validated; throws InputError naming `source`). The solver works on the domain of the
+  /// vertices that may move (those of the region, or every vertex, not constrained): their cells and the cells of
+  /// their neighbours, with those cells' triangles; its weights are computed when that domain changes, and nothing
+  /// outside it is read again. When the vertex set the global step eliminates differs from the previous one the
+  /// free block is refactored (throws NumericalError if that fails); otherwise only the targets change. The
+  /// constrained vertices of the current positions are moved to their targets; vertices outside the region stay
+  /// exactly where they are. A connected component with no constrained vertex is held rigidly where it is, and a
+  /// warning says so. Cost: O(#V) to list the movable vertices, then O(size of the domain).
   void setConstraints(const Constraints& constraints, const std::string& source = "the constraints");
 
   /// Runs local/global iterations from the current positions until converged or at the iteration cap.
@@ -82,7 +89,8 @@ class ArapSolver {
   const Positions& positions() const { return positions_; }
 
   /// Replaces the current positions (#V by 3), e.g. to warm-start from a previous result; constrained vertices are
-  /// placed at their targets. Throws std::invalid_argument on a shape mismatch.
+  /// placed at their targets, and the vertices held in place (outside the region, or in a component without a
+  /// constraint) are held where these positions put them. Throws std::invalid_argument on a shape mismatch.
   void setPositions(const Positions& positions);
 
   /// Returns to the rest pose (constrained vertices at their targets).
@@ -92,12 +100,13 @@ class ArapSolver {
   const Positions& restPositions() const { return rest_; }
   const Triangles& triangles() const { return triangles_; }
 
-  /// The ARAP energy of `positions` (#V by 3) with the rotations fitted to them (the minimum over rotations).
+  /// The ARAP energy of `positions` (#V by 3) with the rotations fitted to them (the minimum over rotations), over
+  /// every cell of the mesh. Cost: the whole mesh's weights and one local step, O(#F).
   double energy(const Positions& positions) const;
 
   /// The rotation R_i fitted to each vertex's cell for `positions` (#V by 3): the local step's, which turns the
   /// vertex's rest edges onto the deformed ones, so that a normal n stored with the rest pose follows as R_i·n.
-  /// #V rotations in the caller's numbering. Cost: one local step, O(#V).
+  /// #V rotations in the caller's numbering. Cost: the whole mesh's weights and one local step, O(#F).
   std::vector<Eigen::Matrix3d> fittedRotations(const Positions& positions) const;
 
   /// Warnings from the latest setConstraints: unconstrained components held in place, and negative weights under
@@ -110,12 +119,19 @@ class ArapSolver {
   /// Number of vertices the global step solves for (not constrained, not held in place).
   int freeVertexCount() const;
 
+  /// Number of vertices the solve works on (its domain: the cells of the movable vertices and of their neighbours,
+  /// with their triangles' corners); the other vertices of the mesh cost nothing per iteration.
+  int domainVertexCount() const;
+
  /// The solver's state (internal to the core; opaque here).
   struct Impl;
 
  private:
   /// Splits the Laplacian for the current eliminated set and factors its free block.
   void refactor();
+  /// Puts the constrained vertices of the current positions at their targets, and holds the domain's other
+  /// eliminated vertices where the current positions have them.
+  void holdEliminated();
 
   SolverOptions options_;
   ProgressCallback progress_;

@@ -181,8 +181,14 @@ int runDeform(const DeformArguments& args) {
   for (const auto& line : solver.warnings()) warn(line);
   const PrecomputeTimings& timings = solver.precomputeTimings();
   const double precomputeMs = timings.weightsMs + timings.factorMs;
+  std::string extent;
+  if (constraints.region) extent += " in a region of " + std::to_string(constraints.region->size()) + " vertices";
+  if (solver.domainVertexCount() < vertexCount) {
+    extent += " (the solve works on " +
+              std::to_string(solver.domainVertexCount()) + " of the " + std::to_string(vertexCount) + " vertices)";
+  }
   say("Precomputed in " + formatDuration(precomputeMs) + "; solving for " +
-      std::to_string(solver.freeVertexCount()) + " free vertices.");
+      std::to_string(solver.freeVertexCount()) + " free vertices" + extent + ".");
 
   const double diagonal = boundingBoxDiagonal(solver.restPositions());
   auto distanceText = [&](double distance) {
@@ -210,11 +216,18 @@ int runDeform(const DeformArguments& args) {
          formatFraction(options.tolerance) + "); raise --max-iterations to go on.");
   }
 
-  applyDeformation(loaded.mesh, solver.positions(), solver.fittedRotations(solver.positions()));
+  // The normals turn with their vertices' cells; fitting every cell costs the whole mesh's weights.
+  applyDeformation(loaded.mesh, solver.positions(),
+                   loaded.mesh.storesNormals() ? solver.fittedRotations(solver.positions())
+                                               : std::vector<Eigen::Matrix3d>{});
   for (const auto& line : writeMesh(output, loaded.mesh)) warn(line);
   say("Wrote " + output.string() + ".");
   if (!args.report.empty()) {
-    const auto json = reportJson(args, mesh, report, options, diagonal, loadMs, precomputeMs, warnings);
+    auto json = reportJson(args, mesh, report, options, diagonal, loadMs, precomputeMs, warnings);
+    json["free_vertices"] = solver.freeVertexCount();
+    json["region_vertices"] = constraints.region ? nlohmann::ordered_json(constraints.region->size())
+                                                 : nlohmann::ordered_json();
+    json["domain_vertices"] = solver.domainVertexCount();
     writeFileAtomically(args.report, [&](std::ostream& stream) { stream << json.dump(2) << "\n"; });
     say("Wrote " + args.report + ".");
   }

@@ -5,6 +5,7 @@
 //   arap_bench time CASE [--iterations K] [--repeats R] [--weights W] [--json FILE]
 //   arap_bench export CASE --dir DIR [--iterations K]
 //   arap_bench settle CASE [--within W] [--tolerance T] [--plain-cap N] [--json FILE]
+//   arap_bench agree CASE_A CASE_B [--iterations K] [--json FILE]
 //
 // CASE is bar:CELLS, a scene file, a survey .sel or a mesh path (bench_case.h).
 
@@ -68,7 +69,7 @@ void runTime(const TimeSettings& settings) {
   nlohmann::json raw = nlohmann::json::array();
   std::vector<double> load, weights, factor, precompute, iteration, local, rhs, global, other;
   std::string name, source;
-  long vertices = 0, faces = 0, freeVertices = 0;
+  long vertices = 0, faces = 0, freeVertices = 0, domainVertices = 0;
   double finalEnergy = 0;
   for (int repeat = 0; repeat < settings.repeats; ++repeat) {
     arap::bench::BenchCase benchCase = arap::bench::loadBenchCase(settings.spec);
@@ -89,6 +90,7 @@ void runTime(const TimeSettings& settings) {
                                  " iterations instead of the " + std::to_string(settings.iterations) + " asked for.");
     }
     freeVertices = solver.freeVertexCount();
+    domainVertices = solver.domainVertexCount();
 
     std::vector<double> localMs, rhsMs, globalMs, energy;
     for (const arap::IterationStats& stats : report.perIteration) {
@@ -129,6 +131,7 @@ void runTime(const TimeSettings& settings) {
                                  {"vertices", vertices},
                                  {"faces", faces},
                                  {"free_vertices", freeVertices},
+                                 {"domain_vertices", domainVertices},
                                  {"iterations", settings.iterations},
                                  {"repeats", settings.repeats},
                                  {"weights", settings.weights},
@@ -194,6 +197,38 @@ void runExport(const ExportSettings& settings) {
               static_cast<long>(benchCase.rest.rows()), targets.ids.size(), directory.string().c_str());
 }
 
+struct AgreeSettings {
+  std::string first, second;
+  int iterations = 10;
+  std::string jsonPath;
+};
+
+// Two spellings of one problem (the same mesh), solved alike: the largest distance between their results.
+void runAgree(const AgreeSettings& settings) {
+  const arap::SolverOptions options = peerOptions(settings.iterations, "cotangent");
+  arap::Positions results[2];
+  std::string names[2];
+  double diagonal = 0;
+  for (int k = 0; k < 2; ++k) {
+    const arap::bench::BenchCase benchCase = arap::bench::loadBenchCase(k == 0 ? settings.first : settings.second);
+    arap::deform(benchCase.rest, benchCase.triangles, benchCase.constraints, options, results[k]);
+    names[k] = benchCase.name;
+    diagonal = arap::boundingBoxDiagonal(benchCase.rest);
+  }
+  if (results[0].rows() != results[1].rows()) {
+    throw arap::InputError(names[0] + " and " + names[1] + " are not the same mesh.");
+  }
+  const double distance = (results[0] - results[1]).rowwise().norm().maxCoeff() / diagonal;
+  std::printf("agree %s and %s after %d iterations: largest distance %.3g of the diagonal\n", names[0].c_str(),
+              names[1].c_str(), settings.iterations, distance);
+  if (!settings.jsonPath.empty()) {
+    const nlohmann::json result = {{"cases", {names[0], names[1]}},
+                                   {"iterations", settings.iterations},
+                                   {"largest_distance", distance}};
+    arap::writeFileAtomically(settings.jsonPath, [&](std::ostream& out) { out << result.dump(1) << '\n'; });
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -234,8 +269,17 @@ int main(int argc, char** argv) {
   ioCommand->add_option("-r,--repeats", io.repeats, "Repeats (medians are reported)")->check(CLI::PositiveNumber);
   ioCommand->add_option("--json", io.jsonPath, "Where to write every raw number");
 
+  AgreeSettings agree;
+  CLI::App* agreeCommand =
+      app.add_subcommand("agree", "Solve two spellings of one problem alike and print how far their results differ.");
+  agreeCommand->add_option("first", agree.first, "A case (see time)")->required();
+  agreeCommand->add_option("second", agree.second, "The same problem spelled otherwise")->required();
+  agreeCommand->add_option("-k,--iterations", agree.iterations, "Iterations")->check(CLI::PositiveNumber);
+  agreeCommand->add_option("--json", agree.jsonPath, "Where to write the result");
+
   try {
     app.parse(argc, argv);
+    if (*agreeCommand) runAgree(agree);
     if (*ioCommand) arap::bench::runFileIo(io);
     if (*settleCommand) arap::bench::runSettle(settle);
     if (*timeCommand) runTime(time);

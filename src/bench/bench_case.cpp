@@ -60,6 +60,29 @@ BenchCase makeBarCase(const std::string& spec, int cells) {
   return result;
 }
 
+// The bar of makeBarCase with only its top 5 % free to move, spelled as a region of interest (`region`) or with
+// every other vertex fixed (`fixed-outside`); the bottom cap is then no longer needed to hold it.
+BenchCase makeTopOfBarCase(const std::string& spec, int cells, const std::string& spelling) {
+  if (spelling != "region" && spelling != "fixed-outside") {
+    throw InputError("Bench case '" + spec + "': expected bar:CELLS:region or bar:CELLS:fixed-outside, found '" +
+                     spelling + "'.");
+  }
+  BenchCase result = makeBarCase(spec, cells);
+  result.name += "-top5%-" + spelling;
+  constexpr double kRegionBottom = 0.95 * 5;
+  std::vector<int> region, outside;
+  for (Eigen::Index v = 0; v < result.rest.rows(); ++v) {
+    (result.rest(v, 1) >= kRegionBottom ? region : outside).push_back(static_cast<int>(v));
+  }
+  if (spelling == "region") {
+    result.constraints.stable.clear();
+    result.constraints.region = std::move(region);
+  } else {
+    result.constraints.stable = std::move(outside);
+  }
+  return result;
+}
+
 // The mesh of `path`, timed.
 BenchCase loadMesh(const std::filesystem::path& path, const std::string& name) {
   BenchCase result;
@@ -134,7 +157,12 @@ BenchCase loadMeshCase(const std::string& spec) {
 BenchCase loadBenchCase(const std::string& spec) {
   const std::string barPrefix = "bar:";
   if (spec.compare(0, barPrefix.size(), barPrefix) == 0) {
-    const std::string count = spec.substr(barPrefix.size());
+    std::string count = spec.substr(barPrefix.size());
+    std::string spelling;
+    if (const auto colon = count.find(':'); colon != std::string::npos) {
+      spelling = count.substr(colon + 1);
+      count.resize(colon);
+    }
     std::size_t used = 0;
     int cells = 0;
     try {
@@ -146,7 +174,7 @@ BenchCase loadBenchCase(const std::string& spec) {
       throw InputError("Bench case '" + spec + "': expected bar:CELLS with CELLS a whole number, found '" + count +
                        "'.");
     }
-    return makeBarCase(spec, cells);
+    return spelling.empty() ? makeBarCase(spec, cells) : makeTopOfBarCase(spec, cells, spelling);
   }
   const std::string extension = std::filesystem::path(spec).extension().string();
   if (extension == ".json") return loadSceneCase(spec);

@@ -22,6 +22,8 @@ struct BenchCase {
 /// - `bar:CELLS`: the closed box [0,1] × [0,5] × [0,1] of makeBox with CELLS × 5·CELLS × CELLS cells
 ///   (22·CELLS² + 2 vertices: 22 → 10,650, 48 → 50,690, 96 → 202,754, 213 → 998,120); the bottom cap (y = 0) is
 ///   fixed and the top cap (y = 5) is turned 45° about the bar's axis and shifted by 1.5 along x.
+/// - `bar:CELLS:region` and `bar:CELLS:fixed-outside`: that bar with only its top 5 % (y >= 4.75) free to move, as
+///   a region of interest or with every vertex below it fixed (the same problem), the top cap moved as above;
 /// - a scene file (`*.json`, readScene): its mesh and constraints (src/bench/scenes holds the hard cases);
 /// - a deformation-survey selection (`*.sel`): the mesh of the same name with `.off`, and the `.def` beside it;
 /// - a mesh path (read with readMesh): the lowest 10 % of the vertices along the longest bounding-box axis are fixed

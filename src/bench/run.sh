@@ -8,7 +8,7 @@
 #                    [--threads N]
 #
 #   --quick        only the 10K and 50K bars (and the time to settle on the small meshes and the 10K bar; no file
-#                  reading and writing times)
+#                  reading and writing times, no region of interest)
 #   --with-cgal    also build (≈40 s more) and run the CGAL peer
 #   --peers-at-1m  also run the peers on the 1M-vertex bar (minutes each)
 #   --no-viewer    skip the viewer path (`arap view` on the 50K bar under Xvfb, its handle dragged: viewer_path.sh)
@@ -22,6 +22,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 build="$root/build-bench"
 meshes="$root/../shared/data/meshes"
 quick=0 with_cgal=0 peers_at_1m=0 viewer=1 iterations=10 repeats=3 threads=
+region_cases=()
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --quick) quick=1 ;;
@@ -72,6 +73,9 @@ fi
 cases=("bar-10k:bar:22:1" "bar-50k:bar:48:1")
 if [[ $quick == 0 ]]; then
   cases+=("bar-200k:bar:96:1" "bar-1m:bar:213:$peers_at_1m")
+  # A region of interest: the 1M bar with its top 5 % free, as a region and with its outside fixed (ours only).
+  region_cases=("bar-1m-region:bar:213:region:0" "bar-1m-fixed-outside:bar:213:fixed-outside:0")
+  cases+=("${region_cases[@]}")
   for mesh in armadillo_43k.obj koala_50k.obj igea_134k.off; do
     if [[ -f "$meshes/$mesh" ]]; then
       cases+=("${mesh%.*}:$meshes/$mesh:1")
@@ -94,7 +98,7 @@ for entry in "${cases[@]}"; do
   out="$results/$folder"
   mkdir -p "$out"
   rm -f "$out"/{ours,libigl,cgal}.json "$out"/{ours,libigl,cgal}.[0-9]*.json
-  folders+=("$folder")
+  [[ $folder == *-region || $folder == *-fixed-outside ]] || folders+=("$folder")
   echo "== $folder ($spec), load average $(cut -d' ' -f1-3 /proc/loadavg)"
   if [[ $peers == 1 ]]; then
     "$bench" export "$spec" --dir "$out" --iterations "$iterations" > /dev/null
@@ -136,6 +140,17 @@ echo "Load average at the start: $load_at_start; at the end: $(cut -d' ' -f1-3 /
 echo "shared the cores and the figures are noisy)."
 echo
 python3 "$root/src/bench/make_table.py" "$results" "${folders[@]}"
+if [[ ${#region_cases[@]} -gt 0 ]]; then
+  "$bench" agree bar:213:region bar:213:fixed-outside --iterations "$iterations" \
+    --json "$results/bar-1m-region/agree.json" > /dev/null || echo "   arap_bench agree failed"
+  echo
+  echo "Region of interest: the 1M-vertex bar with only its top 5 % free to move (the rest holds still), written as a"
+  echo "\"region\" and with every outside vertex \"fixed\", against the whole 50K bar (bottom fixed); same iterations,"
+  echo "medians of the rounds; a ratio is the median of the rounds' ratios. \"Solved on\" = the vertices the solver"
+  echo "works on (the free ones, their neighbours' cells and those cells' corners); load not counted."
+  echo
+  python3 "$root/src/bench/region_table.py" "$results" bar-50k bar-1m-region bar-1m-fixed-outside
+fi
 
 # Time to settle: our solver to the settled shape (its own stopping rule at half the "settled" distance, so that it is
 # within 1e-4 of the diagonal even where its estimate is off by its worst measured factor, 2), against libigl's

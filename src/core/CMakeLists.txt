@@ -33,6 +33,7 @@ add_library(arap_core
   solver_options.cpp
   solve_loop.cpp
   solver.cpp
+  solver_domain.cpp
   vertex_order.cpp
 )
 target_include_directories(arap_core PUBLIC ${PROJECT_SOURCE_DIR}/include)

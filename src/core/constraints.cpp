@@ -3,7 +3,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 #include "arap/errors.h"
 
@@ -56,16 +55,19 @@ bool Constraints::empty() const {
 }
 
 void Constraints::validate(int vertexCount, const std::string& source) const {
-  std::unordered_map<int, int> owner;
+  // owner[id]: kUnlisted, kStable, or the handle group's number.
+  constexpr int kUnlisted = -2, kStable = -1;
+  std::vector<int> owner(static_cast<std::size_t>(std::max(vertexCount, 0)), kUnlisted);
   auto claim = [&](int id, int group, const std::string& list) {
     checkId(id, vertexCount, source, list);
-    const auto [it, inserted] = owner.emplace(id, group);
-    if (!inserted && it->second != group) {
-      throw InputError(source + ": vertex " + std::to_string(id) + " is in both " + describeOwner(it->second) +
+    int& current = owner[static_cast<std::size_t>(id)];
+    if (current != kUnlisted && current != group) {
+      throw InputError(source + ": vertex " + std::to_string(id) + " is in both " + describeOwner(current) +
                        " and " + describeOwner(group) + "; a vertex can be constrained only once.");
     }
+    current = group;
   };
-  for (const int id : stable) claim(id, -1, "the stable set");
+  for (const int id : stable) claim(id, kStable, "the stable set");
   checkPositions(stablePositions, stable, source, "stable vertices", "the position of stable vertex");
   for (std::size_t k = 0; k < handles.size(); ++k) {
     const auto& group = handles[k];
@@ -78,6 +80,19 @@ void Constraints::validate(int vertexCount, const std::string& source) const {
     if (!motion.linear.allFinite() || !motion.translation.allFinite() ||
         (motion.center && !motion.center->allFinite())) {
       throw InputError(source + ": the motion of " + name + " has a number that is not finite.");
+    }
+  }
+  if (!region) return;
+  std::vector<char> inRegion(owner.size(), 0);
+  for (const int id : *region) {
+    checkId(id, vertexCount, source, "the region");
+    inRegion[static_cast<std::size_t>(id)] = 1;
+  }
+  for (int id = 0; id < vertexCount; ++id) {
+    if (owner[id] != kUnlisted && !inRegion[id]) {
+      throw InputError(source + ": " + describeOwner(owner[id]) + " lists vertex " + std::to_string(id) +
+                       ", which is outside the region; every stable or handle vertex must be in the region (the "
+                       "vertices outside it never move).");
     }
   }
 }
@@ -101,19 +116,20 @@ Eigen::Vector3d startCentroid(const HandleGroup& group, const Positions& rest) {
 }
 
 Positions Constraints::targets(const Positions& rest) const {
-  std::unordered_map<int, Eigen::Vector3d> target;
+  const auto ids = constrainedVertices();
+  Positions result(static_cast<Eigen::Index>(ids.size()), 3);
+  auto rowOf = [&](int id) { return std::lower_bound(ids.begin(), ids.end(), id) - ids.begin(); };
   for (std::size_t k = 0; k < stable.size(); ++k) {
-    target[stable[k]] = stablePositions.empty() ? Eigen::Vector3d(rest.row(stable[k]).transpose()) : stablePositions[k];
+    result.row(rowOf(stable[k])) =
+        stablePositions.empty() ? Eigen::RowVector3d(rest.row(stable[k])) : stablePositions[k].transpose();
   }
   for (const auto& group : handles) {
     const Eigen::Vector3d center = group.motion.center ? *group.motion.center : startCentroid(group, rest);
     for (std::size_t k = 0; k < group.vertices.size(); ++k) {
-      target[group.vertices[k]] = group.motion.linear * (group.start(k, rest) - center) + center + group.motion.translation;
+      result.row(rowOf(group.vertices[k])) =
+          (group.motion.linear * (group.start(k, rest) - center) + center + group.motion.translation).transpose();
     }
   }
-  const auto ids = constrainedVertices();
-  Positions result(static_cast<Eigen::Index>(ids.size()), 3);
-  for (std::size_t k = 0; k < ids.size(); ++k) result.row(static_cast<Eigen::Index>(k)) = target.at(ids[k]).transpose();
   return result;
 }
 

@@ -10,6 +10,7 @@
 #include <initializer_list>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -419,7 +420,7 @@ Scene readScene(const std::filesystem::path& path) {
   const Json root = parseSceneJson(readTextFile(path, "scene"), file);
   const SceneReader reader(file);
   reader.requireObject(root, "", "a scene");
-  reader.checkKeys(root, "", {"mesh", "selection", "fixed", "fixed_positions", "handles", "solver"});
+  reader.checkKeys(root, "", {"mesh", "selection", "fixed", "fixed_positions", "handles", "region", "solver"});
   const std::filesystem::path folder = path.parent_path();
 
   Scene scene;
@@ -517,6 +518,30 @@ Scene readScene(const std::filesystem::path& path) {
     }
   }
 
+  // The region: listed, or a selection group (which then is no stable group) with every constrained vertex.
+  std::optional<int> regionGroup;
+  if (root.contains("region")) {
+    const Json& region = root["region"];
+    if (region.is_object()) {
+      reader.checkKeys(region, "region", {"group"});
+      if (!region.contains("group")) {
+        reader.fail("region", "expected an array of vertex ids or {\"group\": k} (a group of the scene's selection).");
+      }
+      const int k = reader.nonNegativeInteger(region["group"], "region.group", "a group number");
+      if (!scene.selectionLength) {
+        reader.fail("region.group", "the scene has no \"selection\" to take group " + std::to_string(k) +
+                                        " from; add \"selection\": \"file.dmat\" or list the region's vertices.");
+      }
+      if (groupOwner.count(k)) {
+        reader.fail("region.group", "group " + std::to_string(k) + " is moved by handles[" +
+                                        std::to_string(groupOwner.at(k)) + "]; the region is the group that may move.");
+      }
+      regionGroup = k;
+    } else {
+      scene.constraints.region = reader.idList(region, "region");
+    }
+  }
+
   // Every selection group no handle moves stays where it is (libigl's tutorial 405 constrains every S >= 0).
   if (!selection.empty()) {
     std::set<int> stable(scene.constraints.stable.begin(), scene.constraints.stable.end());
@@ -524,11 +549,23 @@ Scene readScene(const std::filesystem::path& path) {
     for (std::size_t v = 0; v < selection.size(); ++v) {
       const int k = selection[v];
       const int vertex = static_cast<int>(v);
-      if (k >= 0 && !groupOwner.count(k) && !stable.count(vertex)) unmoved[k].push_back(vertex);
+      if (k >= 0 && k != regionGroup && !groupOwner.count(k) && !stable.count(vertex)) unmoved[k].push_back(vertex);
     }
     for (const auto& [k, vertices] : unmoved) {
       scene.constraints.stable.insert(scene.constraints.stable.end(), vertices.begin(), vertices.end());
     }
+  }
+  if (regionGroup) {
+    std::vector<int> region = scene.constraints.constrainedVertices();
+    for (std::size_t v = 0; v < selection.size(); ++v) {
+      if (selection[v] == *regionGroup) region.push_back(static_cast<int>(v));
+    }
+    if (region.size() == scene.constraints.constrainedVertices().size()) {
+      reader.fail("region.group", "the selection " + selectionName + " has no vertex in group " +
+                                      std::to_string(*regionGroup) + ".");
+    }
+    std::sort(region.begin(), region.end());
+    scene.constraints.region = std::move(region);
   }
 
   if (root.contains("solver")) scene.solver = reader.solver(root["solver"], "solver");
@@ -575,6 +612,7 @@ void writeScene(const std::filesystem::path& path, const Scene& scene) {
     handles.push_back(std::move(handle));
   }
   root["handles"] = std::move(handles);
+  if (scene.constraints.region) root["region"] = *scene.constraints.region;
 
   OrderedJson settings = OrderedJson::object();
   for (const auto& [key, text] : scene.solver.values) {

@@ -297,13 +297,11 @@ SolveReport SolveLoop::run(const IterationCallback& onIteration) {
 
 SolveReport ArapSolver::solve(const IterationCallback& onIteration) {
   const auto start = Clock::now();
-  if (!impl_->factorValid) {
-    if (impl_->eliminated.empty()) {
-      // Never constrained: every component is held, which gives back the input.
-      setConstraints(Constraints{});
-    } else {
-      refactor();
-    }
+  if (!impl_->domainValid) {
+    // Never constrained: every component is held, which gives back the input.
+    setConstraints(Constraints{});
+  } else if (!impl_->factorValid) {
+    refactor();
   }
   if (impl_->freeVertices.empty()) {
     SolveReport report;

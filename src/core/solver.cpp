@@ -44,21 +44,6 @@ std::vector<int> connectedComponents(const Triangles& triangles, int vertexCount
   return component;
 }
 
-CompressedRows incidentFaces(const Triangles& triangles, int vertexCount) {
-  CompressedRows rows;
-  rows.offsets.assign(static_cast<std::size_t>(vertexCount) + 1, 0);
-  for (Eigen::Index f = 0; f < triangles.rows(); ++f) {
-    for (int k = 0; k < 3; ++k) ++rows.offsets[triangles(f, k) + 1];
-  }
-  std::partial_sum(rows.offsets.begin(), rows.offsets.end(), rows.offsets.begin());
-  rows.items.resize(static_cast<std::size_t>(rows.offsets.back()));
-  std::vector<int> next(rows.offsets.begin(), rows.offsets.end() - 1);
-  for (Eigen::Index f = 0; f < triangles.rows(); ++f) {
-    for (int k = 0; k < 3; ++k) rows.items[next[triangles(f, k)]++] = static_cast<int>(f);
-  }
-  return rows;
-}
-
 void checkOptions(const SolverOptions& options) {
   if (options.maxIterations < 0) {
     throw InputError("The iteration cap must not be negative; found " + std::to_string(options.maxIterations) + ".");
@@ -71,11 +56,46 @@ void checkOptions(const SolverOptions& options) {
 
 }  // namespace
 
-// `positions` (#V by 3, the caller's numbering) in ours.
+// `positions` (#V by 3, the caller's numbering): the domain's rows, in ours.
 PointRows ArapSolver::Impl::inOurNumbering(const Positions& positions) const {
-  PointRows rows(positions.rows(), 3);
-  for (Eigen::Index k = 0; k < positions.rows(); ++k) rows.row(k) = positions.row(external[k]);
+  const auto count = static_cast<Eigen::Index>(external.size());
+  PointRows rows(count, 3);
+  for (Eigen::Index k = 0; k < count; ++k) rows.row(k) = positions.row(external[k]);
   return rows;
+}
+
+void ArapSolver::Impl::buildDomain(const SolveDomain& domain, const Positions& rest, const Triangles& triangles,
+                                   Weighting weighting) {
+  for (const int v : external) internal[v] = -1;
+  // Each part along its own Morton curve: the cells, then the ring.
+  external.clear();
+  for (const std::vector<int>* part : {&domain.cells, &domain.ring}) {
+    Positions where(static_cast<Eigen::Index>(part->size()), 3);
+    for (std::size_t k = 0; k < part->size(); ++k) where.row(static_cast<Eigen::Index>(k)) = rest.row((*part)[k]);
+    for (const int k : spatialOrder(where)) external.push_back((*part)[k]);
+  }
+  const auto vertexCount = static_cast<int>(external.size());
+  for (int k = 0; k < vertexCount; ++k) internal[external[k]] = k;
+  cells = domain.cells;
+  cellCount = static_cast<int>(domain.cells.size());
+  restRows = inOurNumbering(rest);
+  orderedTriangles.resize(static_cast<Eigen::Index>(domain.triangles.size()), 3);
+  for (std::size_t f = 0; f < domain.triangles.size(); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      orderedTriangles(static_cast<Eigen::Index>(f), k) = internal[triangles(domain.triangles[f], k)];
+    }
+  }
+  computeWeights(restRows, orderedTriangles, weighting);
+  faces = incidentFaces(orderedTriangles, vertexCount);
+  int componentCount = 0;
+  component = connectedComponents(orderedTriangles, vertexCount, componentCount);
+  componentHasFaces.assign(static_cast<std::size_t>(componentCount), false);
+  for (Eigen::Index f = 0; f < orderedTriangles.rows(); ++f) componentHasFaces[component[orderedTriangles(f, 0)]] = true;
+  rotations.assign(static_cast<std::size_t>(vertexCount), Eigen::Matrix3d::Identity());
+  freeIndex.assign(static_cast<std::size_t>(vertexCount), -1);
+  eliminated.clear();
+  factorValid = false;
+  domainValid = true;
 }
 
 void ArapSolver::Impl::computeWeights(const PointRows& rest, const Triangles& triangles, Weighting weighting) {
@@ -141,7 +161,7 @@ Eigen::Matrix3d ArapSolver::Impl::triangleCovariance(Eigen::Index f, const Trian
   return S;
 }
 
-// Triangle f's share Σ_k c_k Σ_m |e'_k − R_m e_k|² (m its three corners) of the spokes-and-rims energy.
+// Triangle f's share Σ_k c_k Σ_m |e'_k − R_m e_k|² (m its corners among the cells) of the spokes-and-rims energy.
 double ArapSolver::Impl::triangleEnergy(Eigen::Index f, const Triangles& T, const PointRows& rest, const PointRows& current,
                       const std::vector<Eigen::Matrix3d>& R) const {
   double energy = 0;
@@ -150,28 +170,29 @@ double ArapSolver::Impl::triangleEnergy(Eigen::Index f, const Triangles& T, cons
     const int b = T(f, (k + 2) % 3);
     const Eigen::Vector3d e = (rest.row(a) - rest.row(b)).transpose();
     const Eigen::Vector3d eDeformed = (current.row(a) - current.row(b)).transpose();
-    for (int m = 0; m < 3; ++m) energy += corner(f, k) * (eDeformed - R[T(f, m)] * e).squaredNorm();
+    for (int m = 0; m < 3; ++m) {
+      if (T(f, m) < cellCount) energy += corner(f, k) * (eDeformed - R[T(f, m)] * e).squaredNorm();
+    }
   }
   return energy;
 }
 
-// The local step for the positions `current`: the rotation R_i that best fits each vertex's cell into `R` (#V),
-// and the ARAP energy of `current` under those rotations, which is the energy of the shape (the minimum over
-// rotations), returned. Spokes: in blocks, each gathering its covariances, fitting them at once (fitRotations is
+// The local step for the positions `current`: the rotation R_i that best fits each cell into `R`, and the ARAP
+// energy of the cells of `current` under those rotations, which is the energy of the shape (the minimum over
+// rotations) but for the constant cells outside the domain, returned. Spokes: in blocks, each gathering its covariances, fitting them at once (fitRotations is
 // faster per rotation on many) and summing its energy while the block's neighbours are still in cache.
 // Spokes-and-rims: per-triangle covariances, summed per vertex and fitted, then the energy per triangle.
 ARAP_VECTOR_CLONES double ArapSolver::Impl::localStep(Energy energy, const Triangles& T, const PointRows& rest,
                                     const PointRows& current, std::vector<Eigen::Matrix3d>& R,
                                     std::vector<Eigen::Matrix3d>& triangleS) const {
-  const int vertexCount = static_cast<int>(rest.rows());
-  R.resize(static_cast<std::size_t>(vertexCount));
-  const int blockCount = (vertexCount + kRotationBlock - 1) / kRotationBlock;
+  R.resize(static_cast<std::size_t>(rest.rows()), Eigen::Matrix3d::Identity());
+  const int blockCount = (cellCount + kRotationBlock - 1) / kRotationBlock;
   double total = 0;
   if (energy == Energy::Spokes) {
-#pragma omp parallel for schedule(static) reduction(+ : total) if (vertexCount >= kParallelThreshold)
+#pragma omp parallel for schedule(static) reduction(+ : total) if (cellCount >= kParallelThreshold)
     for (int block = 0; block < blockCount; ++block) {
       const int first = block * kRotationBlock;
-      const int count = std::min(kRotationBlock, vertexCount - first);
+      const int count = std::min(kRotationBlock, cellCount - first);
       std::array<Eigen::Matrix3d, kRotationBlock> S;
       for (int k = 0; k < count; ++k) S[k] = spokesCovariance(first + k, rest, current);
       arap::fitRotations(S.data(), R.data() + first, count);
@@ -183,10 +204,10 @@ ARAP_VECTOR_CLONES double ArapSolver::Impl::localStep(Energy energy, const Trian
   triangleS.resize(static_cast<std::size_t>(faceCount));
 #pragma omp parallel for schedule(static) if (faceCount >= kParallelThreshold)
   for (int f = 0; f < faceCount; ++f) triangleS[f] = triangleCovariance(f, T, rest, current);
-#pragma omp parallel for schedule(static) if (vertexCount >= kParallelThreshold)
+#pragma omp parallel for schedule(static) if (cellCount >= kParallelThreshold)
   for (int block = 0; block < blockCount; ++block) {
     const int first = block * kRotationBlock;
-    const int count = std::min(kRotationBlock, vertexCount - first);
+    const int count = std::min(kRotationBlock, cellCount - first);
     std::array<Eigen::Matrix3d, kRotationBlock> S;
     for (int k = 0; k < count; ++k) {
       S[k].setZero();
@@ -238,6 +259,7 @@ ARAP_VECTOR_CLONES void ArapSolver::Impl::formRightHandSide(Energy energy, const
 
 ArapSolver::ArapSolver(Positions rest, Triangles triangles, SolverOptions options, ProgressCallback progress)
     : options_(options),
+      progress_(std::move(progress)),
       rest_(std::move(rest)),
       triangles_(std::move(triangles)),
       positions_(rest_),
@@ -253,24 +275,10 @@ ArapSolver::ArapSolver(Positions rest, Triangles triangles, SolverOptions option
     }
   }
   if (!rest_.allFinite()) throw InputError("The mesh has a vertex position that is not a finite number.");
-  if (progress) progress("computing weights for " + std::to_string(vertexCount) + " vertices");
-  const auto start = Clock::now();
-  impl_->external = spatialOrder(rest_);
-  impl_->internal.resize(static_cast<std::size_t>(vertexCount));
-  for (int k = 0; k < vertexCount; ++k) impl_->internal[impl_->external[k]] = k;
-  impl_->restRows = impl_->inOurNumbering(rest_);
-  impl_->orderedTriangles = triangles_.unaryExpr([&](int v) { return impl_->internal[v]; });
-  impl_->computeWeights(impl_->restRows, impl_->orderedTriangles, options_.weights);
-  impl_->faces = incidentFaces(impl_->orderedTriangles, vertexCount);
-  int componentCount = 0;
-  impl_->component = connectedComponents(triangles_, vertexCount, componentCount);
-  impl_->componentHasFaces.assign(static_cast<std::size_t>(componentCount), false);
-  for (Eigen::Index f = 0; f < triangles_.rows(); ++f) impl_->componentHasFaces[impl_->component[triangles_(f, 0)]] = true;
+  impl_->meshFaces = incidentFaces(triangles_, vertexCount);
+  impl_->mark.assign(static_cast<std::size_t>(vertexCount), 0);
+  impl_->internal.assign(static_cast<std::size_t>(vertexCount), -1);
   impl_->diagonal = boundingBoxDiagonal(rest_);
-  impl_->rotations.assign(static_cast<std::size_t>(vertexCount), Eigen::Matrix3d::Identity());
-  impl_->freeIndex.assign(static_cast<std::size_t>(vertexCount), -1);
-  timings_.weightsMs = millisecondsSince(start);
-  progress_ = std::move(progress);
 }
 
 ArapSolver::~ArapSolver() = default;
@@ -283,6 +291,7 @@ void ArapSolver::setOptions(const SolverOptions& options) {
   const bool backendChanged = options.backend != options_.backend;
   const bool mapChanged = weightsChanged || options.energy != options_.energy;
   options_ = options;
+  if (!impl_->domainValid) return;  // The weights come with the first constraints.
   if (weightsChanged) {
     const auto start = Clock::now();
     impl_->computeWeights(impl_->restRows, impl_->orderedTriangles, options_.weights);
@@ -290,74 +299,113 @@ void ArapSolver::setOptions(const SolverOptions& options) {
   }
   if (weightsChanged || backendChanged) impl_->factorValid = false;
   if (mapChanged) impl_->settling.clear();
-  if (!impl_->factorValid && !impl_->eliminated.empty()) refactor();
+  if (!impl_->factorValid) refactor();
 }
 
+namespace {
+
+// The vertices of `constraints` that may move: the region's (every vertex's when it has none) that are not
+// constrained. `constrained` is sorted. Sorted, each once.
+std::vector<int> movableVertices(const Constraints& constraints, const std::vector<int>& constrained, int vertexCount) {
+  std::vector<int> candidates;
+  if (constraints.region) {
+    candidates = *constraints.region;
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  } else {
+    candidates.resize(static_cast<std::size_t>(vertexCount));
+    std::iota(candidates.begin(), candidates.end(), 0);
+  }
+  std::vector<int> movable;
+  movable.reserve(candidates.size());
+  std::set_difference(candidates.begin(), candidates.end(), constrained.begin(), constrained.end(),
+                      std::back_inserter(movable));
+  return movable;
+}
+
+}  // namespace
+
 void ArapSolver::setConstraints(const Constraints& constraints, const std::string& source) {
+  auto& impl = *impl_;
   const int vertexCount = static_cast<int>(rest_.rows());
   constraints.validate(vertexCount, source);
-  const std::vector<int> constrained = constraints.constrainedVertices();
-  const Positions targets = constraints.targets(rest_);
+  std::vector<int> constrained = constraints.constrainedVertices();
+  Positions targets = constraints.targets(rest_);
+  const std::vector<int> movable = movableVertices(constraints, constrained, vertexCount);
 
-  // Components without a constrained vertex are held where they are, so the free block stays definite.
-  std::vector<bool> anchored(impl_->componentHasFaces.size(), false);
-  for (const int v : constrained) anchored[impl_->component[v]] = true;
+  const SolveDomain domain = findSolveDomain(movable, triangles_, impl.meshFaces, impl.mark);
+  if (!impl.domainValid || domain.cells != impl.cells) {
+    if (progress_) {
+      progress_("computing weights for " + std::to_string(domain.cells.size() + domain.ring.size()) + " vertices");
+    }
+    const auto start = Clock::now();
+    impl.buildDomain(domain, rest_, triangles_, options_.weights);
+    timings_.weightsMs = millisecondsSince(start);
+  }
+  const auto domainSize = static_cast<int>(impl.external.size());
+  std::vector<char> isMovable(static_cast<std::size_t>(domainSize), 0);
+  for (const int v : movable) isMovable[impl.internal[v]] = 1;
+
+  // Components without a vertex that cannot move are held where they are, so the free block stays definite.
+  std::vector<bool> anchored(impl.componentHasFaces.size(), false);
+  for (int k = 0; k < domainSize; ++k) {
+    if (!isMovable[k]) anchored[impl.component[k]] = true;
+  }
   std::vector<std::string> warnings;
-  if (options_.energy == Energy::Spokes && impl_->negativeEdges > 0) {
-    warnings.push_back(std::to_string(impl_->negativeEdges) + " of the " + std::to_string(impl_->edgeCount) +
+  if (options_.energy == Energy::Spokes && impl.negativeEdges > 0) {
+    warnings.push_back(std::to_string(impl.negativeEdges) + " of the " + std::to_string(impl.edgeCount) +
                        " edges have a negative weight (their opposite angles add up to more than 180 degrees); with "
                        "the spokes energy such weights leave the ARAP energy unbounded below, so the shape may drift "
                        "even where no handle moves. The spokes-and-rims energy (the default) or clamped weights hold "
                        "it.");
   }
   std::vector<int> componentSize(anchored.size(), 0);
-  std::vector<int> componentExample(anchored.size(), -1);
+  std::vector<int> componentExample(anchored.size(), vertexCount);
   std::vector<int> eliminated;  // In our numbering.
-  for (const int v : constrained) eliminated.push_back(impl_->internal[v]);
-  for (int v = 0; v < vertexCount; ++v) {
-    const int c = impl_->component[v];
+  for (int k = 0; k < domainSize; ++k) {
+    const int c = impl.component[k];
+    if (!isMovable[k] || !anchored[c]) eliminated.push_back(k);
     if (anchored[c]) continue;
-    eliminated.push_back(impl_->internal[v]);
-    if (componentExample[c] < 0) componentExample[c] = v;
+    componentExample[c] = std::min(componentExample[c], impl.external[k]);
     ++componentSize[c];
   }
-  std::sort(eliminated.begin(), eliminated.end());
-  if (!constrained.empty()) {
+  if (!constrained.empty() || constraints.region) {
     for (std::size_t c = 0; c < anchored.size(); ++c) {
-      if (anchored[c] || !impl_->componentHasFaces[c]) continue;
+      if (anchored[c] || !impl.componentHasFaces[c]) continue;
       warnings.push_back("The connected component of vertex " + std::to_string(componentExample[c]) + " (" +
                          std::to_string(componentSize[c]) +
                          " vertices) has no constrained vertex; it is held rigidly where it is.");
     }
   }
 
-  if (!impl_->factorValid || eliminated != impl_->eliminated) {
-    impl_->eliminated = std::move(eliminated);
+  if (!impl.factorValid || eliminated != impl.eliminated) {
+    impl.eliminated = std::move(eliminated);
     refactor();
   }
-
-  // Targets: constrained vertices from the constraints, held components at their current positions.
-  auto& E = impl_->eliminatedTargets;
-  E.resize(static_cast<Eigen::Index>(impl_->eliminated.size()), 3);
-  for (std::size_t r = 0; r < impl_->eliminated.size(); ++r) {
-    const int v = impl_->external[impl_->eliminated[r]];
-    const auto row = static_cast<Eigen::Index>(r);
-    // `constrained` is sorted, in the caller's numbering.
-    const auto found = std::lower_bound(constrained.begin(), constrained.end(), v);
-    if (found != constrained.end() && *found == v) {
-      E.row(row) = targets.row(found - constrained.begin());
-    } else {
-      E.row(row) = positions_.row(v);
-    }
-    positions_.row(v) = E.row(row);
-  }
-  impl_->rhsConstant = impl_->Lfc * E;
+  impl.constrainedIds = std::move(constrained);
+  impl.constrainedTargets = std::move(targets);
+  holdEliminated();
   warnings_ = std::move(warnings);
+}
+
+void ArapSolver::holdEliminated() {
+  auto& impl = *impl_;
+  const auto& ids = impl.constrainedIds;
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    positions_.row(ids[k]) = impl.constrainedTargets.row(static_cast<Eigen::Index>(k));
+  }
+  // In the domain: the constrained vertices at their targets, the others where the positions have them.
+  auto& E = impl.eliminatedTargets;
+  E.resize(static_cast<Eigen::Index>(impl.eliminated.size()), 3);
+  for (std::size_t r = 0; r < impl.eliminated.size(); ++r) {
+    E.row(static_cast<Eigen::Index>(r)) = positions_.row(impl.external[impl.eliminated[r]]);
+  }
+  impl.rhsConstant = impl.Lfc * E;
 }
 
 void ArapSolver::refactor() {
   auto& impl = *impl_;
-  const int vertexCount = static_cast<int>(rest_.rows());
+  const auto vertexCount = static_cast<int>(impl.external.size());
   std::vector<int> eliminatedIndex(static_cast<std::size_t>(vertexCount), -1);
   for (std::size_t r = 0; r < impl.eliminated.size(); ++r) eliminatedIndex[impl.eliminated[r]] = static_cast<int>(r);
   impl.freeVertices.clear();
@@ -413,19 +461,34 @@ void ArapSolver::setPositions(const Positions& positions) {
                                 " rows, found " + std::to_string(positions.rows()) + ".");
   }
   positions_ = positions;
-  for (std::size_t r = 0; r < impl_->eliminated.size(); ++r) {
-    const int v = impl_->external[impl_->eliminated[r]];
-    positions_.row(v) = impl_->eliminatedTargets.row(static_cast<Eigen::Index>(r));
-  }
+  holdEliminated();
 }
 
 void ArapSolver::resetToRest() { setPositions(rest_); }
 
+namespace {
+
+// The whole mesh as one domain (every vertex a cell), for what needs every vertex's rotation.
+ArapSolver::Impl wholeMesh(const Positions& rest, const Triangles& triangles, Weighting weighting) {
+  ArapSolver::Impl whole;
+  const auto vertexCount = static_cast<int>(rest.rows());
+  SolveDomain domain;
+  domain.cells.resize(static_cast<std::size_t>(vertexCount));
+  std::iota(domain.cells.begin(), domain.cells.end(), 0);
+  domain.triangles.resize(static_cast<std::size_t>(triangles.rows()));
+  std::iota(domain.triangles.begin(), domain.triangles.end(), 0);
+  whole.internal.assign(static_cast<std::size_t>(vertexCount), -1);
+  whole.buildDomain(domain, rest, triangles, weighting);
+  return whole;
+}
+
+}  // namespace
+
 double ArapSolver::energy(const Positions& positions) const {
+  const Impl whole = wholeMesh(rest_, triangles_, options_.weights);
   std::vector<Eigen::Matrix3d> rotations, triangleCovariances;
-  const PointRows current = impl_->inOurNumbering(positions);
-  return impl_->localStep(options_.energy, impl_->orderedTriangles, impl_->restRows, current, rotations,
-                          triangleCovariances);
+  return whole.localStep(options_.energy, whole.orderedTriangles, whole.restRows, whole.inOurNumbering(positions),
+                         rotations, triangleCovariances);
 }
 
 std::vector<Eigen::Matrix3d> ArapSolver::fittedRotations(const Positions& positions) const {
@@ -433,15 +496,18 @@ std::vector<Eigen::Matrix3d> ArapSolver::fittedRotations(const Positions& positi
     throw std::invalid_argument("fittedRotations: the mesh has " + std::to_string(rest_.rows()) + " vertices but " +
                                 std::to_string(positions.rows()) + " positions were given.");
   }
+  const Impl whole = wholeMesh(rest_, triangles_, options_.weights);
   std::vector<Eigen::Matrix3d> ours, triangleCovariances;
-  const PointRows current = impl_->inOurNumbering(positions);
-  impl_->localStep(options_.energy, impl_->orderedTriangles, impl_->restRows, current, ours, triangleCovariances);
+  whole.localStep(options_.energy, whole.orderedTriangles, whole.restRows, whole.inOurNumbering(positions), ours,
+                  triangleCovariances);
   std::vector<Eigen::Matrix3d> rotations(ours.size());
-  for (std::size_t k = 0; k < ours.size(); ++k) rotations[impl_->external[k]] = ours[k];
+  for (std::size_t k = 0; k < ours.size(); ++k) rotations[whole.external[k]] = ours[k];
   return rotations;
 }
 
 int ArapSolver::freeVertexCount() const { return static_cast<int>(impl_->freeVertices.size()); }
+
+int ArapSolver::domainVertexCount() const { return static_cast<int>(impl_->external.size()); }
 
 std::vector<Eigen::Matrix3d> fitVertexRotations(const Positions& rest, const Triangles& triangles,
                                                 const Positions& deformed, const SolverOptions& options) {

@@ -11,6 +11,7 @@
 #include "arap/solver.h"
 #include "linear_backend.h"
 #include "settling_estimate.h"
+#include "solver_domain.h"
 
 namespace arap {
 
@@ -29,23 +30,27 @@ inline constexpr int kParallelThreshold = 4000;
 // vertex's neighbours, and one cache line per neighbour beats three.
 using PointRows = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
-// Compressed rows: the items of row r are items[offsets[r] .. offsets[r+1]).
-struct CompressedRows {
-  std::vector<int> offsets;
-  std::vector<int> items;
-};
-
 struct ArapSolver::Impl {
-  // The solver's own numbering of the vertices (spatialOrder), in which every per-vertex array below, the triangles
-  // and the Laplacian are kept, so that a vertex's neighbours are near it in memory; the public interface keeps the
-  // caller's numbering, and so do `component`, `componentHasFaces` and the warnings.
+  // The whole mesh, in the caller's numbering.
+  CompressedRows meshFaces;   // The triangles incident to each vertex.
+  std::vector<char> mark;     // #V bytes of scratch for findSolveDomain, all zero between calls.
+  std::vector<int> constrainedIds;  // The constrained vertices, sorted ...
+  Positions constrainedTargets;     // ... and their targets, aligned.
+
+  // The domain of the current movable set (solver_domain.h): the only vertices and triangles the solver works on.
+  // Every array below is the domain's, in the solver's own numbering of its vertices: the cells first, then the
+  // ring, each part along a Morton curve (spatialOrder), so that a vertex's neighbours are near it in memory. The
+  // public interface keeps the caller's numbering, and so do the warnings.
+  bool domainValid = false;
+  std::vector<int> cells;       // The domain's cells (caller's numbering, sorted): what identifies the domain.
+  int cellCount = 0;            // Our vertices 0 .. cellCount−1 are the cells; the ring follows.
   std::vector<int> external;    // Our vertex k is the caller's external[k].
-  std::vector<int> internal;    // The caller's vertex v is our internal[v].
-  Triangles orderedTriangles;   // The triangles, in our numbering.
+  std::vector<int> internal;    // #V: the caller's vertex v is our internal[v], or −1 outside the domain.
+  Triangles orderedTriangles;   // The domain's triangles, in our numbering.
 
   // Weights (recomputed when the weighting changes).
-  Eigen::MatrixX3d corner;            // #F by 3 corner weights (cornerWeights).
-  Eigen::SparseMatrix<double> L;      // #V by #V Laplacian of the corner weights.
+  Eigen::MatrixX3d corner;            // The domain's triangles' corner weights (cornerWeights).
+  Eigen::SparseMatrix<double> L;      // The domain's Laplacian of the corner weights.
   CompressedRows neighbours;          // Spokes: the neighbours j of each vertex i ...
   std::vector<double> neighbourWeights;  // ... and w_ij, aligned with neighbours.items.
   CompressedRows faces;               // Spokes-and-rims: the triangles incident to each vertex.
@@ -53,14 +58,14 @@ struct ArapSolver::Impl {
   long edgeCount = 0;
 
   // Topology.
-  std::vector<int> component;  // #V component ids.
+  std::vector<int> component;  // Component id of each vertex of the domain (its triangles' graph).
   std::vector<bool> componentHasFaces;
   double diagonal = 0;  // Rest bounding-box diagonal: the unit of the tolerance.
 
   // The constrained set of the current factorization.
   bool factorValid = false;
   std::vector<int> eliminated;   // Sorted: constrained vertices and vertices of unconstrained components (ours).
-  std::vector<int> freeIndex;    // #V: row in the free block, or -1.
+  std::vector<int> freeIndex;    // Per domain vertex: row in the free block, or -1.
   std::vector<int> freeVertices;  // The free vertices in row order.
   Eigen::SparseMatrix<double> Lff;  // The free block of L, as factored.
   Eigen::SparseMatrix<double> Lfc;  // Free rows, eliminated columns of L.
@@ -70,20 +75,24 @@ struct ArapSolver::Impl {
   Eigen::MatrixX3d eliminatedTargets;  // Rows aligned with `eliminated`.
   Eigen::MatrixX3d rhsConstant;        // Lfc · eliminatedTargets (#free by 3).
 
-  PointRows restRows;     // The rest positions, #V by 3, in our numbering (as every array here).
+  PointRows restRows;     // The domain's rest positions, in our numbering (as every array here).
   PointRows restLaplacian;  // L · restRows: Σ_j w_ij (p_i − p_j) for each vertex i (recomputed with the weights).
-  PointRows currentRows;  // The current positions during a solve, #V by 3.
+  PointRows currentRows;  // The domain's current positions during a solve.
 
   // Per-iteration work buffers, allocated once per factorization.
-  std::vector<Eigen::Matrix3d> rotations;       // #V fitted rotations R_i.
-  std::vector<Eigen::Matrix3d> faceCovariance;  // #F per-triangle covariances (spokes-and-rims only).
+  std::vector<Eigen::Matrix3d> rotations;       // Fitted rotations R_i, one per domain vertex.
+  std::vector<Eigen::Matrix3d> faceCovariance;  // Per domain triangle covariances (spokes-and-rims only).
   Eigen::MatrixX3d rhs, solution;               // #free by 3.
 
   // The plain map's contraction, observed over the solves of the current factorization and settings.
   SettlingEstimate settling;
 
-  // `positions` (#V by 3, the caller's numbering) in ours.
+  // `positions` (#V by 3, the caller's numbering): the domain's rows, in ours.
   PointRows inOurNumbering(const Positions& positions) const;
+
+  // Makes `domain` of the mesh (`rest`, `triangles`) the current one: numbering, weights of `weighting`, incident
+  // triangles, components. Drops the factorization. Cost O(size of the domain) (`internal` aside).
+  void buildDomain(const SolveDomain& domain, const Positions& rest, const Triangles& triangles, Weighting weighting);
 
   // The weights of `weighting` for the rest positions and triangles (our numbering), their Laplacian L, the spokes
   // lists, L·rest and the count of negative weights.
@@ -99,13 +108,14 @@ struct ArapSolver::Impl {
   Eigen::Matrix3d triangleCovariance(Eigen::Index f, const Triangles& T, const PointRows& rest,
                                      const PointRows& current) const;
 
-  // Triangle f's share Σ_k c_k Σ_m |e'_k − R_m e_k|² (m its three corners) of the spokes-and-rims energy.
+  // Triangle f's share Σ_k c_k Σ_m |e'_k − R_m e_k|² (m its corners among the cells) of the spokes-and-rims energy.
   double triangleEnergy(Eigen::Index f, const Triangles& T, const PointRows& rest, const PointRows& current,
                         const std::vector<Eigen::Matrix3d>& R) const;
 
-  // The local step for the positions `current`: the rotation R_i that best fits each vertex's cell into `R` (#V),
-  // and the ARAP energy of `current` under those rotations, which is the energy of the shape (the minimum over
-  // rotations), returned. Spokes: in blocks, each gathering its covariances, fitting them at once (fitRotations is
+  // The local step for the positions `current`: the rotation R_i that best fits each cell into `R` (one per vertex
+  // of the domain; the ring's are left as they are), and the ARAP energy of the cells of `current` under those
+  // rotations, which is the energy of the shape (the minimum over rotations) but for the constant cells outside the
+  // domain, returned. Spokes: in blocks, each gathering its covariances, fitting them at once (fitRotations is
   // faster per rotation on many) and summing its energy while the block's neighbours are still in cache.
   // Spokes-and-rims: per-triangle covariances, summed per vertex and fitted, then the energy per triangle.
   // Compiled for two instruction sets (ARAP_VECTOR_CLONES, on the definition).
