@@ -2,11 +2,12 @@
 // Blinn-Phong with a headlight and a dim fill light; back faces are lit too, in a darker tint. The base colour is the
 // material's texture (u_shading 0, where the material has one; as most viewers do, it replaces the diffuse colour),
 // the drawn vertex's colour (1, and 0 where there is no texture: the file's vertex, face or material colours), or
-// the plain material colour u_color (2).
+// the plain material colour u_color (2). Outside the region of interest the surface is greyed and darkened.
 in vec3 v_eyePosition;
 in vec3 v_eyeNormal;
 in vec2 v_texCoord;
 in vec4 v_color;
+in float v_inRegion;
 
 uniform vec3 u_color;
 uniform int u_shading;
@@ -30,5 +31,7 @@ void main() {
   float diffuse = max(dot(n, key), 0.0) + 0.3 * max(dot(n, fill), 0.0);
   float specular = pow(max(dot(n, normalize(key + toEye)), 0.0), 48.0);
   vec3 color = base * (0.18 + 0.82 * diffuse) + vec3(0.25 * specular);
+  vec3 dimmed = vec3(0.08) + 0.4 * vec3(dot(color, vec3(0.3, 0.59, 0.11)));
+  color = mix(dimmed, color, clamp(v_inRegion, 0.0, 1.0));
   fragColor = vec4(color, u_alpha);
 }

@@ -139,6 +139,9 @@ if(ARAP_BUILD_VIEWER)
   # The gizmo's arrow and ring, and the typed move (its field found with OCR).
   add_viewer_e2e_test(ViewerGizmoAndTypedMoves view_gizmo_e2e viewer_gizmo 60)
 
+  # A region painted in region mode, drawn dimmed outside; a handle dragged inside it moves nothing outside.
+  add_viewer_e2e_test(ViewerEditsInsideARegion view_region_e2e viewer_region 90)
+
   # Opening another mesh: dropped on the window (XDND), typed, browsed, and the recent list; asking about unsaved edits.
   add_viewer_e2e_test(ViewerOpensMeshes view_open_e2e viewer_open 120)
 

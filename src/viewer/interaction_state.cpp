@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -46,13 +47,17 @@ InteractionState::InteractionState(Positions rest) : rest_(std::move(rest)) {
   translationStep_ = diagonal_ > 0 ? kDefaultStepFraction * diagonal_ : kDefaultStepFraction;
 }
 
-InteractionState::Snapshot InteractionState::snapshot() const { return {stable_, stablePositions_, groups_, current_}; }
+InteractionState::Snapshot InteractionState::snapshot() const {
+  return {stable_, stablePositions_, groups_, current_, region_};
+}
 
 void InteractionState::restore(Snapshot snapshot) {
   stable_ = std::move(snapshot.stable);
   stablePositions_ = std::move(snapshot.stablePositions);
   groups_ = std::move(snapshot.groups);
   current_ = snapshot.current;
+  if (snapshot.region != region_) ++regionRevision_;
+  region_ = std::move(snapshot.region);
   changed();
 }
 
@@ -173,13 +178,46 @@ void InteractionState::nextGroup() {
 }
 
 void InteractionState::clear() {
-  if (stable_.empty() && groups_.empty()) return;
+  if (stable_.empty() && groups_.empty() && !region_) return;
   record();
   stable_.clear();
   stablePositions_.clear();
   groups_.clear();
   current_ = -1;
+  if (region_) ++regionRevision_;
+  region_.reset();
   changed();
+}
+
+void InteractionState::paintRegion(const std::vector<int>& vertices) {
+  std::vector<char> mask = maskOf(vertices, rest_.rows());
+  if (region_) {
+    for (const int v : *region_) mask[v] = 1;
+  }
+  std::vector<int> region;
+  for (Eigen::Index v = 0; v < rest_.rows(); ++v) {
+    if (mask[v]) region.push_back(static_cast<int>(v));
+  }
+  setRegion(std::move(region));
+}
+
+void InteractionState::eraseRegion(const std::vector<int>& vertices) {
+  const std::vector<char> erased = maskOf(vertices, rest_.rows());
+  std::vector<int> region;
+  for (Eigen::Index v = 0; v < rest_.rows(); ++v) {
+    const bool inside = region_ ? std::binary_search(region_->begin(), region_->end(), static_cast<int>(v)) : true;
+    if (inside && !erased[v]) region.push_back(static_cast<int>(v));
+  }
+  setRegion(std::move(region));
+}
+
+bool InteractionState::setRegion(std::optional<std::vector<int>> region) {
+  if (region == region_) return false;
+  record();
+  region_ = std::move(region);
+  ++regionRevision_;
+  changed();
+  return true;
 }
 
 void InteractionState::load(const Constraints& constraints) {
@@ -208,6 +246,12 @@ void InteractionState::load(const Constraints& constraints) {
     sortGroup(group);
   }
   current_ = groups_.empty() ? -1 : 0;
+  region_ = constraints.region;
+  if (region_) {
+    std::sort(region_->begin(), region_->end());
+    region_->erase(std::unique(region_->begin(), region_->end()), region_->end());
+  }
+  ++regionRevision_;
   undo_.clear();
   redo_.clear();
   changed();
@@ -330,6 +374,13 @@ Constraints InteractionState::constraints() const {
     if (group.vertices.empty()) continue;
     constraints.handles.push_back(group);
     if (startsAtRest(group)) constraints.handles.back().startPositions.clear();
+  }
+  if (region_) {
+    std::vector<int> region = constraints.constrainedVertices();
+    std::vector<int> merged;
+    merged.reserve(region.size() + region_->size());
+    std::set_union(region_->begin(), region_->end(), region.begin(), region.end(), std::back_inserter(merged));
+    constraints.region = std::move(merged);
   }
   return constraints;
 }

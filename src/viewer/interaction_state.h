@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "arap/constraints.h"
@@ -17,6 +18,7 @@ enum class Mode {
   Camera,  ///< Clicks orbit the camera.
   Pin,     ///< Clicks add stable vertices.
   Grab,    ///< Clicks add handle vertices to the current group; dragging a handle vertex moves its group.
+  Region,  ///< Clicks paint the region of interest (Ctrl: erase from it).
 };
 
 /// A fixed-size move of the current handle group, bound to a key.
@@ -64,10 +66,22 @@ class InteractionState {
   void newGroup();
   /// Makes the next group current, wrapping around.
   void nextGroup();
-  /// Removes every constraint. Recorded for undo.
+  /// Removes every constraint and the region. Recorded for undo.
   void clear();
-  /// Replaces the whole state with `constraints` (e.g. loaded from a scene, with its stablePositions when given);
-  /// clears the history.
+
+  /// Adds `vertices` to the region of interest (which starts empty when there is none). Recorded for undo.
+  void paintRegion(const std::vector<int>& vertices);
+  /// Takes `vertices` out of the region (out of the whole mesh when there is no region). Recorded for undo.
+  void eraseRegion(const std::vector<int>& vertices);
+  /// Replaces the region: sorted, each once; nullopt = none (every vertex may move). Recorded for undo when it
+  /// changes; returns whether it did.
+  bool setRegion(std::optional<std::vector<int>> region);
+  /// The region as painted, sorted (nullopt = none); constraints() adds the pinned and grabbed vertices to it.
+  const std::optional<std::vector<int>>& region() const { return region_; }
+  /// Increases whenever the region changes (also by undo, redo and load), so the viewer redraws its dimming.
+  std::uint64_t regionRevision() const { return regionRevision_; }
+  /// Replaces the whole state with `constraints` (e.g. loaded from a scene, with its stablePositions and region
+  /// when given); clears the history.
   void load(const Constraints& constraints);
   /// Returns to the rest pose without losing any selection: every group's motion becomes the identity from its
   /// vertices' rest positions and every stable vertex is held at its rest position; the stable set, the groups and the current group stay. Recorded
@@ -98,7 +112,8 @@ class InteractionState {
 
   /// The constraints for the solver (empty groups left out, stable vertices sorted). stablePositions (a group's
   /// startPositions) is left empty when every stable vertex is held at (every vertex of the group starts from) its
-  /// rest position, so a scene saved from a fresh session stays minimal.
+  /// rest position, so a scene saved from a fresh session stays minimal. The region, when there is one, includes
+  /// every pinned and grabbed vertex: pinning or grabbing outside it widens it.
   Constraints constraints() const;
   /// Increases on every change, so a caller can tell when to resend constraints().
   std::uint64_t revision() const { return revision_; }
@@ -134,6 +149,7 @@ class InteractionState {
     std::vector<Eigen::Vector3d> stablePositions;
     std::vector<HandleGroup> groups;
     int current = -1;
+    std::optional<std::vector<int>> region;
   };
   Snapshot snapshot() const;
   void restore(Snapshot snapshot);
@@ -154,6 +170,8 @@ class InteractionState {
   std::vector<Eigen::Vector3d> stablePositions_;  // Aligned with stable_.
   std::vector<HandleGroup> groups_;
   int current_ = -1;
+  std::optional<std::vector<int>> region_;  // Sorted.
+  std::uint64_t regionRevision_ = 0;
   bool dragging_ = false;
   std::vector<Snapshot> undo_;
   std::vector<Snapshot> redo_;

@@ -30,7 +30,8 @@ void bindFloats(GLuint buffer, GLuint location, int components) {
 void bindFloat3(GLuint buffer, GLuint location) { bindFloats(buffer, location, 3); }
 
 // The attribute locations of surface.vert.
-constexpr GLuint kPositionLocation = 0, kNormalLocation = 1, kTexCoordLocation = 2, kColorLocation = 3;
+constexpr GLuint kPositionLocation = 0, kNormalLocation = 1, kTexCoordLocation = 2, kColorLocation = 3,
+                kInRegionLocation = 4;
 
 // The values of surface.frag's u_shading.
 int shadingUniform(SurfaceShading shading) {
@@ -118,6 +119,11 @@ void MeshRenderer::createSurface() {
   glBufferData(GL_ARRAY_BUFFER, sizeof(float) * appearance_.colors.size(), appearance_.colors.data(),
                GL_STATIC_DRAW);
   bindFloats(colorBuffer_, kColorLocation, 4);
+  glGenBuffers(1, &regionBuffer_);
+  const std::vector<float> inside(appearance_.meshVertex.size(), 1.f);
+  glBindBuffer(GL_ARRAY_BUFFER, regionBuffer_);
+  glBufferData(GL_ARRAY_BUFFER, sizeof(float) * inside.size(), inside.data(), GL_DYNAMIC_DRAW);
+  bindFloats(regionBuffer_, kInRegionLocation, 1);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, surfaceIndexBuffer_);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof(unsigned) * appearance_.indices.size(), appearance_.indices.data(),
                GL_STATIC_DRAW);
@@ -162,7 +168,7 @@ MeshRenderer::~MeshRenderer() {
     if (texture != 0) glDeleteTextures(1, &texture);
   }
   const GLuint surfaceBuffers[] = {surfacePositionBuffer_, surfaceNormalBuffer_, texCoordBuffer_, colorBuffer_,
-                                   surfaceIndexBuffer_};
+                                   regionBuffer_, surfaceIndexBuffer_};
   for (const GLuint buffer : surfaceBuffers) {
     if (buffer != 0) glDeleteBuffers(1, &buffer);
   }
@@ -216,6 +222,18 @@ void MeshRenderer::updatePositions(const Positions& positions) {
     glBindBuffer(GL_ARRAY_BUFFER, buffer);
     glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof(float) * scratchSurface_.size(), scratchSurface_.data());
   }
+}
+
+void MeshRenderer::updateRegion(const std::optional<std::vector<int>>& region) {
+  std::vector<char> inside(static_cast<std::size_t>(vertexCount_), region ? 0 : 1);
+  if (region) {
+    for (const int v : *region) inside[static_cast<std::size_t>(v)] = 1;
+  }
+  const std::vector<int>& meshVertex = appearance_.meshVertex;
+  std::vector<float> flags(meshVertex.size());
+  for (std::size_t d = 0; d < meshVertex.size(); ++d) flags[d] = inside[static_cast<std::size_t>(meshVertex[d])];
+  glBindBuffer(GL_ARRAY_BUFFER, regionBuffer_);
+  glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof(float) * flags.size(), flags.data());
 }
 
 void MeshRenderer::updateMarkers(const MarkerSets& markers) {

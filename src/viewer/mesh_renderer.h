@@ -6,6 +6,7 @@
 #include <epoxy/gl.h>
 
 #include <glm/glm.hpp>
+#include <optional>
 #include <vector>
 
 #include <string>
@@ -64,6 +65,9 @@ class MeshRenderer {
   void updatePositions(const Positions& positions);
   /// Re-uploads the marker index lists (only when the selection changed).
   void updateMarkers(const MarkerSets& markers);
+  /// Dims the surface outside `region` (sorted vertex ids; nullopt = no region, nothing dimmed). Cost: one upload
+  /// of one float per drawn vertex (only when the region changed).
+  void updateRegion(const std::optional<std::vector<int>>& region);
 
   /// Draws the surface as `style` says, then the markers, with `camera`'s matrices.
   void draw(const Camera& camera, const DrawStyle& style);
@@ -99,6 +103,7 @@ class MeshRenderer {
   SurfaceAppearance appearance_;
   GLuint surfaceVao_ = 0;  // The drawn vertices of appearance_, split at seams.
   GLuint surfacePositionBuffer_ = 0, surfaceNormalBuffer_ = 0, texCoordBuffer_ = 0, colorBuffer_ = 0;
+  GLuint regionBuffer_ = 0;  // Per drawn vertex: 1 inside the region, 0 outside (dimmed).
   GLuint surfaceIndexBuffer_ = 0;
   std::vector<GLuint> textures_;  // Per material; 0 where it has none or it could not be read.
   std::vector<std::string> textureProblems_;

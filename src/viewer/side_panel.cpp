@@ -146,6 +146,7 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
   ImGui::RadioButton("pin (1)", &mode, static_cast<int>(Mode::Pin));
   ImGui::SameLine();
   ImGui::RadioButton("grab (2)", &mode, static_cast<int>(Mode::Grab));
+  ImGui::RadioButton("region (3)", &mode, static_cast<int>(Mode::Region));
   state.setMode(static_cast<Mode>(mode));
 
   if (ImGui::CollapsingHeader("Selection and steps", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -164,6 +165,23 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
     ImGui::SameLine();
     if (ImGui::Button("next group (Tab)")) state.nextGroup();
     typedTransform(state, view, stats.towardsViewer);
+  }
+
+  if (ImGui::CollapsingHeader("Region of interest")) {  // Closed at first: most edits need none.
+    if (state.region()) {
+      ImGui::Text("region: %d vertices (the rest holds still)", static_cast<int>(state.region()->size()));
+    } else {
+      ImGui::TextUnformatted("region: the whole mesh");
+    }
+    if (ImGui::Button("grow (PgUp)")) actions.regionRings = 1;
+    ImGui::SameLine();
+    if (ImGui::Button("shrink (PgDn)")) actions.regionRings = -1;
+    ImGui::SameLine();
+    actions.wholeMeshRegion = ImGui::Button("none (Ctrl+K)");
+    actions.regionAroundHandles = ImGui::Button("around the handles (K)");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(80.f);
+    if (ImGui::InputInt("rings", &view.regionRings)) view.regionRings = std::clamp(view.regionRings, 0, 1000);
   }
 
   if (ImGui::CollapsingHeader("Solver")) {  // Closed at first: the defaults suit most meshes.

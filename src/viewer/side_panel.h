@@ -25,10 +25,11 @@ struct ViewSettings {
   bool showHelp = false;    ///< Show the key reference.
   float markerSize = 9.f;   ///< Marker diameter in pixels.
   SurfaceShading shading = SurfaceShading::Plain;  ///< The texture, the file's colours, or the plain material.
-  std::uint64_t messagesSeen = 0;
+  std::uint64_t messagesSeen = 0;  ///< PanelStats::logCount when the panel last scrolled to the newest message.
   double typedMove[3] = {0, 0, 0};  ///< The panel's "move by" fields (mesh units).
   double typedDegrees = 90;          ///< The panel's "turn by" field.
-  int typedAxis = 3;                 ///< Its axis: 0 x, 1 y, 2 z, 3 towards the viewer.  ///< PanelStats::logCount when the panel last scrolled to the newest message.
+  int typedAxis = 3;                 ///< Its axis: 0 x, 1 y, 2 z, 3 towards the viewer.
+  int regionRings = 5;               ///< Rings around the handles of "region around the handles" (K).
 };
 
 /// Where saving writes (Ctrl+S, Ctrl+Shift+S and the buttons). The panel edits both, so that after a failed save
@@ -80,6 +81,9 @@ struct PanelActions {
   bool clear = false;           ///< C.
   bool frame = false;           ///< F.
   bool frameSelection = false;  ///< Numpad '.'.
+  int regionRings = 0;          ///< Grow (> 0) or shrink (< 0) the region by this many rings (Page Up / Down).
+  bool regionAroundHandles = false;  ///< K.
+  bool wholeMeshRegion = false;      ///< Ctrl+K.
   std::optional<ViewPreset> view;  ///< An axis view button.
   bool toggleOrthographic = false;  ///< Numpad 5.
   bool optionsChanged = false;  ///< The solver settings were edited.

@@ -70,4 +70,41 @@ std::vector<int> boxSelect(const Positions& positions, const Camera& camera, con
   return selected;
 }
 
+std::vector<int> grownByRings(const std::vector<int>& vertices, const VertexAdjacency& adjacency, int rings) {
+  std::vector<char> inside(adjacency.neighbours.size(), 0);
+  for (const int v : vertices) inside[v] = 1;
+  std::vector<int> result = vertices, front = vertices;
+  for (int ring = 0; ring < rings && !front.empty(); ++ring) {
+    std::vector<int> next;
+    for (const int v : front) {
+      for (const int n : adjacency.neighbours[v]) {
+        if (inside[n]) continue;
+        inside[n] = 1;
+        next.push_back(n);
+      }
+    }
+    result.insert(result.end(), next.begin(), next.end());
+    front = std::move(next);
+  }
+  std::sort(result.begin(), result.end());
+  return result;
+}
+
+std::vector<int> shrunkByRings(const std::vector<int>& vertices, const VertexAdjacency& adjacency, int rings) {
+  std::vector<char> inside(adjacency.neighbours.size(), 0);
+  for (const int v : vertices) inside[v] = 1;
+  std::vector<int> result = vertices;
+  for (int ring = 0; ring < rings; ++ring) {
+    std::vector<int> kept, dropped;
+    for (const int v : result) {
+      const auto& around = adjacency.neighbours[v];
+      const bool onBorder = std::any_of(around.begin(), around.end(), [&](int n) { return !inside[n]; });
+      (onBorder ? dropped : kept).push_back(v);
+    }
+    for (const int v : dropped) inside[v] = 0;
+    result = std::move(kept);
+  }
+  return result;
+}
+
 }  // namespace arap::viewer

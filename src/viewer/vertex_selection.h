@@ -25,6 +25,12 @@ struct VertexAdjacency {
 std::vector<int> brushSelect(const Positions& positions, const VertexAdjacency& adjacency, int hitVertex,
                              const Eigen::Vector3d& hitPoint, double radius);
 
+/// `vertices` (sorted) with every vertex within `rings` edges of one of them. Sorted. Cost: O(result × degree).
+std::vector<int> grownByRings(const std::vector<int>& vertices, const VertexAdjacency& adjacency, int rings);
+
+/// `vertices` (sorted) without those within `rings` edges of a vertex outside them. Sorted. Cost: O(#V) per ring.
+std::vector<int> shrunkByRings(const std::vector<int>& vertices, const VertexAdjacency& adjacency, int rings);
+
 /// A rectangle of pixels, corners in any order.
 struct PixelBox {
   glm::dvec2 a{0.0};  ///< One corner.

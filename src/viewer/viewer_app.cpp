@@ -243,6 +243,10 @@ void ViewerApp::syncWithSolver() {
     renderer_->updateMarkers(markers);
     markersRevision_ = state_.revision();
   }
+  if (renderer_ && regionRevision_ != state_.regionRevision()) {
+    renderer_->updateRegion(state_.region());
+    regionRevision_ = state_.regionRevision();
+  }
 }
 
 int runViewer(ViewerSession session) {

@@ -164,6 +164,10 @@ class ViewerApp {
   // With the constraints already at rest the solve is still restarted from rest: a shape warm-started back from a
   // deformation (e.g. after undoing every move) stops at the tolerance, a little away from the rest pose.
   void resetShape();
+  // The region grown (rings > 0) or shrunk by |rings| rings of vertices; one undo step.
+  void changeRegionByRings(int rings);
+  // The region becomes the handles and view_.regionRings rings around them; one undo step.
+  void regionAroundHandles();
 
   // A failed save changes nothing on disk or on screen; the panel's "Save to" fields let the user try elsewhere.
   static constexpr const char* kKeptAfterFailedSave =
@@ -218,6 +222,7 @@ class ViewerApp {
   ViewSettings view_;
   std::uint64_t sentRevision_ = 0;
   std::uint64_t markersRevision_ = ~std::uint64_t{0};
+  std::uint64_t regionRevision_ = ~std::uint64_t{0};  // state_.regionRevision() the renderer's dimming shows.
   Gesture gesture_ = Gesture::None;
   int gestureButton_ = -1;
   bool removing_ = false;

@@ -40,8 +40,9 @@ void ViewerApp::drawBrushCircle(const glm::mat4& clipFromWorld) {
     const double angle = 2.0 * M_PI * i / kCircleSegments;
     circle.emplace_back(center + radius * (std::cos(angle) * camera_.right() + std::sin(angle) * camera_.up()));
   }
-  const glm::vec4 color =
-      state_.mode() == Mode::Pin ? glm::vec4(1.f, 0.3f, 0.25f, 1.f) : glm::vec4(1.f, 0.9f, 0.2f, 1.f);
+  const glm::vec4 color = state_.mode() == Mode::Pin      ? glm::vec4(1.f, 0.3f, 0.25f, 1.f)
+                          : state_.mode() == Mode::Region ? glm::vec4(0.35f, 0.9f, 0.5f, 1.f)
+                                                          : glm::vec4(1.f, 0.9f, 0.2f, 1.f);
   renderer_->drawOverlay(circle, OverlayShape::Loop, clipFromWorld, color);
 }
 
@@ -123,6 +124,9 @@ void ViewerApp::carryOutPanel(const PanelActions& actions) {
   if (actions.clear) state_.clear();
   if (actions.frame) camera_.frame(currentBoxLo(), currentBoxHi());
   if (actions.frameSelection) frameSelection();
+  if (actions.regionRings != 0) changeRegionByRings(actions.regionRings);
+  if (actions.regionAroundHandles) regionAroundHandles();
+  if (actions.wholeMeshRegion && state_.setRegion(std::nullopt)) log("No region: every vertex may move.");
   if (actions.view) camera_.setView(*actions.view);
   if (actions.toggleOrthographic) camera_.setOrthographic(!camera_.orthographic());
   if (actions.saveMesh) saveMesh();

@@ -37,7 +37,13 @@ std::vector<int> ViewerApp::brushAt(const VertexPick& pick) const {
 
 void ViewerApp::applySelection(const std::vector<int>& vertices, bool remove) {
   if (vertices.empty()) return;
-  if (remove) {
+  if (state_.mode() == Mode::Region) {
+    if (remove) {
+      state_.eraseRegion(vertices);
+    } else {
+      state_.paintRegion(vertices);
+    }
+  } else if (remove) {
     state_.removeVertices(vertices);
   } else if (state_.mode() == Mode::Pin) {
     state_.addStable(vertices, positions_);  // Held where it is on screen, not at its rest position.
@@ -77,6 +83,14 @@ std::optional<Key> ViewerApp::keyOf(int key, bool shift) {
       return Key::Digit1;
     case GLFW_KEY_2:
       return Key::Digit2;
+    case GLFW_KEY_3:
+      return Key::Digit3;
+    case GLFW_KEY_K:
+      return Key::K;
+    case GLFW_KEY_PAGE_UP:
+      return Key::PageUp;
+    case GLFW_KEY_PAGE_DOWN:
+      return Key::PageDown;
     case GLFW_KEY_W:
       return Key::W;
     case GLFW_KEY_A:
@@ -182,6 +196,21 @@ void ViewerApp::carryOut(Command command, bool shift) {
       break;
     case Command::GrabMode:
       state_.setMode(Mode::Grab);
+      break;
+    case Command::RegionMode:
+      state_.setMode(Mode::Region);
+      break;
+    case Command::GrowRegion:
+      changeRegionByRings(1);
+      break;
+    case Command::ShrinkRegion:
+      changeRegionByRings(-1);
+      break;
+    case Command::RegionAroundHandles:
+      regionAroundHandles();
+      break;
+    case Command::WholeMeshRegion:
+      if (state_.setRegion(std::nullopt)) log("No region: every vertex may move.");
       break;
     case Command::CameraMode:
       state_.setMode(Mode::Camera);
@@ -425,6 +454,29 @@ void ViewerApp::frameSelection() {
   // A single vertex gets the room of a brush around it.
   const Eigen::RowVector3d margin = Eigen::RowVector3d::Constant(0.5 * kFirstBrushFraction * diagonal_);
   camera_.focus(toGlm((lo - margin).transpose()), toGlm((hi + margin).transpose()));
+}
+
+void ViewerApp::changeRegionByRings(int rings) {
+  const auto& region = state_.region();
+  if (!region) {
+    log("No region to grow or shrink: paint one in region mode (3), or K for the rings around the handles.");
+    return;
+  }
+  state_.setRegion(rings > 0 ? grownByRings(*region, adjacency_, rings) : shrunkByRings(*region, adjacency_, -rings));
+  log("Region: " + std::to_string(state_.region()->size()) + " vertices.");
+}
+
+void ViewerApp::regionAroundHandles() {
+  std::vector<int> handles;
+  for (const auto& group : state_.groups()) handles.insert(handles.end(), group.vertices.begin(), group.vertices.end());
+  if (handles.empty()) {
+    log("No handles to put a region around: grab vertices first (2).");
+    return;
+  }
+  std::sort(handles.begin(), handles.end());
+  state_.setRegion(grownByRings(handles, adjacency_, view_.regionRings));
+  log("Region: the handles and " + std::to_string(view_.regionRings) + " rings around them, " +
+      std::to_string(state_.region()->size()) + " vertices (Ctrl+K: no region).");
 }
 
 void ViewerApp::resetShape() {

@@ -130,6 +130,7 @@ void ViewerApp::showMesh() {
   gizmoDrag_.reset();
   gizmoHover_.reset();
   markersRevision_ = ~std::uint64_t{0};
+  regionRevision_ = ~std::uint64_t{0};
   for (const auto& message : session_.messages) log(message);
   const std::string title = "arap view: " + session_.input.filename().string();
   glfwSetWindowTitle(window_, title.c_str());

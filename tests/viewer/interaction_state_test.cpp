@@ -376,5 +376,42 @@ TEST_F(InteractionStateTest, ResetPoseReturnsToRestKeepingTheSelections) {
   EXPECT_EQ(state.constraints().handles[0].motion.linear, before.handles[0].motion.linear);
 }
 
+TEST_F(InteractionStateTest, PaintsAndErasesTheRegionWithUndoAndKeepsThePinsAndHandlesInIt) {
+  EXPECT_FALSE(state.constraints().region);
+  const auto before = state.regionRevision();
+  state.paintRegion(middle);
+  ASSERT_TRUE(state.region());
+  EXPECT_EQ(*state.region(), middle);
+  EXPECT_GT(state.regionRevision(), before);
+  // Pins and handles outside the painted region are part of the solver's region.
+  state.addStable(bottom, bar.positions);
+  state.addHandles(top, bar.positions);
+  const Constraints constraints = state.constraints();
+  ASSERT_TRUE(constraints.region);
+  for (const int v : constraints.constrainedVertices()) {
+    EXPECT_TRUE(std::binary_search(constraints.region->begin(), constraints.region->end(), v)) << v;
+  }
+  EXPECT_NO_THROW(constraints.validate(static_cast<int>(bar.positions.rows()), "the viewer"));
+  EXPECT_EQ(*state.region(), middle) << "the painted region itself stays as painted";
+  // Erasing part of it, then undoing: the region comes back, and so does its revision's change.
+  state.eraseRegion({middle.front()});
+  EXPECT_EQ(state.region()->size(), middle.size() - 1);
+  const auto erased = state.regionRevision();
+  state.undo();
+  EXPECT_EQ(*state.region(), middle);
+  EXPECT_GT(state.regionRevision(), erased);
+  // Erasing with no region takes the vertices out of the whole mesh.
+  state.setRegion(std::nullopt);
+  state.eraseRegion(bottom);
+  EXPECT_EQ(state.region()->size(), bar.positions.rows() - bottom.size());
+  // A scene's region comes back with load(); clear() drops it.
+  Constraints loaded;
+  loaded.region = std::vector<int>{5, 3, 3};
+  state.load(loaded);
+  EXPECT_EQ(*state.region(), (std::vector<int>{3, 5}));
+  state.clear();
+  EXPECT_FALSE(state.region());
+}
+
 }  // namespace
 }  // namespace arap::viewer

@@ -64,6 +64,22 @@ TEST(BrushSelect, NeverCrossesAGapToAnotherPart) {
   EXPECT_TRUE(std::all_of(selected.begin(), selected.end(), [&](int v) { return v < firstGridVertices; }));
 }
 
+// On a grid, k rings around one inner vertex are the vertices within k edges of it: a hexagon of 3k(k + 1) + 1.
+TEST(RegionRings, GrowAndShrinkByRingsOfEdges) {
+  const MeshData grid = makeGrid(1.0, 12);
+  const auto vertexCount = static_cast<int>(grid.positions.rows());
+  const VertexAdjacency adjacency = VertexAdjacency::fromTriangles(grid.triangles, vertexCount);
+  const int centre = nearestVertex(grid.positions, grid.positions.colwise().mean().transpose());
+  for (int k = 0; k <= 3; ++k) {
+    EXPECT_EQ(grownByRings({centre}, adjacency, k).size(), static_cast<std::size_t>(3 * k * (k + 1) + 1)) << k;
+  }
+  const std::vector<int> three = grownByRings({centre}, adjacency, 3);
+  EXPECT_TRUE(std::is_sorted(three.begin(), three.end()));
+  EXPECT_EQ(shrunkByRings(three, adjacency, 2), (std::vector<int>(grownByRings({centre}, adjacency, 1))));
+  EXPECT_EQ(shrunkByRings(three, adjacency, 3), std::vector<int>{centre});
+  EXPECT_TRUE(shrunkByRings(three, adjacency, 4).empty());
+}
+
 TEST(BoxSelect, SelectsTheVerticesProjectedInsideTheBox) {
   const MeshData grid = makeGrid(1.0, 10);
   Camera camera;
