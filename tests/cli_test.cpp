@@ -13,6 +13,7 @@
 
 #include "arap/mesh_io.h"
 #include "arap/scene.h"
+#include "arap/solver.h"
 #include "cli_support.h"
 #include "test_support.h"
 
@@ -151,6 +152,38 @@ TEST_F(ArapCli, DeformsOnlyTheRegionAndSaysHowLargeItIs) {
             std::string::npos)
       << refused.err;
   EXPECT_FALSE(fs::exists(path("refused.off")));
+}
+
+TEST_F(ArapCli, ReplaysABakedSceneAsTheChainOfEditsItRecords) {
+  const LoadedMesh rest = readMesh(kDemoBar);
+  const Scene demo = readScene(kDemoBarScene);
+  // The demo's edit, baked; then its handle moved again from there.
+  nlohmann::json stage = {{"fixed", demo.constraints.stable},
+                          {"handles", {{{"vertices", demo.constraints.handles[0].vertices},
+                                        {"translate", {40, -20, 0}}}}}};
+  nlohmann::json scene = {{"baked", {stage}},
+                          {"fixed", demo.constraints.stable},
+                          {"handles", {{{"vertices", demo.constraints.handles[0].vertices},
+                                        {"translate", {0, 0, 30}}}}},
+                          {"solver", {{"tolerance", 1e-7}}}};
+  write("chain.json", scene.dump());
+  const RunResult result = run("deform " + kDemoBar.string() + " --scene " + path("chain.json").string() + " -o " +
+                               path("out.off").string());
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_NE(result.err.find("Replayed and baked the scene's 1 earlier edit in "), std::string::npos) << result.err;
+  const Scene read = readScene(path("chain.json"));
+  SolverOptions options;
+  read.solver.applyTo(options);
+  ArapSolver solver(rest.mesh.positions, rest.mesh.triangles, options);
+  solver.setConstraints(read.baked[0]);
+  solver.solve();
+  solver.bake();
+  solver.setConstraints(read.constraints);
+  solver.solve();
+  const Positions out = readMesh(path("out.off")).mesh.positions;
+  const double diagonal = boundingBoxDiagonal(rest.mesh.positions);
+  EXPECT_LT((out - solver.positions()).rowwise().norm().maxCoeff(), 1e-9 * diagonal);
+  EXPECT_GT((out - rest.mesh.positions).rowwise().norm().maxCoeff(), 0.1 * diagonal);
 }
 
 TEST_F(ArapCli, QuietPrintsNothingOnSuccess) {

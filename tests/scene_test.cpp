@@ -145,7 +145,7 @@ TEST(ReadScene, NamesTheKnightGroupsAsLibiglsTutorial405Does) {
 TEST(ReadScene, RefusesEachBrokenFixtureNamingTheFileAndTheJsonPath) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"unknown_key_rotate.json", ": handles[1].rotate: unknown key \"angle\"; expected axis, degrees, center."},
-      {"unknown_top_key.json", ": top level: unknown key \"handle\"; expected mesh, selection, fixed, fixed_positions, handles, region, solver"},
+      {"unknown_top_key.json", ": top level: unknown key \"handle\"; expected mesh, selection, fixed, fixed_positions, handles, region, baked, solver"},
       {"unknown_solver_key.json", ": solver: unknown key \"iterations\"; expected max_iterations, tolerance,"},
       {"malformed.json", ": line 2, column 34: syntax error"},
       {"duplicate_key.json", ": handles[0]: the key \"translate\" is written twice"},

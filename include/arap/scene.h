@@ -50,6 +50,10 @@
 ///   is, and the solve costs what the region costs): an array of distinct vertex ids, which must include every
 ///   "fixed" and handle vertex; or {"group": k}, the vertices of group k of the scene's "selection" together with
 ///   every constrained vertex (group k then is not made stable, and no handle may name it). Absent: every vertex.
+/// - "baked": an array of earlier edits, oldest first, each an object with the keys "fixed", "fixed_positions",
+///   "handles" and "region" as above (relative to the rest pose the edit before it left): each is solved and baked
+///   into the rest pose in turn, and the scene's own constraints then apply to the last rest pose. The viewer writes
+///   it when its shape was baked (B), so that the scene replays the chain of edits.
 /// - "solver": an object whose keys are those of solverSettings() ("max_iterations" an integer >= 0, "tolerance" a
 ///   finite number >= 0, "acceleration", "energy", "weights" and "backend" one of their names as strings); each key
 ///   given overrides that setting.
@@ -84,6 +88,9 @@ struct SolverOverrides {
 struct Scene {
   std::optional<std::filesystem::path> mesh;  ///< Resolved against the scene file's folder; unset when not given.
   Constraints constraints;                    ///< Groups from a selection already expanded into vertex lists.
+  /// Earlier edits, oldest first: each is solved from the shape the previous one left and then baked (made the rest
+  /// pose, ArapSolver::bake) before `constraints` apply (bakeStages). Empty for most scenes.
+  std::vector<Constraints> baked;
   SolverOverrides solver;                     ///< Settings the scene overrides.
   std::optional<int> selectionLength;         ///< Entries of the .dmat, when one was used (must equal #V).
 
@@ -106,7 +113,8 @@ Scene readScene(const std::filesystem::path& path);
 /// same constraints (to 1e-12) and solver overrides:
 /// - "mesh" is written relative to the scene file's folder when the two share a folder below the root (/work/a.json
 ///   and /work/meshes/bar.off give "meshes/bar.off"), absolute otherwise;
-/// - stable vertices are written as "fixed", each handle as "vertices" and the region, when set, as an id list (a
+/// - stable vertices are written as "fixed", each handle as "vertices", the region, when set, as an id list, and
+///   "baked" (each stage the same way) when there are earlier edits (a
 ///   selection is not written back, so `selectionLength` is dropped and the written scene does not depend on the
 ///   .dmat file);
 /// - a handle's linear part is written as "rotate" (axis + degrees from Eigen::AngleAxisd, in the fewest digits,

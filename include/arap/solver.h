@@ -96,6 +96,16 @@ class ArapSolver {
   /// Returns to the rest pose (constrained vertices at their targets).
   void resetToRest();
 
+  /// Makes `rest` (#V by 3) the rest pose, the current positions staying as they are: the weights are those of the
+  /// new rest pose from the next setConstraints on, and until then solve() holds the shape. Throws
+  /// std::invalid_argument on a shape mismatch and InputError for a position that is not finite.
+  void setRestPositions(Positions rest);
+
+  /// Bakes the current shape: makes it the rest pose (setRestPositions(positions())), so that edits can be chained
+  /// (CGAL calls it overwriting the original positions). Give the next edit's constraints, relative to this pose,
+  /// with setConstraints. Cost: O(#V); the weights follow with the next setConstraints.
+  void bake();
+
   /// The rest positions (#V by 3) and triangles (#F by 3) the solver was built from.
   const Positions& restPositions() const { return rest_; }
   const Triangles& triangles() const { return triangles_; }
@@ -147,6 +157,11 @@ class ArapSolver {
 /// weights of `rest` and `triangles` under `options` first. Cost: O(#F).
 std::vector<Eigen::Matrix3d> fitVertexRotations(const Positions& rest, const Triangles& triangles,
                                                 const Positions& deformed, const SolverOptions& options);
+
+/// Replays earlier edits on `solver`: for each of `stages` in order, setConstraints (naming `source` and the stage,
+/// "scene.json: baked[0]"), solve() and bake(). The solver is left at the last baked rest pose, unconstrained.
+/// Throws InputError for invalid constraints and NumericalError on failure.
+void bakeStages(ArapSolver& solver, const std::vector<Constraints>& stages, const std::string& source);
 
 /// One call: deforms `rest` (#V by 3, triangles #F by 3) under `constraints` and returns the report; `result`
 /// receives the deformed positions. Throws InputError for invalid constraints and NumericalError on failure.

@@ -177,6 +177,12 @@ int runDeform(const DeformArguments& args) {
   ProgressCallback progress;
   if (!args.quiet) progress = [](const std::string& stage) { std::cerr << "  " << stage << " ...\n"; };
   ArapSolver solver(mesh.positions, mesh.triangles, options, progress);
+  if (scene && !scene->baked.empty()) {
+    const auto bakeStart = Clock::now();
+    bakeStages(solver, scene->baked, args.scene);
+    say("Replayed and baked the scene's " + std::to_string(scene->baked.size()) + " earlier edit" +
+        (scene->baked.size() == 1 ? "" : "s") + " in " + formatDuration(millisecondsSince(bakeStart)) + ".");
+  }
   solver.setConstraints(constraints, constraintSource);
   for (const auto& line : solver.warnings()) warn(line);
   const PrecomputeTimings& timings = solver.precomputeTimings();
@@ -218,8 +224,9 @@ int runDeform(const DeformArguments& args) {
 
   // The normals turn with their vertices' cells; fitting every cell costs the whole mesh's weights.
   applyDeformation(loaded.mesh, solver.positions(),
-                   loaded.mesh.storesNormals() ? solver.fittedRotations(solver.positions())
-                                               : std::vector<Eigen::Matrix3d>{});
+                   loaded.mesh.storesNormals()
+                       ? fitVertexRotations(mesh.positions, mesh.triangles, solver.positions(), options)
+                       : std::vector<Eigen::Matrix3d>{});
   for (const auto& line : writeMesh(output, loaded.mesh)) warn(line);
   say("Wrote " + output.string() + ".");
   if (!args.report.empty()) {

@@ -412,61 +412,42 @@ void Scene::validate(int vertexCount, const std::filesystem::path& scenePath) co
                      " entries, but the mesh has " + std::to_string(vertexCount) +
                      " vertices; it needs one entry per vertex (is it the selection of another mesh?).");
   }
+  for (std::size_t i = 0; i < baked.size(); ++i) {
+    baked[i].validate(vertexCount, scenePath.string() + ": baked[" + std::to_string(i) + "]");
+  }
   constraints.validate(vertexCount, scenePath.string());
 }
 
-Scene readScene(const std::filesystem::path& path) {
-  const std::string file = path.string();
-  const Json root = parseSceneJson(readTextFile(path, "scene"), file);
-  const SceneReader reader(file);
-  reader.requireObject(root, "", "a scene");
-  reader.checkKeys(root, "", {"mesh", "selection", "fixed", "fixed_positions", "handles", "region", "solver"});
-  const std::filesystem::path folder = path.parent_path();
-
-  Scene scene;
-  if (root.contains("mesh")) {
-    scene.mesh = resolveAgainst(folder, reader.nonEmptyString(root["mesh"], "mesh", "a mesh path"));
-  }
-
-  std::vector<int> selection;
-  std::string selectionName;
-  if (root.contains("selection")) {
-    const auto selectionPath =
-        resolveAgainst(folder, reader.nonEmptyString(root["selection"], "selection", "a .dmat path"));
-    selectionName = selectionPath.string();
-    try {
-      selection = readDmatSelection(selectionPath);
-    } catch (const InputError& error) {
-      reader.fail("selection", error.what());
-    }
-    scene.selectionLength = static_cast<int>(selection.size());
-  }
-
-  if (root.contains("fixed")) scene.constraints.stable = reader.idList(root["fixed"], "fixed");
-  if (root.contains("fixed_positions")) {
-    const Json& positions = root["fixed_positions"];
-    if (!positions.is_array() || positions.size() != scene.constraints.stable.size()) {
-      reader.fail("fixed_positions", "expected an array of " + std::to_string(scene.constraints.stable.size()) +
+// The constraint keys of `object` (the scene, or one of its "baked" stages) with the scene's selection (`selection`
+// read from `selectionName`; `hasSelection` when the scene names one), JSON paths written after `prefix`.
+Constraints readConstraints(const SceneReader& reader, const Json& object, const std::string& prefix,
+                            const std::vector<int>& selection, const std::string& selectionName, bool hasSelection) {
+  Constraints constraints;
+  if (object.contains("fixed")) constraints.stable = reader.idList(object["fixed"], prefix + "fixed");
+  if (object.contains("fixed_positions")) {
+    const Json& positions = object["fixed_positions"];
+    if (!positions.is_array() || positions.size() != constraints.stable.size()) {
+      reader.fail(prefix + "fixed_positions", "expected an array of " + std::to_string(constraints.stable.size()) +
                                          " points, one per \"fixed\" vertex, found " + describe(positions) + ".");
     }
-    if (root.contains("selection")) {
-      reader.fail("fixed_positions", "cannot be combined with a \"selection\", whose unmoved groups stay at rest.");
+    if (hasSelection) {
+      reader.fail(prefix + "fixed_positions", "cannot be combined with a \"selection\", whose unmoved groups stay at rest.");
     }
     for (std::size_t k = 0; k < positions.size(); ++k) {
-      scene.constraints.stablePositions.push_back(
-          reader.vector3(positions[k], "fixed_positions[" + std::to_string(k) + "]"));
+      constraints.stablePositions.push_back(
+          reader.vector3(positions[k], prefix + "fixed_positions[" + std::to_string(k) + "]"));
     }
   }
 
   std::map<int, std::size_t> groupOwner;  // selection group -> index of the handle that moves it
-  if (root.contains("handles")) {
-    const Json& handles = root["handles"];
+  if (object.contains("handles")) {
+    const Json& handles = object["handles"];
     if (!handles.is_array()) {
-      reader.fail("handles", "expected an array of handle objects, found " + describe(handles) + ".");
+      reader.fail(prefix + "handles", "expected an array of handle objects, found " + describe(handles) + ".");
     }
     for (std::size_t i = 0; i < handles.size(); ++i) {
       const Json& handle = handles[i];
-      const std::string place = "handles[" + std::to_string(i) + "]";
+      const std::string place = prefix + "handles[" + std::to_string(i) + "]";
       reader.requireObject(handle, place, "a handle");
       reader.checkKeys(handle, place,
                        {"vertices", "group", "start_positions", "translate", "rotate", "matrix", "center"});
@@ -485,13 +466,13 @@ Scene readScene(const std::filesystem::path& path) {
         }
       } else {
         const int k = reader.nonNegativeInteger(handle["group"], place + ".group", "a group number");
-        if (!scene.selectionLength) {
+        if (!hasSelection) {
           reader.fail(place + ".group", "the scene has no \"selection\" to take group " + std::to_string(k) +
                                             " from; add \"selection\": \"file.dmat\" or list the \"vertices\".");
         }
         const auto [owner, inserted] = groupOwner.emplace(k, i);
         if (!inserted) {
-          reader.fail(place + ".group", "group " + std::to_string(k) + " is already moved by handles[" +
+          reader.fail(place + ".group", "group " + std::to_string(k) + " is already moved by " + prefix + "handles[" +
                                             std::to_string(owner->second) + "]; a group belongs to one handle only.");
         }
         for (std::size_t v = 0; v < selection.size(); ++v) {
@@ -514,37 +495,37 @@ Scene readScene(const std::filesystem::path& path) {
         }
       }
       group.motion = reader.motion(handle, place);
-      scene.constraints.handles.push_back(std::move(group));
+      constraints.handles.push_back(std::move(group));
     }
   }
 
   // The region: listed, or a selection group (which then is no stable group) with every constrained vertex.
   std::optional<int> regionGroup;
-  if (root.contains("region")) {
-    const Json& region = root["region"];
+  if (object.contains("region")) {
+    const Json& region = object["region"];
     if (region.is_object()) {
-      reader.checkKeys(region, "region", {"group"});
+      reader.checkKeys(region, prefix + "region", {"group"});
       if (!region.contains("group")) {
-        reader.fail("region", "expected an array of vertex ids or {\"group\": k} (a group of the scene's selection).");
+        reader.fail(prefix + "region", "expected an array of vertex ids or {\"group\": k} (a group of the scene's selection).");
       }
-      const int k = reader.nonNegativeInteger(region["group"], "region.group", "a group number");
-      if (!scene.selectionLength) {
-        reader.fail("region.group", "the scene has no \"selection\" to take group " + std::to_string(k) +
+      const int k = reader.nonNegativeInteger(region["group"], prefix + "region.group", "a group number");
+      if (!hasSelection) {
+        reader.fail(prefix + "region.group", "the scene has no \"selection\" to take group " + std::to_string(k) +
                                         " from; add \"selection\": \"file.dmat\" or list the region's vertices.");
       }
       if (groupOwner.count(k)) {
-        reader.fail("region.group", "group " + std::to_string(k) + " is moved by handles[" +
+        reader.fail(prefix + "region.group", "group " + std::to_string(k) + " is moved by " + prefix + "handles[" +
                                         std::to_string(groupOwner.at(k)) + "]; the region is the group that may move.");
       }
       regionGroup = k;
     } else {
-      scene.constraints.region = reader.idList(region, "region");
+      constraints.region = reader.idList(region, prefix + "region");
     }
   }
 
   // Every selection group no handle moves stays where it is (libigl's tutorial 405 constrains every S >= 0).
   if (!selection.empty()) {
-    std::set<int> stable(scene.constraints.stable.begin(), scene.constraints.stable.end());
+    std::set<int> stable(constraints.stable.begin(), constraints.stable.end());
     std::map<int, std::vector<int>> unmoved;
     for (std::size_t v = 0; v < selection.size(); ++v) {
       const int k = selection[v];
@@ -552,38 +533,81 @@ Scene readScene(const std::filesystem::path& path) {
       if (k >= 0 && k != regionGroup && !groupOwner.count(k) && !stable.count(vertex)) unmoved[k].push_back(vertex);
     }
     for (const auto& [k, vertices] : unmoved) {
-      scene.constraints.stable.insert(scene.constraints.stable.end(), vertices.begin(), vertices.end());
+      constraints.stable.insert(constraints.stable.end(), vertices.begin(), vertices.end());
     }
   }
   if (regionGroup) {
-    std::vector<int> region = scene.constraints.constrainedVertices();
+    std::vector<int> region = constraints.constrainedVertices();
     for (std::size_t v = 0; v < selection.size(); ++v) {
       if (selection[v] == *regionGroup) region.push_back(static_cast<int>(v));
     }
-    if (region.size() == scene.constraints.constrainedVertices().size()) {
-      reader.fail("region.group", "the selection " + selectionName + " has no vertex in group " +
+    if (region.size() == constraints.constrainedVertices().size()) {
+      reader.fail(prefix + "region.group", "the selection " + selectionName + " has no vertex in group " +
                                       std::to_string(*regionGroup) + ".");
     }
     std::sort(region.begin(), region.end());
-    scene.constraints.region = std::move(region);
+    constraints.region = std::move(region);
   }
 
+  return constraints;
+}
+
+Scene readScene(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  const Json root = parseSceneJson(readTextFile(path, "scene"), file);
+  const SceneReader reader(file);
+  reader.requireObject(root, "", "a scene");
+  reader.checkKeys(root, "",
+                   {"mesh", "selection", "fixed", "fixed_positions", "handles", "region", "baked", "solver"});
+  const std::filesystem::path folder = path.parent_path();
+
+  Scene scene;
+  if (root.contains("mesh")) {
+    scene.mesh = resolveAgainst(folder, reader.nonEmptyString(root["mesh"], "mesh", "a mesh path"));
+  }
+
+  std::vector<int> selection;
+  std::string selectionName;
+  if (root.contains("selection")) {
+    const auto selectionPath =
+        resolveAgainst(folder, reader.nonEmptyString(root["selection"], "selection", "a .dmat path"));
+    selectionName = selectionPath.string();
+    try {
+      selection = readDmatSelection(selectionPath);
+    } catch (const InputError& error) {
+      reader.fail("selection", error.what());
+    }
+    scene.selectionLength = static_cast<int>(selection.size());
+  }
+
+  scene.constraints = readConstraints(reader, root, "", selection, selectionName, root.contains("selection"));
+  if (root.contains("baked")) {
+    const Json& stages = root["baked"];
+    if (!stages.is_array()) {
+      reader.fail("baked", "expected an array of earlier edits (objects with fixed, handles, region), found " +
+                               describe(stages) + ".");
+    }
+    for (std::size_t i = 0; i < stages.size(); ++i) {
+      const std::string place = "baked[" + std::to_string(i) + "]";
+      reader.requireObject(stages[i], place, "an earlier edit");
+      reader.checkKeys(stages[i], place, {"fixed", "fixed_positions", "handles", "region"});
+      scene.baked.push_back(
+          readConstraints(reader, stages[i], place + ".", selection, selectionName, root.contains("selection")));
+    }
+  }
   if (root.contains("solver")) scene.solver = reader.solver(root["solver"], "solver");
   return scene;
 }
 
-void writeScene(const std::filesystem::path& path, const Scene& scene) {
-  OrderedJson root = OrderedJson::object();
-  if (scene.mesh) {
-    root["mesh"] = meshPathForScene(*scene.mesh, path);
-  }
-  root["fixed"] = scene.constraints.stable;
-  if (!scene.constraints.stablePositions.empty()) {
-    root["fixed_positions"] = pointsJson(scene.constraints.stablePositions, path, "a fixed position");
+// The constraint keys of `constraints` into `object` (the scene, or one of its "baked" stages) written to `path`.
+void writeConstraints(OrderedJson& object, const Constraints& constraints, const std::filesystem::path& path) {
+  object["fixed"] = constraints.stable;
+  if (!constraints.stablePositions.empty()) {
+    object["fixed_positions"] = pointsJson(constraints.stablePositions, path, "a fixed position");
   }
   OrderedJson handles = OrderedJson::array();
-  for (std::size_t i = 0; i < scene.constraints.handles.size(); ++i) {
-    const HandleGroup& group = scene.constraints.handles[i];
+  for (std::size_t i = 0; i < constraints.handles.size(); ++i) {
+    const HandleGroup& group = constraints.handles[i];
     const HandleMotion& motion = group.motion;
     const std::string name = "the motion of handle " + std::to_string(i);
     requireFinite(motion.linear.allFinite() && motion.translation.allFinite() &&
@@ -611,8 +635,25 @@ void writeScene(const std::filesystem::path& path, const Scene& scene) {
     }
     handles.push_back(std::move(handle));
   }
-  root["handles"] = std::move(handles);
-  if (scene.constraints.region) root["region"] = *scene.constraints.region;
+  object["handles"] = std::move(handles);
+  if (constraints.region) object["region"] = *constraints.region;
+}
+
+void writeScene(const std::filesystem::path& path, const Scene& scene) {
+  OrderedJson root = OrderedJson::object();
+  if (scene.mesh) {
+    root["mesh"] = meshPathForScene(*scene.mesh, path);
+  }
+  writeConstraints(root, scene.constraints, path);
+  if (!scene.baked.empty()) {
+    OrderedJson stages = OrderedJson::array();
+    for (const Constraints& stage : scene.baked) {
+      OrderedJson object = OrderedJson::object();
+      writeConstraints(object, stage, path);
+      stages.push_back(std::move(object));
+    }
+    root["baked"] = std::move(stages);
+  }
 
   OrderedJson settings = OrderedJson::object();
   for (const auto& [key, text] : scene.solver.values) {

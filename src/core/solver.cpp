@@ -466,6 +466,22 @@ void ArapSolver::setPositions(const Positions& positions) {
 
 void ArapSolver::resetToRest() { setPositions(rest_); }
 
+void ArapSolver::setRestPositions(Positions rest) {
+  if (rest.rows() != rest_.rows() || rest.cols() != 3) {
+    throw std::invalid_argument("ArapSolver::setRestPositions: expected " + std::to_string(rest_.rows()) +
+                                " rows of 3, found " + std::to_string(rest.rows()) + " of " +
+                                std::to_string(rest.cols()) + ".");
+  }
+  if (!rest.allFinite()) throw InputError("The new rest pose has a vertex position that is not a finite number.");
+  rest_ = std::move(rest);
+  impl_->diagonal = boundingBoxDiagonal(rest_);
+  impl_->domainValid = false;  // Its weights were the old rest pose's.
+  impl_->factorValid = false;
+  impl_->settling.clear();
+}
+
+void ArapSolver::bake() { setRestPositions(positions_); }
+
 namespace {
 
 // The whole mesh as one domain (every vertex a cell), for what needs every vertex's rotation.
@@ -512,6 +528,14 @@ int ArapSolver::domainVertexCount() const { return static_cast<int>(impl_->exter
 std::vector<Eigen::Matrix3d> fitVertexRotations(const Positions& rest, const Triangles& triangles,
                                                 const Positions& deformed, const SolverOptions& options) {
   return ArapSolver(rest, triangles, options).fittedRotations(deformed);
+}
+
+void bakeStages(ArapSolver& solver, const std::vector<Constraints>& stages, const std::string& source) {
+  for (std::size_t i = 0; i < stages.size(); ++i) {
+    solver.setConstraints(stages[i], source + ": baked[" + std::to_string(i) + "]");
+    solver.solve();
+    solver.bake();
+  }
 }
 
 SolveReport deform(const Positions& rest, const Triangles& triangles, const Constraints& constraints,
