@@ -143,6 +143,9 @@ if(ARAP_BUILD_VIEWER)
   # A region painted in region mode, drawn dimmed outside; a handle dragged inside it moves nothing outside.
   add_viewer_e2e_test(ViewerEditsInsideARegion view_region_e2e viewer_region 90)
 
+  # B bakes the shape into the rest pose: edits chain, the scene replays them, undo takes them back.
+  add_viewer_e2e_test(ViewerBakesAndUndoes view_bake_e2e viewer_bake 120)
+
   # Opening another mesh: dropped on the window (XDND), typed, browsed, and the recent list; asking about unsaved edits.
   add_viewer_e2e_test(ViewerOpensMeshes view_open_e2e viewer_open 120)
 

@@ -160,8 +160,10 @@ std::vector<Eigen::Matrix3d> fitVertexRotations(const Positions& rest, const Tri
 
 /// Replays earlier edits on `solver`: for each of `stages` in order, setConstraints (naming `source` and the stage,
 /// "scene.json: baked[0]"), solve() and bake(). The solver is left at the last baked rest pose, unconstrained.
-/// Throws InputError for invalid constraints and NumericalError on failure.
-void bakeStages(ArapSolver& solver, const std::vector<Constraints>& stages, const std::string& source);
+/// Returns the rest pose each stage left, in order. Throws InputError for invalid constraints and NumericalError on
+/// failure.
+std::vector<Positions> bakeStages(ArapSolver& solver, const std::vector<Constraints>& stages,
+                                  const std::string& source);
 
 /// One call: deforms `rest` (#V by 3, triangles #F by 3) under `constraints` and returns the report; `result`
 /// receives the deformed positions. Throws InputError for invalid constraints and NumericalError on failure.

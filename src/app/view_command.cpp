@@ -8,6 +8,7 @@
 #include "arap/atomic_file.h"
 #include "arap/mesh_io.h"
 #include "arap/scene.h"
+#include "arap/solver.h"
 #include "commands.h"
 #include "viewer_app.h"
 
@@ -35,6 +36,12 @@ int runView(const ViewArguments& args) {
     scene.validate(static_cast<int>(session.mesh.positions.rows()), args.scene);
     session.constraints = scene.constraints;
     scene.solver.applyTo(session.options);
+    if (!scene.baked.empty()) {
+      std::cerr << "Replaying the scene's " << scene.baked.size() << " earlier edits ...\n";
+      ArapSolver replay(session.mesh.positions, session.mesh.triangles, session.options);
+      session.bakedRests = bakeStages(replay, scene.baked, args.scene);
+      session.bakedEdits = scene.baked;
+    }
     session.messages.push_back("Loaded the scene " + args.scene + ".");
   }
 

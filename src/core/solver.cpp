@@ -530,12 +530,16 @@ std::vector<Eigen::Matrix3d> fitVertexRotations(const Positions& rest, const Tri
   return ArapSolver(rest, triangles, options).fittedRotations(deformed);
 }
 
-void bakeStages(ArapSolver& solver, const std::vector<Constraints>& stages, const std::string& source) {
+std::vector<Positions> bakeStages(ArapSolver& solver, const std::vector<Constraints>& stages,
+                                  const std::string& source) {
+  std::vector<Positions> rests;
   for (std::size_t i = 0; i < stages.size(); ++i) {
     solver.setConstraints(stages[i], source + ": baked[" + std::to_string(i) + "]");
     solver.solve();
     solver.bake();
+    rests.push_back(solver.restPositions());
   }
+  return rests;
 }
 
 SolveReport deform(const Positions& rest, const Triangles& triangles, const Constraints& constraints,

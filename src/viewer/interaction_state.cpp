@@ -42,13 +42,13 @@ std::vector<char> maskOf(const std::vector<int>& vertices, Eigen::Index vertexCo
 }
 }  // namespace
 
-InteractionState::InteractionState(Positions rest) : rest_(std::move(rest)) {
+InteractionState::InteractionState(Positions rest) : original_(rest), rest_(std::move(rest)) {
   diagonal_ = boundingBoxDiagonal(rest_);
   translationStep_ = diagonal_ > 0 ? kDefaultStepFraction * diagonal_ : kDefaultStepFraction;
 }
 
 InteractionState::Snapshot InteractionState::snapshot() const {
-  return {stable_, stablePositions_, groups_, current_, region_};
+  return {stable_, stablePositions_, groups_, current_, region_, bakedCount_};
 }
 
 void InteractionState::restore(Snapshot snapshot) {
@@ -58,6 +58,11 @@ void InteractionState::restore(Snapshot snapshot) {
   current_ = snapshot.current;
   if (snapshot.region != region_) ++regionRevision_;
   region_ = std::move(snapshot.region);
+  if (snapshot.bakedCount != bakedCount_) {
+    bakedCount_ = snapshot.bakedCount;
+    rest_ = bakedCount_ == 0 ? original_ : baked_[bakedCount_ - 1].rest;
+    ++restRevision_;
+  }
   changed();
 }
 
@@ -220,7 +225,11 @@ bool InteractionState::setRegion(std::optional<std::vector<int>> region) {
   return true;
 }
 
-void InteractionState::load(const Constraints& constraints) {
+void InteractionState::load(const Constraints& constraints, std::vector<BakedEdit> baked) {
+  baked_ = std::move(baked);
+  bakedCount_ = baked_.size();
+  rest_ = bakedCount_ == 0 ? original_ : baked_.back().rest;
+  ++restRevision_;
   // Sort the stable vertices together with their positions; a repeated vertex keeps its first position.
   std::vector<std::pair<int, Eigen::Vector3d>> pins;
   pins.reserve(constraints.stable.size());
@@ -255,6 +264,29 @@ void InteractionState::load(const Constraints& constraints) {
   undo_.clear();
   redo_.clear();
   changed();
+}
+
+void InteractionState::bake(const Positions& shape) {
+  requireShapeOf(shape, "bake");
+  record();
+  baked_.resize(bakedCount_);  // A bake after an undo replaces the bakes undone.
+  baked_.push_back({constraints(), shape});
+  bakedCount_ = baked_.size();
+  rest_ = shape;
+  ++restRevision_;
+  // Everything starts from the new rest pose, unmoved.
+  for (size_t k = 0; k < stable_.size(); ++k) stablePositions_[k] = rest_.row(stable_[k]).transpose();
+  for (auto& group : groups_) {
+    group.motion = HandleMotion{};
+    for (size_t k = 0; k < group.vertices.size(); ++k) group.startPositions[k] = rest_.row(group.vertices[k]).transpose();
+  }
+  changed();
+}
+
+std::vector<Constraints> InteractionState::bakedConstraints() const {
+  std::vector<Constraints> stages;
+  for (size_t k = 0; k < bakedCount_; ++k) stages.push_back(baked_[k].constraints);
+  return stages;
 }
 
 bool InteractionState::resetPose() {

@@ -38,6 +38,12 @@ struct ScreenFrame {
   Eigen::Vector3d towardsViewer = Eigen::Vector3d::UnitZ();  ///< Out of the screen (the rotation axis).
 };
 
+/// An edit baked into the rest pose: its constraints (relative to the rest pose before it) and the pose it left.
+struct BakedEdit {
+  Constraints constraints;  ///< What was pinned, moved and the region when it was baked.
+  Positions rest;           ///< The shape then (#V by 3): the rest pose from this edit on.
+};
+
 /// The editable constraint state of a viewer session.
 class InteractionState {
  public:
@@ -81,8 +87,19 @@ class InteractionState {
   /// Increases whenever the region changes (also by undo, redo and load), so the viewer redraws its dimming.
   std::uint64_t regionRevision() const { return regionRevision_; }
   /// Replaces the whole state with `constraints` (e.g. loaded from a scene, with its stablePositions and region
-  /// when given); clears the history.
-  void load(const Constraints& constraints);
+  /// when given) on the rest pose the `baked` edits left (the scene's "baked" stages, replayed); clears the history.
+  void load(const Constraints& constraints, std::vector<BakedEdit> baked = {});
+
+  /// Bakes `shape` (#V by 3, the shape on screen): it becomes the rest pose, and every pin and handle starts from
+  /// it unmoved (selections, groups and region kept). Recorded for undo: undoing it brings back the previous rest
+  /// pose and constraints. Throws std::invalid_argument when `shape` does not have #V rows.
+  void bake(const Positions& shape);
+  /// The current rest pose: the mesh's, or the shape of the latest bake in effect.
+  const Positions& rest() const { return rest_; }
+  /// The constraints of the bakes in effect, oldest first (the scene's "baked").
+  std::vector<Constraints> bakedConstraints() const;
+  /// Increases whenever rest() changes (bake, undo or redo across one, load), so the viewer tells the solver.
+  std::uint64_t restRevision() const { return restRevision_; }
   /// Returns to the rest pose without losing any selection: every group's motion becomes the identity from its
   /// vertices' rest positions and every stable vertex is held at its rest position; the stable set, the groups and the current group stay. Recorded
   /// for undo; returns false (and records nothing) when the state is already at rest.
@@ -150,6 +167,7 @@ class InteractionState {
     std::vector<HandleGroup> groups;
     int current = -1;
     std::optional<std::vector<int>> region;
+    std::size_t bakedCount = 0;
   };
   Snapshot snapshot() const;
   void restore(Snapshot snapshot);
@@ -163,7 +181,11 @@ class InteractionState {
   // Where a vertex is held or starts when selected on the shape `current`: there, or at rest within round-off.
   Eigen::Vector3d heldAt(int vertex, const Positions& current) const;
 
-  Positions rest_;
+  Positions original_;            // The mesh's rest pose.
+  std::vector<BakedEdit> baked_;  // Bakes, oldest first; the first bakedCount_ are in effect (redo keeps the rest).
+  std::size_t bakedCount_ = 0;
+  std::uint64_t restRevision_ = 0;
+  Positions rest_;  // original_, or baked_[bakedCount_ − 1].rest.
   double diagonal_ = 0;
   Mode mode_ = Mode::Camera;
   std::vector<int> stable_;                       // Sorted.

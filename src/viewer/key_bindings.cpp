@@ -37,6 +37,8 @@ const std::vector<KeyBinding>& keyBindings() {
       {"Ctrl+Z", "undo", C::Undo, {{K::Z, true, up}}, true},
       {"Ctrl+Y / Ctrl+Shift+Z", "redo", C::Redo, {{K::Y, true}, {K::Z, true, down}}, true},
       {"R", "reset: handles to their rest places, pins to rest (keeps selections; undoable)", C::Reset, {{K::R}}},
+      {"B", "bake: the shape on screen becomes the rest pose, pins and handles start again from it (undoable)",
+       C::Bake, {{K::B}}},
       {"C", "clear all constraints", C::Clear, {{K::C}}},
       {"Ctrl+S", "save the deformed mesh", C::SaveMesh, {{K::S, true, up}}},
       {"Ctrl+Shift+S", "save the scene (JSON)", C::SaveScene, {{K::S, true, down}}},

@@ -220,6 +220,8 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
     actions.reset = ImGui::Button("reset shape");
     ImGui::SameLine();
     actions.clear = ImGui::Button("clear");
+    ImGui::SameLine();
+    actions.bake = ImGui::Button("bake");
     ImGui::TextUnformatted("Save to (Enter saves)");
     actions.saveMesh = pathField("mesh file", paths.mesh, paths.focusMesh);
     actions.saveScene = pathField("scene file", paths.scene, paths.focusScene);

@@ -79,6 +79,7 @@ struct PanelActions {
   bool redo = false;            ///< Ctrl+Y.
   bool reset = false;           ///< R.
   bool clear = false;           ///< C.
+  bool bake = false;            ///< B.
   bool frame = false;           ///< F.
   bool frameSelection = false;  ///< Numpad '.'.
   int regionRings = 0;          ///< Grow (> 0) or shrink (< 0) the region by this many rings (Page Up / Down).

@@ -45,6 +45,18 @@ void SolverWorker::submit(const Constraints& constraints, bool fromRest) {
   wake_.notify_one();
 }
 
+void SolverWorker::submitRebased(const Constraints& constraints, Positions rest, Positions shape) {
+  {
+    std::lock_guard<std::mutex> lock(requestMutex_);
+    pending_.constraints = constraints;
+    pending_.rest = std::move(rest);
+    pending_.shape = std::move(shape);
+    hasPending_ = true;
+    ++requestSerial_;
+  }
+  wake_.notify_one();
+}
+
 void SolverWorker::setOptions(const SolverOptions& options) {
   {
     std::lock_guard<std::mutex> lock(requestMutex_);
@@ -138,6 +150,10 @@ void SolverWorker::serve(Positions rest, Triangles triangles, SolverOptions opti
 
     try {
       if (request.options) solver->setOptions(*request.options);
+      if (request.rest) {
+        solver->setRestPositions(std::move(*request.rest));
+        solver->setPositions(*request.shape);
+      }
       if (request.constraints) {
         setStage("updating constraints", true);
         solver->setConstraints(*request.constraints, "the viewer's selection");

@@ -53,6 +53,9 @@ class SolverWorker {
   /// shape brought back to rest does not have to unwind a large deformation). Refactors only when the constrained
   /// set changed. Cost: a copy.
   void submit(const Constraints& constraints, bool fromRest = false);
+  /// As submit(), on the rest pose `rest` (#V by 3; the viewer bakes a shape, or undoes a bake), starting from
+  /// `shape` (#V by 3). The weights are recomputed. Cost: two copies.
+  void submitRebased(const Constraints& constraints, Positions rest, Positions shape);
   /// Queues new solver settings (applied before the next solve, which then runs).
   void setOptions(const SolverOptions& options);
   /// Queues a return to the rest pose (constraints kept; the shape is re-solved from rest).
@@ -80,6 +83,7 @@ class SolverWorker {
   struct Request {
     std::optional<Constraints> constraints;
     std::optional<SolverOptions> options;
+    std::optional<Positions> rest, shape;  // A new rest pose, and where to start from on it.
     bool reset = false;
   };
   void run(Positions rest, Triangles triangles, SolverOptions options);

@@ -222,7 +222,12 @@ void ViewerApp::reportError(const std::string& line) {
 
 void ViewerApp::sendConstraints() {
   if (state_.revision() == sentRevision_) return;
-  worker_->submit(state_.constraints());
+  if (state_.restRevision() != sentRestRevision_) {
+    worker_->submitRebased(state_.constraints(), state_.rest(), positions_);
+    sentRestRevision_ = state_.restRevision();
+  } else {
+    worker_->submit(state_.constraints());
+  }
   sentRevision_ = state_.revision();
 }
 

@@ -27,6 +27,8 @@ struct ViewerSession {
   std::filesystem::path sceneOutput;    ///< Where Ctrl+Shift+S writes the scene.
   bool overwriteInput = false;          ///< --force: a save may replace the input file.
   Constraints constraints;              ///< Initial constraints (from --scene), already validated.
+  std::vector<Constraints> bakedEdits;  ///< The scene's earlier edits ("baked"), oldest first ...
+  std::vector<Positions> bakedRests;    ///< ... and the rest pose each left (bakeStages): the last is the session's.
   SolverOptions options;                ///< Initial solver settings.
   std::vector<std::string> messages;    ///< Loader warnings and notices to show in the panel.
   bool printStats = false;              ///< --stats: print solver iterations/s and frames/s every second of work.

@@ -164,6 +164,8 @@ class ViewerApp {
   // With the constraints already at rest the solve is still restarted from rest: a shape warm-started back from a
   // deformation (e.g. after undoing every move) stops at the tolerance, a little away from the rest pose.
   void resetShape();
+  // The shape on screen becomes the rest pose (one undo step); the solver gets it with the next constraints.
+  void bakeShape();
   // The region grown (rings > 0) or shrunk by |rings| rings of vertices; one undo step.
   void changeRegionByRings(int rings);
   // The region becomes the handles and view_.regionRings rings around them; one undo step.
@@ -221,6 +223,7 @@ class ViewerApp {
   std::unique_ptr<SolverWorker> worker_;
   ViewSettings view_;
   std::uint64_t sentRevision_ = 0;
+  std::uint64_t sentRestRevision_ = 0;  // state_.restRevision() the solver has.
   std::uint64_t markersRevision_ = ~std::uint64_t{0};
   std::uint64_t regionRevision_ = ~std::uint64_t{0};  // state_.regionRevision() the renderer's dimming shows.
   Gesture gesture_ = Gesture::None;

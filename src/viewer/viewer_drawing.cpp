@@ -122,6 +122,7 @@ void ViewerApp::carryOutPanel(const PanelActions& actions) {
   if (actions.redo) state_.redo();
   if (actions.reset) resetShape();
   if (actions.clear) state_.clear();
+  if (actions.bake) bakeShape();
   if (actions.frame) camera_.frame(currentBoxLo(), currentBoxHi());
   if (actions.frameSelection) frameSelection();
   if (actions.regionRings != 0) changeRegionByRings(actions.regionRings);

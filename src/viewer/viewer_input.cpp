@@ -124,6 +124,8 @@ std::optional<Key> ViewerApp::keyOf(int key, bool shift) {
       return Key::Y;
     case GLFW_KEY_R:
       return Key::R;
+    case GLFW_KEY_B:
+      return Key::B;
     case GLFW_KEY_C:
       return Key::C;
     case GLFW_KEY_P:
@@ -263,6 +265,9 @@ void ViewerApp::carryOut(Command command, bool shift) {
       break;
     case Command::Clear:
       state_.clear();
+      break;
+    case Command::Bake:
+      bakeShape();
       break;
     case Command::SaveMesh:
       saveMesh();
@@ -477,6 +482,12 @@ void ViewerApp::regionAroundHandles() {
   state_.setRegion(grownByRings(handles, adjacency_, view_.regionRings));
   log("Region: the handles and " + std::to_string(view_.regionRings) + " rings around them, " +
       std::to_string(state_.region()->size()) + " vertices (Ctrl+K: no region).");
+}
+
+void ViewerApp::bakeShape() {
+  state_.bake(positions_);
+  log("Baked the shape into the rest pose (" + std::to_string(state_.bakedConstraints().size()) +
+      " baked; Ctrl+Z undoes it).");
 }
 
 void ViewerApp::resetShape() {

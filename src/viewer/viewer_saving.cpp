@@ -45,6 +45,7 @@ void ViewerApp::saveScene() {
     Scene scene;
     scene.mesh = std::filesystem::absolute(session_.input);
     scene.constraints = state_.constraints();
+    scene.baked = state_.bakedConstraints();
     scene.solver = SolverOverrides::allOf(options_);
     const std::filesystem::path path = requireSavePath(savePaths_.scene, "scene");
     refuseToOverwriteInput(path, session_.input, session_.overwriteInput);

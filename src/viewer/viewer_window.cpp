@@ -163,8 +163,19 @@ void ViewerApp::showMesh() {
     exitCode_ = 4;
   }
 
-  worker_ = std::make_unique<SolverWorker>(mesh.positions, mesh.triangles, options_);
-  state_.load(session_.constraints);
+  std::vector<BakedEdit> baked;
+  for (std::size_t k = 0; k < session_.bakedEdits.size(); ++k) {
+    baked.push_back({session_.bakedEdits[k], session_.bakedRests[k]});
+  }
+  state_.load(session_.constraints, std::move(baked));
+  sentRestRevision_ = state_.restRevision();
+  if (!session_.bakedEdits.empty()) {  // The scene's chain of edits, replayed: its last shape is the rest pose.
+    positions_ = state_.rest();
+    if (renderer_) renderer_->updatePositions(positions_);
+    picker_->refit(positions_);
+    log("Replayed the scene's " + std::to_string(session_.bakedEdits.size()) + " baked edits.");
+  }
+  worker_ = std::make_unique<SolverWorker>(state_.rest(), mesh.triangles, options_);
   sentRevision_ = session_.constraints.empty() ? state_.revision() : 0;
   if (!session_.constraints.empty()) log("Loaded the scene's constraints; solving.");
   savedRevision_ = state_.revision();

@@ -413,5 +413,38 @@ TEST_F(InteractionStateTest, PaintsAndErasesTheRegionWithUndoAndKeepsThePinsAndH
   EXPECT_FALSE(state.region());
 }
 
+TEST_F(InteractionStateTest, BakesTheShapeIntoTheRestPoseAndUndoesIt) {
+  state.addStable(bottom, bar.positions);
+  state.addHandles(top, bar.positions);
+  state.translateCurrentGroup({0.5, 0, 0});
+  const Constraints beforeBake = state.constraints();
+  // A shape as the solver might leave it: the handle where its motion puts it, the rest bent a little.
+  Positions shape = bar.positions;
+  for (int v = 0; v < shape.rows(); ++v) shape(v, 0) += 0.5 * shape(v, 1) / 4.0;
+  const auto restRevision = state.restRevision();
+  state.bake(shape);
+  EXPECT_EQ(state.rest(), shape);
+  EXPECT_GT(state.restRevision(), restRevision);
+  ASSERT_EQ(state.bakedConstraints().size(), 1u);
+  EXPECT_EQ(state.bakedConstraints()[0].handles[0].motion.translation, beforeBake.handles[0].motion.translation);
+  // Everything starts unmoved from the baked pose: the constraints are at rest there.
+  const Constraints after = state.constraints();
+  EXPECT_TRUE(after.stablePositions.empty());
+  EXPECT_TRUE(after.handles[0].startPositions.empty());
+  EXPECT_TRUE(after.handles[0].motion.translation.isZero(0));
+  EXPECT_EQ(after.stable, beforeBake.stable);
+  // A move after the bake, then undo twice: the move, then the bake itself.
+  state.translateCurrentGroup({0, 0.25, 0});
+  ASSERT_TRUE(state.undo());
+  ASSERT_TRUE(state.undo());
+  EXPECT_EQ(state.rest(), bar.positions);
+  EXPECT_TRUE(state.bakedConstraints().empty());
+  EXPECT_EQ(state.constraints().handles[0].motion.translation, beforeBake.handles[0].motion.translation);
+  ASSERT_TRUE(state.redo());
+  EXPECT_EQ(state.rest(), shape);
+  EXPECT_EQ(state.bakedConstraints().size(), 1u);
+  EXPECT_THROW(state.bake(Positions::Zero(2, 3)), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace arap::viewer
