@@ -13,23 +13,11 @@ work=$(realpath -m "$2")
 mesh=$(realpath "$here/../../data/bar.off")
 source "$here/xvfb_session.sh"
 
-python3 - <<'EOF'
-from first_view import *
-write_pixels("box", [pixel(at(-0.2, -0.03, 1.0)), pixel(at(1.2, 0.07, 1.0))])
-write_pixels("top", [pixel(at(fx, 0.993, 1.0)) for fx in (0.17, 0.5, 0.83)])
-EOF
-read -r -a box <box.txt
-read -r -a top <top.txt
-
 start_viewer bar.off -o bar_out.off --stats
 focus_viewer
 sleep 0.5
-# Pin the bottom rows with a box; grab the top; lift it by eight steps and turn it.
-xdotool key 1
-box_select "${box[@]}"
-xdotool key 2 bracketright bracketright
-for i in 0 2 4; do click "${top[i]}" "${top[i+1]}"; done
-away
+# Pin the bottom rows; grab the top; push it by eight steps and turn it.
+pin_bottom_grab_top
 for _ in $(seq 8); do xdotool key d; sleep 0.05; done
 xdotool key q q
 wait_idle

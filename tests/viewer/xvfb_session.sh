@@ -129,3 +129,21 @@ else:
     print(-1)
 EOF
 }
+
+# pin_bottom_grab_top: in the viewer on bar.off, as first shown, pins the bottom rows with a box (pin mode, 1) and
+# grabs the top with a wider brush at three points (grab mode, 2), then moves the pointer off the mesh.
+pin_bottom_grab_top() {
+  python3 - <<'EOF'
+from first_view import *
+write_pixels("bottom_box", [pixel(at(-0.2, -0.03, 1.0)), pixel(at(1.2, 0.07, 1.0))])
+write_pixels("top_points", [pixel(at(fx, 0.993, 1.0)) for fx in (0.17, 0.5, 0.83)])
+EOF
+  local corners points
+  read -r -a corners <bottom_box.txt
+  read -r -a points <top_points.txt
+  xdotool key 1
+  box_select "${corners[@]}"
+  xdotool key 2 bracketright bracketright
+  for i in 0 2 4; do click "${points[i]}" "${points[i+1]}"; done
+  away
+}
