@@ -46,6 +46,12 @@ struct PrecomputeTimings {
   double weightsMs = 0;    ///< The latest domain: its numbering, cotangent weights and Laplacian assembly.
   double factorMs = 0;     ///< The latest factorization (ordering included).
   int factorizations = 0;  ///< How many times the free block has been factored.
+  // The latest factorization by phase (zeros for a backend that does not tell them apart):
+  double analyzeMs = 0;       ///< The fill-reducing ordering and symbolic analysis.
+  double numericMs = 0;       ///< The numerical factorization.
+  double factorSetupMs = 0;   ///< Preparing the factor for the solves.
+  std::string ordering;       ///< The ordering the backend chose ("AMD", "METIS"); empty when not known.
+  double factorEntries = 0;   ///< Entries of the factor (its memory: 8 bytes each).
 };
 
 /// Called after each iteration with its number (from 1), its statistics and the current positions (#V by 3);

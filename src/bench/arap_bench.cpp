@@ -67,7 +67,9 @@ void runTime(const TimeSettings& settings) {
   const arap::SolverOptions options = peerOptions(settings.iterations, settings.weights);
 
   nlohmann::json raw = nlohmann::json::array();
-  std::vector<double> load, weights, factor, precompute, iteration, local, rhs, global, other;
+  std::vector<double> load, weights, factor, analyze, numeric, setup, precompute, iteration, local, rhs, global, other;
+  std::string ordering;
+  double factorEntries = 0;
   std::string name, source;
   long vertices = 0, faces = 0, freeVertices = 0, domainVertices = 0;
   double finalEnergy = 0;
@@ -105,6 +107,11 @@ void runTime(const TimeSettings& settings) {
     load.push_back(benchCase.loadMs);
     weights.push_back(timings.weightsMs);
     factor.push_back(timings.factorMs);
+    analyze.push_back(timings.analyzeMs);
+    numeric.push_back(timings.numericMs);
+    setup.push_back(timings.factorSetupMs);
+    ordering = timings.ordering;
+    factorEntries = timings.factorEntries;
     precompute.push_back(constructorMs + setConstraintsMs);
     iteration.push_back(perIteration);
     local.push_back(mean(localMs));
@@ -117,6 +124,11 @@ void runTime(const TimeSettings& settings) {
                    {"weights_ms", timings.weightsMs},
                    {"set_constraints_ms", setConstraintsMs},
                    {"factor_ms", timings.factorMs},
+                   {"analyze_ms", timings.analyzeMs},
+                   {"numeric_ms", timings.numericMs},
+                   {"factor_setup_ms", timings.factorSetupMs},
+                   {"ordering", timings.ordering},
+                   {"factor_entries", timings.factorEntries},
                    {"solve_ms", report.solveMs},
                    {"local_ms", localMs},
                    {"rhs_ms", rhsMs},
@@ -138,10 +150,15 @@ void runTime(const TimeSettings& settings) {
                                  {"backend", std::string(arap::toString(options.backend))},
                                  {"final_energy", finalEnergy},
                                  {"peak_mb", peakMb},
+                                 {"ordering", ordering},
+                                 {"factor_entries", factorEntries},
                                  {"median_ms",
                                   {{"load", median(load)},
                                    {"weights", median(weights)},
                                    {"factor", median(factor)},
+                                   {"analyze", median(analyze)},
+                                   {"numeric", median(numeric)},
+                                   {"factor_setup", median(setup)},
                                    {"precompute", median(precompute)},
                                    {"iteration", median(iteration)},
                                    {"local", median(local)},
@@ -150,10 +167,12 @@ void runTime(const TimeSettings& settings) {
                                    {"other", median(other)}}},
                                  {"raw", raw}};
   std::printf(
-      "ours  %-14s %8ld vertices  load %9.1f ms  precompute %9.1f ms (weights %.1f, factor %.1f)  per iteration "
-      "%8.2f ms (local %.2f, rhs %.2f, global %.2f, other %.2f)  peak %7.1f MB  [median of %d]\n",
-      name.c_str(), vertices, median(load), median(precompute), median(weights), median(factor), median(iteration),
-      median(local), median(rhs), median(global), median(other), peakMb, settings.repeats);
+      "ours  %-14s %8ld vertices  load %9.1f ms  precompute %9.1f ms (weights %.1f, factor %.1f = analyze %.1f + "
+      "numeric %.1f + setup %.1f, %s, %.3g entries)  per iteration %8.2f ms (local %.2f, rhs %.2f, global %.2f, other "
+      "%.2f)  peak %7.1f MB  [median of %d]\n",
+      name.c_str(), vertices, median(load), median(precompute), median(weights), median(factor), median(analyze),
+      median(numeric), median(setup), ordering.c_str(), factorEntries, median(iteration), median(local), median(rhs),
+      median(global), median(other), peakMb, settings.repeats);
   if (!settings.jsonPath.empty()) {
     arap::writeFileAtomically(settings.jsonPath, [&](std::ostream& out) { out << result.dump(1) << '\n'; });
   }

@@ -97,9 +97,9 @@ def main():
                     "precompute libigl/ours", "per iter libigl/ours", "CGAL precompute", "CGAL per iter",
                     "CGAL peak MB", "precompute CGAL/ours", "per iter CGAL/ours", "agreement (max dist / bbox diag)"]),
                row(["---"] * 2 + ["---:"] * 14 + ["---"])]
-    phases = [row(["case", "vertices", "free", "load", "weights", "factor", "precompute", "local", "rhs", "global",
-                   "other (step, copy)", "per iter", "peak MB"]),
-              row(["---"] + ["---:"] * 12)]
+    phases = [row(["case", "vertices", "free", "load", "weights", "factor (analyze + numeric + setup)", "factor entries",
+                   "precompute", "local", "rhs", "global", "other (step, copy)", "per iter", "peak MB"]),
+              row(["---"] + ["---:"] * 13)]
     notes = []
     flagged = False
     for case in args.cases:
@@ -117,8 +117,12 @@ def main():
         summary.append(row([ours["case"], f"{ours['vertices']:,}", duration(m["load"]), duration(m["precompute"]),
                             per_iteration, megabytes(ours)] + peer_cells(libigl, ours) + peer_cells(cgal, ours)
                            + [agreement or "–"]))
+        factor = duration(m["factor"])
+        if "numeric" in m:
+            factor += f" ({duration(m['analyze'])} + {duration(m['numeric'])} + {duration(m['factor_setup'])})"
+        entries = f"{ours['factor_entries'] / 1e6:.1f}M {ours.get('ordering', '')}" if ours.get("factor_entries") else "–"
         phases.append(row([ours["case"], f"{ours['vertices']:,}", f"{ours['free_vertices']:,}", duration(m["load"]),
-                           duration(m["weights"]), duration(m["factor"]), duration(m["precompute"]),
+                           duration(m["weights"]), factor, entries, duration(m["precompute"]),
                            duration(m["local"]), duration(m["rhs"]), duration(m["global"]), duration(m["other"]),
                            duration(m["iteration"]), megabytes(ours)]))
         if cgal is not None:

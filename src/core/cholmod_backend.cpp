@@ -15,7 +15,9 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
+#include <string>
 #include <mutex>
 #include <numeric>
 #include <utility>
@@ -32,6 +34,17 @@ namespace arap {
 namespace {
 
 using RowMajorX3 = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// The name of a CHOLMOD ordering (cholmod.h's CHOLMOD_NATURAL ... CHOLMOD_POSTORDERED).
+std::string orderingName(int ordering) {
+  static const char* const names[] = {"natural", "given", "AMD", "METIS", "NESDIS", "COLAMD", "postordered"};
+  return ordering >= 0 && ordering < 7 ? names[ordering] : "ordering " + std::to_string(ordering);
+}
 
 // Below this many unknowns one thread does the whole solve: splitting costs more than it saves (as the solver's
 // kParallelThreshold).
@@ -103,6 +116,13 @@ class CholmodBackend final : public LinearBackend {
     common_.print = 0;
     common_.error_handler = nullptr;
     common_.supernodal = CHOLMOD_SUPERNODAL;
+    // AMD alone. By default CHOLMOD also tries METIS when AMD's fill looks high, as it does on the long bars: at 1M
+    // vertices that analysis took 8.3 s against AMD's 0.8 s, for a factor 7% smaller (5.15e7 entries against
+    // 5.56e7), a numeric factorization no faster (4.6-4.9 s either way) and solves within this machine's noise
+    // (global step 140-203 ms per iteration with either). At 200K and on the shared meshes it chose AMD anyway.
+    common_.nmethods = 1;
+    common_.method[0].ordering = CHOLMOD_AMD;
+    common_.postorder = 1;
   }
   ~CholmodBackend() override {
     if (factor_) cholmod_free_factor(&factor_, &common_);
@@ -126,12 +146,20 @@ class CholmodBackend final : public LinearBackend {
     view.dtype = CHOLMOD_DOUBLE;
     view.sorted = 1;
     view.packed = 1;
+    phases_ = FactorPhases{};
+    auto start = Clock::now();
     factor_ = cholmod_analyze(&view, &common_);
+    phases_.analyzeMs = millisecondsSince(start);
     if (!factor_ || common_.status != CHOLMOD_OK) return false;
+    phases_.ordering = orderingName(common_.method[common_.selected].ordering);
+    phases_.factorEntries = common_.lnz;
+    start = Clock::now();
     if (!cholmod_factorize(&view, factor_, &common_) || common_.status != CHOLMOD_OK || factor_->minor != factor_->n ||
         !factor_->is_super) {
       return false;  // Not positive definite (CHOLMOD_NOT_POSDEF), or out of memory.
     }
+    phases_.numericMs = millisecondsSince(start);
+    start = Clock::now();
     work_.resize(A.rows(), 3);
     packFactor();
     schedule_ = makeSchedule();
@@ -148,8 +176,11 @@ class CholmodBackend final : public LinearBackend {
     const auto threads = schedule_.threadSupernodes.size();
     workspace_.assign(threads, Eigen::MatrixX3d(maxRows, 3));
     topUpdates_.assign(threads, RowMajorX3(schedule_.topColumns, 3));
+    phases_.setupMs = millisecondsSince(start);
     return true;
   }
+
+  FactorPhases phases() const override { return phases_; }
 
   // One parallel region for the whole solve: each thread permutes in its columns, sweeps its subtrees down, one
   // thread does the top down and up, then each sweeps its subtrees up and permutes its columns out.
@@ -441,6 +472,7 @@ class CholmodBackend final : public LinearBackend {
 
   cholmod_common common_{};
   cholmod_factor* factor_ = nullptr;
+  FactorPhases phases_;
   SolveSchedule schedule_;
   RowMajorX3 work_;                           // The permuted right-hand side, then the solution, n by 3.
   std::vector<double> inverseDiagonal_;       // 1 / L_jj, n.

@@ -3,15 +3,27 @@
 
 #include <Eigen/Sparse>
 #include <memory>
+#include <string>
 
 #include "arap/solver_options.h"
 
 namespace arap {
 
+/// What the latest factorization spent, phase by phase (zeros where a backend does not tell them apart).
+struct FactorPhases {
+  double analyzeMs = 0;        ///< The fill-reducing ordering and the symbolic analysis.
+  double numericMs = 0;        ///< The numerical factorization.
+  double setupMs = 0;          ///< Our preparation of the factor for the solves (packing, the threads' schedule).
+  std::string ordering;        ///< The ordering used ("AMD", "METIS", ...); empty when not known.
+  double factorEntries = 0;    ///< Entries of the factor L.
+};
+
 /// A sparse factorization kept between solves.
 class LinearBackend {
  public:
   virtual ~LinearBackend() = default;
+  /// The phases of the latest factor().
+  virtual FactorPhases phases() const { return {}; }
   /// Factors `A` (n by n); returns false when the factorization breaks down.
   virtual bool factor(const Eigen::SparseMatrix<double>& A) = 0;
   /// Solves A·x = rhs for the n by 3 `rhs`, writing n by 3 `x`.

@@ -449,6 +449,12 @@ void ArapSolver::refactor() {
   }
   timings_.factorMs = millisecondsSince(start);
   ++timings_.factorizations;
+  const FactorPhases phases = freeCount > 0 ? impl.backend->phases() : FactorPhases{};
+  timings_.analyzeMs = phases.analyzeMs;
+  timings_.numericMs = phases.numericMs;
+  timings_.factorSetupMs = phases.setupMs;
+  timings_.ordering = phases.ordering;
+  timings_.factorEntries = phases.factorEntries;
   impl.settling.clear();
   impl.factorValid = true;
   impl.rhs.resize(freeCount, 3);
