@@ -181,10 +181,12 @@ TEST(Region, AHandleDraggedInsideARegionOnlyChangesTargets) {
   ArapSolver solver(problem.mesh.positions, problem.mesh.triangles);
   solver.setConstraints(problem.constraints);
   solver.solve();
+  const double weightsMs = solver.precomputeTimings().weightsMs;
   problem.constraints.handles[0].motion.translation = {0.9, 0, 0};
   solver.setConstraints(problem.constraints);
   solver.solve();
   EXPECT_EQ(solver.precomputeTimings().factorizations, 1) << "moving a handle must not refactor";
+  EXPECT_EQ(solver.precomputeTimings().weightsMs, weightsMs) << "moving a handle must not rebuild the domain";
 }
 
 }  // namespace

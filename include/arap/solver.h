@@ -145,6 +145,10 @@ class ArapSolver {
  private:
   /// Splits the Laplacian for the current eliminated set and factors its free block.
   void refactor();
+  /// Makes `movable` (sorted) the vertices that may move: the domain (its weights when it changed), the components
+  /// held for want of a pin (warned about when `pinned`: something is constrained or a region is set), the
+  /// eliminated set, and the factorization when that set changed.
+  void placeMovable(const std::vector<int>& movable, bool pinned);
   /// Puts the constrained vertices of the current positions at their targets, and holds the domain's other
   /// eliminated vertices where the current positions have them.
   void holdEliminated();

@@ -68,6 +68,7 @@ void runTime(const TimeSettings& settings) {
 
   nlohmann::json raw = nlohmann::json::array();
   std::vector<double> load, weights, factor, analyze, numeric, setup, precompute, iteration, local, rhs, global, other;
+  std::vector<double> retarget;
   std::string ordering;
   double factorEntries = 0;
   std::string name, source;
@@ -87,6 +88,12 @@ void runTime(const TimeSettings& settings) {
     solver.setConstraints(benchCase.constraints, benchCase.name);
     const double setConstraintsMs = millisecondsSince(start);
     const arap::SolveReport report = solver.solve();
+    // What a dragged handle costs before its first iteration: the same constraints with the handles' targets moved.
+    arap::Constraints moved = benchCase.constraints;
+    for (auto& group : moved.handles) group.motion.translation += Eigen::Vector3d(1e-3, 0, 0);
+    start = Clock::now();
+    solver.setConstraints(moved, benchCase.name);
+    retarget.push_back(millisecondsSince(start));
     if (report.iterations != settings.iterations) {
       throw arap::NumericalError(benchCase.name + ": the solver ran " + std::to_string(report.iterations) +
                                  " iterations instead of the " + std::to_string(settings.iterations) + " asked for.");
@@ -159,6 +166,7 @@ void runTime(const TimeSettings& settings) {
                                    {"analyze", median(analyze)},
                                    {"numeric", median(numeric)},
                                    {"factor_setup", median(setup)},
+                                   {"retarget", median(retarget)},
                                    {"precompute", median(precompute)},
                                    {"iteration", median(iteration)},
                                    {"local", median(local)},
@@ -169,10 +177,10 @@ void runTime(const TimeSettings& settings) {
   std::printf(
       "ours  %-14s %8ld vertices  load %9.1f ms  precompute %9.1f ms (weights %.1f, factor %.1f = analyze %.1f + "
       "numeric %.1f + setup %.1f, %s, %.3g entries)  per iteration %8.2f ms (local %.2f, rhs %.2f, global %.2f, other "
-      "%.2f)  peak %7.1f MB  [median of %d]\n",
+      "%.2f)  new targets %.2f ms  peak %7.1f MB  [median of %d]\n",
       name.c_str(), vertices, median(load), median(precompute), median(weights), median(factor), median(analyze),
       median(numeric), median(setup), ordering.c_str(), factorEntries, median(iteration), median(local), median(rhs),
-      median(global), median(other), peakMb, settings.repeats);
+      median(global), median(other), median(retarget), peakMb, settings.repeats);
   if (!settings.jsonPath.empty()) {
     arap::writeFileAtomically(settings.jsonPath, [&](std::ostream& out) { out << result.dump(1) << '\n'; });
   }

@@ -5,9 +5,11 @@
 # renderer, which under Xvfb is Mesa's software rasterizer (llvmpipe) sharing the cores with the solver; then the
 # same scene solved by `arap deform` (the batch path), and the viewer's time per iteration against the batch's.
 #
-#   src/bench/viewer_path.sh ARAP MAKE_DEMO_MESHES WORK_DIR [CELLS] [SECONDS]
+#   src/bench/viewer_path.sh ARAP MAKE_DEMO_MESHES WORK_DIR [CELLS] [SECONDS] [REGION]
 #
-# CELLS defaults to 48 (the 50,690-vertex bar), SECONDS to 12. Exits 77 when Xvfb or xdotool is missing.
+# CELLS defaults to 48 (the 50,690-vertex bar), SECONDS to 12. REGION, a fraction (0.05), makes the scene's region of
+# interest the top REGION of the bar, with nothing fixed below it (the outside holds it). Exits 77 when Xvfb or
+# xdotool is missing.
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
@@ -16,12 +18,29 @@ make_meshes=$(realpath "$2")
 work=$(realpath -m "$3")
 cells=${4:-48}
 seconds=${5:-12}
+region=${6:-}
 meshes="$work.meshes"
 "$make_meshes" --bar "$cells" "$meshes" >/dev/null
 mesh="$meshes/bar_$cells.off"
+scene="$meshes/bar_$cells.json"
+if [[ -n $region ]]; then
+  python3 - "$mesh" "$scene" "$region" "$meshes/bar_${cells}_region.json" <<'EOF'
+import json, sys
+mesh, scene, fraction, out = sys.argv[1], sys.argv[2], float(sys.argv[3]), sys.argv[4]
+words = open(mesh).read().split()
+count = int(words[1])
+ys = [float(words[4 + 3 * v + 1]) for v in range(count)]
+bottom = max(ys) - fraction * (max(ys) - min(ys))
+data = json.load(open(scene))
+data["fixed"] = []
+data["region"] = [v for v, y in enumerate(ys) if y >= bottom]
+json.dump(data, open(out, "w"))
+EOF
+  scene="$meshes/bar_${cells}_region.json"
+fi
 source "$root/tests/viewer/xvfb_session.sh"
 
-start_viewer bar.off --scene "$meshes/bar_$cells.json" --stats -o shaped.off
+start_viewer bar.off --scene "$scene" --stats -o shaped.off
 focus_viewer
 wait_for "solver iterating" 1 120
 wait_idle
@@ -29,7 +48,7 @@ xdotool key ctrl+s
 wait_for "saved the deformed mesh" 1 60
 
 # Where the moved top is on screen: the front handle vertex nearest the handle's centre, in the first view.
-python3 - "$meshes/bar_$cells.json" <<'EOF' >grip.txt
+python3 - "$scene" <<'EOF' >grip.txt
 import json, sys
 from first_view import *
 shaped, _ = read_off("shaped.off")
@@ -60,7 +79,7 @@ end_line=$(wc -l <viewer.out)
 xdotool mouseup 1
 wait_idle
 
-"$arap" deform bar.off --scene "$meshes/bar_$cells.json" -o batch.off --report batch.json -q
+"$arap" deform bar.off --scene "$scene" -o batch.off --report batch.json -q
 
 python3 - "$start_line" "$end_line" "$cells" "$seconds" <<'EOF'
 import json, re, statistics, sys
@@ -75,8 +94,9 @@ if len(rates) < 3:
 if statistics.median(r[0] for r in rates) == 0:
     sys.exit("viewer_path.sh: no iterations while dragging: the press missed the handle; see viewer.out")
 vertices = open("bar.off").read().split(None, 3)[1]
-print("Viewer path: bar:%s (%s vertices), its top handle dragged in circles for %s s under Xvfb; %s." %
-      (cells, vertices, seconds, renderer))
+region = json.load(open("batch.json")).get("region_vertices")
+print("Viewer path: bar:%s (%s vertices%s), its top handle dragged in circles for %s s under Xvfb; %s." %
+      (cells, vertices, ", a region of %s" % region if region else "", seconds, renderer))
 print("Medians of %d one-second figures: %.1f iterations/s on the solver thread, %.1f frames/s drawn, %.0f ms per "
       "frame." % (len(rates), statistics.median(r[0] for r in rates), statistics.median(r[1] for r in rates),
                   statistics.median(r[2] for r in rates)))

@@ -88,12 +88,17 @@ void Constraints::validate(int vertexCount, const std::string& source) const {
     checkId(id, vertexCount, source, "the region");
     inRegion[static_cast<std::size_t>(id)] = 1;
   }
-  for (int id = 0; id < vertexCount; ++id) {
-    if (owner[id] != kUnlisted && !inRegion[id]) {
-      throw InputError(source + ": " + describeOwner(owner[id]) + " lists vertex " + std::to_string(id) +
+  auto requireInside = [&](int id) {
+    if (!inRegion[static_cast<std::size_t>(id)]) {
+      throw InputError(source + ": " + describeOwner(owner[static_cast<std::size_t>(id)]) + " lists vertex " +
+                       std::to_string(id) +
                        ", which is outside the region; every stable or handle vertex must be in the region (the "
                        "vertices outside it never move).");
     }
+  };
+  for (const int id : stable) requireInside(id);
+  for (const auto& group : handles) {
+    for (const int id : group.vertices) requireInside(id);
   }
 }
 

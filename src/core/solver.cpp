@@ -310,7 +310,7 @@ std::vector<int> movableVertices(const Constraints& constraints, const std::vect
   std::vector<int> candidates;
   if (constraints.region) {
     candidates = *constraints.region;
-    std::sort(candidates.begin(), candidates.end());
+    if (!std::is_sorted(candidates.begin(), candidates.end())) std::sort(candidates.begin(), candidates.end());
     candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
   } else {
     candidates.resize(static_cast<std::size_t>(vertexCount));
@@ -331,8 +331,32 @@ void ArapSolver::setConstraints(const Constraints& constraints, const std::strin
   constraints.validate(vertexCount, source);
   std::vector<int> constrained = constraints.constrainedVertices();
   Positions targets = constraints.targets(rest_);
-  const std::vector<int> movable = movableVertices(constraints, constrained, vertexCount);
+  std::vector<int> movable = movableVertices(constraints, constrained, vertexCount);
+  // A handle dragged changes the targets only: the domain, the eliminated set and the factor stay.
+  const bool pinned = !constrained.empty() || constraints.region.has_value();
+  if (!impl.domainValid || !impl.factorValid || movable != impl.movable || pinned != impl.pinned) {
+    placeMovable(movable, pinned);
+    impl.movable = std::move(movable);
+    impl.pinned = pinned;
+  }
+  std::vector<std::string> warnings;
+  if (options_.energy == Energy::Spokes && impl.negativeEdges > 0) {
+    warnings.push_back(std::to_string(impl.negativeEdges) + " of the " + std::to_string(impl.edgeCount) +
+                       " edges have a negative weight (their opposite angles add up to more than 180 degrees); with "
+                       "the spokes energy such weights leave the ARAP energy unbounded below, so the shape may drift "
+                       "even where no handle moves. The spokes-and-rims energy (the default) or clamped weights hold "
+                       "it.");
+  }
+  warnings.insert(warnings.end(), impl.heldWarnings.begin(), impl.heldWarnings.end());
+  impl.constrainedIds = std::move(constrained);
+  impl.constrainedTargets = std::move(targets);
+  holdEliminated();
+  warnings_ = std::move(warnings);
+}
 
+void ArapSolver::placeMovable(const std::vector<int>& movable, bool pinned) {
+  auto& impl = *impl_;
+  const int vertexCount = static_cast<int>(rest_.rows());
   const SolveDomain domain = findSolveDomain(movable, triangles_, impl.meshFaces, impl.mark);
   if (!impl.domainValid || domain.cells != impl.cells) {
     if (progress_) {
@@ -351,14 +375,6 @@ void ArapSolver::setConstraints(const Constraints& constraints, const std::strin
   for (int k = 0; k < domainSize; ++k) {
     if (!isMovable[k]) anchored[impl.component[k]] = true;
   }
-  std::vector<std::string> warnings;
-  if (options_.energy == Energy::Spokes && impl.negativeEdges > 0) {
-    warnings.push_back(std::to_string(impl.negativeEdges) + " of the " + std::to_string(impl.edgeCount) +
-                       " edges have a negative weight (their opposite angles add up to more than 180 degrees); with "
-                       "the spokes energy such weights leave the ARAP energy unbounded below, so the shape may drift "
-                       "even where no handle moves. The spokes-and-rims energy (the default) or clamped weights hold "
-                       "it.");
-  }
   std::vector<int> componentSize(anchored.size(), 0);
   std::vector<int> componentExample(anchored.size(), vertexCount);
   std::vector<int> eliminated;  // In our numbering.
@@ -369,23 +385,19 @@ void ArapSolver::setConstraints(const Constraints& constraints, const std::strin
     componentExample[c] = std::min(componentExample[c], impl.external[k]);
     ++componentSize[c];
   }
-  if (!constrained.empty() || constraints.region) {
+  impl.heldWarnings.clear();
+  if (pinned) {
     for (std::size_t c = 0; c < anchored.size(); ++c) {
       if (anchored[c] || !impl.componentHasFaces[c]) continue;
-      warnings.push_back("The connected component of vertex " + std::to_string(componentExample[c]) + " (" +
-                         std::to_string(componentSize[c]) +
-                         " vertices) has no constrained vertex; it is held rigidly where it is.");
+      impl.heldWarnings.push_back("The connected component of vertex " + std::to_string(componentExample[c]) + " (" +
+                                  std::to_string(componentSize[c]) +
+                                  " vertices) has no constrained vertex; it is held rigidly where it is.");
     }
   }
-
   if (!impl.factorValid || eliminated != impl.eliminated) {
     impl.eliminated = std::move(eliminated);
     refactor();
   }
-  impl.constrainedIds = std::move(constrained);
-  impl.constrainedTargets = std::move(targets);
-  holdEliminated();
-  warnings_ = std::move(warnings);
 }
 
 void ArapSolver::holdEliminated() {

@@ -6,6 +6,7 @@
 #include <Eigen/Sparse>
 #include <chrono>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "arap/solver.h"
@@ -36,6 +37,9 @@ struct ArapSolver::Impl {
   std::vector<char> mark;     // #V bytes of scratch for findSolveDomain, all zero between calls.
   std::vector<int> constrainedIds;  // The constrained vertices, sorted ...
   Positions constrainedTargets;     // ... and their targets, aligned.
+  std::vector<int> movable;         // The vertices that may move (caller's numbering, sorted), as last placed ...
+  bool pinned = false;              // ... with something constrained or a region set ...
+  std::vector<std::string> heldWarnings;  // ... and the components it holds for want of a pin, one sentence each.
 
   // The domain of the current movable set (solver_domain.h): the only vertices and triangles the solver works on.
   // Every array below is the domain's, in the solver's own numbering of its vertices: the cells first, then the

@@ -185,18 +185,70 @@ MeshRenderer::~MeshRenderer() {
 
 void MeshRenderer::reloadShaders() { programs_ = compilePrograms(); }
 
-void MeshRenderer::updatePositions(const Positions& positions) {
+void MeshRenderer::updatePositions(const Positions& positions, const std::vector<int>* moving) {
+  if (!moving || scratchPositions_.empty()) {
+    updateAllPositions(positions);
+    return;
+  }
+  if (vertexFaces_.empty()) {
+    vertexFaces_.assign(static_cast<size_t>(vertexCount_), {});
+    for (Eigen::Index f = 0; f < triangles_.rows(); ++f) {
+      for (int k = 0; k < 3; ++k) vertexFaces_[triangles_(f, k)].push_back(static_cast<int>(f));
+    }
+    affected_.assign(static_cast<size_t>(vertexCount_), 0);
+  }
+  // The moved vertices' positions; the normals of every corner of their triangles.
+  std::vector<int> corners;
+  for (const int v : *moving) {
+    for (int k = 0; k < 3; ++k) scratchPositions_[3 * v + k] = static_cast<float>(positions(v, k));
+    for (const int f : vertexFaces_[v]) {
+      for (int k = 0; k < 3; ++k) {
+        const int corner = triangles_(f, k);
+        if (!affected_[corner]) corners.push_back(corner);
+        affected_[corner] = 1;
+      }
+    }
+  }
+  if (moving->empty()) return;
+  int lo = vertexCount_, hi = -1;
+  for (const int v : corners) {
+    affected_[v] = 0;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+    Eigen::RowVector3d sum = Eigen::RowVector3d::Zero();
+    for (const int f : vertexFaces_[v]) sum += faceNormal(positions, f);
+    const double length = sum.norm();
+    for (int k = 0; k < 3; ++k) scratchNormals_[3 * v + k] = length > 0 ? static_cast<float>(sum(k) / length) : 0.f;
+  }
+  for (const int v : *moving) {  // One without triangles is in no corner list.
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  // One span from the lowest to the highest id changed: what lies between holds the values last uploaded.
+  const auto offset = static_cast<GLintptr>(3 * sizeof(float) * lo);
+  const auto bytes = static_cast<GLsizeiptr>(3 * sizeof(float) * (hi - lo + 1));
+  glBindBuffer(GL_ARRAY_BUFFER, positionBuffer_);
+  glBufferSubData(GL_ARRAY_BUFFER, offset, bytes, scratchPositions_.data() + 3 * lo);
+  glBindBuffer(GL_ARRAY_BUFFER, normalBuffer_);
+  glBufferSubData(GL_ARRAY_BUFFER, offset, bytes, scratchNormals_.data() + 3 * lo);
+  if (!appearance_.sharesMeshVertices()) copySplitVertices();  // Every split vertex: a gather, no normals.
+}
+
+Eigen::RowVector3d MeshRenderer::faceNormal(const Positions& positions, Eigen::Index f) const {
+  const Eigen::Vector3d a = positions.row(triangles_(f, 0));
+  const Eigen::Vector3d b = positions.row(triangles_(f, 1));
+  const Eigen::Vector3d c = positions.row(triangles_(f, 2));
+  return (b - a).cross(c - a).transpose();  // Unnormalised: summing them weights each face by its area.
+}
+
+void MeshRenderer::updateAllPositions(const Positions& positions) {
   scratchPositions_.resize(static_cast<size_t>(3 * vertexCount_));
   for (int v = 0; v < vertexCount_; ++v) {
     for (int k = 0; k < 3; ++k) scratchPositions_[3 * v + k] = static_cast<float>(positions(v, k));
   }
-  // Summing unnormalised face normals weights each face by its area.
   Positions normals = Positions::Zero(vertexCount_, 3);
   for (Eigen::Index f = 0; f < triangles_.rows(); ++f) {
-    const Eigen::Vector3d a = positions.row(triangles_(f, 0));
-    const Eigen::Vector3d b = positions.row(triangles_(f, 1));
-    const Eigen::Vector3d c = positions.row(triangles_(f, 2));
-    const Eigen::RowVector3d n = (b - a).cross(c - a).transpose();
+    const Eigen::RowVector3d n = faceNormal(positions, f);
     for (int k = 0; k < 3; ++k) normals.row(triangles_(f, k)) += n;
   }
   scratchNormals_.resize(scratchPositions_.size());
@@ -210,8 +262,11 @@ void MeshRenderer::updatePositions(const Positions& positions) {
   glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof(float) * scratchPositions_.size(), scratchPositions_.data());
   glBindBuffer(GL_ARRAY_BUFFER, normalBuffer_);
   glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof(float) * scratchNormals_.size(), scratchNormals_.data());
-  if (appearance_.sharesMeshVertices()) return;
-  // The split vertices take their mesh vertex's position and normal: the surface stays smooth across seams.
+  if (!appearance_.sharesMeshVertices()) copySplitVertices();
+}
+
+// The split vertices take their mesh vertex's position and normal: the surface stays smooth across seams.
+void MeshRenderer::copySplitVertices() {
   const std::vector<int>& meshVertex = appearance_.meshVertex;
   scratchSurface_.resize(3 * meshVertex.size());
   for (const auto& [source, buffer] : {std::pair{&scratchPositions_, surfacePositionBuffer_},

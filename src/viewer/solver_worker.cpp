@@ -3,6 +3,7 @@
 
 #include "solver_worker.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +12,12 @@
 #include "arap/solver.h"
 
 namespace arap::viewer {
+namespace {
+// Shapes are published at most once a frame of a 60 Hz display, and at most every kPublishShare times the time the
+// last publication took.
+constexpr double kMinPublishMs = 1000.0 / 60;
+constexpr double kPublishShare = 8;
+}  // namespace
 
 SolverWorker::SolverWorker(Positions rest, Triangles triangles, SolverOptions options) {
   diagonal_ = boundingBoxDiagonal(rest);
@@ -170,9 +177,19 @@ void SolverWorker::serve(Positions rest, Triangles triangles, SolverOptions opti
       if (haveConstraints) {
         setStage("iterating", true);
         const auto start = std::chrono::steady_clock::now();
-        const SolveReport report =
-            solver->solve([this, serial, start](int iteration, const IterationStats& stats, const Positions& shape) {
-              publish(shape);
+        auto lastPublished = start;
+        double publishMs = 0;
+        const SolveReport report = solver->solve([&, this](int iteration, const IterationStats& stats,
+                                                           const Positions& shape) {
+              // Publishing copies the whole shape: at most an eighth of the thread's time goes to it (a 1M-vertex
+              // shape costs a few ms to copy, an iteration in a 50K region about 20).
+              const auto now = std::chrono::steady_clock::now();
+              if (std::chrono::duration<double, std::milli>(now - lastPublished).count() >=
+                  std::max(kMinPublishMs, kPublishShare * publishMs)) {
+                publish(shape);
+                lastPublished = std::chrono::steady_clock::now();
+                publishMs = std::chrono::duration<double, std::milli>(lastPublished - now).count();
+              }
               ++iterationsDone_;
               {
                 std::lock_guard<std::mutex> lock(resultMutex_);

@@ -1,6 +1,7 @@
 #pragma once
 /// The solver thread: owns the ArapSolver and solves the newest constraints in the background, publishing the shape
-/// after every iteration. Nothing here blocks the caller: requests are queued, results are taken with a try-lock.
+/// as it goes (after an iteration, at most once per 60 Hz frame and within an eighth of its time) and when it
+/// ends. Nothing here blocks the caller: requests are queued, results are taken with a try-lock.
 /// GL-free.
 
 #include <atomic>

@@ -10,6 +10,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <iterator>
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
@@ -234,9 +235,14 @@ void ViewerApp::sendConstraints() {
 void ViewerApp::syncWithSolver() {
   sendConstraints();
   if (worker_->takePositions(positions_, positionsVersion_)) {
-    if (renderer_) renderer_->updatePositions(positions_);
-    picker_->refit(positions_);  // Picking follows the deformed surface.
+    // While a solve runs in a region, only the region and the handles move: the renderer updates them alone. Its
+    // last shape is drawn whole (a reset or a new rest pose moves every vertex).
+    const bool solving = !worker_->idle();
+    if (renderer_) renderer_->updatePositions(positions_, solving ? movingVertices() : nullptr);
+    pickerStale_ = true;
   }
+  // Picking follows the deformed surface: refitted once the solve is done, or at the first pick before that.
+  if (pickerStale_ && worker_->idle()) currentPicker();
   if (renderer_ && markersRevision_ != state_.revision()) {
     MarkerSets markers;
     markers.stable = state_.stable();
@@ -252,6 +258,28 @@ void ViewerApp::syncWithSolver() {
     renderer_->updateRegion(state_.region());
     regionRevision_ = state_.regionRevision();
   }
+}
+
+const std::vector<int>* ViewerApp::movingVertices() {
+  if (!state_.region()) return nullptr;
+  if (movingRevision_ != state_.revision()) {
+    std::vector<int> handles;
+    for (const auto& group : state_.groups()) handles.insert(handles.end(), group.vertices.begin(), group.vertices.end());
+    std::sort(handles.begin(), handles.end());
+    moving_.clear();
+    std::set_union(state_.region()->begin(), state_.region()->end(), handles.begin(), handles.end(),
+                   std::back_inserter(moving_));
+    movingRevision_ = state_.revision();
+  }
+  return &moving_;
+}
+
+pick::Picker& ViewerApp::currentPicker() const {
+  if (pickerStale_) {
+    picker_->refit(positions_);
+    pickerStale_ = false;
+  }
+  return *picker_;
 }
 
 int runViewer(ViewerSession session) {

@@ -124,6 +124,11 @@ class ViewerApp {
   // ---- picking ----
 
   std::optional<pick::RayHit> pickAt(const glm::dvec2& pixel) const;
+  // The picker, refitted to the shape on screen first if that changed since (one O(#F) refit per solve, not per
+  // frame).
+  pick::Picker& currentPicker() const;
+  // With a region: the vertices a solve can move (the region and the handles), sorted; else nullptr.
+  const std::vector<int>* movingVertices();
   // The vertex a click at `pixel` selects (never a hidden one; markers first), and what a brush there covers.
   std::optional<VertexPick> pickVertexAt(const glm::dvec2& pixel) const;
   std::vector<int> brushAt(const VertexPick& pick) const;
@@ -217,7 +222,10 @@ class ViewerApp {
   GLFWwindow* window_ = nullptr;
   bool imguiReady_ = false;
   Camera camera_;
-  std::unique_ptr<pick::Picker> picker_;
+  std::unique_ptr<pick::Picker> picker_;  // On positions_ once refitted: use currentPicker().
+  mutable bool pickerStale_ = false;      // positions_ changed since the picker's last refit.
+  std::vector<int> moving_;               // movingVertices(), as of state_.revision() movingRevision_.
+  std::uint64_t movingRevision_ = ~std::uint64_t{0};
   std::unique_ptr<MeshRenderer> renderer_;
   bool canColor_ = false;  // The file has colours to show (SurfaceAppearance::hasColors).
   std::unique_ptr<SolverWorker> worker_;

@@ -11,11 +11,11 @@ namespace arap::viewer {
 
 std::optional<pick::RayHit> ViewerApp::pickAt(const glm::dvec2& pixel) const {
   const Ray ray = camera_.rayThroughPixel(pixel);
-  return picker_->intersect(toEigen(ray.origin), toEigen(ray.direction));
+  return currentPicker().intersect(toEigen(ray.origin), toEigen(ray.direction));
 }
 
 VisibilityTest ViewerApp::visibility() const {
-  return {*picker_, camera_, kOcclusionSlack * diagonal_, view_.xray};
+  return {currentPicker(), camera_, kOcclusionSlack * diagonal_, view_.xray};
 }
 
 std::optional<VertexPick> ViewerApp::pickVertexAt(const glm::dvec2& pixel) const {

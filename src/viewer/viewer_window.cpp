@@ -144,6 +144,8 @@ void ViewerApp::showMesh() {
   camera_.frame(boxLo_, boxHi_);
 
   picker_ = std::make_unique<pick::Picker>(mesh.positions, mesh.triangles);
+  pickerStale_ = false;
+  movingRevision_ = ~std::uint64_t{0};
   renderer_.reset();  // Its GPU buffers go before the next mesh's are made.
   try {
     SurfaceAppearance appearance = SurfaceAppearance::of(mesh);
@@ -172,7 +174,7 @@ void ViewerApp::showMesh() {
   if (!session_.bakedEdits.empty()) {  // The scene's chain of edits, replayed: its last shape is the rest pose.
     positions_ = state_.rest();
     if (renderer_) renderer_->updatePositions(positions_);
-    picker_->refit(positions_);
+    pickerStale_ = true;
     log("Replayed the scene's " + std::to_string(session_.bakedEdits.size()) + " baked edits.");
   }
   worker_ = std::make_unique<SolverWorker>(state_.rest(), mesh.triangles, options_);
