@@ -58,7 +58,8 @@ struct Constraints {
   /// vertex outside the region. A vertex repeated within one list is harmless and accepted. Cost O(#V + #listed).
   void validate(int vertexCount, const std::string& source) const;
 
-  /// Sorted, duplicate-free indices of every constrained vertex (stable and handle).
+  /// Sorted, duplicate-free indices of every constrained vertex (stable and handle); negative ids, which validate()
+  /// refuses, are left out. Cost O(listed + largest id).
   std::vector<int> constrainedVertices() const;
 
   /// The target of every constrained vertex, in the order of constrainedVertices(): stable vertices at their

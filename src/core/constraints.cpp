@@ -103,10 +103,28 @@ void Constraints::validate(int vertexCount, const std::string& source) const {
 }
 
 std::vector<int> Constraints::constrainedVertices() const {
-  std::vector<int> ids(stable.begin(), stable.end());
-  for (const auto& group : handles) ids.insert(ids.end(), group.vertices.begin(), group.vertices.end());
-  std::sort(ids.begin(), ids.end());
-  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  // A mark per id up to the largest: linear in the lists and that id, where sorting a million ids took 50 ms.
+  int largest = -1;
+  for (const int id : stable) largest = std::max(largest, id);
+  for (const auto& group : handles) {
+    for (const int id : group.vertices) largest = std::max(largest, id);
+  }
+  std::vector<char> listed(static_cast<std::size_t>(largest + 1), 0);
+  std::size_t count = 0;
+  const auto mark = [&](int id) {
+    if (id < 0 || listed[static_cast<std::size_t>(id)]) return;
+    listed[static_cast<std::size_t>(id)] = 1;
+    ++count;
+  };
+  for (const int id : stable) mark(id);
+  for (const auto& group : handles) {
+    for (const int id : group.vertices) mark(id);
+  }
+  std::vector<int> ids;
+  ids.reserve(count);
+  for (int id = 0; id <= largest; ++id) {
+    if (listed[static_cast<std::size_t>(id)]) ids.push_back(id);
+  }
   return ids;
 }
 
@@ -123,7 +141,9 @@ Eigen::Vector3d startCentroid(const HandleGroup& group, const Positions& rest) {
 Positions Constraints::targets(const Positions& rest) const {
   const auto ids = constrainedVertices();
   Positions result(static_cast<Eigen::Index>(ids.size()), 3);
-  auto rowOf = [&](int id) { return std::lower_bound(ids.begin(), ids.end(), id) - ids.begin(); };
+  std::vector<Eigen::Index> rows(ids.empty() ? 0 : static_cast<std::size_t>(ids.back()) + 1, -1);
+  for (std::size_t k = 0; k < ids.size(); ++k) rows[static_cast<std::size_t>(ids[k])] = static_cast<Eigen::Index>(k);
+  auto rowOf = [&](int id) { return rows[static_cast<std::size_t>(id)]; };
   for (std::size_t k = 0; k < stable.size(); ++k) {
     result.row(rowOf(stable[k])) =
         stablePositions.empty() ? Eigen::RowVector3d(rest.row(stable[k])) : stablePositions[k].transpose();

@@ -237,12 +237,20 @@ void ViewerApp::syncWithSolver() {
   if (worker_->takePositions(positions_, positionsVersion_)) {
     // While a solve runs in a region, only the region and the handles move: the renderer updates them alone. Its
     // last shape is drawn whole (a reset or a new rest pose moves every vertex).
-    const bool solving = !worker_->idle();
-    if (renderer_) renderer_->updatePositions(positions_, solving ? movingVertices() : nullptr);
+    const std::vector<int>* moving = worker_->idle() ? nullptr : movingVertices();
+    if (renderer_) renderer_->updatePositions(positions_, moving);
+    partlyDrawn_ = moving != nullptr;
     pickerStale_ = true;
   }
-  // Picking follows the deformed surface: refitted once the solve is done, or at the first pick before that.
-  if (pickerStale_ && worker_->idle()) currentPicker();
+  if (worker_->idle()) {
+    if (partlyDrawn_ && renderer_) {
+      renderer_->updatePositions(positions_);  // The solve's last shape, whole.
+      framesToDraw_ = kFramesAfterEvent;
+    }
+    partlyDrawn_ = false;
+    // Picking follows the deformed surface: refitted once the solve is done, or at the first pick before that.
+    if (pickerStale_) currentPicker();
+  }
   if (renderer_ && markersRevision_ != state_.revision()) {
     MarkerSets markers;
     markers.stable = state_.stable();

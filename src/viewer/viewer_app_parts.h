@@ -224,6 +224,7 @@ class ViewerApp {
   Camera camera_;
   std::unique_ptr<pick::Picker> picker_;  // On positions_ once refitted: use currentPicker().
   mutable bool pickerStale_ = false;      // positions_ changed since the picker's last refit.
+  bool partlyDrawn_ = false;              // The renderer was last given only the moving vertices of positions_.
   std::vector<int> moving_;               // movingVertices(), as of state_.revision() movingRevision_.
   std::uint64_t movingRevision_ = ~std::uint64_t{0};
   std::unique_ptr<MeshRenderer> renderer_;

@@ -145,6 +145,7 @@ void ViewerApp::showMesh() {
 
   picker_ = std::make_unique<pick::Picker>(mesh.positions, mesh.triangles);
   pickerStale_ = false;
+  partlyDrawn_ = false;
   movingRevision_ = ~std::uint64_t{0};
   renderer_.reset();  // Its GPU buffers go before the next mesh's are made.
   try {
