@@ -10,10 +10,10 @@
 #include <imgui.h>
 
 #include <algorithm>
-#include <iterator>
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 
 namespace arap::viewer {
