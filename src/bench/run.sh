@@ -152,6 +152,34 @@ if [[ ${#region_cases[@]} -gt 0 ]]; then
   python3 "$root/src/bench/region_table.py" "$results" bar-50k bar-1m-region bar-1m-fixed-outside
 fi
 
+# Speed under load: the 50K bar idle and beside one busy process (a pure Python loop, as a user's notebook or
+# browser), each with the default threads and with one, in rounds, so that the machine's drift falls on all four.
+load_folder="$results/load"
+mkdir -p "$load_folder"
+rm -f "$load_folder"/*.json
+echo "== speed under load, load average $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+time_bar() {  # time_bar CONDITION ROUND [ENV...]: 30 iterations of the 50K bar.
+  env -u OMP_NUM_THREADS "${@:3}" "$bench" time bar:48 --iterations 30 --repeats 1 \
+    --json "$load_folder/$1.$2.json" > /dev/null || echo "   arap_bench failed ($1)" >&2
+}
+for ((round = 1; round <= repeats; round++)); do
+  time_bar idle "$round"
+  time_bar idle-1thread "$round" OMP_NUM_THREADS=1
+  python3 -c 'while True: pass' &
+  busy=$!
+  sleep 0.5
+  time_bar loaded "$round"
+  time_bar loaded-1thread "$round" OMP_NUM_THREADS=1
+  kill "$busy"
+  wait "$busy" 2>/dev/null || true
+done
+echo
+echo "Speed under load: the 50K bar, 30 iterations (spokes, plain iteration), idle and beside one busy process (a"
+echo "Python loop on one core), with the default threads and with one; $repeats rounds, the four back to back in each."
+echo
+python3 "$root/src/bench/load_table.py" "$load_folder"
+echo
+
 # Time to settle: our solver to the settled shape (its own stopping rule at half the "settled" distance, so that it is
 # within 1e-4 of the diagonal even where its estimate is off by its worst measured factor, 2), against libigl's
 # per-iteration time times the plain iteration's count there. The bars reuse the per-iteration table's libigl runs.
