@@ -10,10 +10,13 @@
 #include "arap/primitive_meshes.h"
 #include "arap/scene.h"
 #include "arap/solver.h"
+#include "test_meshes.h"
 #include "test_support.h"
 
 namespace arap {
 namespace {
+
+using test::largestDistance;
 
 // A 1 × 4 × 1 bar: its bottom cap pinned, its top cap (the handle) moved by `motion`.
 Constraints bottomAndTop(const Positions& p, const HandleMotion& motion) {
@@ -39,8 +42,6 @@ SolverOptions settled() {
   options.tolerance = 1e-7;
   return options;
 }
-
-double largestDistance(const Positions& a, const Positions& b) { return (a - b).rowwise().norm().maxCoeff(); }
 
 class Bake : public ::testing::Test {
  protected:

@@ -9,9 +9,12 @@
 #include "arap/errors.h"
 #include "arap/primitive_meshes.h"
 #include "arap/solver.h"
+#include "test_meshes.h"
 
 namespace arap {
 namespace {
+
+using test::largestDistance;
 
 // A 1 × 5 × 1 bar whose region is its top `share` (along y): the region's lowest tenth is pinned where it is and its
 // top cap turned about y and pushed along x.
@@ -50,8 +53,6 @@ SolverOptions fixedIterations(int iterations, Acceleration acceleration) {
   options.acceleration = acceleration;
   return options;
 }
-
-double largestDistance(const Positions& a, const Positions& b) { return (a - b).rowwise().norm().maxCoeff(); }
 
 TEST(Region, VerticesOutsideItStayBitForBitWhereTheyWere) {
   BarProblem problem = topOfBar(6, 0.3);

@@ -15,10 +15,13 @@
 #include "arap/scene.h"
 #include "arap/selection_io.h"
 #include "arap/solver.h"
+#include "test_meshes.h"
 #include "test_support.h"
 
 namespace arap {
 namespace {
+
+using test::largestDistance;
 
 // The rest pose must hold to this fraction of the diagonal (the promise; it holds to ~1e-14).
 constexpr double kRestPoseHeld = 1e-9;
@@ -35,10 +38,6 @@ struct Problem {
   Triangles triangles;
   Constraints constraints;
 };
-
-double largestDistance(const Positions& a, const Positions& b) {
-  return std::sqrt((a - b).rowwise().squaredNorm().maxCoeff());
-}
 
 // The lowest 10% of the vertices along `axis` fixed, the highest 10% a handle that does not move.
 Constraints restScene(const Positions& p, int axis) {

@@ -1,5 +1,6 @@
 #pragma once
-/// A family of small generated meshes that every numerical invariant is checked over.
+/// A family of small generated meshes that every numerical invariant is checked over, and how far two shapes are
+/// apart.
 
 #include <string>
 #include <vector>
@@ -13,6 +14,9 @@ struct NamedMesh {
   std::string name;
   MeshData mesh;
 };
+
+/// The largest distance between corresponding rows of two shapes (#V by 3 each).
+inline double largestDistance(const Positions& a, const Positions& b) { return (a - b).rowwise().norm().maxCoeff(); }
 
 /// Closed, open, flat and curved meshes of a few hundred vertices.
 inline std::vector<NamedMesh> meshFamily() {

@@ -15,11 +15,10 @@
 #include <dlfcn.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdlib>
-#include <string>
 #include <mutex>
 #include <numeric>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -27,6 +26,7 @@
 #include <omp.h>
 #endif
 
+#include "elapsed.h"
 #include "linear_backend.h"
 #include "vector_clones.h"
 
@@ -34,11 +34,6 @@ namespace arap {
 namespace {
 
 using RowMajorX3 = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
-using Clock = std::chrono::steady_clock;
-
-double millisecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 // The name of a CHOLMOD ordering (cholmod.h's CHOLMOD_NATURAL ... CHOLMOD_POSTORDERED).
 std::string orderingName(int ordering) {

@@ -418,6 +418,8 @@ void Scene::validate(int vertexCount, const std::filesystem::path& scenePath) co
   constraints.validate(vertexCount, scenePath.string());
 }
 
+namespace {
+
 // The constraint keys of `object` (the scene, or one of its "baked" stages) with the scene's selection (`selection`
 // read from `selectionName`; `hasSelection` when the scene names one), JSON paths written after `prefix`.
 Constraints readConstraints(const SceneReader& reader, const Json& object, const std::string& prefix,
@@ -431,7 +433,8 @@ Constraints readConstraints(const SceneReader& reader, const Json& object, const
                                          " points, one per \"fixed\" vertex, found " + describe(positions) + ".");
     }
     if (hasSelection) {
-      reader.fail(prefix + "fixed_positions", "cannot be combined with a \"selection\", whose unmoved groups stay at rest.");
+      reader.fail(prefix + "fixed_positions",
+                  "cannot be combined with a \"selection\", whose unmoved groups stay at rest.");
     }
     for (std::size_t k = 0; k < positions.size(); ++k) {
       constraints.stablePositions.push_back(
@@ -506,16 +509,19 @@ Constraints readConstraints(const SceneReader& reader, const Json& object, const
     if (region.is_object()) {
       reader.checkKeys(region, prefix + "region", {"group"});
       if (!region.contains("group")) {
-        reader.fail(prefix + "region", "expected an array of vertex ids or {\"group\": k} (a group of the scene's selection).");
+        reader.fail(prefix + "region",
+                    "expected an array of vertex ids or {\"group\": k} (a group of the scene's selection).");
       }
       const int k = reader.nonNegativeInteger(region["group"], prefix + "region.group", "a group number");
       if (!hasSelection) {
         reader.fail(prefix + "region.group", "the scene has no \"selection\" to take group " + std::to_string(k) +
-                                        " from; add \"selection\": \"file.dmat\" or list the region's vertices.");
+                                                 " from; add \"selection\": \"file.dmat\" or list the region's "
+                                                 "vertices.");
       }
       if (groupOwner.count(k)) {
         reader.fail(prefix + "region.group", "group " + std::to_string(k) + " is moved by " + prefix + "handles[" +
-                                        std::to_string(groupOwner.at(k)) + "]; the region is the group that may move.");
+                                                 std::to_string(groupOwner.at(k)) +
+                                                 "]; the region is the group that may move.");
       }
       regionGroup = k;
     } else {
@@ -538,12 +544,13 @@ Constraints readConstraints(const SceneReader& reader, const Json& object, const
   }
   if (regionGroup) {
     std::vector<int> region = constraints.constrainedVertices();
+    const std::size_t constrainedCount = region.size();
     for (std::size_t v = 0; v < selection.size(); ++v) {
       if (selection[v] == *regionGroup) region.push_back(static_cast<int>(v));
     }
-    if (region.size() == constraints.constrainedVertices().size()) {
+    if (region.size() == constrainedCount) {
       reader.fail(prefix + "region.group", "the selection " + selectionName + " has no vertex in group " +
-                                      std::to_string(*regionGroup) + ".");
+                                               std::to_string(*regionGroup) + ".");
     }
     std::sort(region.begin(), region.end());
     constraints.region = std::move(region);
@@ -551,6 +558,8 @@ Constraints readConstraints(const SceneReader& reader, const Json& object, const
 
   return constraints;
 }
+
+}  // namespace
 
 Scene readScene(const std::filesystem::path& path) {
   const std::string file = path.string();
@@ -599,6 +608,8 @@ Scene readScene(const std::filesystem::path& path) {
   return scene;
 }
 
+namespace {
+
 // The constraint keys of `constraints` into `object` (the scene, or one of its "baked" stages) written to `path`.
 void writeConstraints(OrderedJson& object, const Constraints& constraints, const std::filesystem::path& path) {
   object["fixed"] = constraints.stable;
@@ -638,6 +649,8 @@ void writeConstraints(OrderedJson& object, const Constraints& constraints, const
   object["handles"] = std::move(handles);
   if (constraints.region) object["region"] = *constraints.region;
 }
+
+}  // namespace
 
 void writeScene(const std::filesystem::path& path, const Scene& scene) {
   OrderedJson root = OrderedJson::object();

@@ -90,7 +90,9 @@ void ArapSolver::Impl::buildDomain(const SolveDomain& domain, const Positions& r
   int componentCount = 0;
   component = connectedComponents(orderedTriangles, vertexCount, componentCount);
   componentHasFaces.assign(static_cast<std::size_t>(componentCount), false);
-  for (Eigen::Index f = 0; f < orderedTriangles.rows(); ++f) componentHasFaces[component[orderedTriangles(f, 0)]] = true;
+  for (Eigen::Index f = 0; f < orderedTriangles.rows(); ++f) {
+    componentHasFaces[component[orderedTriangles(f, 0)]] = true;
+  }
   rotations.assign(static_cast<std::size_t>(vertexCount), Eigen::Matrix3d::Identity());
   freeIndex.assign(static_cast<std::size_t>(vertexCount), -1);
   eliminated.clear();
@@ -179,8 +181,9 @@ double ArapSolver::Impl::triangleEnergy(Eigen::Index f, const Triangles& T, cons
 
 // The local step for the positions `current`: the rotation R_i that best fits each cell into `R`, and the ARAP
 // energy of the cells of `current` under those rotations, which is the energy of the shape (the minimum over
-// rotations) but for the constant cells outside the domain, returned. Spokes: in blocks, each gathering its covariances, fitting them at once (fitRotations is
-// faster per rotation on many) and summing its energy while the block's neighbours are still in cache.
+// rotations) but for the constant cells outside the domain, returned. Spokes: in blocks, each gathering its
+// covariances, fitting them at once (fitRotations is faster per rotation on many) and summing its energy while the
+// block's neighbours are still in cache.
 // Spokes-and-rims: per-triangle covariances, summed per vertex and fitted, then the energy per triangle.
 ARAP_VECTOR_CLONES double ArapSolver::Impl::localStep(Energy energy, const Triangles& T, const PointRows& rest,
                                     const PointRows& current, std::vector<Eigen::Matrix3d>& R,
@@ -502,8 +505,10 @@ void ArapSolver::bake() { setRestPositions(positions_); }
 
 namespace {
 
-// The whole mesh as one domain (every vertex a cell), for what needs every vertex's rotation.
-ArapSolver::Impl wholeMesh(const Positions& rest, const Triangles& triangles, Weighting weighting) {
+// One local step over the whole mesh (every vertex a cell) for `positions` (#V by 3): every vertex's rotation, in
+// the caller's numbering, into `rotations`, and the energy of every cell, returned. Cost: the whole mesh's weights.
+double wholeMeshLocalStep(const Positions& rest, const Triangles& triangles, const SolverOptions& options,
+                          const Positions& positions, std::vector<Eigen::Matrix3d>& rotations) {
   ArapSolver::Impl whole;
   const auto vertexCount = static_cast<int>(rest.rows());
   SolveDomain domain;
@@ -512,17 +517,20 @@ ArapSolver::Impl wholeMesh(const Positions& rest, const Triangles& triangles, We
   domain.triangles.resize(static_cast<std::size_t>(triangles.rows()));
   std::iota(domain.triangles.begin(), domain.triangles.end(), 0);
   whole.internal.assign(static_cast<std::size_t>(vertexCount), -1);
-  whole.buildDomain(domain, rest, triangles, weighting);
-  return whole;
+  whole.buildDomain(domain, rest, triangles, options.weights);
+  std::vector<Eigen::Matrix3d> ours, triangleCovariances;
+  const double energy = whole.localStep(options.energy, whole.orderedTriangles, whole.restRows,
+                                        whole.inOurNumbering(positions), ours, triangleCovariances);
+  rotations.resize(ours.size());
+  for (std::size_t k = 0; k < ours.size(); ++k) rotations[whole.external[k]] = ours[k];
+  return energy;
 }
 
 }  // namespace
 
 double ArapSolver::energy(const Positions& positions) const {
-  const Impl whole = wholeMesh(rest_, triangles_, options_.weights);
-  std::vector<Eigen::Matrix3d> rotations, triangleCovariances;
-  return whole.localStep(options_.energy, whole.orderedTriangles, whole.restRows, whole.inOurNumbering(positions),
-                         rotations, triangleCovariances);
+  std::vector<Eigen::Matrix3d> rotations;
+  return wholeMeshLocalStep(rest_, triangles_, options_, positions, rotations);
 }
 
 std::vector<Eigen::Matrix3d> ArapSolver::fittedRotations(const Positions& positions) const {
@@ -530,12 +538,8 @@ std::vector<Eigen::Matrix3d> ArapSolver::fittedRotations(const Positions& positi
     throw std::invalid_argument("fittedRotations: the mesh has " + std::to_string(rest_.rows()) + " vertices but " +
                                 std::to_string(positions.rows()) + " positions were given.");
   }
-  const Impl whole = wholeMesh(rest_, triangles_, options_.weights);
-  std::vector<Eigen::Matrix3d> ours, triangleCovariances;
-  whole.localStep(options_.energy, whole.orderedTriangles, whole.restRows, whole.inOurNumbering(positions), ours,
-                  triangleCovariances);
-  std::vector<Eigen::Matrix3d> rotations(ours.size());
-  for (std::size_t k = 0; k < ours.size(); ++k) rotations[whole.external[k]] = ours[k];
+  std::vector<Eigen::Matrix3d> rotations;
+  wholeMeshLocalStep(rest_, triangles_, options_, positions, rotations);
   return rotations;
 }
 

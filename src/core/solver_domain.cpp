@@ -22,17 +22,16 @@ CompressedRows incidentFaces(const Triangles& triangles, int vertexCount) {
 
 SolveDomain findSolveDomain(const std::vector<int>& movable, const Triangles& triangles,
                             const CompressedRows& vertexFaces, std::vector<char>& mark) {
-  constexpr char kCell = 1, kRing = 2;
   SolveDomain domain;
   // Cells: the movable vertices and every corner of their triangles.
   for (const int v : movable) {
     if (mark[v] == 0) domain.cells.push_back(v);
-    mark[v] = kCell;
+    mark[v] = 1;
     for (int p = vertexFaces.offsets[v]; p < vertexFaces.offsets[v + 1]; ++p) {
       for (int k = 0; k < 3; ++k) {
         const int corner = triangles(vertexFaces.items[p], k);
         if (mark[corner] == 0) domain.cells.push_back(corner);
-        mark[corner] = kCell;
+        mark[corner] = 1;
       }
     }
   }
@@ -46,7 +45,7 @@ SolveDomain findSolveDomain(const std::vector<int>& movable, const Triangles& tr
         const int corner = triangles(f, k);
         if (mark[corner] == 0) {
           domain.ring.push_back(corner);
-          mark[corner] = kRing;
+          mark[corner] = 1;
         }
       }
     }

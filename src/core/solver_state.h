@@ -4,23 +4,17 @@
 // that work on them. Internal to the core: solver.cpp sets it up, solve_loop.cpp iterates on it.
 
 #include <Eigen/Sparse>
-#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "arap/solver.h"
+#include "elapsed.h"
 #include "linear_backend.h"
 #include "settling_estimate.h"
 #include "solver_domain.h"
 
 namespace arap {
-
-using Clock = std::chrono::steady_clock;
-
-inline double millisecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 // Loops over fewer items than this run on one thread: below it, waking the OpenMP team costs more than it saves.
 // Measured on 2 cores: at 15K vertices two threads iterate 2.2 times faster than one (it was 20K, which left the

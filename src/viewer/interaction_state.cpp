@@ -40,6 +40,15 @@ std::vector<char> maskOf(const std::vector<int>& vertices, Eigen::Index vertexCo
   }
   return mask;
 }
+
+// The vertices `mask` marks, sorted.
+std::vector<int> listOf(const std::vector<char>& mask) {
+  std::vector<int> vertices;
+  for (size_t v = 0; v < mask.size(); ++v) {
+    if (mask[v]) vertices.push_back(static_cast<int>(v));
+  }
+  return vertices;
+}
 }  // namespace
 
 InteractionState::InteractionState(Positions rest) : original_(rest), rest_(std::move(rest)) {
@@ -195,25 +204,15 @@ void InteractionState::clear() {
 }
 
 void InteractionState::paintRegion(const std::vector<int>& vertices) {
-  std::vector<char> mask = maskOf(vertices, rest_.rows());
-  if (region_) {
-    for (const int v : *region_) mask[v] = 1;
-  }
-  std::vector<int> region;
-  for (Eigen::Index v = 0; v < rest_.rows(); ++v) {
-    if (mask[v]) region.push_back(static_cast<int>(v));
-  }
-  setRegion(std::move(region));
+  std::vector<char> inside = maskOf(region_ ? *region_ : std::vector<int>{}, rest_.rows());
+  for (const int v : vertices) inside[v] = 1;
+  setRegion(listOf(inside));
 }
 
 void InteractionState::eraseRegion(const std::vector<int>& vertices) {
-  const std::vector<char> erased = maskOf(vertices, rest_.rows());
-  std::vector<int> region;
-  for (Eigen::Index v = 0; v < rest_.rows(); ++v) {
-    const bool inside = region_ ? std::binary_search(region_->begin(), region_->end(), static_cast<int>(v)) : true;
-    if (inside && !erased[v]) region.push_back(static_cast<int>(v));
-  }
-  setRegion(std::move(region));
+  std::vector<char> inside = region_ ? maskOf(*region_, rest_.rows()) : std::vector<char>(rest_.rows(), 1);
+  for (const int v : vertices) inside[v] = 0;
+  setRegion(listOf(inside));
 }
 
 bool InteractionState::setRegion(std::optional<std::vector<int>> region) {
@@ -274,13 +273,19 @@ void InteractionState::bake(const Positions& shape) {
   bakedCount_ = baked_.size();
   rest_ = shape;
   ++restRevision_;
-  // Everything starts from the new rest pose, unmoved.
+  // Everything starts from the new rest pose, unmoved; a centre set for the old pose goes too.
+  holdAllAtRest();
+  for (auto& group : groups_) group.motion.center.reset();
+  changed();
+}
+
+void InteractionState::holdAllAtRest() {
   for (size_t k = 0; k < stable_.size(); ++k) stablePositions_[k] = rest_.row(stable_[k]).transpose();
   for (auto& group : groups_) {
-    group.motion = HandleMotion{};
+    group.motion.linear.setIdentity();
+    group.motion.translation.setZero();
     for (size_t k = 0; k < group.vertices.size(); ++k) group.startPositions[k] = rest_.row(group.vertices[k]).transpose();
   }
-  changed();
 }
 
 std::vector<Constraints> InteractionState::bakedConstraints() const {
@@ -297,13 +302,8 @@ bool InteractionState::resetPose() {
   for (const auto& group : groups_) atRest = atRest && isIdentityMotion(group.motion) && startsAtRest(group);
   if (atRest) return false;
   record();
-  for (size_t k = 0; k < stable_.size(); ++k) stablePositions_[k] = rest_.row(stable_[k]).transpose();
-  for (auto& group : groups_) {
-    // The centre is kept: with the identity it does not move anything, and later rotations stay about it.
-    group.motion.linear.setIdentity();
-    group.motion.translation.setZero();
-    for (size_t k = 0; k < group.vertices.size(); ++k) group.startPositions[k] = rest_.row(group.vertices[k]).transpose();
-  }
+  // The centres are kept: with the identity they do not move anything, and later rotations stay about them.
+  holdAllAtRest();
   changed();
   return true;
 }
@@ -415,6 +415,13 @@ Constraints InteractionState::constraints() const {
     constraints.region = std::move(merged);
   }
   return constraints;
+}
+
+std::vector<int> InteractionState::handleVertices() const {
+  std::vector<int> vertices;
+  for (const auto& group : groups_) vertices.insert(vertices.end(), group.vertices.begin(), group.vertices.end());
+  std::sort(vertices.begin(), vertices.end());
+  return vertices;
 }
 
 int InteractionState::groupOf(int vertex) const {

@@ -98,6 +98,8 @@ class InteractionState {
   const Positions& rest() const { return rest_; }
   /// The constraints of the bakes in effect, oldest first (the scene's "baked").
   std::vector<Constraints> bakedConstraints() const;
+  /// How many bakes are in effect.
+  std::size_t bakedCount() const { return bakedCount_; }
   /// Increases whenever rest() changes (bake, undo or redo across one, load), so the viewer tells the solver.
   std::uint64_t restRevision() const { return restRevision_; }
   /// Returns to the rest pose without losing any selection: every group's motion becomes the identity from its
@@ -143,6 +145,8 @@ class InteractionState {
   const std::vector<HandleGroup>& groups() const { return groups_; }
   /// Index into groups() of the current group (-1 when there is none).
   int currentGroup() const { return current_; }
+  /// Every handle vertex of every group, sorted.
+  std::vector<int> handleVertices() const;
   /// The group a vertex belongs to, or -1. Cost: O(total handle vertices).
   int groupOf(int vertex) const;
   /// Where a group's start centroid is now (the centre its next rotation turns about).
@@ -176,6 +180,8 @@ class InteractionState {
   void removeFromAll(const std::vector<char>& mask);
   Eigen::Vector3d centerOf(const HandleGroup& group) const;
   bool startsAtRest(const HandleGroup& group) const;
+  // Every pin held at its rest position, every group starting there with no rotation or translation (centres kept).
+  void holdAllAtRest();
   // Throws std::invalid_argument unless `current` is #V by 3.
   void requireShapeOf(const Positions& current, const char* caller) const;
   // Where a vertex is held or starts when selected on the shape `current`: there, or at rest within round-off.

@@ -190,6 +190,7 @@ void MeshRenderer::updatePositions(const Positions& positions, const std::vector
     updateAllPositions(positions);
     return;
   }
+  if (moving->empty()) return;
   if (vertexFaces_.empty()) {
     vertexFaces_.assign(static_cast<size_t>(vertexCount_), {});
     for (Eigen::Index f = 0; f < triangles_.rows(); ++f) {
@@ -198,7 +199,8 @@ void MeshRenderer::updatePositions(const Positions& positions, const std::vector
     affected_.assign(static_cast<size_t>(vertexCount_), 0);
   }
   // The moved vertices' positions; the normals of every corner of their triangles.
-  std::vector<int> corners;
+  std::vector<int>& corners = cornersScratch_;
+  corners.clear();
   for (const int v : *moving) {
     for (int k = 0; k < 3; ++k) scratchPositions_[3 * v + k] = static_cast<float>(positions(v, k));
     for (const int f : vertexFaces_[v]) {
@@ -209,7 +211,6 @@ void MeshRenderer::updatePositions(const Positions& positions, const std::vector
       }
     }
   }
-  if (moving->empty()) return;
   int lo = vertexCount_, hi = -1;
   for (const int v : corners) {
     affected_[v] = 0;

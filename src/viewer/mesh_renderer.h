@@ -124,7 +124,8 @@ class MeshRenderer {
   std::vector<float> scratchNormals_;
   std::vector<float> scratchSurface_;
   std::vector<std::vector<int>> vertexFaces_;  // The triangles of each vertex, for partial updates (built on demand).
-  std::vector<char> affected_;                 // Scratch, all zero between updates.
+  std::vector<char> affected_;                 // Scratch, all zero between updates ...
+  std::vector<int> cornersScratch_;            // ... and the vertices it marks during one.
 };
 
 }  // namespace arap::viewer

@@ -271,9 +271,7 @@ void ViewerApp::syncWithSolver() {
 const std::vector<int>* ViewerApp::movingVertices() {
   if (!state_.region()) return nullptr;
   if (movingRevision_ != state_.revision()) {
-    std::vector<int> handles;
-    for (const auto& group : state_.groups()) handles.insert(handles.end(), group.vertices.begin(), group.vertices.end());
-    std::sort(handles.begin(), handles.end());
+    const std::vector<int> handles = state_.handleVertices();
     moving_.clear();
     std::set_union(state_.region()->begin(), state_.region()->end(), handles.begin(), handles.end(),
                    std::back_inserter(moving_));

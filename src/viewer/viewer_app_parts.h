@@ -175,6 +175,8 @@ class ViewerApp {
   void changeRegionByRings(int rings);
   // The region becomes the handles and view_.regionRings rings around them; one undo step.
   void regionAroundHandles();
+  // No region: every vertex may move again; one undo step.
+  void removeRegion();
 
   // A failed save changes nothing on disk or on screen; the panel's "Save to" fields let the user try elsewhere.
   static constexpr const char* kKeptAfterFailedSave =

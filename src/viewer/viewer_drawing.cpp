@@ -127,7 +127,7 @@ void ViewerApp::carryOutPanel(const PanelActions& actions) {
   if (actions.frameSelection) frameSelection();
   if (actions.regionRings != 0) changeRegionByRings(actions.regionRings);
   if (actions.regionAroundHandles) regionAroundHandles();
-  if (actions.wholeMeshRegion && state_.setRegion(std::nullopt)) log("No region: every vertex may move.");
+  if (actions.wholeMeshRegion) removeRegion();
   if (actions.view) camera_.setView(*actions.view);
   if (actions.toggleOrthographic) camera_.setOrthographic(!camera_.orthographic());
   if (actions.saveMesh) saveMesh();

@@ -212,7 +212,7 @@ void ViewerApp::carryOut(Command command, bool shift) {
       regionAroundHandles();
       break;
     case Command::WholeMeshRegion:
-      if (state_.setRegion(std::nullopt)) log("No region: every vertex may move.");
+      removeRegion();
       break;
     case Command::CameraMode:
       state_.setMode(Mode::Camera);
@@ -472,22 +472,23 @@ void ViewerApp::changeRegionByRings(int rings) {
 }
 
 void ViewerApp::regionAroundHandles() {
-  std::vector<int> handles;
-  for (const auto& group : state_.groups()) handles.insert(handles.end(), group.vertices.begin(), group.vertices.end());
+  const std::vector<int> handles = state_.handleVertices();
   if (handles.empty()) {
     log("No handles to put a region around: grab vertices first (2).");
     return;
   }
-  std::sort(handles.begin(), handles.end());
   state_.setRegion(grownByRings(handles, adjacency_, view_.regionRings));
   log("Region: the handles and " + std::to_string(view_.regionRings) + " rings around them, " +
       std::to_string(state_.region()->size()) + " vertices (Ctrl+K: no region).");
 }
 
+void ViewerApp::removeRegion() {
+  if (state_.setRegion(std::nullopt)) log("No region: every vertex may move.");
+}
+
 void ViewerApp::bakeShape() {
   state_.bake(positions_);
-  log("Baked the shape into the rest pose (" + std::to_string(state_.bakedConstraints().size()) +
-      " baked; Ctrl+Z undoes it).");
+  log("Baked the shape into the rest pose (" + std::to_string(state_.bakedCount()) + " baked; Ctrl+Z undoes it).");
 }
 
 void ViewerApp::resetShape() {
