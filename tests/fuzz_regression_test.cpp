@@ -55,13 +55,24 @@ TEST(ReadMeshPly, RefusesAFirstLineOtherThanPlyInsteadOfHangingInOpenMesh) {
   EXPECT_NE(message.find("line 1: a PLY file starts with the line 'ply'"), std::string::npos) << message;
 }
 
-TEST(ReadMeshStl, RefusesASolidThatEndsInsideAFacet) {
+TEST(ReadMeshStl, RefusesAnOuterLoopThatIsNotAStatement) {
   // stl_fuzzer: a facet with two vertices and no 'endfacet', then junk and more vertices; OpenMesh read the vertices
-  // into other facets, so the file written back had other triangles than the one read.
+  // into other facets, so the file written back had other triangles than the one read. Its "0:  outer loop" is
+  // where OpenMesh starts reading corners.
   const std::string path = findingPath("stl_fuzzer", "unclosed_facet.stl");
   const std::string message = inputErrorOf([&] { arap::readMesh(path); });
   EXPECT_NE(message.find(path), std::string::npos) << message;
-  EXPECT_NE(message.find("line 13: the solid ends inside facet 0"), std::string::npos) << message;
+  EXPECT_NE(message.find("line 3: '0: outer loop' holds the word 'outer'"), std::string::npos) << message;
+}
+
+TEST(ReadMeshStl, RefusesASolidNameHoldingOuter) {
+  // stl_fuzzer: "solid testequal vertices0<VT>  outer loop" then three junk lines; OpenMesh read the first line as the
+  // start of a triangle and the junk as its corners. The name, written back, began a triangle again, whose corners
+  // were then the real facet's 'facet normal' and 'outer loop' lines (a NaN).
+  const std::string path = findingPath("stl_fuzzer", "outer_in_solid_name.stl");
+  const std::string message = inputErrorOf([&] { arap::readMesh(path); });
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("line 1: the solid's name holds the word 'outer'"), std::string::npos) << message;
 }
 
 TEST(ReadMeshStl, DropsDegenerateFacetsWithAWarningAndWritesBackWhatItRead) {

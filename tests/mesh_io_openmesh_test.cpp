@@ -1,10 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <string>
 
 #include "arap/errors.h"
 #include "arap/mesh_io.h"
 #include "mesh_io_expectations.h"
+#include "test_support.h"
 
 namespace arap {
 namespace {
@@ -74,6 +76,28 @@ TEST(ReadStl, RefusesWhatOpenMeshWouldReadSilently) {
   expectRefused("nan_coordinate.stl", {"line 11:", "'vertex 1 nan 0'", "3 finite numbers"});
   expectRefused("garbage_coordinate.stl", {"line 11:", "'vertex 1 1x 0'"});
   expectRefused("truncated_binary.stl", {"declares 12 triangles, which take 684 bytes", "334 bytes"});
+}
+
+TEST(ReadStl, RefusesLinesOpenMeshWouldReadAsOtherCorners) {
+  // OpenMesh 9.0 takes the 3 lines after any line holding "outer" as a triangle's corners, whatever they say.
+  const test::TemporaryFolder folder;
+  const auto refusal = [&](const std::string& text) {
+    const auto path = folder.path() / "cube.stl";
+    std::ofstream(path) << text;
+    return test::inputErrorOf([&] { readMesh(path); });
+  };
+  const std::string facet = " facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n   vertex 0 1 0\n"
+                            "  endloop\n endfacet\n";
+  std::ofstream(folder.path() / "ok.stl") << "solid ok\n" + facet + "endsolid ok\n";
+  EXPECT_EQ(readMesh(folder.path() / "ok.stl").mesh.triangleCount(), 1);
+  expectMentions(refusal("solid ok\n facet normal 0 0 1\n  outer loop\n\n   vertex 0 0 0\n   vertex 1 0 0\n"
+                         "   vertex 0 1 0\n  endloop\n endfacet\nendsolid ok\n"),
+                 {"line 4:", "the 3 lines after 'outer loop'"});
+  expectMentions(refusal("solid outer shell\n" + facet + "endsolid outer shell\n"),
+                 {"line 1:", "the solid's name holds the word 'outer'"});
+  expectMentions(refusal("solid ok\n facet normal 0 0 1\n  Outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n"
+                         "   vertex 0 1 0\n  endloop\n endfacet\nendsolid ok\n"),
+                 {"line 3:", "only in lower or upper case"});
 }
 
 TEST(ReadStl, RefusesANonManifoldEdge) {

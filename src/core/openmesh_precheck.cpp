@@ -43,40 +43,70 @@ void precheckStl(const std::filesystem::path& path, std::string_view text) {
                      ", but the file has " + std::to_string(text.size()) + " bytes; it is truncated or not an STL "
                      "file.");
   }
-  // Statement by statement: the keyword opens a line, and "vertex" takes the line's next three words.
+  // Statement by statement, as OpenMesh 9.0 reads them: any line holding "outer" or "OUTER" opens a triangle, and the
+  // next three lines, whatever they say, are its corners (their first word skipped). So such a line must be a facet's
+  // one 'outer loop', and the three lines after it its vertices.
   int facets = 0, facetVertices = 0;
-  bool open = false;  // Inside a facet, between 'facet' and 'endfacet'.
+  bool open = false;       // Inside a facet, between 'facet' and 'endfacet'.
+  bool looped = false;     // The open facet has had its 'outer loop'.
+  int cornersToRead = 0;   // Lines OpenMesh reads as corners next.
   std::string last = "solid";
   std::size_t at = 0;
   int line = 0;
   while (at < text.size()) {
     ++line;
+    const std::size_t lineStart = at;
     const std::vector<std::string_view> tokens = nextLineWords(text, at);
-    if (tokens.empty()) continue;
-    last = lowercase(tokens[0]);
+    const std::string_view lineText = text.substr(lineStart, std::min(at, text.size()) - lineStart);
     const auto refuse = [&](const std::string& problem) {
       throw InputError(name + ": line " + std::to_string(line) + ": " + problem);
     };
-    if (last == "facet") {
+    const auto vertexIsFinite = [&] {
+      return tokens.size() == 4 && std::all_of(tokens.begin() + 1, tokens.end(), [](std::string_view t) {
+               return parseFiniteDouble(t).has_value();
+             });
+    };
+    if (cornersToRead > 0) {
+      --cornersToRead;
+      if (tokens.empty() || lowercase(tokens[0]) != "vertex") {
+        refuse("OpenMesh reads the 3 lines after 'outer loop' as the facet's vertices, but this one reads " +
+               quoteTokens(tokens) + "; the file is broken.");
+      }
+      if (!vertexIsFinite()) refuse("a vertex should be 3 finite numbers, but reads " + quoteTokens(tokens) + ".");
+      ++facetVertices;
+      last = "vertex";
+      continue;
+    }
+    const bool opensTriangle =
+        lineText.find("outer") != std::string_view::npos || lineText.find("OUTER") != std::string_view::npos;
+    if (tokens.empty()) continue;
+    last = lowercase(tokens[0]);
+    if (opensTriangle) {
+      if (last == "solid" || last == "endsolid") {
+        refuse("the solid's name holds the word 'outer', which OpenMesh reads as the start of a triangle; rename "
+               "the solid.");
+      }
+      if (last != "outer" || !open || looped) {
+        refuse(quoteTokens(tokens) + " holds the word 'outer', which OpenMesh reads as the start of a "
+               "triangle, but it is not the 'outer loop' of a facet; the file is broken.");
+      }
+      looped = true;
+      cornersToRead = 3;
+    } else if (last == "outer") {
+      refuse("OpenMesh reads 'outer loop' only in lower or upper case, not as " + quoteTokens(tokens) + ".");
+    } else if (last == "facet") {
       // OpenMesh reads an unclosed facet's vertices into the next one: each facet must end before another starts.
       if (open) refuse("facet " + std::to_string(facets) + " starts before facet " + std::to_string(facets - 1) +
                        " ends with 'endfacet'; the file is broken.");
       open = true;
+      looped = false;
       ++facets;
       facetVertices = 0;
-    } else if (last == "vertex" && !open) {
-      refuse("a vertex outside any facet (" + quoteTokens(tokens) + "); the file is broken.");
+    } else if (last == "vertex") {
+      refuse("a vertex outside the 3 lines after a facet's 'outer loop' (" + quoteTokens(tokens) +
+             "); the file is broken.");
     } else if (last == "endsolid" && open) {
       refuse("the solid ends inside facet " + std::to_string(facets - 1) + ", before its 'endfacet'.");
-    } else if (last == "vertex") {
-      ++facetVertices;
-      const bool finite = tokens.size() == 4 && std::all_of(tokens.begin() + 1, tokens.end(), [](std::string_view t) {
-                            return parseFiniteDouble(t).has_value();
-                          });
-      if (!finite) {
-        throw InputError(name + ": line " + std::to_string(line) + ": a vertex should be 3 finite numbers, but reads " +
-                         quoteTokens(tokens) + ".");
-      }
     } else if (last == "endfacet") {
       if (!open) refuse("'endfacet' without a facet; the file is broken.");
       if (facetVertices != 3) {
