@@ -23,8 +23,14 @@ add_executable(arap_core_tests
   region_test.cpp
   rotations_test.cpp
   solver_test.cpp
+  team_size_test.cpp
 )
 target_link_libraries(arap_core_tests PRIVATE arap_core GTest::gtest_main)
+# team_size_test.cpp tests an internal class of the core, and sets OpenMP's thread count.
+target_include_directories(arap_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(arap_core_tests PRIVATE OpenMP::OpenMP_CXX)
+endif()
 target_compile_definitions(arap_core_tests PRIVATE
   ARAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ARAP_SHARED_MESHES_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")

@@ -30,6 +30,9 @@ struct IterationStats {
   double localMs = 0;   ///< Time gathering the covariances (with the energy) and fitting rotations.
   double rhsMs = 0;     ///< Time forming the right-hand side.
   double globalMs = 0;  ///< Time back-substituting.
+  /// Threads the iteration ran on: the solver times its iterations and uses fewer threads than OpenMP allows when
+  /// that is faster (other work on the machine); the result does not depend on it.
+  int threads = 1;
 };
 
 /// The outcome of solve(): running out of iterations is a result, not an error.

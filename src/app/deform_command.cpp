@@ -98,6 +98,7 @@ nlohmann::ordered_json reportJson(const DeformArguments& args, const MeshDocumen
   auto& settled = json["settled_distances"] = Array::array();
   auto& contraction = json["contraction"] = Array::array();
   auto& plain = json["plain_step"] = Array::array();
+  auto& threads = json["threads"] = Array::array();
   Array local = Array::array(), rhs = Array::array(), global = Array::array();
   for (const auto& stats : report.perIteration) {
     energy.push_back(stats.energy);
@@ -105,6 +106,7 @@ nlohmann::ordered_json reportJson(const DeformArguments& args, const MeshDocumen
     settled.push_back(finiteOrNull(stats.settledDistance / diagonal));
     contraction.push_back(stats.contraction);
     plain.push_back(stats.plainStep);
+    threads.push_back(stats.threads);
     local.push_back(stats.localMs);
     rhs.push_back(stats.rhsMs);
     global.push_back(stats.globalMs);

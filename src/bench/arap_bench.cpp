@@ -102,7 +102,9 @@ void runTime(const TimeSettings& settings) {
     domainVertices = solver.domainVertexCount();
 
     std::vector<double> localMs, rhsMs, globalMs, energy;
+    std::vector<int> threads;
     for (const arap::IterationStats& stats : report.perIteration) {
+      threads.push_back(stats.threads);
       localMs.push_back(stats.localMs);
       rhsMs.push_back(stats.rhsMs);
       globalMs.push_back(stats.globalMs);
@@ -140,6 +142,7 @@ void runTime(const TimeSettings& settings) {
                    {"local_ms", localMs},
                    {"rhs_ms", rhsMs},
                    {"global_ms", globalMs},
+                   {"threads", threads},
                    {"energy", energy}});
   }
 

@@ -177,24 +177,35 @@ class CholmodBackend final : public LinearBackend {
 
   FactorPhases phases() const override { return phases_; }
 
-  // One parallel region for the whole solve: each thread permutes in its columns, sweeps its subtrees down, one
-  // thread does the top down and up, then each sweeps its subtrees up and permutes its columns out.
+  // One parallel region for the whole solve: each thread permutes in its parts' columns, sweeps their subtrees
+  // down, one thread does the top down and up, then each sweeps its parts' subtrees up and permutes their columns
+  // out. The schedule's parts are fixed at the factorization; a team smaller than the parts (the caller allows
+  // fewer threads now) takes several each, which does the same arithmetic, so the result is the same bits.
   void solve(const Eigen::MatrixX3d& rhs, Eigen::MatrixX3d& x) override {
     x.resize(static_cast<Eigen::Index>(factor_->n), 3);
-    const int threads = static_cast<int>(schedule_.threadSupernodes.size());
-#pragma omp parallel num_threads(threads) if (threads > 1)
-    {
-      int t = 0;
+    const int parts = static_cast<int>(schedule_.threadSupernodes.size());
+    int team = 1;
 #ifdef _OPENMP
-      t = omp_get_thread_num();
+    team = std::min(parts, omp_get_max_threads());
 #endif
-      permuteIn(rhs, t);
-      sweepDown(t);
+#pragma omp parallel num_threads(team) if (team > 1)
+    {
+      int first = 0, stride = 1;
+#ifdef _OPENMP
+      first = omp_get_thread_num();
+      stride = omp_get_num_threads();
+#endif
+      for (int t = first; t < parts; t += stride) {
+        permuteIn(rhs, t);
+        sweepDown(t);
+      }
 #pragma omp barrier
 #pragma omp single
       sweepTop();
-      sweepUp(t);
-      permuteOut(x, t);
+      for (int t = first; t < parts; t += stride) {
+        sweepUp(t);
+        permuteOut(x, t);
+      }
     }
   }
 

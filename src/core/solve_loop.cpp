@@ -5,7 +5,13 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <optional>
+#include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "arap/errors.h"
 #include "arap/solver.h"
@@ -57,17 +63,28 @@ void multiplySymmetricMinus(const Eigen::SparseMatrix<double>& A, const Eigen::M
   }
 }
 
-// The size of a step s (#free by 3) that the L-BFGS history did not measure: the largest vertex move, Σ|s_i|².
+// Rows of a step whose squared lengths one thread sums in order: a part of the fixed split of the sum.
+constexpr int kStepChunk = 1024;
+
+// The size of a step s (#free by 3) that the L-BFGS history did not measure: the largest vertex move, Σ|s_i|²
+// (summed by fixed parts, then the parts in order: the same bits for any number of threads).
 LbfgsHistory::StepSize sizeOf(const Eigen::MatrixX3d& x, const Eigen::MatrixX3d& previous) {
   const auto n = static_cast<int>(x.rows());
-  double largest = 0, squared = 0;
-#pragma omp parallel for schedule(static) reduction(max : largest) reduction(+ : squared) if (n >= kParallelThreshold)
-  for (int r = 0; r < n; ++r) {
-    const double length = (x.row(r) - previous.row(r)).squaredNorm();
-    largest = std::max(largest, length);
-    squared += length;
+  const int chunks = (n + kStepChunk - 1) / kStepChunk;
+  std::vector<double> squared(static_cast<std::size_t>(chunks)), largest(static_cast<std::size_t>(chunks));
+#pragma omp parallel for schedule(static) if (n >= kParallelThreshold)
+  for (int chunk = 0; chunk < chunks; ++chunk) {
+    double sum = 0, most = 0;
+    for (int r = chunk * kStepChunk; r < std::min(n, (chunk + 1) * kStepChunk); ++r) {
+      const double length = (x.row(r) - previous.row(r)).squaredNorm();
+      most = std::max(most, length);
+      sum += length;
+    }
+    squared[chunk] = sum;
+    largest[chunk] = most;
   }
-  return {std::sqrt(largest), squared};
+  const double most = largest.empty() ? 0.0 : *std::max_element(largest.begin(), largest.end());
+  return {std::sqrt(most), std::accumulate(squared.begin(), squared.end(), 0.0)};
 }
 
 // The step sizes of the accelerated iteration shrink roughly geometrically: the largest of the last few ratios of
@@ -92,6 +109,32 @@ class AcceleratedSteps {
   std::array<double, 4> ratios_{};
   std::size_t count_ = 0;
   double previous_ = 0;
+};
+
+// The threads OpenMP gives this thread's parallel regions for as long as it lives, restored to what they were (the
+// caller's setting, the most TeamSize may choose) at the end.
+class ThreadLimit {
+ public:
+  ThreadLimit() {
+#ifdef _OPENMP
+    allowed_ = omp_get_max_threads();
+#endif
+  }
+  ~ThreadLimit() { set(allowed_); }
+  ThreadLimit(const ThreadLimit&) = delete;
+  ThreadLimit& operator=(const ThreadLimit&) = delete;
+
+  int allowed() const { return allowed_; }
+  void set(int threads) const {
+#ifdef _OPENMP
+    omp_set_num_threads(threads);
+#else
+    (void)threads;
+#endif
+  }
+
+ private:
+  int allowed_ = 1;
 };
 
 // One solve: the iterate x (the free vertices, #free by 3, in the solver's numbering), its energy, and what the
@@ -224,6 +267,9 @@ SolveReport SolveLoop::run(const IterationCallback& onIteration) {
   SolveReport report;
   report.settledDistance = std::numeric_limits<double>::infinity();  // Until an iteration estimates it.
   const auto solveStart = Clock::now();
+  const ThreadLimit threads;
+  if (impl_.teams.maximum() != threads.allowed()) impl_.teams.reset(threads.allowed());
+  threads.set(impl_.teams.next());
   impl_.currentRows = impl_.inOurNumbering(positions_);
   x_.resize(freeCount_, 3);
   trial_.resize(freeCount_, 3);
@@ -240,8 +286,11 @@ SolveReport SolveLoop::run(const IterationCallback& onIteration) {
   }
 
   for (int iteration = 1; iteration <= options_.maxIterations; ++iteration) {
+    const auto iterationStart = Clock::now();
     IterationStats stats;
     if (iteration == 1) stats = first;
+    stats.threads = impl_.teams.next();
+    threads.set(stats.threads);
     stats.plainStep = !lbfgs_ || checkSettled_ || history_->size() == 0;
     std::optional<double> newEnergy;
     if (!stats.plainStep) newEnergy = acceleratedStep(stats, iteration);
@@ -284,6 +333,11 @@ SolveReport SolveLoop::run(const IterationCallback& onIteration) {
 
 #pragma omp parallel for schedule(static) if (freeCount_ >= kParallelThreshold)
     for (int r = 0; r < freeCount_; ++r) positions_.row(impl_.external[impl_.freeVertices[r]]) = x_.row(r);
+    // Like iterations only: not the first (it does the work before the first step too), not a plain step of the
+    // accelerated iteration (a check, or after a failed direction), not one that backtracked.
+    if (iteration > 1 && stats.plainStep == !lbfgs_ && stats.backtracks == 0) {
+      impl_.teams.record(stats.threads, millisecondsSince(iterationStart));
+    }
     report.perIteration.push_back(stats);
     report.iterations = iteration;
     const bool keepGoing = !onIteration || onIteration(iteration, stats, positions_);

@@ -19,6 +19,9 @@ namespace {
 // Vertices whose covariances the local step gathers, then fits at once.
 constexpr int kRotationBlock = 64;
 
+// Triangles whose energies one thread sums in order (spokes-and-rims), a part of the fixed split of the sum.
+constexpr int kEnergyChunk = 512;
+
 // Connected components of the triangle graph; an unreferenced vertex is a component of its own.
 std::vector<int> connectedComponents(const Triangles& triangles, int vertexCount, int& componentCount) {
   std::vector<int> parent(static_cast<std::size_t>(vertexCount));
@@ -190,18 +193,23 @@ ARAP_VECTOR_CLONES double ArapSolver::Impl::localStep(Energy energy, const Trian
                                     std::vector<Eigen::Matrix3d>& triangleS) const {
   R.resize(static_cast<std::size_t>(rest.rows()), Eigen::Matrix3d::Identity());
   const int blockCount = (cellCount + kRotationBlock - 1) / kRotationBlock;
-  double total = 0;
+  // The energy is summed by fixed parts, then the parts in order: the same bits for any number of threads, so that
+  // the solver's team size (TeamSize) never changes a result.
+  std::vector<double> partial;
   if (energy == Energy::Spokes) {
-#pragma omp parallel for schedule(static) reduction(+ : total) if (cellCount >= kParallelThreshold)
+    partial.resize(static_cast<std::size_t>(blockCount));
+#pragma omp parallel for schedule(static) if (cellCount >= kParallelThreshold)
     for (int block = 0; block < blockCount; ++block) {
       const int first = block * kRotationBlock;
       const int count = std::min(kRotationBlock, cellCount - first);
       std::array<Eigen::Matrix3d, kRotationBlock> S;
       for (int k = 0; k < count; ++k) S[k] = spokesCovariance(first + k, rest, current);
       arap::fitRotations(S.data(), R.data() + first, count);
-      for (int k = 0; k < count; ++k) total += spokesEnergy(first + k, rest, current, R[first + k]);
+      double sum = 0;
+      for (int k = 0; k < count; ++k) sum += spokesEnergy(first + k, rest, current, R[first + k]);
+      partial[block] = sum;
     }
-    return total;
+    return std::accumulate(partial.begin(), partial.end(), 0.0);
   }
   const auto faceCount = static_cast<int>(T.rows());
   triangleS.resize(static_cast<std::size_t>(faceCount));
@@ -219,9 +227,17 @@ ARAP_VECTOR_CLONES double ArapSolver::Impl::localStep(Energy energy, const Trian
     }
     arap::fitRotations(S.data(), R.data() + first, count);
   }
-#pragma omp parallel for schedule(static) reduction(+ : total) if (faceCount >= kParallelThreshold)
-  for (int f = 0; f < faceCount; ++f) total += triangleEnergy(f, T, rest, current, R);
-  return total;
+  const int chunkCount = (faceCount + kEnergyChunk - 1) / kEnergyChunk;
+  partial.resize(static_cast<std::size_t>(chunkCount));
+#pragma omp parallel for schedule(static) if (faceCount >= kParallelThreshold)
+  for (int chunk = 0; chunk < chunkCount; ++chunk) {
+    double sum = 0;
+    for (int f = chunk * kEnergyChunk; f < std::min(faceCount, (chunk + 1) * kEnergyChunk); ++f) {
+      sum += triangleEnergy(f, T, rest, current, R);
+    }
+    partial[chunk] = sum;
+  }
+  return std::accumulate(partial.begin(), partial.end(), 0.0);
 }
 
 // b_i for the free vertices, minus the eliminated columns (rhsConstant).
@@ -301,7 +317,10 @@ void ArapSolver::setOptions(const SolverOptions& options) {
     timings_.weightsMs = millisecondsSince(start);
   }
   if (weightsChanged || backendChanged) impl_->factorValid = false;
-  if (mapChanged) impl_->settling.clear();
+  if (mapChanged) {
+    impl_->settling.clear();
+    impl_->teams.reset(impl_->teams.maximum());
+  }
   if (!impl_->factorValid) refactor();
 }
 
@@ -471,6 +490,7 @@ void ArapSolver::refactor() {
   timings_.ordering = phases.ordering;
   timings_.factorEntries = phases.factorEntries;
   impl.settling.clear();
+  impl.teams.reset(impl.teams.maximum());
   impl.factorValid = true;
   impl.rhs.resize(freeCount, 3);
   impl.solution.resize(freeCount, 3);

@@ -1,0 +1,61 @@
+#pragma once
+// How many threads the solver's iterations use. On an idle machine every core OpenMP allows helps; when other work
+// takes a core, threads that meet at a barrier wait for the one that lost its core (and spin while they wait), and
+// the same iteration on fewer threads is faster. TeamSize finds out by timing the iterations themselves.
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace arap {
+
+/// Chooses the team size of each iteration among `maximum`, `maximum` / 2, ..., 1 by timing like iterations: it
+/// keeps the size whose recent iterations were fastest (fewer threads when as fast), and now and then times two
+/// iterations at a neighbouring size, more rarely while they keep confirming the choice. The solver's results do not
+/// depend on the team size (its sums are split in fixed parts), so switching changes only the speed.
+class TeamSize {
+ public:
+  /// Up to `maximum` threads (1 when `maximum` is below 1); starts at `maximum`.
+  explicit TeamSize(int maximum = 1);
+
+  /// Forgets every timing and starts again at `maximum` threads: the work per iteration changed.
+  void reset(int maximum);
+
+  /// The most threads it chooses.
+  int maximum() const { return sizes_.front(); }
+
+  /// The team size for the next iteration.
+  int next() const;
+
+  /// An iteration ran on `team` threads in `milliseconds`. Pass only iterations of the same work. The first one
+  /// after a change of size is not counted.
+  void record(int team, double milliseconds);
+
+ private:
+  /// The timings of one team size: the last few, newest at `count % kKept`.
+  struct Samples {
+    static constexpr std::size_t kKept = 3;
+    std::array<double, kKept> ms{};
+    std::size_t count = 0;
+    void add(double value) { ms[count++ % kKept] = value; }
+    /// The median of the kept timings (of those there are, when fewer; the smaller of two).
+    double estimate() const;
+  };
+
+  /// After an exploration: the fastest size becomes the current one.
+  void decide();
+  /// The next size to explore beside the current one (alternating between the smaller and the larger neighbour).
+  int neighbour();
+
+  std::vector<int> sizes_;        ///< The candidate team sizes, largest first.
+  std::vector<Samples> samples_;  ///< Aligned with sizes_.
+  int current_ = 0;               ///< Index into sizes_ of the chosen size.
+  int lastIndex_ = 0;             ///< Index of the size of the iteration recorded last.
+  int exploring_ = -1;            ///< Index of the size being timed instead, or −1.
+  int exploreLeft_ = 0;           ///< Iterations still to time at exploring_.
+  int sinceExplored_ = 0;         ///< Iterations at current_ since the last exploration ended.
+  int period_ = 0;                ///< Iterations at current_ between two explorations.
+  bool towardsFewer_ = true;      ///< Which neighbour neighbour() gives next.
+};
+
+}  // namespace arap

@@ -1,0 +1,150 @@
+// TeamSize, the choice of each iteration's threads from the iterations' timings; and the solver's promise that the
+// choice never changes a result.
+
+#include "team_size.h"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "arap/primitive_meshes.h"
+#include "arap/solver.h"
+
+namespace arap {
+namespace {
+
+// Runs `iterations` iterations through `teams`, each taking `milliseconds(team, k)`; returns the teams chosen.
+std::vector<int> run(TeamSize& teams, int iterations, const std::function<double(int team, int k)>& milliseconds) {
+  std::vector<int> chosen;
+  for (int k = 0; k < iterations; ++k) {
+    const int team = teams.next();
+    chosen.push_back(team);
+    teams.record(team, milliseconds(team, k));
+  }
+  return chosen;
+}
+
+int countOf(const std::vector<int>& chosen, int team, std::size_t from = 0) {
+  int count = 0;
+  for (std::size_t k = from; k < chosen.size(); ++k) count += chosen[k] == team ? 1 : 0;
+  return count;
+}
+
+TEST(TeamSize, StaysOnEveryThreadWhenThatIsFastestAndRarelyTriesFewer) {
+  TeamSize teams(2);
+  EXPECT_EQ(teams.next(), 2);
+  const auto chosen = run(teams, 200, [](int team, int) { return team == 2 ? 14.0 : 22.0; });
+  EXPECT_EQ(chosen[0], 2);
+  // After the first comparisons, 3 iterations in 51 at most try one thread (one to change, two timed).
+  EXPECT_LE(countOf(chosen, 1, 50), 3 * (150 / 51 + 1));
+  EXPECT_GE(countOf(chosen, 1, 50), 1);  // It keeps checking.
+  EXPECT_EQ(teams.next(), 2);
+}
+
+TEST(TeamSize, MovesToOneThreadWhenAnotherProcessTakesACore) {
+  TeamSize teams(2);
+  // Idle for 100 iterations, then beside a busy process: two threads 33 ms, one 22 ms.
+  const auto chosen =
+      run(teams, 300, [](int team, int k) { return k < 100 ? (team == 2 ? 14.0 : 22.0) : (team == 2 ? 33.0 : 22.0); });
+  // Within 50 iterations of the change (the longest gap between two checks) and for good after it.
+  int switched = -1;
+  for (int k = 100; k < 300 && switched < 0; ++k) {
+    if (chosen[k] == 1 && chosen[k + 1] == 1) switched = k;
+  }
+  ASSERT_GE(switched, 0);
+  EXPECT_LE(switched - 100, 50);
+  EXPECT_LE(countOf(chosen, 2, 200), 3 * (100 / 51 + 1));
+  // And back once the machine is idle again (within the longest gap and one check: 51 iterations).
+  const auto after = run(teams, 100, [](int team, int) { return team == 2 ? 14.0 : 22.0; });
+  EXPECT_EQ(after.back(), 2);
+  EXPECT_GE(countOf(after, 2, 55), 36);
+}
+
+TEST(TeamSize, IgnoresASingleSlowIteration) {
+  TeamSize teams(2);
+  // Two threads are faster, but one of their iterations is interrupted.
+  const auto chosen = run(teams, 120, [](int team, int k) { return team == 1 ? 22.0 : (k == 40 ? 90.0 : 14.0); });
+  EXPECT_LE(countOf(chosen, 1, 10), 110 / 8);
+  EXPECT_EQ(teams.next(), 2);
+}
+
+TEST(TeamSize, HalvesTowardsOneOnMoreCores) {
+  TeamSize teams(8);
+  // Two cores free of eight: four threads and more wait; two are the fastest.
+  const auto chosen = run(teams, 300, [](int team, int) { return team == 2 ? 10.0 : team == 1 ? 16.0 : 25.0; });
+  EXPECT_EQ(teams.next(), 2);
+  EXPECT_GE(countOf(chosen, 2, 100), 180);
+}
+
+TEST(TeamSize, OneAllowedThreadIsAlwaysOne) {
+  TeamSize teams(1);
+  const auto chosen = run(teams, 50, [](int, int k) { return 10.0 + k; });
+  EXPECT_EQ(countOf(chosen, 1), 50);
+  teams.reset(0);
+  EXPECT_EQ(teams.maximum(), 1);
+}
+
+#ifdef _OPENMP
+// Restores OpenMP's thread count of this thread at the end of a test.
+class ThreadCount {
+ public:
+  explicit ThreadCount(int threads) : previous_(omp_get_max_threads()) { omp_set_num_threads(threads); }
+  ~ThreadCount() { omp_set_num_threads(previous_); }
+  ThreadCount(const ThreadCount&) = delete;
+  ThreadCount& operator=(const ThreadCount&) = delete;
+
+ private:
+  int previous_;
+};
+
+TEST(TeamSize, TheSolversResultDoesNotDependOnTheThreadsItRanOn) {
+  // A bar large enough for every parallel loop and the parallel solve, factored for two threads; one solver then
+  // iterates on two threads (its first iterations at least), the other on one.
+  const MeshData bar = makeBox({1, 5, 1}, {24, 120, 24});
+  Constraints constraints;
+  HandleGroup top;
+  for (int v = 0; v < bar.positions.rows(); ++v) {
+    if (bar.positions(v, 1) <= 0.1) constraints.stable.push_back(v);
+    if (bar.positions(v, 1) >= 4.9) top.vertices.push_back(v);
+  }
+  top.motion.linear = HandleMotion::rotationAboutAxis({0, 0, 1}, 45);
+  top.motion.translation = Eigen::Vector3d(1, 0, 0);
+  constraints.handles.push_back(top);
+  for (const Acceleration acceleration : {Acceleration::None, Acceleration::Lbfgs}) {
+    for (const Energy energy : {Energy::Spokes, Energy::SpokesAndRims}) {
+      SCOPED_TRACE(static_cast<int>(acceleration) * 2 + static_cast<int>(energy));
+      SolverOptions options;
+      options.acceleration = acceleration;
+      options.energy = energy;
+      options.tolerance = 0;
+      options.maxIterations = 12;
+      const ThreadCount factoredOnTwo(2);
+      ArapSolver onTwo(bar.positions, bar.triangles, options), onOne(bar.positions, bar.triangles, options);
+      onTwo.setConstraints(constraints);
+      onOne.setConstraints(constraints);
+      const SolveReport two = onTwo.solve();
+      SolveReport one;
+      {
+        const ThreadCount solvedOnOne(1);
+        one = onOne.solve();
+      }
+      ASSERT_EQ(two.perIteration.size(), one.perIteration.size());
+      EXPECT_EQ(two.perIteration[1].threads, 2);
+      for (std::size_t k = 0; k < one.perIteration.size(); ++k) {
+        EXPECT_EQ(one.perIteration[k].threads, 1);
+        EXPECT_EQ(one.perIteration[k].energy, two.perIteration[k].energy) << "iteration " << k + 1;
+      }
+      EXPECT_TRUE(onOne.positions() == onTwo.positions());
+      EXPECT_EQ(omp_get_max_threads(), 2);  // The solve gave the caller's setting back.
+    }
+  }
+}
+#endif
+
+}  // namespace
+}  // namespace arap
