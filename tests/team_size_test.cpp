@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -29,17 +31,20 @@ std::vector<int> run(TeamSize& teams, int iterations, const std::function<double
   return chosen;
 }
 
-int countOf(const std::vector<int>& chosen, int team, std::size_t from = 0) {
+// How many of chosen[from], ..., chosen[to − 1] (to the end by default) are `team`.
+int countOf(const std::vector<int>& chosen, int team, std::size_t from = 0, std::size_t to = SIZE_MAX) {
   int count = 0;
-  for (std::size_t k = from; k < chosen.size(); ++k) count += chosen[k] == team ? 1 : 0;
+  for (std::size_t k = from; k < std::min(to, chosen.size()); ++k) count += chosen[k] == team ? 1 : 0;
   return count;
 }
 
-TEST(TeamSize, StaysOnEveryThreadWhenThatIsFastestAndRarelyTriesFewer) {
+TEST(TeamSize, ClimbsToEveryThreadWhenThatIsFastestAndRarelyTriesFewer) {
   TeamSize teams(2);
-  EXPECT_EQ(teams.next(), 2);
+  EXPECT_EQ(teams.next(), 1);  // The safe start.
   const auto chosen = run(teams, 200, [](int team, int) { return team == 2 ? 14.0 : 22.0; });
-  EXPECT_EQ(chosen[0], 2);
+  // Two threads from the second iteration on, and the first check of one thread only after the longest gap (one
+  // thread was far slower).
+  EXPECT_EQ(countOf(chosen, 1, 1, 49), 0);
   // After the first comparisons, 3 iterations in 51 at most try one thread (one to change, two timed).
   EXPECT_LE(countOf(chosen, 1, 50), 3 * (150 / 51 + 1));
   EXPECT_GE(countOf(chosen, 1, 50), 1);  // It keeps checking.
@@ -81,6 +86,13 @@ TEST(TeamSize, HalvesTowardsOneOnMoreCores) {
   EXPECT_GE(countOf(chosen, 2, 100), 180);
 }
 
+TEST(TeamSize, ClimbsToEveryCoreOfAnIdleMachineInAFewIterations) {
+  TeamSize teams(8);
+  const auto chosen = run(teams, 60, [](int team, int) { return 32.0 / team + 1.0; });
+  // 1 → 2 → 4 → 8, three iterations a step (one to change, two timed).
+  EXPECT_EQ(countOf(chosen, 8, 12, 60), 48);
+}
+
 TEST(TeamSize, OneAllowedThreadIsAlwaysOne) {
   TeamSize teams(1);
   const auto chosen = run(teams, 50, [](int, int k) { return 10.0 + k; });
@@ -104,7 +116,8 @@ class ThreadCount {
 
 TEST(TeamSize, TheSolversResultDoesNotDependOnTheThreadsItRanOn) {
   // A bar large enough for every parallel loop and the parallel solve, factored for two threads; one solver then
-  // iterates on two threads (its first iterations at least), the other on one.
+  // iterates on two threads (some iterations at least: the first check of two threads comes whatever the timings),
+  // the other on one.
   const MeshData bar = makeBox({1, 5, 1}, {24, 120, 24});
   Constraints constraints;
   HandleGroup top;
@@ -134,7 +147,8 @@ TEST(TeamSize, TheSolversResultDoesNotDependOnTheThreadsItRanOn) {
         one = onOne.solve();
       }
       ASSERT_EQ(two.perIteration.size(), one.perIteration.size());
-      EXPECT_EQ(two.perIteration[1].threads, 2);
+      EXPECT_TRUE(std::any_of(two.perIteration.begin(), two.perIteration.end(),
+                              [](const IterationStats& stats) { return stats.threads == 2; }));
       for (std::size_t k = 0; k < one.perIteration.size(); ++k) {
         EXPECT_EQ(one.perIteration[k].threads, 1);
         EXPECT_EQ(one.perIteration[k].energy, two.perIteration[k].energy) << "iteration " << k + 1;

@@ -1,32 +1,47 @@
 #include "team_size.h"
 
 #include <algorithm>
+#include <numeric>
 
 namespace arap {
 namespace {
 
-// Iterations at the first size before the first exploration, and the shortest and longest gaps between two
-// explorations: after a switch they come soon, and every exploration that confirms the choice doubles the gap, so
-// that on a machine whose load does not change 3 iterations in 51 run at the other size (one to change, two timed).
-constexpr int kFirstPeriod = 2;
+// Iterations between two explorations. After a switch the next one comes at once (kFirstPeriod) while there is a
+// further size in the same direction, so that a climb from one thread to many takes a few iterations per step; then
+// the gap starts at kShortestPeriod and doubles with every exploration that confirms the choice, up to
+// kLongestPeriod: on a machine whose load does not change, 3 iterations in 51 run at the other size (one to
+// change, two timed).
+constexpr int kFirstPeriod = 1;
 constexpr int kShortestPeriod = 8;
 constexpr int kLongestPeriod = 48;
 
-// Iterations each exploration times: two fresh timings outvote the one older timing in the median of three, so a
-// size that became faster while unused is seen at once, and one interrupted iteration decides nothing.
+// Iterations each exploration times, with the size's older timings dropped: what it costs now.
 constexpr int kExploredIterations = 2;
 
 // More threads must be this much faster to replace fewer: a timing's noise is not a reason to take more cores.
 // Fewer threads replace more when they are no slower.
 constexpr double kMoreThreadsMargin = 0.95;
 
+// An exploration that finds the size not chosen this much slower puts the next one off for the longest gap ...
+constexpr double kFarSlowerRatio = 1.3;
+
+// ... because between explorations, when the current size's recent iterations have become this much slower than a
+// neighbour's last timings (at least kEarliestRecheck iterations after the last exploration), that neighbour is timed
+// again at once: a change of load that slows the current size down is caught without waiting for the gap's end.
+constexpr double kRecheckRatio = 1.15;
+constexpr int kEarliestRecheck = 4;
+
 }  // namespace
 
 double TeamSize::Samples::estimate() const {
+  // The mean, not the median: beside a busy process a team's iterations are fast or twice as slow, and what the
+  // slow ones cost is the point. Of four or more, the slowest is left out: one interruption is not a trend.
   const std::size_t kept = std::min(count, kKept);
-  std::array<double, kKept> sorted = ms;
-  std::sort(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(kept));
-  return sorted[(kept - 1) / 2];  // Of two, the faster: a slow timing is more often an interruption.
+  if (kept == 0) return 0;
+  const auto end = ms.begin() + static_cast<std::ptrdiff_t>(kept);
+  const double total = std::accumulate(ms.begin(), end, 0.0);
+  if (kept < 4) return total / static_cast<double>(kept);
+  return (total - *std::max_element(ms.begin(), end)) / static_cast<double>(kept - 1);
 }
 
 TeamSize::TeamSize(int maximum) { reset(maximum); }
@@ -36,13 +51,14 @@ void TeamSize::reset(int maximum) {
   for (int size = std::max(1, maximum); size > 1; size /= 2) sizes_.push_back(size);
   sizes_.push_back(1);
   samples_.assign(sizes_.size(), Samples{});
-  current_ = 0;
-  lastIndex_ = 0;
+  // One thread first: it never waits for another, so it is the safe start on a busy machine; on an idle one the
+  // climb to every core takes a few iterations.
+  current_ = lastIndex_ = static_cast<int>(sizes_.size()) - 1;
   exploring_ = -1;
   exploreLeft_ = 0;
   sinceExplored_ = 0;
   period_ = kFirstPeriod;
-  towardsFewer_ = true;
+  towardsFewer_ = false;
 }
 
 int TeamSize::next() const { return sizes_[static_cast<std::size_t>(exploring_ >= 0 ? exploring_ : current_)]; }
@@ -63,28 +79,60 @@ void TeamSize::record(int team, double milliseconds) {
     if (index == exploring_ && --exploreLeft_ == 0) decide();
     return;
   }
-  if (index != current_ || ++sinceExplored_ < period_) return;
-  exploring_ = neighbour();
+  if (index != current_) return;
+  ++sinceExplored_;
+  if (sinceExplored_ >= period_) {
+    explore(neighbour());
+    return;
+  }
+  if (sinceExplored_ < kEarliestRecheck) return;
+  const double now = samples_[static_cast<std::size_t>(current_)].estimate();
+  for (const int other : {current_ - 1, current_ + 1}) {
+    if (!exists(other)) continue;
+    const Samples& timed = samples_[static_cast<std::size_t>(other)];
+    if (timed.count > 0 && now > kRecheckRatio * timed.estimate()) {
+      explore(other);
+      return;
+    }
+  }
+}
+
+void TeamSize::explore(int index) {
+  exploring_ = index;
   exploreLeft_ = kExploredIterations;
+  samples_[static_cast<std::size_t>(index)] = Samples{};
 }
 
 void TeamSize::decide() {
   const int previous = current_;
   const double explored = samples_[static_cast<std::size_t>(exploring_)].estimate();
-  const double margin = exploring_ > current_ ? 1.0 : kMoreThreadsMargin;  // sizes_ is largest first.
-  if (explored <= margin * samples_[static_cast<std::size_t>(current_)].estimate()) current_ = exploring_;
+  const double current = samples_[static_cast<std::size_t>(current_)].estimate();
+  const bool fewer = exploring_ > current_;  // sizes_ is largest first.
+  if (explored <= (fewer ? 1.0 : kMoreThreadsMargin) * current) current_ = exploring_;
   exploring_ = -1;
   sinceExplored_ = 0;
-  period_ =
-      current_ == previous ? std::min(2 * std::max(period_, kShortestPeriod / 2), kLongestPeriod) : kShortestPeriod;
+  // The size not chosen was far slower: the early recheck will notice a change of load, so the next exploration can
+  // wait for the longest gap.
+  const bool decisive = std::max(explored, current) > kFarSlowerRatio * std::min(explored, current);
+  if (current_ != previous && exists(fewer ? current_ + 1 : current_ - 1)) {
+    towardsFewer_ = fewer;  // Keep going the same way while there is a further size that way.
+    period_ = kFirstPeriod;
+  } else if (decisive) {
+    period_ = kLongestPeriod;
+  } else if (current_ != previous) {
+    period_ = kShortestPeriod;
+  } else {
+    period_ = std::clamp(2 * period_, kShortestPeriod, kLongestPeriod);
+  }
 }
 
 int TeamSize::neighbour() {
-  const int fewer = current_ + 1, more = current_ - 1;  // sizes_ is largest first.
-  const bool hasFewer = fewer < static_cast<int>(sizes_.size()), hasMore = more >= 0;
-  const bool pickFewer = hasFewer && (towardsFewer_ || !hasMore);
-  towardsFewer_ = !towardsFewer_;
+  const int fewer = current_ + 1, more = current_ - 1;
+  const bool pickFewer = exists(fewer) && (towardsFewer_ || !exists(more));
+  towardsFewer_ = !pickFewer;  // The other way next time.
   return pickFewer ? fewer : more;
 }
+
+bool TeamSize::exists(int index) const { return index >= 0 && index < static_cast<int>(sizes_.size()); }
 
 }  // namespace arap

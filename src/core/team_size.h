@@ -11,14 +11,15 @@ namespace arap {
 
 /// Chooses the team size of each iteration among `maximum`, `maximum` / 2, ..., 1 by timing like iterations: it
 /// keeps the size whose recent iterations were fastest (fewer threads when as fast), and now and then times two
-/// iterations at a neighbouring size, more rarely while they keep confirming the choice. The solver's results do not
+/// iterations at a neighbouring size, more rarely while they keep confirming the choice, at once when the current
+/// size has become clearly slower than the neighbour was. The solver's results do not
 /// depend on the team size (its sums are split in fixed parts), so switching changes only the speed.
 class TeamSize {
  public:
-  /// Up to `maximum` threads (1 when `maximum` is below 1); starts at `maximum`.
+  /// Up to `maximum` threads (1 when `maximum` is below 1); starts at one thread and climbs while more are faster.
   explicit TeamSize(int maximum = 1);
 
-  /// Forgets every timing and starts again at `maximum` threads: the work per iteration changed.
+  /// Forgets every timing and starts again from one thread, up to `maximum`: the work per iteration changed.
   void reset(int maximum);
 
   /// The most threads it chooses.
@@ -34,18 +35,22 @@ class TeamSize {
  private:
   /// The timings of one team size: the last few, newest at `count % kKept`.
   struct Samples {
-    static constexpr std::size_t kKept = 3;
+    static constexpr std::size_t kKept = 6;
     std::array<double, kKept> ms{};
     std::size_t count = 0;
     void add(double value) { ms[count++ % kKept] = value; }
-    /// The median of the kept timings (of those there are, when fewer; the smaller of two).
+    /// The mean of the kept timings (of those there are, when fewer), the slowest left out of four or more.
     double estimate() const;
   };
 
+  /// Times the size sizes_[index] next, from fresh timings.
+  void explore(int index);
   /// After an exploration: the fastest size becomes the current one.
   void decide();
   /// The next size to explore beside the current one (alternating between the smaller and the larger neighbour).
   int neighbour();
+  /// Whether sizes_ has an entry `index`.
+  bool exists(int index) const;
 
   std::vector<int> sizes_;        ///< The candidate team sizes, largest first.
   std::vector<Samples> samples_;  ///< Aligned with sizes_.
