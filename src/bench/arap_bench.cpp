@@ -21,6 +21,7 @@
 #include "arap/errors.h"
 #include "arap/mesh_io.h"
 #include "arap/solver.h"
+#include "bandwidth.h"
 #include "bench_case.h"
 #include "case_files.h"
 #include "median.h"
@@ -307,8 +308,18 @@ int main(int argc, char** argv) {
   agreeCommand->add_option("-k,--iterations", agree.iterations, "Iterations")->check(CLI::PositiveNumber);
   agreeCommand->add_option("--json", agree.jsonPath, "Where to write the result");
 
+  arap::bench::BandwidthSettings bandwidth;
+  CLI::App* bandwidthCommand = app.add_subcommand(
+      "bandwidth", "Measure how fast memory beyond the caches is read on every core (the floor of a streaming phase).");
+  bandwidthCommand->add_option("--megabytes", bandwidth.megabytes, "Size of the array read")
+      ->check(CLI::PositiveNumber);
+  bandwidthCommand->add_option("-r,--repeats", bandwidth.repeats, "Reads (the fastest counts)")
+      ->check(CLI::PositiveNumber);
+  bandwidthCommand->add_option("--json", bandwidth.jsonPath, "Where to write the result");
+
   try {
     app.parse(argc, argv);
+    if (*bandwidthCommand) arap::bench::runBandwidth(bandwidth);
     if (*agreeCommand) runAgree(agree);
     if (*ioCommand) arap::bench::runFileIo(io);
     if (*settleCommand) arap::bench::runSettle(settle);

@@ -46,17 +46,33 @@ def duration(ms):
 
 def ratio(peer, ours, key):
     """peer ÷ ours for one time: the median of the rounds' ratios when both ran the same rounds (each round ran the
-    two back to back), else the ratio of the medians."""
+    two back to back), with their range, else the ratio of the medians."""
     if peer is None or ours is None:
         return "–"
     pairs = list(zip(peer["rounds"], ours["rounds"]))
     if len(peer["rounds"]) == len(ours["rounds"]) and all(o["median_ms"][key] > 0 for _, o in pairs):
-        value = statistics.median(p["median_ms"][key] / o["median_ms"][key] for p, o in pairs)
-    elif ours["median_ms"][key] > 0:
-        value = peer["median_ms"][key] / ours["median_ms"][key]
-    else:
+        values = [p["median_ms"][key] / o["median_ms"][key] for p, o in pairs]
+        text = f"{statistics.median(values):.2f}×"
+        return text + (f" ({min(values):.1f}–{max(values):.1f})" if len(values) > 1 else "")
+    if ours["median_ms"][key] > 0:
+        return f"{peer['median_ms'][key] / ours['median_ms'][key]:.2f}×"
+    return "–"
+
+
+def spread(result, key):
+    """The range of a tool's rounds for one time, as "(min–max)", or "" for a single round."""
+    values = [r["median_ms"][key] for r in result["rounds"]]
+    if len(values) < 2:
+        return ""
+    return f" ({duration(min(values))}–{duration(max(values))})"
+
+
+def floor(factor_entries, gigabytes_per_second):
+    """The global step's memory floor: both sweeps read every entry of the factor (8 bytes) once, at the machine's
+    best measured read bandwidth."""
+    if not factor_entries or not gigabytes_per_second:
         return "–"
-    return f"{value:.2f}×"
+    return duration(2 * 8 * factor_entries / (gigabytes_per_second * 1e9) * 1e3)
 
 
 def megabytes(result):
@@ -90,6 +106,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("results", help="folder with one sub-folder per case")
     parser.add_argument("cases", nargs="+", help="the case sub-folders, in table order")
+    parser.add_argument("--bandwidth", help="the JSON of `arap_bench bandwidth`, for the global step's floor")
     args = parser.parse_args()
 
     summary = [row(["case", "vertices", "ours load", "ours precompute", "ours per iter (local+rhs+global)",
@@ -98,8 +115,13 @@ def main():
                     "CGAL peak MB", "precompute CGAL/ours", "per iter CGAL/ours", "agreement (max dist / bbox diag)"]),
                row(["---"] * 2 + ["---:"] * 14 + ["---"])]
     phases = [row(["case", "vertices", "free", "load", "weights", "factor (analyze + numeric + setup)", "factor entries",
-                   "precompute", "local", "rhs", "global", "other (step, copy)", "per iter", "peak MB"]),
-              row(["---"] + ["---:"] * 13)]
+                   "precompute", "local", "rhs", "global", "global floor", "other (step, copy)", "per iter",
+                   "peak MB"]),
+              row(["---"] + ["---:"] * 14)]
+    bandwidth = None
+    if args.bandwidth:
+        with open(args.bandwidth) as stream:
+            bandwidth = json.load(stream)["best_gb_per_s"]
     notes = []
     flagged = False
     for case in args.cases:
@@ -112,9 +134,11 @@ def main():
         cgal = load(folder, "cgal")
         flagged |= any(peer is not None and not peer["agreement"]["agrees"] for peer in (libigl, cgal))
         m = ours["median_ms"]
-        per_iteration = (f"{duration(m['iteration'])} ({m['local']:.1f}+{m['rhs']:.1f}+{m['global']:.1f})")
+        per_iteration = (f"{duration(m['iteration'])}{spread(ours, 'iteration')} "
+                         f"({m['local']:.1f}+{m['rhs']:.1f}+{m['global']:.1f})")
         agreement = "; ".join(t for t in (agreement_text("libigl", libigl), agreement_text("CGAL", cgal)) if t)
-        summary.append(row([ours["case"], f"{ours['vertices']:,}", duration(m["load"]), duration(m["precompute"]),
+        summary.append(row([ours["case"], f"{ours['vertices']:,}", duration(m["load"]),
+                            duration(m["precompute"]) + spread(ours, "precompute"),
                             per_iteration, megabytes(ours)] + peer_cells(libigl, ours) + peer_cells(cgal, ours)
                            + [agreement or "–"]))
         factor = duration(m["factor"])
@@ -123,7 +147,8 @@ def main():
         entries = f"{ours['factor_entries'] / 1e6:.1f}M {ours.get('ordering', '')}" if ours.get("factor_entries") else "–"
         phases.append(row([ours["case"], f"{ours['vertices']:,}", f"{ours['free_vertices']:,}", duration(m["load"]),
                            duration(m["weights"]), factor, entries, duration(m["precompute"]),
-                           duration(m["local"]), duration(m["rhs"]), duration(m["global"]), duration(m["other"]),
+                           duration(m["local"]), duration(m["rhs"]), duration(m["global"]),
+                           floor(ours.get("factor_entries"), bandwidth), duration(m["other"]),
                            duration(m["iteration"]), megabytes(ours)]))
         if cgal is not None:
             native = cgal["agreement"]["native_convention_max_relative_distance"]
@@ -132,8 +157,10 @@ def main():
 
     print("\n".join(summary))
     print()
+    floor_note = (f"; 'global floor' = the factor's entries read twice (down and up) at {bandwidth:.1f} GB/s, this "
+                  "machine's best read bandwidth on every core (`arap_bench bandwidth`)") if bandwidth else ""
     print("Our solver, phase by phase (medians; per iter = solve() wall time / K, 'other' = per iter minus "
-          "local, rhs and global):")
+          f"local, rhs and global{floor_note}):")
     print()
     print("\n".join(phases))
     if flagged:

@@ -90,6 +90,32 @@ mkdir -p "$results"
 folders=()
 started=$(date +%s)
 load_at_start=$(cut -d' ' -f1-3 /proc/loadavg)
+
+# other_work: the percentage of the machine's cores that other processes (and the hypervisor's steal) used over one
+# second while the benchmark waited; the load average counts the benchmark's own runs, this does not.
+other_work() {
+  local a b
+  read -r -a a < <(grep '^cpu ' /proc/stat)
+  sleep 1
+  read -r -a b < <(grep '^cpu ' /proc/stat)
+  local busy=0 total=0 k
+  for k in 1 2 3 4 5 6 7 8; do
+    local d=$((b[k] - a[k]))
+    total=$((total + d))
+    [[ $k == 4 || $k == 5 ]] || busy=$((busy + d))  # idle and iowait are not work
+  done
+  echo $((total > 0 ? 100 * busy / total : 0))
+}
+busiest=0
+busiest_case=
+note_other_work() {  # note_other_work CASE: samples other_work before CASE and keeps the largest.
+  local percent
+  percent=$(other_work)
+  echo "   other work on the machine: ${percent}% of the cores"
+  if ((percent > busiest)); then busiest=$percent busiest_case=$1; fi
+}
+
+"$bench" bandwidth --json "$results/bandwidth.json" | sed 's/^/== /'
 for entry in "${cases[@]}"; do
   folder=${entry%%:*}
   rest=${entry#*:}
@@ -100,6 +126,7 @@ for entry in "${cases[@]}"; do
   rm -f "$out"/{ours,libigl,cgal}.json "$out"/{ours,libigl,cgal}.[0-9]*.json
   [[ $folder == *-region || $folder == *-fixed-outside ]] || folders+=("$folder")
   echo "== $folder ($spec), load average $(cut -d' ' -f1-3 /proc/loadavg)"
+  note_other_work "$folder"
   if [[ $peers == 1 ]]; then
     "$bench" export "$spec" --dir "$out" --iterations "$iterations" > /dev/null
   fi
@@ -136,10 +163,16 @@ echo "run with clamped weights. libigl 2.6.3 (PyPI), CGAL $(dpkg-query -W -f '${
 echo "Precompute = weights + ordering + factorization (ours: constructor + setConstraints; libigl: arap_precomputation;"
 echo "CGAL: constructor + preprocess). Per iter = total solve time / $iterations. Ratios > 1 mean we are faster; ⚠ marks a"
 echo "peer whose result disagrees with ours by more than 1e-4 of the bounding-box diagonal (see the note below the table)."
-echo "Load average at the start: $load_at_start; at the end: $(cut -d' ' -f1-3 /proc/loadavg) (above 0 means other work"
-echo "shared the cores and the figures are noisy)."
+echo "Load average at the start: $load_at_start; at the end: $(cut -d' ' -f1-3 /proc/loadavg) (the end counts the"
+echo "benchmark's own runs). Other work on the machine, sampled for a second before each case: at most $busiest% of the"
+echo "cores${busiest_case:+ (before $busiest_case)}. Times in parentheses: the range of the rounds; after a ratio, the range of the rounds' ratios."
+if ((busiest > 10)); then
+  echo
+  echo "⚠ The machine was busy (other work took $busiest% of the cores before $busiest_case): these figures are slower and"
+  echo "noisier than a quiet machine's; run again when it is idle."
+fi
 echo
-python3 "$root/src/bench/make_table.py" "$results" "${folders[@]}"
+python3 "$root/src/bench/make_table.py" "$results" "${folders[@]}" --bandwidth "$results/bandwidth.json"
 if [[ ${#region_cases[@]} -gt 0 ]]; then
   "$bench" agree bar:213:region bar:213:fixed-outside --iterations "$iterations" \
     --json "$results/bar-1m-region/agree.json" > /dev/null || echo "   arap_bench agree failed"
