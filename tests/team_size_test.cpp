@@ -38,13 +38,14 @@ int countOf(const std::vector<int>& chosen, int team, std::size_t from = 0, std:
   return count;
 }
 
-TEST(TeamSize, ClimbsToEveryThreadWhenThatIsFastestAndRarelyTriesFewer) {
+TEST(TeamSize, StaysOnEveryThreadWhenThatIsFastestAndRarelyTriesFewer) {
   TeamSize teams(2);
-  EXPECT_EQ(teams.next(), 1);  // The safe start.
+  EXPECT_EQ(teams.next(), 2);
   const auto chosen = run(teams, 200, [](int team, int) { return team == 2 ? 14.0 : 22.0; });
-  // Two threads from the second iteration on, and the first check of one thread only after the longest gap (one
-  // thread was far slower).
-  EXPECT_EQ(countOf(chosen, 1, 1, 49), 0);
+  // One thread tried at the start (one iteration to change, two timed) and once more soon after (the first timings
+  // of a process decide nothing for long), then only after the longest gap: it was far slower.
+  EXPECT_EQ(countOf(chosen, 1, 0, 50), 6);
+  EXPECT_EQ(countOf(chosen, 1, 20, 60), 0);
   // After the first comparisons, 3 iterations in 51 at most try one thread (one to change, two timed).
   EXPECT_LE(countOf(chosen, 1, 50), 3 * (150 / 51 + 1));
   EXPECT_GE(countOf(chosen, 1, 50), 1);  // It keeps checking.
@@ -63,7 +64,7 @@ TEST(TeamSize, MovesToOneThreadWhenAnotherProcessTakesACore) {
   }
   ASSERT_GE(switched, 0);
   EXPECT_LE(switched - 100, 50);
-  EXPECT_LE(countOf(chosen, 2, 200), 3 * (100 / 51 + 1));
+  EXPECT_LE(countOf(chosen, 2, 200), 4 * (100 / 52 + 1));  // Two iterations to change up, two timed.
   // And back once the machine is idle again (within the longest gap and one check: 51 iterations).
   const auto after = run(teams, 100, [](int team, int) { return team == 2 ? 14.0 : 22.0; });
   EXPECT_EQ(after.back(), 2);
@@ -72,10 +73,10 @@ TEST(TeamSize, MovesToOneThreadWhenAnotherProcessTakesACore) {
 
 TEST(TeamSize, IgnoresASingleSlowIteration) {
   TeamSize teams(2);
-  // Two threads are faster, but one of their iterations is interrupted.
+  // Two threads are faster, but one of their iterations is interrupted: no check of one thread follows it.
   const auto chosen = run(teams, 120, [](int team, int k) { return team == 1 ? 22.0 : (k == 40 ? 90.0 : 14.0); });
-  EXPECT_LE(countOf(chosen, 1, 10), 110 / 8);
-  EXPECT_EQ(teams.next(), 2);
+  EXPECT_EQ(countOf(chosen, 1, 41, 60), 0);
+  EXPECT_LE(countOf(chosen, 1, 20), 3);
 }
 
 TEST(TeamSize, HalvesTowardsOneOnMoreCores) {
@@ -86,11 +87,23 @@ TEST(TeamSize, HalvesTowardsOneOnMoreCores) {
   EXPECT_GE(countOf(chosen, 2, 100), 180);
 }
 
-TEST(TeamSize, ClimbsToEveryCoreOfAnIdleMachineInAFewIterations) {
+TEST(TeamSize, ClimbsBackToEveryCoreWhenTheMachineIsIdleAgain) {
   TeamSize teams(8);
-  const auto chosen = run(teams, 60, [](int team, int) { return 32.0 / team + 1.0; });
-  // 1 → 2 → 4 → 8, three iterations a step (one to change, two timed).
-  EXPECT_EQ(countOf(chosen, 8, 12, 60), 48);
+  // Six of eight cores busy for 150 iterations (two threads are the fastest), then an idle machine.
+  const auto chosen = run(teams, 400, [](int team, int k) {
+    if (k < 150) return team == 2 ? 10.0 : team == 1 ? 16.0 : 25.0;
+    return 32.0 / team + 1.0;
+  });
+  EXPECT_GE(countOf(chosen, 2, 60, 150), 80);
+  // 2 → 4 → 8: a check after the longest gap, then one step after another.
+  EXPECT_GE(countOf(chosen, 8, 300, 400), 90);
+}
+
+TEST(TeamSize, AFirstSlowIterationDoesNotKeepItOnOneThreadForLong) {
+  TeamSize teams(2);
+  // The process's first iteration on two threads waits for cores still busy with what ran before.
+  const auto chosen = run(teams, 40, [](int team, int k) { return k == 0 ? 33.0 : team == 2 ? 1.9 : 3.6; });
+  EXPECT_GE(countOf(chosen, 2, 20, 40), 17);
 }
 
 TEST(TeamSize, OneAllowedThreadIsAlwaysOne) {

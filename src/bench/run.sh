@@ -59,6 +59,10 @@ cmake --build "$build" --target "${targets[@]}" -j "$cores" > "$build/bench-buil
 if [[ -n $threads ]]; then
   export OMP_NUM_THREADS="$threads"
 fi
+# OpenBLAS starts its worker threads when it loads, and they spin for about 0.1 s: the solver then asks it for one
+# thread, but cannot stop threads already spinning, so a case that starts solving within 0.1 s of its process's start
+# (the 10K bar) ran its first iterations up to 15 times slower. Every tool of the benchmark gets one BLAS thread.
+export OPENBLAS_NUM_THREADS=1
 bench="$build/src/bench/arap_bench"
 cgal="$build/src/bench/arap_bench_cgal"
 

@@ -15,6 +15,11 @@ constexpr int kFirstPeriod = 1;
 constexpr int kShortestPeriod = 8;
 constexpr int kLongestPeriod = 48;
 
+// Iterations not counted after a change of size (see record()): measured on 2 cores, a switch to fewer threads slowed
+// its first iteration; a switch to more, on a virtual machine, its first two (by 8 and 16 ms on the 10K bar).
+constexpr int kUnsettledWithFewer = 1;
+constexpr int kUnsettledWithMore = 2;
+
 // Iterations each exploration times, with the size's older timings dropped: what it costs now.
 constexpr int kExploredIterations = 2;
 
@@ -24,6 +29,7 @@ constexpr double kMoreThreadsMargin = 0.95;
 
 // An exploration that finds the size not chosen this much slower puts the next one off for the longest gap ...
 constexpr double kFarSlowerRatio = 1.3;
+constexpr std::size_t kDecisiveSamples = 3;
 
 // ... because between explorations, when the current size's recent iterations have become this much slower than a
 // neighbour's last timings (at least kEarliestRecheck iterations after the last exploration), that neighbour is timed
@@ -51,14 +57,14 @@ void TeamSize::reset(int maximum) {
   for (int size = std::max(1, maximum); size > 1; size /= 2) sizes_.push_back(size);
   sizes_.push_back(1);
   samples_.assign(sizes_.size(), Samples{});
-  // One thread first: it never waits for another, so it is the safe start on a busy machine; on an idle one the
-  // climb to every core takes a few iterations.
-  current_ = lastIndex_ = static_cast<int>(sizes_.size()) - 1;
+  // Every allowed thread first: the common machine is idle, and a busy one is found out within a few iterations.
+  current_ = lastIndex_ = 0;
+  unsettledLeft_ = 0;
   exploring_ = -1;
   exploreLeft_ = 0;
   sinceExplored_ = 0;
   period_ = kFirstPeriod;
-  towardsFewer_ = false;
+  towardsFewer_ = true;
 }
 
 int TeamSize::next() const { return sizes_[static_cast<std::size_t>(exploring_ >= 0 ? exploring_ : current_)]; }
@@ -69,9 +75,15 @@ void TeamSize::record(int team, double milliseconds) {
   if (found == sizes_.end()) return;  // Not a size it chose (the caller ran something else).
   const auto index = static_cast<int>(found - sizes_.begin());
   if (index != lastIndex_) {
-    // The first iteration after a change pays for it (the threads let go spin on for a while beside the ones that
-    // work): it says nothing of the new size.
+    // The first iterations after a change pay for it: with fewer threads, the ones let go spin on for a while beside
+    // the ones that work; with more, cores that were idle wake up (on a virtual machine an idle core is handed back
+    // to the host, and the first parallel regions after it wait a scheduler tick or two for it). They say nothing
+    // of the new size.
+    unsettledLeft_ = index > lastIndex_ ? kUnsettledWithFewer : kUnsettledWithMore;
     lastIndex_ = index;
+  }
+  if (unsettledLeft_ > 0) {
+    --unsettledLeft_;
     return;
   }
   samples_[static_cast<std::size_t>(index)].add(milliseconds);
@@ -113,7 +125,10 @@ void TeamSize::decide() {
   sinceExplored_ = 0;
   // The size not chosen was far slower: the early recheck will notice a change of load, so the next exploration can
   // wait for the longest gap.
-  const bool decisive = std::max(explored, current) > kFarSlowerRatio * std::min(explored, current);
+  // Not on the first timings of the current size: the first iterations of a process or of a factorization can be
+  // slowed by what ran just before (the factorization's BLAS threads), and that must not stick for long.
+  const bool decisive = samples_[static_cast<std::size_t>(previous)].count >= kDecisiveSamples &&
+                        std::max(explored, current) > kFarSlowerRatio * std::min(explored, current);
   if (current_ != previous && exists(fewer ? current_ + 1 : current_ - 1)) {
     towardsFewer_ = fewer;  // Keep going the same way while there is a further size that way.
     period_ = kFirstPeriod;

@@ -16,10 +16,10 @@ namespace arap {
 /// depend on the team size (its sums are split in fixed parts), so switching changes only the speed.
 class TeamSize {
  public:
-  /// Up to `maximum` threads (1 when `maximum` is below 1); starts at one thread and climbs while more are faster.
+  /// Up to `maximum` threads (1 when `maximum` is below 1); starts at `maximum`.
   explicit TeamSize(int maximum = 1);
 
-  /// Forgets every timing and starts again from one thread, up to `maximum`: the work per iteration changed.
+  /// Forgets every timing and starts again at `maximum` threads: the work per iteration changed.
   void reset(int maximum);
 
   /// The most threads it chooses.
@@ -29,7 +29,7 @@ class TeamSize {
   int next() const;
 
   /// An iteration ran on `team` threads in `milliseconds`. Pass only iterations of the same work. The first one
-  /// after a change of size is not counted.
+  /// or two after a change of size are not counted.
   void record(int team, double milliseconds);
 
  private:
@@ -56,6 +56,7 @@ class TeamSize {
   std::vector<Samples> samples_;  ///< Aligned with sizes_.
   int current_ = 0;               ///< Index into sizes_ of the chosen size.
   int lastIndex_ = 0;             ///< Index of the size of the iteration recorded last.
+  int unsettledLeft_ = 0;         ///< Iterations still not counted since the size changed.
   int exploring_ = -1;            ///< Index of the size being timed instead, or −1.
   int exploreLeft_ = 0;           ///< Iterations still to time at exploring_.
   int sinceExplored_ = 0;         ///< Iterations at current_ since the last exploration ended.
