@@ -11,11 +11,15 @@ option(ARAP_SANITIZE "Build everything with AddressSanitizer and UndefinedBehavi
 option(ARAP_BUILD_BENCH "Build the benchmark harness." ON)
 option(ARAP_BUILD_CGAL_PEER "Build the CGAL peer of the benchmark (slow to compile; needs libcgal-dev)." OFF)
 
+option(BUILD_SHARED_LIBS "Build libarap as a shared library (static by default)." OFF)
+
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
 include(ArapDependencies)
 include(ArapWarnings)
 
 add_subdirectory(src)
+include(ArapInstall)
 
 if(ARAP_BUILD_TESTS)
   enable_testing()

@@ -75,6 +75,12 @@ add_test(NAME DemoDataIsReproducible
          COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:arap_make_demo_meshes> -DDATA=${PROJECT_SOURCE_DIR}/data
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/demo_data -P ${CMAKE_CURRENT_SOURCE_DIR}/demo_data_check.cmake)
 
+# cmake --install gives a tree that another project builds against with find_package(arap), and a working `arap`.
+add_test(NAME InstalledTreeBuildsAConsumerAndRuns
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/install
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_check -DSCENE=${PROJECT_SOURCE_DIR}/data/bar.json
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_check.cmake)
+
 # The core must know nothing of GL, windowing, Embree or ImGui.
 add_test(NAME CoreIncludesNoGuiHeaders
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/core_include_check.cmake)

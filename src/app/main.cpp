@@ -4,14 +4,18 @@
 
 #include <exception>
 #include <iostream>
+#include <string>
 #include <vector>
 
 #include "arap/errors.h"
+#include "arap/version.h"
 #include "commands.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"arap: As-Rigid-As-Possible surface deformation (Sorkine & Alexa 2007).", "arap"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("arap ") + arap::version() + " (commit " + arap::buildCommit() + ")",
+                       "Print the version and the commit it was built from, and exit");
   std::vector<arap::app::Command> commands;
   commands.push_back(arap::app::addDeformCommand(app));
 #ifdef ARAP_WITH_VIEWER

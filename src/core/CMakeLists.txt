@@ -37,14 +37,32 @@ add_library(arap_core
   team_size.cpp
   vertex_order.cpp
 )
-target_include_directories(arap_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(arap_core PUBLIC Eigen3::Eigen PRIVATE OpenMeshCore nlohmann_json::nlohmann_json)
+# version.cpp: arap::version() and arap::buildCommit(), rewritten at build time when the commit changes.
+set(ARAP_VERSION_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
+add_custom_target(arap_version
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${ARAP_VERSION_SOURCE} -DVERSION=${PROJECT_VERSION}
+          -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/ArapWriteVersion.cmake
+  BYPRODUCTS ${ARAP_VERSION_SOURCE}
+  VERBATIM)
+target_sources(arap_core PRIVATE ${ARAP_VERSION_SOURCE})
+add_dependencies(arap_core arap_version)
+
+# Installed as libarap (static or shared: BUILD_SHARED_LIBS) and exported as arap::arap, whose users need Eigen and
+# C++17 alone; OpenMesh, nlohmann-json, CHOLMOD and OpenMP stay private (a static libarap links them: see
+# cmake/arapConfig.cmake.in). Position-independent either way, so that the Python module can link the static one.
+set_target_properties(arap_core PROPERTIES EXPORT_NAME arap OUTPUT_NAME arap VERSION ${PROJECT_VERSION}
+                                           SOVERSION ${PROJECT_VERSION_MAJOR} POSITION_INDEPENDENT_CODE ON)
+target_include_directories(arap_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(arap_core PUBLIC Eigen3::Eigen PRIVATE OpenMeshCore $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 # OpenMesh's headers use M_PI and friends.
-target_compile_definitions(arap_core PUBLIC _USE_MATH_DEFINES)
+target_compile_definitions(arap_core PRIVATE _USE_MATH_DEFINES)
 # The local step and the right-hand side run in parallel when the compiler has OpenMP; results do not depend on it.
-if(TARGET arap_cholmod)
+if(ARAP_HAVE_CHOLMOD)
   target_sources(arap_core PRIVATE cholmod_backend.cpp)
-  target_link_libraries(arap_core PRIVATE arap_cholmod ${CMAKE_DL_LIBS})  # dlsym: see useOneBlasThread.
+  target_include_directories(arap_core SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
+  target_compile_definitions(arap_core PRIVATE ARAP_WITH_CHOLMOD)
+  target_link_libraries(arap_core PRIVATE ${CHOLMOD_LIBRARY} ${CMAKE_DL_LIBS})  # dlsym: see useOneBlasThread.
 endif()
 if(OpenMP_CXX_FOUND)
   target_link_libraries(arap_core PRIVATE OpenMP::OpenMP_CXX)

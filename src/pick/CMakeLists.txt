@@ -1,5 +1,5 @@
 # Picking: the only library that includes Embree; its users see include/arap/pick/picker.h alone.
-add_library(arap_pick
+add_library(arap_pick STATIC
   picker.cpp
 )
 target_link_libraries(arap_pick PUBLIC arap_core PRIVATE embree)

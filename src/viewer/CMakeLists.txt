@@ -13,7 +13,7 @@ add_custom_command(
   COMMENT "Embedding the viewer's shaders"
   VERBATIM)
 
-add_library(arap_viewer_logic
+add_library(arap_viewer_logic STATIC
   camera.cpp
   click_pick.cpp
   gizmo.cpp
@@ -32,7 +32,7 @@ target_include_directories(arap_viewer_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(arap_viewer_logic PUBLIC arap_core arap_pick glm::glm Threads::Threads)
 arap_target_settings(arap_viewer_logic)
 
-add_library(arap_viewer
+add_library(arap_viewer STATIC
   gl_program.cpp
   mesh_renderer.cpp
   screenshot.cpp
