@@ -9,6 +9,7 @@ option(ARAP_BUILD_VIEWER "Build the interactive viewer (needs GLFW, GLM, Embree,
 option(ARAP_BUILD_TESTS "Build the GoogleTest suite." ON)
 option(ARAP_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer." OFF)
 option(ARAP_BUILD_BENCH "Build the benchmark harness." ON)
+option(ARAP_BUILD_PYTHON "Build the Python module arap (needs python3-dev and pybind11-dev)." ON)
 option(ARAP_BUILD_CGAL_PEER "Build the CGAL peer of the benchmark (slow to compile; needs libcgal-dev)." OFF)
 
 option(BUILD_SHARED_LIBS "Build libarap as a shared library (static by default)." OFF)
@@ -19,7 +20,9 @@ include(ArapDependencies)
 include(ArapWarnings)
 
 add_subdirectory(src)
-include(ArapInstall)
+if(NOT SKBUILD)  # pip install . installs the Python module alone (src/python).
+  include(ArapInstall)
+endif()
 
 if(ARAP_BUILD_TESTS)
   enable_testing()

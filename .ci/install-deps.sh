@@ -8,6 +8,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libopenmesh-dev libcli11-dev nlohmann-json3-dev libgtest-dev libsuitesparse-dev libopenblas0-pthread
   libglfw3-dev libglm-dev libembree-dev libimgui-dev libepoxy-dev libstb-dev
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-venv
   xvfb xauth xdotool imagemagick tesseract-ocr libgl1-mesa-dri libglx-mesa0
   "$@"
 )

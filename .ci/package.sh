@@ -14,7 +14,7 @@ sudo=""
 bash .ci/install-deps.sh dpkg-dev
 mkdir -p "$build"
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX=/usr -DBUILD_SHARED_LIBS=ON -DARAP_BUILD_TESTS=OFF \
-  -DARAP_BUILD_BENCH=OFF > "$build/configure.log" 2>&1 || { cat "$build/configure.log" >&2; exit 1; }
+  -DARAP_BUILD_BENCH=OFF -DARAP_BUILD_PYTHON=OFF > "$build/configure.log" 2>&1 || { cat "$build/configure.log" >&2; exit 1; }
 cmake --build "$build" -j2
 rm -f "$build"/arap_*.deb
 (cd "$build" && cpack -G DEB)

@@ -31,6 +31,17 @@ if(ARAP_BUILD_TESTS)
   arap_require_package(GTest libgtest-dev CONFIG)
 endif()
 
+if(ARAP_BUILD_PYTHON)
+  # Debian's own python3 first (its numpy and pytest come from Debian's packages), unless a caller (pip, through
+  # scikit-build-core) names the interpreter.
+  if(NOT DEFINED Python3_EXECUTABLE AND NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  arap_require_package(Python3 python3-dev COMPONENTS Interpreter Development.Module)
+  arap_require_package(pybind11 pybind11-dev CONFIG)
+endif()
+
 if(ARAP_BUILD_VIEWER)
   # A pkg-config module, with the same message as arap_require_package when it is missing.
   macro(arap_require_pkg_config prefix module debian_package)

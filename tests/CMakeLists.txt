@@ -76,10 +76,21 @@ add_test(NAME DemoDataIsReproducible
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/demo_data -P ${CMAKE_CURRENT_SOURCE_DIR}/demo_data_check.cmake)
 
 # cmake --install gives a tree that another project builds against with find_package(arap), and a working `arap`.
-add_test(NAME InstalledTreeBuildsAConsumerAndRuns
-         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/install
-                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_check -DSCENE=${PROJECT_SOURCE_DIR}/data/bar.json
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_check.cmake)
+# Not in a sanitized build: its static libarap needs the sanitizers' runtime, which a consumer does not link.
+if(NOT ARAP_SANITIZE)
+  add_test(NAME InstalledTreeBuildsAConsumerAndRuns
+           COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/install
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_check -DSCENE=${PROJECT_SOURCE_DIR}/data/bar.json
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_check.cmake)
+endif()
+
+# The Python module, with pytest, as a script uses it (tests/python).
+if(ARAP_BUILD_PYTHON)
+  add_test(NAME PythonModule
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(PythonModule PROPERTIES ENVIRONMENT
+    "PYTHONPATH=$<TARGET_FILE_DIR:arap_python>;ARAP_EXECUTABLE=$<TARGET_FILE:arap>;ARAP_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+endif()
 
 # The core must know nothing of GL, windowing, Embree or ImGui.
 add_test(NAME CoreIncludesNoGuiHeaders

@@ -1,0 +1,123 @@
+"""The Python module `arap`, used as a script would: numpy in and out, the same results as the `arap` executable bit
+for bit, the library's sentences as exceptions, the GIL released while solving. CTest runs it with PYTHONPATH at the
+built module and ARAP_EXECUTABLE, ARAP_DATA_DIR set (tests/CMakeLists.txt)."""
+
+import filecmp
+import os
+import subprocess
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import arap
+
+DATA = os.environ.get("ARAP_DATA_DIR", os.path.join(os.path.dirname(__file__), "..", "..", "data"))
+EXECUTABLE = os.environ.get("ARAP_EXECUTABLE", "arap")
+
+
+def bar():
+    mesh = arap.read_mesh(os.path.join(DATA, "bar.off"))
+    V, F = mesh.positions, mesh.triangles
+    low, high = V[:, 1].min(), V[:, 1].max()
+    bottom = np.flatnonzero(V[:, 1] <= low + 0.05 * (high - low))
+    top = np.flatnonzero(V[:, 1] >= high - 0.05 * (high - low))
+    return mesh, bottom, top
+
+
+def test_bends_a_bar_with_numpy_in_and_out():
+    mesh, bottom, top = bar()
+    V, F = mesh.positions, mesh.triangles
+    assert V.dtype == np.float64 and V.shape[1] == 3 and F.shape[1] == 3
+    solver = arap.Solver(V, F.astype(np.int64), energy="spokes", acceleration="lbfgs")
+    shift = np.eye(4)
+    shift[:3, 3] = [0.5 * np.ptp(V[:, 1]), 0, 0]
+    solver.set_constraints(fixed=bottom.tolist(), handles=[(top.tolist(), shift)])
+    report = solver.solve(tolerance=1e-6)
+    assert report["converged"] and report["iterations"] > 0
+    U = solver.positions
+    assert np.array_equal(U[bottom], V[bottom])  # fixed: not moved at all
+    np.testing.assert_allclose(U[top], V[top] + shift[:3, 3], rtol=0, atol=1e-12)
+    free = np.setdiff1d(np.arange(len(V)), np.concatenate([bottom, top]))
+    assert np.all(np.abs(U[free] - V[free]).max(axis=1) > 0)  # everything between bends
+    assert len(report["energy"]) == report["iterations"] and len(report["threads"]) == report["iterations"]
+    assert solver.settings["energy"] == "spokes"
+
+
+def test_gives_the_executables_result_bit_for_bit(tmp_path):
+    scene_path = os.path.join(DATA, "bar.json")
+    cli_output = tmp_path / "cli.off"
+    subprocess.run([EXECUTABLE, "deform", "--scene", scene_path, "-o", str(cli_output), "--quiet"], check=True)
+    scene = arap.read_scene(scene_path)
+    mesh = arap.read_mesh(scene.mesh)
+    solver = arap.Solver(mesh.positions, mesh.triangles, **scene.solver)
+    solver.set_constraints(scene.constraints)
+    solver.solve()
+    assert np.array_equal(arap.read_mesh(cli_output).positions, solver.positions)
+    python_output = tmp_path / "python.off"
+    arap.write_mesh(python_output, mesh, solver.positions)
+    assert filecmp.cmp(cli_output, python_output, shallow=False)
+
+
+def test_raises_the_librarys_sentences(tmp_path):
+    missing = tmp_path / "missing.off"
+    with pytest.raises(arap.InputError, match="missing.off"):
+        arap.read_mesh(missing)
+    mesh, bottom, top = bar()
+    with pytest.raises(arap.InputError, match="energy"):
+        arap.Solver(mesh.positions, mesh.triangles, energy="springs")
+    solver = arap.Solver(mesh.positions, mesh.triangles)
+    with pytest.raises(arap.InputError, match="vertex"):
+        solver.set_constraints(fixed=[len(mesh.positions) + 5])
+    with pytest.raises(arap.InputError, match=r"handles\[0\]"):
+        solver.set_constraints(handles=[(top.tolist(), np.ones((2, 4)))])
+    with pytest.raises(arap.OutputError, match="it is the input file"):
+        arap.write_mesh(mesh.source, mesh)
+    assert issubclass(arap.InputError, ValueError) and issubclass(arap.OutputError, OSError)
+
+
+def test_releases_the_gil_while_solving():
+    mesh, bottom, top = bar()
+    solver = arap.Solver(mesh.positions, mesh.triangles, tolerance=0, max_iterations=400)
+    lift = np.eye(4)
+    lift[:3, 3] = [0, 0, 1.0]
+    solver.set_constraints(fixed=bottom.tolist(), handles=[(top.tolist(), lift)])
+    ticks = 0
+    done = threading.Event()
+
+    def solve():
+        solver.solve()
+        done.set()
+
+    worker = threading.Thread(target=solve)
+    worker.start()
+    while not done.is_set():
+        ticks += 1  # Python runs here only while the solver has let go of the GIL.
+        time.sleep(0.001)
+    worker.join()
+    assert ticks > 5
+
+
+def test_agrees_with_libigl_on_a_bar():
+    igl = pytest.importorskip("igl", reason="libigl's Python module (pip install libigl==2.6.3) is not installed")
+    mesh, bottom, top = bar()
+    V, F = mesh.positions, mesh.triangles.astype(np.int64)
+    b = np.concatenate([bottom, top]).astype(np.int64)
+    bc = V[b].copy()
+    bc[len(bottom):, 0] += 0.5
+    data = igl.ARAPData()
+    data.energy = igl.ARAP_ENERGY_TYPE_SPOKES
+    data.max_iter = 10
+    igl.arap_precomputation(V, F, 3, b, data)
+    initial = V.copy()
+    initial[b] = bc
+    U = igl.arap_solve(bc, data, initial)
+    shift = np.eye(4)
+    shift[0, 3] = 0.5
+    solver = arap.Solver(V, F, energy="spokes", acceleration="none", max_iterations=10, tolerance=0)
+    solver.set_constraints(fixed=bottom.tolist(), handles=[(top.tolist(), shift)])
+    solver.solve()
+    diagonal = np.linalg.norm(V.max(axis=0) - V.min(axis=0))
+    # libigl fits rotations in single precision: see src/bench/peers/libigl_rotation_check.py.
+    assert np.abs(solver.positions - U).max() / diagonal < 1e-4
