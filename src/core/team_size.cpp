@@ -123,10 +123,9 @@ void TeamSize::decide() {
   if (explored <= (fewer ? 1.0 : kMoreThreadsMargin) * current) current_ = exploring_;
   exploring_ = -1;
   sinceExplored_ = 0;
-  // The size not chosen was far slower: the early recheck will notice a change of load, so the next exploration can
-  // wait for the longest gap.
-  // Not on the first timings of the current size: the first iterations of a process or of a factorization can be
-  // slowed by what ran just before (the factorization's BLAS threads), and that must not stick for long.
+  // Decisive: the size not chosen was far slower, so the next exploration can wait for the longest gap (the early
+  // recheck notices a change of load meanwhile); but not on the first timings of the size it ran, which what ran
+  // just before can slow (OpenBLAS's threads after the factorization), and that must not stick for long.
   const bool decisive = samples_[static_cast<std::size_t>(previous)].count >= kDecisiveSamples &&
                         std::max(explored, current) > kFarSlowerRatio * std::min(explored, current);
   if (current_ != previous && exists(fewer ? current_ + 1 : current_ - 1)) {
