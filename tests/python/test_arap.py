@@ -121,3 +121,44 @@ def test_agrees_with_libigl_on_a_bar():
     diagonal = np.linalg.norm(V.max(axis=0) - V.min(axis=0))
     # libigl fits rotations in single precision: see src/bench/peers/libigl_rotation_check.py.
     assert np.abs(solver.positions - U).max() / diagonal < 1e-4
+
+
+def test_one_iteration_equals_libigls_weights_and_global_step_with_double_rotations():
+    # libigl's arap_solve fits rotations in single precision (above: 1e-4); its cotangent Laplacian with a double
+    # SVD and an exact global step is the same iteration as ours, to round-off.
+    igl = pytest.importorskip("igl", reason="libigl's Python module (pip install libigl==2.6.3) is not installed")
+    scipy_sparse_linalg = pytest.importorskip("scipy.sparse.linalg", reason="scipy is not installed")
+    mesh, bottom, top = bar()
+    V, F = mesh.positions, mesh.triangles.astype(np.int64)
+    n = len(V)
+    b = np.concatenate([bottom, top])
+    bc = V[b].copy()
+    bc[len(bottom):, 0] += 0.5
+    L = igl.cotmatrix(V, F).tocoo()  # L_ij = w_ij off the diagonal
+    spoke = L.row != L.col
+    i, j, w = L.row[spoke], L.col[spoke], L.data[spoke]
+    initial = V.copy()
+    initial[b] = bc
+    e = V[i] - V[j]
+    S = np.zeros((n, 3, 3))
+    np.add.at(S, i, w[:, None, None] * e[:, :, None] * (initial[i] - initial[j])[:, None, :])
+    u, _, vt = np.linalg.svd(S)
+    u[np.linalg.det(np.einsum("nji,nkj->nik", vt, u)) < 0, :, 2] *= -1
+    R = np.einsum("nji,nkj->nik", vt, u)
+    A = (-igl.cotmatrix(V, F)).tocsr()
+    free = np.ones(n, bool)
+    free[b] = False
+    rhs = np.zeros((n, 3))
+    np.add.at(rhs, i, 0.5 * w[:, None] * np.einsum("nij,nj->ni", R[i] + R[j], e))
+    X = np.zeros((n, 3))
+    X[b] = bc
+    X[free] = scipy_sparse_linalg.splu(A[free][:, free].tocsc()).solve(rhs[free] - A[free][:, ~free] @ X[~free])
+
+    shift = np.eye(4)
+    shift[0, 3] = 0.5
+    solver = arap.Solver(V, F, energy="spokes", acceleration="none", max_iterations=1, tolerance=0)
+    solver.set_constraints(fixed=bottom.tolist(), handles=[(top.tolist(), shift)])
+    solver.solve()
+    diagonal = np.linalg.norm(V.max(axis=0) - V.min(axis=0))
+    assert np.abs(X - initial).max() / diagonal > 1e-3  # the step moves the free vertices
+    assert np.abs(solver.positions - X).max() / diagonal < 1e-9
