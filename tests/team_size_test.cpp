@@ -33,9 +33,9 @@ std::vector<int> run(TeamSize& teams, int iterations, const std::function<double
 
 // How many of chosen[from], ..., chosen[to − 1] (to the end by default) are `team`.
 int countOf(const std::vector<int>& chosen, int team, std::size_t from = 0, std::size_t to = SIZE_MAX) {
-  int count = 0;
-  for (std::size_t k = from; k < std::min(to, chosen.size()); ++k) count += chosen[k] == team ? 1 : 0;
-  return count;
+  const auto end = static_cast<std::ptrdiff_t>(std::min(to, chosen.size()));
+  const auto begin = std::min(static_cast<std::ptrdiff_t>(from), end);
+  return static_cast<int>(std::count(chosen.begin() + begin, chosen.begin() + end, team));
 }
 
 TEST(TeamSize, StaysOnEveryThreadWhenThatIsFastestAndRarelyTriesFewer) {

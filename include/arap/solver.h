@@ -44,6 +44,17 @@ struct SolveReport {
   double solveMs = 0;                        ///< Wall time of all iterations together.
 };
 
+/// A report's IterationStats as columns, one entry per iteration: what reports, tables and bindings write out.
+struct IterationSeries {
+  std::vector<double> energy, maxStep, settledDistance, contraction;  ///< As IterationStats has them.
+  std::vector<bool> plainStep;                                        ///< As IterationStats::plainStep.
+  std::vector<int> threads, backtracks;                               ///< As IterationStats has them.
+  std::vector<double> localMs, rhsMs, globalMs;                       ///< The phases' times.
+};
+
+/// The columns of `report.perIteration`.
+IterationSeries seriesOf(const SolveReport& report);
+
 /// Wall-clock cost of the precomputation.
 struct PrecomputeTimings {
   double weightsMs = 0;    ///< The latest domain: its numbering, cotangent weights and Laplacian assembly.

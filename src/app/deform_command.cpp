@@ -92,27 +92,16 @@ nlohmann::ordered_json reportJson(const DeformArguments& args, const MeshDocumen
   json["converged"] = report.converged;
   json["diagonal"] = diagonal;
   json["settled_distance"] = finiteOrNull(report.settledDistance / diagonal);
-  using Array = nlohmann::ordered_json;
-  auto& energy = json["energy"] = Array::array();
-  auto& step = json["max_step"] = Array::array();
-  auto& settled = json["settled_distances"] = Array::array();
-  auto& contraction = json["contraction"] = Array::array();
-  auto& plain = json["plain_step"] = Array::array();
-  auto& threads = json["threads"] = Array::array();
-  Array local = Array::array(), rhs = Array::array(), global = Array::array();
-  for (const auto& stats : report.perIteration) {
-    energy.push_back(stats.energy);
-    step.push_back(stats.maxStep);
-    settled.push_back(finiteOrNull(stats.settledDistance / diagonal));
-    contraction.push_back(stats.contraction);
-    plain.push_back(stats.plainStep);
-    threads.push_back(stats.threads);
-    local.push_back(stats.localMs);
-    rhs.push_back(stats.rhsMs);
-    global.push_back(stats.globalMs);
-  }
+  const IterationSeries series = seriesOf(report);
+  json["energy"] = series.energy;
+  json["max_step"] = series.maxStep;
+  auto& settled = json["settled_distances"] = nlohmann::ordered_json::array();
+  for (const double distance : series.settledDistance) settled.push_back(finiteOrNull(distance / diagonal));
+  json["contraction"] = series.contraction;
+  json["plain_step"] = series.plainStep;
+  json["threads"] = series.threads;
   json["timings_ms"] = {{"load", loadMs}, {"precompute", precomputeMs}, {"solve", report.solveMs}};
-  json["iteration_timings_ms"] = {{"local", local}, {"rhs", rhs}, {"global", global}};
+  json["iteration_timings_ms"] = {{"local", series.localMs}, {"rhs", series.rhsMs}, {"global", series.globalMs}};
   nlohmann::ordered_json solver = nlohmann::ordered_json::object();
   for (const SolverSetting& setting : solverSettings()) {
     const std::string text = setting.get(options);

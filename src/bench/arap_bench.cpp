@@ -102,16 +102,8 @@ void runTime(const TimeSettings& settings) {
     freeVertices = solver.freeVertexCount();
     domainVertices = solver.domainVertexCount();
 
-    std::vector<double> localMs, rhsMs, globalMs, energy;
-    std::vector<int> threads;
-    for (const arap::IterationStats& stats : report.perIteration) {
-      threads.push_back(stats.threads);
-      localMs.push_back(stats.localMs);
-      rhsMs.push_back(stats.rhsMs);
-      globalMs.push_back(stats.globalMs);
-      energy.push_back(stats.energy);
-    }
-    finalEnergy = energy.empty() ? 0 : energy.back();
+    const arap::IterationSeries series = arap::seriesOf(report);
+    finalEnergy = series.energy.empty() ? 0 : series.energy.back();
     const arap::PrecomputeTimings& timings = solver.precomputeTimings();
     const double perIteration = report.solveMs / settings.iterations;
     load.push_back(benchCase.loadMs);
@@ -124,9 +116,9 @@ void runTime(const TimeSettings& settings) {
     factorEntries = timings.factorEntries;
     precompute.push_back(constructorMs + setConstraintsMs);
     iteration.push_back(perIteration);
-    local.push_back(mean(localMs));
-    rhs.push_back(mean(rhsMs));
-    global.push_back(mean(globalMs));
+    local.push_back(mean(series.localMs));
+    rhs.push_back(mean(series.rhsMs));
+    global.push_back(mean(series.globalMs));
     // What solve() spends beyond the three phases: the energy and step of each iteration, copying positions.
     other.push_back(perIteration - local.back() - rhs.back() - global.back());
     raw.push_back({{"load_ms", benchCase.loadMs},
@@ -140,11 +132,11 @@ void runTime(const TimeSettings& settings) {
                    {"ordering", timings.ordering},
                    {"factor_entries", timings.factorEntries},
                    {"solve_ms", report.solveMs},
-                   {"local_ms", localMs},
-                   {"rhs_ms", rhsMs},
-                   {"global_ms", globalMs},
-                   {"threads", threads},
-                   {"energy", energy}});
+                   {"local_ms", series.localMs},
+                   {"rhs_ms", series.rhsMs},
+                   {"global_ms", series.globalMs},
+                   {"threads", series.threads},
+                   {"energy", series.energy}});
   }
 
   const double peakMb = arap::bench::peakResidentMegabytes();

@@ -5,7 +5,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <numeric>
 #include <optional>
 #include <vector>
 
@@ -67,11 +66,12 @@ void multiplySymmetricMinus(const Eigen::SparseMatrix<double>& A, const Eigen::M
 constexpr int kStepChunk = 1024;
 
 // The size of a step s (#free by 3) that the L-BFGS history did not measure: the largest vertex move, Σ|s_i|²
-// (summed by fixed parts, then the parts in order: the same bits for any number of threads).
-LbfgsHistory::StepSize sizeOf(const Eigen::MatrixX3d& x, const Eigen::MatrixX3d& previous) {
+// (summed by fixed parts, then the parts in order: the same bits for any number of threads). `parts` is scratch:
+// each part's sum, then its largest squared move.
+LbfgsHistory::StepSize sizeOf(const Eigen::MatrixX3d& x, const Eigen::MatrixX3d& previous, std::vector<double>& parts) {
   const auto n = static_cast<int>(x.rows());
   const int chunks = (n + kStepChunk - 1) / kStepChunk;
-  std::vector<double> squared(static_cast<std::size_t>(chunks)), largest(static_cast<std::size_t>(chunks));
+  parts.resize(2 * static_cast<std::size_t>(chunks));
 #pragma omp parallel for schedule(static) if (n >= kParallelThreshold)
   for (int chunk = 0; chunk < chunks; ++chunk) {
     double sum = 0, most = 0;
@@ -80,11 +80,15 @@ LbfgsHistory::StepSize sizeOf(const Eigen::MatrixX3d& x, const Eigen::MatrixX3d&
       most = std::max(most, length);
       sum += length;
     }
-    squared[chunk] = sum;
-    largest[chunk] = most;
+    parts[2 * chunk] = sum;
+    parts[2 * chunk + 1] = most;
   }
-  const double most = largest.empty() ? 0.0 : *std::max_element(largest.begin(), largest.end());
-  return {std::sqrt(most), std::accumulate(squared.begin(), squared.end(), 0.0)};
+  double squared = 0, largest = 0;
+  for (int chunk = 0; chunk < chunks; ++chunk) {
+    squared += parts[2 * chunk];
+    largest = std::max(largest, parts[2 * chunk + 1]);
+  }
+  return {std::sqrt(largest), squared};
 }
 
 // The step sizes of the accelerated iteration shrink roughly geometrically: the largest of the last few ratios of
@@ -176,6 +180,7 @@ class SolveLoop {
   const double gradientScale_;
 
   Eigen::MatrixX3d x_, trial_;
+  std::vector<double> stepParts_;  // sizeOf's scratch.
   double energy_ = 0;
   std::optional<LbfgsHistory> history_;
   Eigen::MatrixX3d gradient_, previousGradient_, previousRhs_;
@@ -196,7 +201,7 @@ void SolveLoop::placeFree(const Eigen::MatrixX3d& free) {
 double SolveLoop::localStep(IterationStats& stats) {
   const auto start = Clock::now();
   const double energy = impl_.localStep(options_.energy, impl_.orderedTriangles, impl_.restRows, impl_.currentRows,
-                                        impl_.rotations, impl_.faceCovariance);
+                                        impl_.rotations, impl_.faceCovariance, impl_.energyParts);
   stats.localMs += millisecondsSince(start);
   return energy;
 }
@@ -304,7 +309,7 @@ SolveReport SolveLoop::run(const IterationCallback& onIteration) {
     energy_ = *newEnergy;
     stats.energy = energy_;
 
-    const LbfgsHistory::StepSize size = lbfgs_ ? recordAcceleratedStep(stats) : sizeOf(x_, trial_);
+    const LbfgsHistory::StepSize size = lbfgs_ ? recordAcceleratedStep(stats) : sizeOf(x_, trial_, stepParts_);
     stats.maxStep = size.largestMove;
     if (lbfgs_ && size.largestMove > kShortestAcceleratedStep * impl_.diagonal) {
       impl_.settling.observe(history_->rayleighRitzRate());
@@ -348,6 +353,23 @@ SolveReport SolveLoop::run(const IterationCallback& onIteration) {
 }
 
 }  // namespace
+
+IterationSeries seriesOf(const SolveReport& report) {
+  IterationSeries series;
+  for (const IterationStats& stats : report.perIteration) {
+    series.energy.push_back(stats.energy);
+    series.maxStep.push_back(stats.maxStep);
+    series.settledDistance.push_back(stats.settledDistance);
+    series.contraction.push_back(stats.contraction);
+    series.plainStep.push_back(stats.plainStep);
+    series.threads.push_back(stats.threads);
+    series.backtracks.push_back(stats.backtracks);
+    series.localMs.push_back(stats.localMs);
+    series.rhsMs.push_back(stats.rhsMs);
+    series.globalMs.push_back(stats.globalMs);
+  }
+  return series;
+}
 
 SolveReport ArapSolver::solve(const IterationCallback& onIteration) {
   const auto start = Clock::now();

@@ -190,12 +190,10 @@ double ArapSolver::Impl::triangleEnergy(Eigen::Index f, const Triangles& T, cons
 // Spokes-and-rims: per-triangle covariances, summed per vertex and fitted, then the energy per triangle.
 ARAP_VECTOR_CLONES double ArapSolver::Impl::localStep(Energy energy, const Triangles& T, const PointRows& rest,
                                     const PointRows& current, std::vector<Eigen::Matrix3d>& R,
-                                    std::vector<Eigen::Matrix3d>& triangleS) const {
+                                    std::vector<Eigen::Matrix3d>& triangleS, std::vector<double>& partial) const {
   R.resize(static_cast<std::size_t>(rest.rows()), Eigen::Matrix3d::Identity());
   const int blockCount = (cellCount + kRotationBlock - 1) / kRotationBlock;
-  // The energy is summed by fixed parts, then the parts in order: the same bits for any number of threads, so that
-  // the solver's team size (TeamSize) never changes a result.
-  std::vector<double> partial;
+  // Summed by fixed parts, then the parts in order, so that the solver's team size (TeamSize) never changes a result.
   if (energy == Energy::Spokes) {
     partial.resize(static_cast<std::size_t>(blockCount));
 #pragma omp parallel for schedule(static) if (cellCount >= kParallelThreshold)
@@ -538,9 +536,9 @@ double wholeMeshLocalStep(const Positions& rest, const Triangles& triangles, con
   std::iota(domain.triangles.begin(), domain.triangles.end(), 0);
   whole.internal.assign(static_cast<std::size_t>(vertexCount), -1);
   whole.buildDomain(domain, rest, triangles, options.weights);
-  std::vector<Eigen::Matrix3d> ours, triangleCovariances;
+  std::vector<Eigen::Matrix3d> ours;
   const double energy = whole.localStep(options.energy, whole.orderedTriangles, whole.restRows,
-                                        whole.inOurNumbering(positions), ours, triangleCovariances);
+                                        whole.inOurNumbering(positions), ours, whole.faceCovariance, whole.energyParts);
   rotations.resize(ours.size());
   for (std::size_t k = 0; k < ours.size(); ++k) rotations[whole.external[k]] = ours[k];
   return energy;

@@ -81,6 +81,7 @@ struct ArapSolver::Impl {
   // Per-iteration work buffers, allocated once per factorization.
   std::vector<Eigen::Matrix3d> rotations;       // Fitted rotations R_i, one per domain vertex.
   std::vector<Eigen::Matrix3d> faceCovariance;  // Per domain triangle covariances (spokes-and-rims only).
+  std::vector<double> energyParts;              // The local step's energy, part by part.
   Eigen::MatrixX3d rhs, solution;               // #free by 3.
 
   // The plain map's contraction, observed over the solves of the current factorization and settings.
@@ -120,9 +121,11 @@ struct ArapSolver::Impl {
   // domain, returned. Spokes: in blocks, each gathering its covariances, fitting them at once (fitRotations is
   // faster per rotation on many) and summing its energy while the block's neighbours are still in cache.
   // Spokes-and-rims: per-triangle covariances, summed per vertex and fitted, then the energy per triangle.
-  // Compiled for two instruction sets (ARAP_VECTOR_CLONES, on the definition).
+  // The energy is summed in fixed parts (`energyParts`, scratch), then the parts in order: the same bits for any
+  // number of threads. Compiled for two instruction sets (ARAP_VECTOR_CLONES, on the definition).
   double localStep(Energy energy, const Triangles& T, const PointRows& rest, const PointRows& current,
-                   std::vector<Eigen::Matrix3d>& R, std::vector<Eigen::Matrix3d>& triangleS) const;
+                   std::vector<Eigen::Matrix3d>& R, std::vector<Eigen::Matrix3d>& triangleS,
+                   std::vector<double>& energyParts) const;
 
   // b_i for the free vertices, minus the eliminated columns (rhsConstant), into `rhs`. Compiled for two
   // instruction sets (ARAP_VECTOR_CLONES, on the definition).

@@ -3,9 +3,6 @@
 pybind11_add_module(arap_python MODULE arap_module.cpp)
 set_target_properties(arap_python PROPERTIES OUTPUT_NAME arap)
 target_link_libraries(arap_python PRIVATE arap_core)
-target_compile_features(arap_python PRIVATE cxx_std_17)
-# Beside the module in the build folder too, so that the tests import it with its stubs.
-configure_file(arap.pyi ${CMAKE_CURRENT_BINARY_DIR}/arap.pyi COPYONLY)
 if(SKBUILD)
   install(TARGETS arap_python LIBRARY DESTINATION .)
   install(FILES arap.pyi py.typed DESTINATION .)

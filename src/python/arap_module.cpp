@@ -37,7 +37,7 @@ HandleMotion motionOf(const Affine& transform, std::size_t group) {
     throw InputError(where + ": a transform is a 3 by 4 or 4 by 4 matrix, but this one has " +
                      std::to_string(transform.rows()) + " rows.");
   }
-  if (transform.rows() == 4 && !transform.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1), 0.0)) {
+  if (transform.rows() == 4 && transform.row(3) != Eigen::RowVector4d(0, 0, 0, 1)) {
     throw InputError(where + ": the last row of a 4 by 4 transform must be 0 0 0 1.");
   }
   HandleMotion motion;
@@ -48,12 +48,11 @@ HandleMotion motionOf(const Affine& transform, std::size_t group) {
 }
 
 /// The solver's settings from keywords: each as the CLI and the scene spell it ("spokes-and-rims", 1000, 1e-4).
-SolverOptions optionsOf(const py::kwargs& settings, SolverOptions options = {}) {
+SolverOptions optionsOf(const py::kwargs& settings) {
+  SolverOptions options;
   for (const auto& [key, value] : settings) {
     const std::string name = py::str(key);
-    std::string text = py::isinstance<py::str>(value) ? value.cast<std::string>() : std::string(py::str(value));
-    if (py::isinstance<py::bool_>(value)) text = value.cast<bool>() ? "true" : "false";
-    applySolverSetting(options, name, text);
+    applySolverSetting(options, name, std::string(py::str(value)));  // 1000 and 1e-4 as Python writes them.
   }
   return options;
 }
@@ -75,33 +74,24 @@ py::dict settingsOf(const SolverOptions& options) {
 }
 
 py::dict reportOf(const SolveReport& report) {
-  std::vector<double> energy, maxStep, local, rhs, global;
-  std::vector<int> threads;
-  std::vector<bool> plain;
-  for (const IterationStats& stats : report.perIteration) {
-    energy.push_back(stats.energy);
-    maxStep.push_back(stats.maxStep);
-    plain.push_back(stats.plainStep);
-    threads.push_back(stats.threads);
-    local.push_back(stats.localMs);
-    rhs.push_back(stats.rhsMs);
-    global.push_back(stats.globalMs);
-  }
+  const IterationSeries series = seriesOf(report);
   py::dict result;
   result["iterations"] = report.iterations;
   result["converged"] = report.converged;
   result["settled_distance"] = report.settledDistance;
-  result["energy"] = energy;
-  result["max_step"] = maxStep;
-  result["plain_step"] = plain;
-  result["threads"] = threads;
+  result["energy"] = series.energy;
+  result["max_step"] = series.maxStep;
+  result["plain_step"] = series.plainStep;
+  result["threads"] = series.threads;
   result["solve_ms"] = report.solveMs;
-  result["iteration_ms"] = py::dict(py::arg("local") = local, py::arg("rhs") = rhs, py::arg("global") = global);
+  result["iteration_ms"] =
+      py::dict(py::arg("local") = series.localMs, py::arg("rhs") = series.rhsMs, py::arg("global") = series.globalMs);
   return result;
 }
 
 /// Constraints from keywords: `fixed` ids, `handles` as (ids, transform) pairs, `region` ids or None.
-Constraints constraintsOf(const std::vector<int>& fixed, const std::vector<std::pair<std::vector<int>, Affine>>& handles,
+Constraints constraintsOf(const std::vector<int>& fixed,
+                          const std::vector<std::pair<std::vector<int>, Affine>>& handles,
                           const std::optional<std::vector<int>>& region) {
   Constraints constraints;
   constraints.stable = fixed;
@@ -115,8 +105,8 @@ Constraints constraintsOf(const std::vector<int>& fixed, const std::vector<std::
   return constraints;
 }
 
-void writeDocument(const std::filesystem::path& path, const MeshDocument& mesh, const std::optional<Positions>& positions,
-                   const SolverOptions& options, bool overwrite) {
+void writeDocument(const std::filesystem::path& path, const MeshDocument& mesh,
+                   const std::optional<Positions>& positions, const SolverOptions& options, bool overwrite) {
   refuseToOverwriteInput(path, mesh.source, overwrite);
   checkMeshOutputPath(path);
   if (!positions) {
@@ -137,8 +127,9 @@ void writeDocument(const std::filesystem::path& path, const MeshDocument& mesh, 
 PYBIND11_MODULE(arap, m) {
   using namespace arap;
   using namespace arap::python;
-  m.doc() = "As-Rigid-As-Possible surface deformation (Sorkine & Alexa 2007): the solver, mesh files and scenes of "
-            "libarap, with numpy arrays (float64 #V x 3 positions, int #F x 3 triangles).";
+  m.doc() =
+      "As-Rigid-As-Possible surface deformation (Sorkine & Alexa 2007): the solver, mesh files and scenes of "
+      "libarap, with numpy arrays (float64 #V x 3 positions, int #F x 3 triangles).";
   m.attr("__version__") = arap::version();
   m.attr("build_commit") = arap::buildCommit();
 
@@ -158,40 +149,49 @@ PYBIND11_MODULE(arap, m) {
   });
 
   py::class_<Constraints>(m, "Constraints", "A constraint set: fixed vertices, handle groups and a region.")
-      .def_property_readonly("fixed", [](const Constraints& c) { return c.stable; }, "The vertices that never move.")
       .def_property_readonly(
-          "handles", [](const Constraints& c) {
+          "fixed", [](const Constraints& c) { return c.stable; }, "The vertices that never move.")
+      .def_property_readonly(
+          "handles",
+          [](const Constraints& c) {
             std::vector<std::vector<int>> groups;
             for (const auto& group : c.handles) groups.push_back(group.vertices);
             return groups;
           },
           "Each handle group's vertices.")
-      .def_property_readonly("region", [](const Constraints& c) { return c.region; },
-                             "The only vertices that may move, or None for all.");
+      .def_property_readonly(
+          "region", [](const Constraints& c) { return c.region; }, "The only vertices that may move, or None for all.");
 
   py::class_<MeshDocument>(m, "Mesh", "A mesh file as read: positions, triangles, and everything else it holds.")
-      .def_property_readonly("positions", [](const MeshDocument& d) { return d.positions; }, "#V x 3 float64.")
-      .def_property_readonly("triangles", [](const MeshDocument& d) { return d.triangles; },
-                             "#T x 3 vertex ids: the polygons fan-split from their first corner.")
+      .def_property_readonly(
+          "positions", [](const MeshDocument& d) { return d.positions; }, "#V x 3 float64.")
+      .def_property_readonly(
+          "triangles", [](const MeshDocument& d) { return d.triangles; },
+          "#T x 3 vertex ids: the polygons fan-split from their first corner.")
       .def_property_readonly("face_count", &MeshDocument::faceCount, "Polygons in the file.")
-      .def_property_readonly("source", [](const MeshDocument& d) { return d.source; }, "The file it was read from.");
+      .def_property_readonly(
+          "source", [](const MeshDocument& d) { return d.source; }, "The file it was read from.");
 
   py::class_<Scene>(m, "Scene", "A scene file: the mesh it names, its constraints and solver settings.")
-      .def_property_readonly("mesh", [](const Scene& s) { return s.mesh; }, "The mesh's path, or None.")
-      .def_readonly("constraints", &Scene::constraints, "Its constraints (Solver.set_constraints takes them).")
-      .def_property_readonly("baked_count", [](const Scene& s) { return s.baked.size(); },
-                             "Earlier edits baked before its constraints apply.")
       .def_property_readonly(
-          "solver", [](const Scene& s) {
+          "mesh", [](const Scene& s) { return s.mesh; }, "The mesh's path, or None.")
+      .def_readonly("constraints", &Scene::constraints, "Its constraints (Solver.set_constraints takes them).")
+      .def_property_readonly(
+          "baked_count", [](const Scene& s) { return s.baked.size(); },
+          "Earlier edits baked before its constraints apply.")
+      .def_property_readonly(
+          "solver",
+          [](const Scene& s) {
             py::dict settings;
             for (const auto& [key, value] : s.solver.values) settings[key.c_str()] = value;
             return settings;
           },
           "The settings it overrides, as text (pass them to Solver as keywords).");
 
-  m.def("read_mesh", [](const std::filesystem::path& path) { return readMesh(path).mesh; }, py::arg("path"),
-        "Reads a .off, .obj, .ply or .stl mesh, checked as `arap deform` checks it; raises InputError naming the "
-        "file and the place.");
+  m.def(
+      "read_mesh", [](const std::filesystem::path& path) { return readMesh(path).mesh; }, py::arg("path"),
+      "Reads a .off, .obj, .ply or .stl mesh, checked as `arap deform` checks it; raises InputError naming the "
+      "file and the place.");
   m.def(
       "write_mesh",
       [](const std::filesystem::path& path, const MeshDocument& mesh, std::optional<Positions> positions,
@@ -239,22 +239,23 @@ PYBIND11_MODULE(arap, m) {
           "solve",
           [](ArapSolver& solver, std::optional<int> maxIterations, std::optional<double> tolerance) {
             SolverOptions options = solver.options();
-            if (maxIterations) applySolverSetting(options, "max_iterations", std::to_string(*maxIterations));
+            if (maxIterations) options.maxIterations = *maxIterations;
             if (tolerance) options.tolerance = *tolerance;
             SolveReport report;
             {
               const py::gil_scoped_release release;
-              if (maxIterations || tolerance) solver.setOptions(options);
+              if (maxIterations || tolerance) solver.setOptions(options);  // Checks them (InputError).
               report = solver.solve();
             }
             return reportOf(report);
           },
           py::arg("max_iterations") = py::none(), py::arg("tolerance") = py::none(),
           "Iterates from the current positions until settled within `tolerance` of the diagonal or "
-          "`max_iterations`; returns the report (iterations, converged, settled_distance, energy per iteration, "
+          "`max_iterations` (given, they stay the solver's settings); returns the report (iterations, converged, "
+          "settled_distance, energy per iteration, "
           "threads, times).")
-      .def_property_readonly("positions", [](const ArapSolver& s) { return s.positions(); },
-                             "The current positions (#V x 3, a copy).")
+      .def_property_readonly(
+          "positions", [](const ArapSolver& s) { return s.positions(); }, "The current positions (#V x 3, a copy).")
       .def_property_readonly("rest_positions", [](const ArapSolver& s) { return s.restPositions(); })
       .def_property_readonly("triangles", [](const ArapSolver& s) { return s.triangles(); })
       .def_property_readonly("settings", [](const ArapSolver& s) { return settingsOf(s.options()); })

@@ -5,6 +5,7 @@ built module and ARAP_EXECUTABLE, ARAP_DATA_DIR set (tests/CMakeLists.txt)."""
 import filecmp
 import os
 import subprocess
+import sys
 import threading
 import time
 
@@ -99,13 +100,34 @@ def test_releases_the_gil_while_solving():
     assert ticks > 5
 
 
-def test_agrees_with_libigl_on_a_bar():
-    igl = pytest.importorskip("igl", reason="libigl's Python module (pip install libigl==2.6.3) is not installed")
+def pulled_bar():
+    """The bar, its bottom fixed and its top moved by 0.5 along x: V, F (int64), bottom, top, the constrained ids
+    b with their targets bc (libigl's form), and the top's transform (ours)."""
     mesh, bottom, top = bar()
     V, F = mesh.positions, mesh.triangles.astype(np.int64)
     b = np.concatenate([bottom, top]).astype(np.int64)
     bc = V[b].copy()
     bc[len(bottom):, 0] += 0.5
+    shift = np.eye(4)
+    shift[0, 3] = 0.5
+    return V, F, bottom, top, b, bc, shift
+
+
+def plain_iterations(V, F, bottom, top, shift, iterations):
+    """Our positions after `iterations` plain iterations (libigl's iteration, step for step)."""
+    solver = arap.Solver(V, F, energy="spokes", acceleration="none", max_iterations=iterations, tolerance=0)
+    solver.set_constraints(fixed=bottom.tolist(), handles=[(top.tolist(), shift)])
+    solver.solve()
+    return solver.positions
+
+
+def diagonal_of(V):
+    return np.linalg.norm(V.max(axis=0) - V.min(axis=0))
+
+
+def test_agrees_with_libigl_on_a_bar():
+    igl = pytest.importorskip("igl", reason="libigl's Python module (pip install libigl==2.6.3) is not installed")
+    V, F, bottom, top, b, bc, shift = pulled_bar()
     data = igl.ARAPData()
     data.energy = igl.ARAP_ENERGY_TYPE_SPOKES
     data.max_iter = 10
@@ -113,52 +135,23 @@ def test_agrees_with_libigl_on_a_bar():
     initial = V.copy()
     initial[b] = bc
     U = igl.arap_solve(bc, data, initial)
-    shift = np.eye(4)
-    shift[0, 3] = 0.5
-    solver = arap.Solver(V, F, energy="spokes", acceleration="none", max_iterations=10, tolerance=0)
-    solver.set_constraints(fixed=bottom.tolist(), handles=[(top.tolist(), shift)])
-    solver.solve()
-    diagonal = np.linalg.norm(V.max(axis=0) - V.min(axis=0))
     # libigl fits rotations in single precision: see src/bench/peers/libigl_rotation_check.py.
-    assert np.abs(solver.positions - U).max() / diagonal < 1e-4
+    assert np.abs(plain_iterations(V, F, bottom, top, shift, 10) - U).max() / diagonal_of(V) < 1e-4
 
 
 def test_one_iteration_equals_libigls_weights_and_global_step_with_double_rotations():
     # libigl's arap_solve fits rotations in single precision (above: 1e-4); its cotangent Laplacian with a double
-    # SVD and an exact global step is the same iteration as ours, to round-off.
-    igl = pytest.importorskip("igl", reason="libigl's Python module (pip install libigl==2.6.3) is not installed")
-    scipy_sparse_linalg = pytest.importorskip("scipy.sparse.linalg", reason="scipy is not installed")
-    mesh, bottom, top = bar()
-    V, F = mesh.positions, mesh.triangles.astype(np.int64)
-    n = len(V)
-    b = np.concatenate([bottom, top])
-    bc = V[b].copy()
-    bc[len(bottom):, 0] += 0.5
-    L = igl.cotmatrix(V, F).tocoo()  # L_ij = w_ij off the diagonal
-    spoke = L.row != L.col
-    i, j, w = L.row[spoke], L.col[spoke], L.data[spoke]
+    # SVD and an exact global step (the benchmark's libigl_rotation_check.py) is the same iteration as ours.
+    pytest.importorskip("igl", reason="libigl's Python module (pip install libigl==2.6.3) is not installed")
+    pytest.importorskip("scipy", reason="scipy is not installed")
+    sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "src", "bench", "peers"))
+    import libigl_rotation_check as check
+
+    V, F, bottom, top, b, bc, shift = pulled_bar()
+    S, global_step = check.covariances_and_global_step(V, F, b, bc)
+    X = global_step(check.closest_rotations(S))
     initial = V.copy()
     initial[b] = bc
-    e = V[i] - V[j]
-    S = np.zeros((n, 3, 3))
-    np.add.at(S, i, w[:, None, None] * e[:, :, None] * (initial[i] - initial[j])[:, None, :])
-    u, _, vt = np.linalg.svd(S)
-    u[np.linalg.det(np.einsum("nji,nkj->nik", vt, u)) < 0, :, 2] *= -1
-    R = np.einsum("nji,nkj->nik", vt, u)
-    A = (-igl.cotmatrix(V, F)).tocsr()
-    free = np.ones(n, bool)
-    free[b] = False
-    rhs = np.zeros((n, 3))
-    np.add.at(rhs, i, 0.5 * w[:, None] * np.einsum("nij,nj->ni", R[i] + R[j], e))
-    X = np.zeros((n, 3))
-    X[b] = bc
-    X[free] = scipy_sparse_linalg.splu(A[free][:, free].tocsc()).solve(rhs[free] - A[free][:, ~free] @ X[~free])
-
-    shift = np.eye(4)
-    shift[0, 3] = 0.5
-    solver = arap.Solver(V, F, energy="spokes", acceleration="none", max_iterations=1, tolerance=0)
-    solver.set_constraints(fixed=bottom.tolist(), handles=[(top.tolist(), shift)])
-    solver.solve()
-    diagonal = np.linalg.norm(V.max(axis=0) - V.min(axis=0))
+    diagonal = diagonal_of(V)
     assert np.abs(X - initial).max() / diagonal > 1e-3  # the step moves the free vertices
-    assert np.abs(solver.positions - X).max() / diagonal < 1e-9
+    assert np.abs(plain_iterations(V, F, bottom, top, shift, 1) - X).max() / diagonal < 1e-9

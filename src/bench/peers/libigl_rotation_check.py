@@ -29,18 +29,11 @@ def closest_rotations(S):
     return np.einsum("nji,nkj->nik", vt, u)
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("case_dir", help="folder written by arap_bench export --iterations 1")
-    args = parser.parse_args()
-
-    V, F = igl.read_triangle_mesh(os.path.join(args.case_dir, "mesh.off"))
-    constraints = read_rows(os.path.join(args.case_dir, "constraints.txt"))
-    b = constraints[:, 0].astype(np.int64)
-    bc = np.ascontiguousarray(constraints[:, 1:4])
-    ours = read_rows(os.path.join(args.case_dir, "ours_cotangent.txt"))
+def covariances_and_global_step(V, F, b, bc):
+    """For the initial guess (the rest positions V, the vertices b at bc) with libigl's cotangent weights: the
+    covariances S_i = sum_j w_ij e_ij e'_ij^T (n by 3 by 3), and the global step, a function of the rotations R
+    (n by 3 by 3) giving the positions (b_i = sum_j w_ij/2 (R_i + R_j) e_ij, the rows of b eliminated, scipy's splu)."""
     n = V.shape[0]
-
     L = igl.cotmatrix(V, F).tocoo()  # L_ij = w_ij off the diagonal, L_ii = -sum_j w_ij
     spoke = L.row != L.col
     i, j, w = L.row[spoke], L.col[spoke], L.data[spoke]
@@ -50,7 +43,7 @@ def main():
     S = np.zeros((n, 3, 3))
     np.add.at(S, i, w[:, None, None] * e[:, :, None] * (initial[i] - initial[j])[:, None, :])
 
-    A = (-igl.cotmatrix(V, F)).tocsr()
+    A = (-L).tocsr()
     free = np.ones(n, bool)
     free[b] = False
     factor = scipy.sparse.linalg.splu(A[free][:, free].tocsc())
@@ -63,6 +56,24 @@ def main():
         X[b] = bc
         X[free] = factor.solve(rhs[free] - coupling @ X[~free])
         return X
+
+    return S, global_step
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("case_dir", help="folder written by arap_bench export --iterations 1")
+    args = parser.parse_args()
+
+    V, F = igl.read_triangle_mesh(os.path.join(args.case_dir, "mesh.off"))
+    constraints = read_rows(os.path.join(args.case_dir, "constraints.txt"))
+    b = constraints[:, 0].astype(np.int64)
+    bc = np.ascontiguousarray(constraints[:, 1:4])
+    ours = read_rows(os.path.join(args.case_dir, "ours_cotangent.txt"))
+    n = V.shape[0]
+    initial = V.copy()
+    initial[b] = bc
+    S, global_step = covariances_and_global_step(V, F, b, bc)
 
     # libigl stacks S as (3 n) by 3 with row r * n + k holding row r of S_k, and returns R as 3 by (3 n).
     stacked = np.ascontiguousarray((S / np.abs(S).max()).transpose(1, 0, 2).reshape(-1, 3))
