@@ -53,9 +53,10 @@ def read_mesh(path: str | os.PathLike[str]) -> Mesh:
     """Reads a .off, .obj, .ply or .stl mesh, checked as `arap deform` checks it."""
 
 def write_mesh(path: str | os.PathLike[str], mesh: Mesh, positions: Optional[npt.ArrayLike] = None,
-               overwrite: bool = False) -> None:
-    """Writes `mesh`, with its vertices at `positions` when given, atomically; refuses to replace its own file unless
-    overwrite=True."""
+               overwrite: bool = False, **settings: Any) -> None:
+    """Writes `mesh`, with its vertices at `positions` when given, atomically; its stored normals turn by the
+    rotations that the solver settings (energy, weights, as Solver takes them) fit to the motion; refuses to replace
+    its own file unless overwrite=True."""
 
 def read_scene(path: str | os.PathLike[str]) -> Scene:
     """Reads a scene file (.json), as `arap deform --scene` does."""
@@ -77,7 +78,11 @@ class Solver:
         """Iterates until settled or the cap; returns the report (iterations, converged, settled_distance, energy,
         max_step, plain_step, threads, solve_ms, iteration_ms)."""
     @property
-    def positions(self) -> npt.NDArray[np.float64]: ...
+    def positions(self) -> npt.NDArray[np.float64]:
+        """The current positions, a copy."""
+    @property
+    def positions_view(self) -> npt.NDArray[np.float64]:
+        """The current positions without a copy: read-only, updated in place by every later solve."""
     @property
     def rest_positions(self) -> npt.NDArray[np.float64]: ...
     @property

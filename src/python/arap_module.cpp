@@ -195,14 +195,17 @@ PYBIND11_MODULE(arap, m) {
   m.def(
       "write_mesh",
       [](const std::filesystem::path& path, const MeshDocument& mesh, std::optional<Positions> positions,
-         bool overwrite) {
+         bool overwrite, const py::kwargs& settings) {
+        const SolverOptions options = optionsOf(settings);
         const py::gil_scoped_release release;
-        writeDocument(path, mesh, positions, SolverOptions{}, overwrite);
+        writeDocument(path, mesh, positions, options, overwrite);
       },
       py::arg("path"), py::arg("mesh"), py::arg("positions") = py::none(), py::arg("overwrite") = false,
       "Writes `mesh` (with its vertices at `positions`, #V x 3, when given) as the extension says, atomically; "
-      "written to the format it was read from, the file comes back whole with only the vertices moved. Refuses to "
-      "replace the file the mesh was read from unless overwrite=True; raises OutputError.");
+      "written to the format it was read from, the file comes back whole with only the vertices moved, and its "
+      "stored normals turned by the rotations the solver's settings (keywords, as Solver's: energy, weights) fit "
+      "to the motion. Refuses to replace the file the mesh was read from unless overwrite=True; raises "
+      "OutputError.");
   m.def("read_scene", &readScene, py::arg("path"),
         "Reads a scene file (.json), as `arap deform --scene` does; raises InputError naming the file and the key.");
 
@@ -256,6 +259,12 @@ PYBIND11_MODULE(arap, m) {
           "threads, times).")
       .def_property_readonly(
           "positions", [](const ArapSolver& s) { return s.positions(); }, "The current positions (#V x 3, a copy).")
+      .def_property_readonly(
+          "positions_view", [](const ArapSolver& s) -> const Positions& { return s.positions(); },
+          py::return_value_policy::reference_internal,
+          "The current positions without a copy: a read-only #V x 3 view of the solver's own array (Fortran order), "
+          "which every later solve, set_constraints, reset_to_rest or bake updates in place; it keeps the solver "
+          "alive.")
       .def_property_readonly("rest_positions", [](const ArapSolver& s) { return s.restPositions(); })
       .def_property_readonly("triangles", [](const ArapSolver& s) { return s.triangles(); })
       .def_property_readonly("settings", [](const ArapSolver& s) { return settingsOf(s.options()); })

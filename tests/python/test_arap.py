@@ -3,6 +3,7 @@ for bit, the library's sentences as exceptions, the GIL released while solving. 
 built module and ARAP_EXECUTABLE, ARAP_DATA_DIR set (tests/CMakeLists.txt)."""
 
 import filecmp
+import json
 import os
 import subprocess
 import sys
@@ -59,6 +60,59 @@ def test_gives_the_executables_result_bit_for_bit(tmp_path):
     python_output = tmp_path / "python.off"
     arap.write_mesh(python_output, mesh, solver.positions)
     assert filecmp.cmp(cli_output, python_output, shallow=False)
+
+
+def test_positions_view_is_the_solvers_own_array_read_only():
+    mesh, bottom, top = bar()
+    solver = arap.Solver(mesh.positions, mesh.triangles, max_iterations=5)
+    view = solver.positions_view
+    assert not view.flags.writeable and np.shares_memory(view, solver.positions_view)
+    assert not np.shares_memory(view, solver.positions)  # positions is a copy
+    with pytest.raises(ValueError):
+        view[0, 0] = 1.0
+    lift = np.eye(4)
+    lift[:3, 3] = [0, 0, 1.0]
+    solver.set_constraints(fixed=bottom.tolist(), handles=[(top.tolist(), lift)])
+    solver.solve()
+    assert np.array_equal(view, solver.positions) and not np.array_equal(view, mesh.positions)
+    del solver  # the view keeps the solver alive
+    assert np.array_equal(view[top], mesh.positions[top] + lift[:3, 3])
+
+
+def test_write_mesh_turns_stored_normals_with_the_solvers_settings(tmp_path):
+    """A NOFF bar (every normal stored) deformed by the CLI with spokes cells, and by Python: write_mesh given the same
+    energy writes the same bytes; with its default cells the normals differ."""
+    mesh, _, _ = bar()
+    V, F = mesh.positions, mesh.triangles
+    normals = V - V.mean(axis=0)
+    normals /= np.linalg.norm(normals, axis=1)[:, None]
+    noff = tmp_path / "bar.noff.off"
+    with open(noff, "w") as out:
+        out.write(f"NOFF\n{len(V)} {len(F)} 0\n")
+        out.writelines(" ".join(repr(float(x)) for x in (*p, *n)) + "\n" for p, n in zip(V, normals))
+        out.writelines(f"3 {a} {b} {c}\n" for a, b, c in F)
+    with open(os.path.join(DATA, "bar.json")) as source:
+        scene = json.load(source)
+    scene["mesh"] = str(noff)
+    scene["solver"] = dict(scene.get("solver", {}), energy="spokes")
+    scene_path = tmp_path / "scene.json"
+    scene_path.write_text(json.dumps(scene))
+    cli_output = tmp_path / "cli.off"
+    subprocess.run([EXECUTABLE, "deform", "--scene", str(scene_path), "-o", str(cli_output), "--quiet"], check=True)
+
+    loaded = arap.read_scene(scene_path)
+    document = arap.read_mesh(noff)
+    solver = arap.Solver(document.positions, document.triangles, **loaded.solver)
+    solver.set_constraints(loaded.constraints)
+    solver.solve()
+    spokes, default = tmp_path / "spokes.off", tmp_path / "default.off"
+    arap.write_mesh(spokes, document, solver.positions, energy="spokes")
+    arap.write_mesh(default, document, solver.positions)
+    assert filecmp.cmp(cli_output, spokes, shallow=False)
+    assert not filecmp.cmp(cli_output, default, shallow=False)
+    with pytest.raises(arap.InputError, match="energy"):
+        arap.write_mesh(tmp_path / "never.off", document, solver.positions, energy="springs")
+    assert not (tmp_path / "never.off").exists()
 
 
 def test_raises_the_librarys_sentences(tmp_path):
