@@ -21,6 +21,9 @@ rm -f "$build"/arap_*.deb
 deb=$(ls "$build"/arap_*.deb)
 echo "package: $deb"
 dpkg-deb --field "$deb" Package Version Architecture Depends
+# Its manual page (looked for in the package: minimal images may exclude /usr/share/man from what dpkg unpacks).
+dpkg-deb --contents "$deb" | grep -q "/usr/share/man/man1/arap.1.gz" ||
+  { echo "package: $deb holds no manual page" >&2; exit 1; }
 DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --reinstall "$(realpath "$deb")" >&2
 
 root=$(pwd)

@@ -1,8 +1,9 @@
-# `cmake --install`: the arap executable (its shaders are compiled in), libarap with its public headers, and the CMake
+# `cmake --install`: the arap executable (its shaders are compiled in) and its manual page, libarap with its public headers, and the CMake
 # package that gives arap::arap to find_package(arap CONFIG); and `cpack -G DEB`, the same files as a Debian package.
 include(CMakePackageConfigHelpers)
 
 install(TARGETS arap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${ARAP_MAN_PAGE}.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(TARGETS arap_core EXPORT arapTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "arap/mesh_io.h"
 #include "arap/scene.h"
@@ -393,6 +394,45 @@ TEST_F(ArapCli, SolvesTheFourSurveyBenchmarksWithNoNaN) {
     for (const auto& e : report["energy"]) EXPECT_TRUE(std::isfinite(e.get<double>())) << name;
     EXPECT_TRUE(readMesh(path(name + ".off")).mesh.positions.allFinite()) << name;
   }
+}
+
+// The manual page: written from the program's own options (each --help line's option is there, escaped as roff
+// wants), with the viewer's keys, hidden from --help, and read by groff without a warning.
+TEST_F(ArapCli, ManPageDocumentsEveryOptionAndRendersCleanly) {
+  const RunResult page = run("--man");
+  ASSERT_EQ(page.exitCode, 0) << page.err;
+  EXPECT_EQ(page.out.rfind(".TH ARAP 1 ", 0), 0u);
+  for (const std::string section : {"NAME", "SYNOPSIS", "DESCRIPTION", "COMMANDS", "SCENE FILES", "EXIT STATUS",
+                                    "ENVIRONMENT", "EXAMPLES"}) {
+    EXPECT_NE(page.out.find("\n.SH " + section + "\n"), std::string::npos) << section;
+  }
+  std::vector<std::string> commands = {"deform"};
+#ifdef ARAP_WITH_VIEWER
+  commands.push_back("view");
+  EXPECT_NE(page.out.find(".B Ctrl+Shift+S\nsave the scene (JSON)"), std::string::npos);
+#endif
+  for (const std::string& command : commands) {
+    const RunResult help = run(command + " --help");
+    std::istringstream lines(help.out);
+    int options = 0;
+    for (std::string line; std::getline(lines, line);) {
+      const auto at = line.find("--");
+      if (line.rfind("  -", 0) != 0 || at == std::string::npos) continue;
+      const std::string name = line.substr(at, line.find_first_of(" ,", at) - at);
+      std::string roff;  // As roff writes an option: every hyphen a minus sign.
+      for (const char c : name) roff += c == '-' ? std::string("\\-") : std::string(1, c);
+      EXPECT_NE(page.out.find("\\fB" + roff + "\\fR"), std::string::npos) << command << " " << name;
+      ++options;
+    }
+    EXPECT_GE(options, 4) << command;
+  }
+  EXPECT_EQ(run("--help").out.find("--man"), std::string::npos);
+  write("arap.1", page.out);
+  if (std::system("command -v groff > /dev/null") != 0) GTEST_SKIP() << "groff is not installed: not rendered.";
+  const std::string groff = "groff -k -man -Tutf8 -ww -z \"" + path("arap.1").string() + "\" 2> \"" +
+                            path("groff.txt").string() + "\"";
+  EXPECT_EQ(std::system(groff.c_str()), 0);
+  EXPECT_EQ(readText(path("groff.txt")), "") << "groff's warnings";
 }
 
 // The README's table of solver settings is the settings table itself: its row for each setting, as this test writes

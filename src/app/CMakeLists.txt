@@ -1,5 +1,6 @@
 add_executable(arap
   main.cpp
+  man_page.cpp
   deform_command.cpp
 )
 target_link_libraries(arap PRIVATE arap_core CLI11::CLI11 nlohmann_json::nlohmann_json)
@@ -10,3 +11,13 @@ if(ARAP_BUILD_VIEWER)
   target_link_libraries(arap PRIVATE arap_viewer)
   target_compile_definitions(arap PRIVATE ARAP_WITH_VIEWER)
 endif()
+
+# The manual page, written by the program from its own options and keys (arap --man) after each build of it;
+# cmake --install puts it in share/man/man1 (cmake/ArapInstall.cmake).
+set(ARAP_MAN_PAGE ${CMAKE_CURRENT_BINARY_DIR}/arap.1 CACHE INTERNAL "The manual page arap --man writes")
+add_custom_command(OUTPUT ${ARAP_MAN_PAGE} ${ARAP_MAN_PAGE}.gz
+  COMMAND ${CMAKE_COMMAND} -DARAP=$<TARGET_FILE:arap> -DOUTPUT=${ARAP_MAN_PAGE}
+          -P ${PROJECT_SOURCE_DIR}/cmake/ArapWriteManPage.cmake
+  DEPENDS arap ${PROJECT_SOURCE_DIR}/cmake/ArapWriteManPage.cmake
+  COMMENT "Writing the manual page arap.1")
+add_custom_target(arap_man_page ALL DEPENDS ${ARAP_MAN_PAGE})

@@ -5,6 +5,8 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 
+#include "man_page.h"
+
 namespace arap::app {
 
 /// What a registered subcommand hands back to main().
@@ -19,6 +21,9 @@ Command addDeformCommand(CLI::App& app);
 #ifdef ARAP_WITH_VIEWER
 /// `arap view`: the interactive viewer.
 Command addViewCommand(CLI::App& app);
+
+/// The viewer's keys and mouse gestures for the manual page, from the table its key dispatch reads.
+ManTable viewKeysTable();
 #endif
 
 }  // namespace arap::app

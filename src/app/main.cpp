@@ -18,9 +18,20 @@ int main(int argc, char** argv) {
                        "Print the version and the commit it was built from, and exit");
   std::vector<arap::app::Command> commands;
   commands.push_back(arap::app::addDeformCommand(app));
+  std::vector<arap::app::ManTable> manTables;
 #ifdef ARAP_WITH_VIEWER
   commands.push_back(arap::app::addViewCommand(app));
+  manTables.push_back(arap::app::viewKeysTable());
 #endif
+  // The manual page (the build writes it, and `cmake --install` puts it in share/man/man1); not in --help.
+  app.add_flag_callback(
+         "--man",
+         [&app, &manTables] {
+           std::cout << arap::app::manPage(app, manTables, arap::version());
+           throw CLI::Success();
+         },
+         "Print the manual page (roff) and exit")
+      ->group("");
 
   try {
     app.parse(argc, argv);

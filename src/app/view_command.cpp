@@ -10,6 +10,7 @@
 #include "arap/scene.h"
 #include "arap/solver.h"
 #include "commands.h"
+#include "key_bindings.h"
 #include "viewer_app.h"
 
 namespace arap::app {
@@ -70,6 +71,14 @@ Command addViewCommand(CLI::App& app) {
                     "Print the solver thread's iterations per second and the frames drawn per second, once a "
                     "second while it works.");
   return {command, [args] { return runView(*args); }};
+}
+
+ManTable viewKeysTable() {
+  ManTable table{"KEYS AND MOUSE IN THE VIEWER", {}};
+  for (const viewer::KeyBinding& binding : viewer::keyBindings()) {
+    if (!binding.keys.empty()) table.rows.emplace_back(binding.keys, binding.description);  // Else shown above.
+  }
+  return table;
 }
 
 }  // namespace arap::app

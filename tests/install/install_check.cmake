@@ -1,5 +1,5 @@
 # CTest: installs the build (cmake --install BUILD --prefix WORK/prefix), then builds and runs the consumer project
-# against that prefix alone, and runs the installed `arap --version` and `arap deform`.
+# against that prefix alone, and runs the installed `arap --version` and `arap deform`; the manual page must be there.
 #   cmake -DBUILD=<build folder> -DSOURCE=<tests/install> -DWORK=<scratch folder> -DSCENE=<data/bar.json>
 #         -P install_check.cmake
 file(REMOVE_RECURSE "${WORK}")
@@ -14,7 +14,7 @@ function(run)
 endfunction()
 
 run(${CMAKE_COMMAND} --install "${BUILD}" --prefix "${prefix}")
-foreach(file bin/arap include/arap/solver.h include/arap/version.h lib/cmake/arap/arapConfig.cmake)
+foreach(file bin/arap share/man/man1/arap.1.gz include/arap/solver.h include/arap/version.h lib/cmake/arap/arapConfig.cmake)
   if(NOT EXISTS "${prefix}/${file}")
     message(FATAL_ERROR "cmake --install put no ${file} in ${prefix}.")
   endif()
