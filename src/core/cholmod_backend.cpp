@@ -2,9 +2,9 @@
 // factor several times faster than a simplicial method. The solve is ours: CHOLMOD hands three right-hand sides to
 // BLAS routines made for many, and a sparse substitution pays an index per nonzero. Here each supernode (nr rows by
 // nc columns; its first nc rows are its own columns) is swept once: its rows are gathered into three contiguous
-// columns, every column of L is one vectorized axpy (down) or dot product (up) over all the rows below its diagonal,
-// and rows outside the supernode are scattered once each. The factor is repacked after factorization so that these
-// columns are contiguous and hold nothing the sweeps do not read (see packFactor).
+// columns, every column of L is one vectorized axpy (down, four columns in one pass) or dot product (up) over all
+// the rows below its diagonal, and rows outside the supernode are scattered once each. The factor is repacked after
+// factorization so that these columns are contiguous and hold nothing the sweeps do not read (see packFactor).
 //
 // Both sweeps run on several threads: disjoint subtrees of the supernodal elimination tree are independent, so each
 // thread takes a set of subtrees of about equal work, and the supernodes above them (the "top") are done alone.
@@ -50,9 +50,13 @@ constexpr double kBalanceSlack = 0.05;
 constexpr std::size_t kMaxTopSupernodes = 64;
 
 // How far ahead of the column being swept the factor is prefetched, in values. The sweeps stream the factor
-// (≈90 MB at 200K vertices) in runs of a column's length, about 50 values, which the hardware prefetcher alone
-// does not keep up with; 256 (2 KB) measured best of 256, 512, 1024 and 2048 on the 200K bar.
+// (≈90 MB at 200K vertices) in runs of a column's length, about 50 values. Down reads it forwards, which the
+// hardware prefetcher follows: 256 (2 KB) measured best of 256, 512, 1024 and 2048 on the 200K bar. Up reads the
+// runs backwards, which it does not: a plain read of the factor in up's order took 9.5 ms with 256 values behind,
+// 6.0 ms with 1024 and 5.7 with 2048, against 4.2 ms forwards; up's columns 12.7 ms with 256, 10.5 with 1024 and
+// 11.1 with 2048 (one thread, the 200K bar).
 constexpr std::ptrdiff_t kPrefetchAhead = 256;
+constexpr std::ptrdiff_t kPrefetchBehind = 1024;
 
 // Asks for the cache lines `ahead` values past each of the `count` values from `begin` (before them if negative).
 void prefetch(const double* begin, int count, std::ptrdiff_t ahead) {
@@ -355,21 +359,26 @@ class CholmodBackend final : public LinearBackend {
   }
 
   // L y = b for one supernode. Rows in the top go to `topUpdate` when given (a thread below the top), else to y.
+  // The columns go in blocks of four: the block's own rows one column after the other, then the rows below the block
+  // in one pass that applies all four columns, so that each row of w is loaded and stored once per block rather than
+  // once per column (down's columns took 7.3-7.9 ms instead of 8.9-9.9 on one thread at 200K vertices).
   ARAP_VECTOR_CLONES void down(int s, Eigen::MatrixX3d& workspace, RowMajorX3* topUpdate) {
     const Supernode node = supernode(s);
     const Columns3 w = load(node, workspace);
     for (int r = node.columns; r < node.rows; ++r) w.c[0][r] = w.c[1][r] = w.c[2][r] = 0.0;
-    for (int c = 0; c < node.columns; ++c) {
+    int c = 0;
+    for (; c + 4 <= node.columns; c += 4) downBlock(node, c, w);
+    for (; c < node.columns; ++c) {  // The last columns, fewer than a block, one at a time.
       const int below = node.rows - c - 1;
       const double* l = node.trapezoid + node.columnOffset(c) + 1;
       prefetch(l, below, kPrefetchAhead);
       const double inverse = inverseDiagonal_[node.first + c];
       const double y0 = w.c[0][c] *= inverse, y1 = w.c[1][c] *= inverse, y2 = w.c[2][c] *= inverse;
-      // One (vectorized) pass over the column for the three coordinates: each value of L is loaded once, and the
-      // loop overhead, large against columns of ~50 values, is paid once instead of for each of three expressions.
+      // One (vectorized) pass over the column for the three coordinates: each value of L is loaded once.
       double* w0 = w.c[0] + c + 1;
       double* w1 = w.c[1] + c + 1;
       double* w2 = w.c[2] + c + 1;
+#pragma omp simd
       for (int r = 0; r < below; ++r) {
         w0[r] -= l[r] * y0;
         w1[r] -= l[r] * y1;
@@ -386,6 +395,35 @@ class CholmodBackend final : public LinearBackend {
     }
   }
 
+  // Columns c .. c + 3 of down: their solution in rows c .. c + 3, then their updates of every row below.
+  ARAP_VECTOR_CLONES void downBlock(const Supernode& node, int c, const Columns3& w) const {
+    const double* l[4];  // l[j][r]: row r of column c + j.
+    double y[4][3];
+    for (int j = 0; j < 4; ++j) {
+      l[j] = node.trapezoid + node.columnOffset(c + j) - (c + j);
+      prefetch(l[j] + c + j, node.rows - c - j, kPrefetchAhead);
+      const double inverse = inverseDiagonal_[node.first + c + j];
+      for (int k = 0; k < 3; ++k) {
+        double value = w.c[k][c + j];
+        for (int i = 0; i < j; ++i) value -= l[i][c + j] * y[i][k];
+        y[j][k] = value * inverse;
+        w.c[k][c + j] = y[j][k];
+      }
+    }
+    const double *l0 = l[0], *l1 = l[1], *l2 = l[2], *l3 = l[3];
+    double* w0 = w.c[0];
+    double* w1 = w.c[1];
+    double* w2 = w.c[2];
+    const double y00 = y[0][0], y01 = y[0][1], y02 = y[0][2], y10 = y[1][0], y11 = y[1][1], y12 = y[1][2];
+    const double y20 = y[2][0], y21 = y[2][1], y22 = y[2][2], y30 = y[3][0], y31 = y[3][1], y32 = y[3][2];
+#pragma omp simd
+    for (int r = c + 4; r < node.rows; ++r) {
+      w0[r] -= l0[r] * y00 + l1[r] * y10 + l2[r] * y20 + l3[r] * y30;
+      w1[r] -= l0[r] * y01 + l1[r] * y11 + l2[r] * y21 + l3[r] * y31;
+      w2[r] -= l0[r] * y02 + l1[r] * y12 + l2[r] * y22 + l3[r] * y32;
+    }
+  }
+
   // Lᵀ x = y for one supernode; every row it reads is already final.
   ARAP_VECTOR_CLONES void up(int s, Eigen::MatrixX3d& workspace) {
     const Supernode node = supernode(s);
@@ -398,7 +436,7 @@ class CholmodBackend final : public LinearBackend {
     for (int c = node.columns - 1; c >= 0; --c) {
       const int below = node.rows - c - 1;
       const double* l = node.trapezoid + node.columnOffset(c) + 1;
-      prefetch(l, below, -kPrefetchAhead);  // Up runs through the factor backwards.
+      prefetch(l, below, -kPrefetchBehind);  // Up runs through the factor backwards.
       // The three dot products in one (vectorized) pass, as in down; the reduction clause lets the sums be reordered.
       const double* w0 = w.c[0] + c + 1;
       const double* w1 = w.c[1] + c + 1;
