@@ -1,13 +1,16 @@
-// TeamSize, the choice of each iteration's threads from the iterations' timings; and the solver's promise that the
-// choice never changes a result.
+// TeamSize, the choice of each iteration's threads from the iterations' timings, and TeamClock, which tells it
+// whether the threads had their cores; and the solver's promise that the choice never changes a result.
 
 #include "team_size.h"
 
 #include <gtest/gtest.h>
+#include <time.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <functional>
+#include <thread>
 #include <vector>
 
 #ifdef _OPENMP
@@ -16,17 +19,28 @@
 
 #include "arap/primitive_meshes.h"
 #include "arap/solver.h"
+#include "team_clock.h"
 
 namespace arap {
 namespace {
 
-// Runs `iterations` iterations through `teams`, each taking `milliseconds(team, k)`; returns the teams chosen.
-std::vector<int> run(TeamSize& teams, int iterations, const std::function<double(int team, int k)>& milliseconds) {
+// The CPU share of a team of more than one thread that is losing cores to other work, and of one that is not.
+constexpr double kLosingCores = 0.4;
+constexpr double kOwnCores = 0.9;
+
+// Runs `iterations` iterations through `teams`, each taking `milliseconds(team, k)` with its threads running
+// `cpuShare(team, k)` of it; returns the teams chosen. By default a team of more than one thread is losing cores
+// (one thread never is), so that the timings alone decide.
+std::vector<int> run(
+    TeamSize& teams, int iterations, const std::function<double(int team, int k)>& milliseconds,
+    const std::function<double(int team, int k)>& cpuShare = [](int team, int) {
+      return team > 1 ? kLosingCores : 1.0;
+    }) {
   std::vector<int> chosen;
   for (int k = 0; k < iterations; ++k) {
     const int team = teams.next();
     chosen.push_back(team);
-    teams.record(team, milliseconds(team, k));
+    teams.record(team, milliseconds(team, k), cpuShare(team, k));
   }
   return chosen;
 }
@@ -69,6 +83,38 @@ TEST(TeamSize, MovesToOneThreadWhenAnotherProcessTakesACore) {
   const auto after = run(teams, 100, [](int team, int) { return team == 2 ? 14.0 : 22.0; });
   EXPECT_EQ(after.back(), 2);
   EXPECT_GE(countOf(after, 2, 55), 36);
+}
+
+TEST(TeamSize, NeverTriesFewerThreadsWhileTheyHaveTheirCores) {
+  TeamSize teams(2);
+  // An idle machine: two threads each run 0.9 of the iteration. Timing one thread would only cost (22 ms against 14).
+  const auto chosen = run(
+      teams, 300, [](int team, int) { return team == 2 ? 14.0 : 22.0; }, [](int, int) { return kOwnCores; });
+  EXPECT_EQ(countOf(chosen, 1), 0);
+  // Nor when an iteration is slow for another reason (the early recheck against one thread's timings is gated too).
+  TeamSize four(4);
+  const auto slower = run(
+      four, 200, [](int team, int k) { return k < 50 ? 40.0 / team : 80.0 / team; },
+      [](int, int) { return kOwnCores; });
+  EXPECT_EQ(countOf(slower, 2) + countOf(slower, 1), 0);
+}
+
+TEST(TeamSize, TriesFewerThreadsAsSoonAsTheyLoseCores) {
+  TeamSize teams(2);
+  // Idle for 100 iterations, then a busy process takes a core: two threads run 0.4 of their 33 ms, one thread 22 ms.
+  const auto milliseconds = [](int team, int k) {
+    return k < 100 ? (team == 2 ? 14.0 : 22.0) : (team == 2 ? 33.0 : 22.0);
+  };
+  const auto share = [](int team, int k) { return team == 1 ? 1.0 : k < 100 ? kOwnCores : kLosingCores; };
+  const auto chosen = run(teams, 160, milliseconds, share);
+  EXPECT_EQ(countOf(chosen, 1, 0, 100), 0);
+  int switched = -1;
+  for (int k = 100; k + 1 < 160 && switched < 0; ++k) {
+    if (chosen[k] == 1 && chosen[k + 1] == 1) switched = k;
+  }
+  ASSERT_GE(switched, 0);
+  EXPECT_LE(switched - 100, 6);  // Three iterations to see the lost core in the mean, then the exploration.
+  EXPECT_EQ(teams.next(), 1);
 }
 
 TEST(TeamSize, IgnoresASingleSlowIteration) {
@@ -126,6 +172,41 @@ class ThreadCount {
  private:
   int previous_;
 };
+
+// Runs on the calling thread until its own CPU clock has advanced `seconds`.
+void spinFor(double seconds) {
+  const auto now = [] {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  };
+  const double end = now() + seconds;
+  while (now() < end) {
+  }
+}
+
+TEST(TeamClock, CountsTheCpuTimeOfTheTeamsThreadsOnly) {
+  const ThreadCount two(2);
+  TeamClock clock;
+  // Both threads work 30 ms of CPU: at most the whole wall time each.
+  clock.start(2);
+#pragma omp parallel num_threads(2)
+  spinFor(0.03);
+  const double working = clock.share();
+  EXPECT_GT(working, 0.0);
+  EXPECT_LE(working, 1.05);
+  // One works while the other sleeps: at most about half, whatever else the machine runs.
+  clock.start(2);
+#pragma omp parallel num_threads(2)
+  {
+    if (omp_get_thread_num() == 0) {
+      spinFor(0.03);
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    }
+  }
+  EXPECT_LT(clock.share(), 0.55);
+}
 
 TEST(TeamSize, TheSolversResultDoesNotDependOnTheThreadsItRanOn) {
   // A bar large enough for every parallel loop and the parallel solve, factored for two threads; one solver then

@@ -34,6 +34,7 @@ add_library(arap_core
   solve_loop.cpp
   solver.cpp
   solver_domain.cpp
+  team_clock.cpp
   team_size.cpp
   vertex_order.cpp
 )

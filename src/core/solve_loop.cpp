@@ -16,6 +16,7 @@
 #include "arap/solver.h"
 #include "lbfgs.h"
 #include "solver_state.h"
+#include "team_clock.h"
 
 namespace arap {
 namespace {
@@ -273,6 +274,7 @@ SolveReport SolveLoop::run(const IterationCallback& onIteration) {
   report.settledDistance = std::numeric_limits<double>::infinity();  // Until an iteration estimates it.
   const auto solveStart = Clock::now();
   const ThreadLimit threads;
+  TeamClock teamClock;
   if (impl_.teams.maximum() != threads.allowed()) impl_.teams.reset(threads.allowed());
   threads.set(impl_.teams.next());
   impl_.currentRows = impl_.inOurNumbering(positions_);
@@ -296,6 +298,7 @@ SolveReport SolveLoop::run(const IterationCallback& onIteration) {
     if (iteration == 1) stats = first;
     stats.threads = impl_.teams.next();
     threads.set(stats.threads);
+    teamClock.start(stats.threads);
     stats.plainStep = !lbfgs_ || checkSettled_ || history_->size() == 0;
     std::optional<double> newEnergy;
     if (!stats.plainStep) newEnergy = acceleratedStep(stats, iteration);
@@ -341,7 +344,7 @@ SolveReport SolveLoop::run(const IterationCallback& onIteration) {
     // Like iterations only: not the first (it does the work before the first step too), not a plain step of the
     // accelerated iteration (a check, or after a failed direction), not one that backtracked.
     if (iteration > 1 && stats.plainStep == !lbfgs_ && stats.backtracks == 0) {
-      impl_.teams.record(stats.threads, millisecondsSince(iterationStart));
+      impl_.teams.record(stats.threads, millisecondsSince(iterationStart), teamClock.share());
     }
     report.perIteration.push_back(stats);
     report.iterations = iteration;

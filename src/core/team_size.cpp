@@ -37,6 +37,11 @@ constexpr std::size_t kDecisiveSamples = 3;
 constexpr double kRecheckRatio = 1.15;
 constexpr int kEarliestRecheck = 4;
 
+// A team whose threads ran less than this share of the wall time, on average, is losing cores to other work. Measured
+// on 2 cores at 50K vertices, two threads ran 0.78-0.97 of each iteration on an idle machine and 0.30-0.59 beside a
+// busy process; one thread 0.97-1.00 either way.
+constexpr double kLosingCoresShare = 0.7;
+
 }  // namespace
 
 double TeamSize::Samples::estimate() const {
@@ -48,6 +53,13 @@ double TeamSize::Samples::estimate() const {
   const double total = std::accumulate(ms.begin(), end, 0.0);
   if (kept < 4) return total / static_cast<double>(kept);
   return (total - *std::max_element(ms.begin(), end)) / static_cast<double>(kept - 1);
+}
+
+bool TeamSize::Samples::losingCores() const {
+  const std::size_t kept = std::min(count, kKept);
+  if (kept == 0) return false;
+  const auto end = cpuShare.begin() + static_cast<std::ptrdiff_t>(kept);
+  return std::accumulate(cpuShare.begin(), end, 0.0) < kLosingCoresShare * static_cast<double>(kept);
 }
 
 TeamSize::TeamSize(int maximum) { reset(maximum); }
@@ -69,7 +81,7 @@ void TeamSize::reset(int maximum) {
 
 int TeamSize::next() const { return sizes_[static_cast<std::size_t>(exploring_ >= 0 ? exploring_ : current_)]; }
 
-void TeamSize::record(int team, double milliseconds) {
+void TeamSize::record(int team, double milliseconds, double cpuShare) {
   if (sizes_.size() < 2) return;
   const auto found = std::find(sizes_.begin(), sizes_.end(), team);
   if (found == sizes_.end()) return;  // Not a size it chose (the caller ran something else).
@@ -86,7 +98,7 @@ void TeamSize::record(int team, double milliseconds) {
     --unsettledLeft_;
     return;
   }
-  samples_[static_cast<std::size_t>(index)].add(milliseconds);
+  samples_[static_cast<std::size_t>(index)].add(milliseconds, cpuShare);
   if (exploring_ >= 0) {
     if (index == exploring_ && --exploreLeft_ == 0) decide();
     return;
@@ -94,13 +106,15 @@ void TeamSize::record(int team, double milliseconds) {
   if (index != current_) return;
   ++sinceExplored_;
   if (sinceExplored_ >= period_) {
-    explore(neighbour());
+    // Without a neighbour to try now (all threads, and they have their cores), the next iteration asks again.
+    if (const int other = neighbour(); other >= 0) explore(other);
     return;
   }
   if (sinceExplored_ < kEarliestRecheck) return;
-  const double now = samples_[static_cast<std::size_t>(current_)].estimate();
+  const Samples& mine = samples_[static_cast<std::size_t>(current_)];
+  const double now = mine.estimate();
   for (const int other : {current_ - 1, current_ + 1}) {
-    if (!exists(other)) continue;
+    if (!exists(other) || (other > current_ && !mine.losingCores())) continue;
     const Samples& timed = samples_[static_cast<std::size_t>(other)];
     if (timed.count > 0 && now > kRecheckRatio * timed.estimate()) {
       explore(other);
@@ -142,7 +156,9 @@ void TeamSize::decide() {
 
 int TeamSize::neighbour() {
   const int fewer = current_ + 1, more = current_ - 1;
-  const bool pickFewer = exists(fewer) && (towardsFewer_ || !exists(more));
+  const bool fewerAllowed = exists(fewer) && samples_[static_cast<std::size_t>(current_)].losingCores();
+  const bool pickFewer = fewerAllowed && (towardsFewer_ || !exists(more));
+  if (!pickFewer && !exists(more)) return -1;
   towardsFewer_ = !pickFewer;  // The other way next time.
   return pickFewer ? fewer : more;
 }

@@ -12,8 +12,11 @@ namespace arap {
 /// Chooses the team size of each iteration among `maximum`, `maximum` / 2, ..., 1 by timing like iterations: it
 /// keeps the size whose recent iterations were fastest (fewer threads when as fast), and now and then times two
 /// iterations at a neighbouring size, more rarely while they keep confirming the choice, at once when the current
-/// size has become clearly slower than the neighbour was. The solver's results do not
-/// depend on the team size (its sums are split in fixed parts), so switching changes only the speed.
+/// size has become clearly slower than the neighbour was. A smaller size is tried only while the current size's
+/// threads are losing their cores to other work (their CPU time well short of the wall time): with a core each,
+/// fewer threads are not faster, and timing them would cost a short solve on an idle machine a fifth of its time.
+/// The solver's results do not depend on the team size (its sums are split in fixed parts), so switching changes
+/// only the speed.
 class TeamSize {
  public:
   /// Up to `maximum` threads (1 when `maximum` is below 1); starts at `maximum`.
@@ -28,26 +31,34 @@ class TeamSize {
   /// The team size for the next iteration.
   int next() const;
 
-  /// An iteration ran on `team` threads in `milliseconds`. Pass only iterations of the same work. The first one
-  /// or two after a change of size are not counted.
-  void record(int team, double milliseconds);
+  /// An iteration ran on `team` threads in `milliseconds`, its threads running `cpuShare` of that time each on
+  /// average (TeamClock::share; 0 when unknown, which lets fewer threads be tried as if cores were lost). Pass only
+  /// iterations of the same work. The first one or two after a change of size are not counted.
+  void record(int team, double milliseconds, double cpuShare);
 
  private:
-  /// The timings of one team size: the last few, newest at `count % kKept`.
+  /// The timings of one team size: the last few, newest at `count % kKept`, with their CPU shares.
   struct Samples {
     static constexpr std::size_t kKept = 6;
     std::array<double, kKept> ms{};
+    std::array<double, kKept> cpuShare{};
     std::size_t count = 0;
-    void add(double value) { ms[count++ % kKept] = value; }
+    void add(double milliseconds, double share) {
+      cpuShare[count % kKept] = share;
+      ms[count++ % kKept] = milliseconds;
+    }
     /// The mean of the kept timings (of those there are, when fewer), the slowest left out of four or more.
     double estimate() const;
+    /// Whether the kept iterations' threads ran, on average, well short of the wall time (other work had cores).
+    bool losingCores() const;
   };
 
   /// Times the size sizes_[index] next, from fresh timings.
   void explore(int index);
   /// After an exploration: the fastest size becomes the current one.
   void decide();
-  /// The next size to explore beside the current one (alternating between the smaller and the larger neighbour).
+  /// The next size to explore beside the current one (alternating between the smaller and the larger neighbour;
+  /// never the smaller while the current size has its cores), or −1 when there is none to explore now.
   int neighbour();
   /// Whether sizes_ has an entry `index`.
   bool exists(int index) const;
