@@ -26,7 +26,7 @@ namespace {
 
 // The CPU share of a team of more than one thread that is losing cores to other work, and of one that is not.
 constexpr double kLosingCores = 0.4;
-constexpr double kOwnCores = 0.9;
+constexpr double kOwnCores = 0.97;
 
 // Runs `iterations` iterations through `teams`, each taking `milliseconds(team, k)` with its threads running
 // `cpuShare(team, k)` of it; returns the teams chosen. By default a team of more than one thread is losing cores
@@ -87,7 +87,7 @@ TEST(TeamSize, MovesToOneThreadWhenAnotherProcessTakesACore) {
 
 TEST(TeamSize, NeverTriesFewerThreadsWhileTheyHaveTheirCores) {
   TeamSize teams(2);
-  // An idle machine: two threads each run 0.9 of the iteration. Timing one thread would only cost (22 ms against 14).
+  // An idle machine: two threads each run 0.97 of the iteration. Timing one thread would only cost (22 ms against 14).
   const auto chosen = run(
       teams, 300, [](int team, int) { return team == 2 ? 14.0 : 22.0; }, [](int, int) { return kOwnCores; });
   EXPECT_EQ(countOf(chosen, 1), 0);

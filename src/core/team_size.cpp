@@ -38,9 +38,10 @@ constexpr double kRecheckRatio = 1.15;
 constexpr int kEarliestRecheck = 4;
 
 // A team whose threads ran less than this share of the wall time, on average, is losing cores to other work. Measured
-// on 2 cores at 50K vertices, two threads ran 0.78-0.97 of each iteration on an idle machine and 0.30-0.59 beside a
-// busy process; one thread 0.97-1.00 either way.
-constexpr double kLosingCoresShare = 0.7;
+// on 2 vCPUs (libgomp's threads spin while they wait, so a thread that has its core runs all the time): two threads
+// ran 0.93-1.00 of each iteration of the 50K and 200K bars on a calm machine, 0.30-0.59 beside a busy process, and
+// 0.5-0.8 while the host took the second vCPU for itself (steal time up to 39%), when one thread can be as fast.
+constexpr double kLosingCoresShare = 0.9;
 
 }  // namespace
 
