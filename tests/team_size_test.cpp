@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -117,6 +118,38 @@ TEST(TeamSize, TriesFewerThreadsAsSoonAsTheyLoseCores) {
   EXPECT_EQ(teams.next(), 1);
 }
 
+// A machine whose idle cores the test sets.
+class FakeIdleCores final : public IdleCoresProbe {
+ public:
+  void mark() override { ++marks; }
+  std::optional<double> sinceMark() const override { return idle; }
+  std::optional<double> idle = 0.0;
+  int marks = 0;
+};
+
+TEST(TeamSize, TriesMoreThreadsOnlyOnceACoreIsIdle) {
+  TeamSize teams(2);
+  FakeIdleCores machine;
+  teams.setIdleCoresProbe(&machine);
+  // Beside a busy process (two threads lose a core: 33 ms, one thread 22 ms), with no core idle: once on one
+  // thread, two are never timed again, where they were every 8 to 48 iterations.
+  const auto busy = [](int team, int) { return team == 2 ? 33.0 : 22.0; };
+  const auto share = [](int team, int) { return team == 1 ? 1.0 : kLosingCores; };
+  const auto chosen = run(teams, 300, busy, share);
+  EXPECT_EQ(countOf(chosen, 2, 20), 0);
+  EXPECT_GT(machine.marks, 0);
+  // Too soon to tell: still not.
+  machine.idle.reset();
+  EXPECT_EQ(countOf(run(teams, 50, busy, share), 2), 0);
+  // The busy process ends: a core is idle, two threads are timed, found faster and kept.
+  machine.idle = 1.0;
+  const auto idle = run(
+      teams, 120, [](int team, int) { return team == 2 ? 14.0 : 22.0; },
+      [](int team, int) { return team == 1 ? 1.0 : kOwnCores; });
+  EXPECT_GE(countOf(idle, 2, 60), 60);
+  EXPECT_EQ(teams.next(), 2);
+}
+
 TEST(TeamSize, IgnoresASingleSlowIteration) {
   TeamSize teams(2);
   // Two threads are faster, but one of their iterations is interrupted: no check of one thread follows it.
@@ -206,6 +239,17 @@ TEST(TeamClock, CountsTheCpuTimeOfTheTeamsThreadsOnly) {
     }
   }
   EXPECT_LT(clock.share(), 0.55);
+}
+
+TEST(MachineIdleCores, TellsNothingTooSoonThenAShareOfTheCores) {
+  MachineIdleCores machine;
+  machine.mark();
+  EXPECT_FALSE(machine.sinceMark().has_value());  // Within the kernel's ticks.
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  const std::optional<double> idle = machine.sinceMark();
+  ASSERT_TRUE(idle.has_value());
+  EXPECT_GE(*idle, 0.0);
+  EXPECT_LE(*idle, static_cast<double>(std::thread::hardware_concurrency()) + 1e-9);
 }
 
 TEST(TeamSize, TheSolversResultDoesNotDependOnTheThreadsItRanOn) {

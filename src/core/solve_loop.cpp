@@ -275,6 +275,7 @@ SolveReport SolveLoop::run(const IterationCallback& onIteration) {
   const auto solveStart = Clock::now();
   const ThreadLimit threads;
   TeamClock teamClock;
+  impl_.teams.setIdleCoresProbe(&impl_.idleCores);
   if (impl_.teams.maximum() != threads.allowed()) impl_.teams.reset(threads.allowed());
   threads.set(impl_.teams.next());
   impl_.currentRows = impl_.inOurNumbering(positions_);

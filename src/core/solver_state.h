@@ -13,6 +13,7 @@
 #include "linear_backend.h"
 #include "settling_estimate.h"
 #include "solver_domain.h"
+#include "team_clock.h"
 #include "team_size.h"
 
 namespace arap {
@@ -87,8 +88,9 @@ struct ArapSolver::Impl {
   // The plain map's contraction, observed over the solves of the current factorization and settings.
   SettlingEstimate settling;
   // The threads of each iteration, chosen from the timings of the iterations of the current factorization and
-  // settings.
+  // settings, and what it asks before it tries more (SolveLoop::run hands it over).
   TeamSize teams;
+  MachineIdleCores idleCores;
 
   // `positions` (#V by 3, the caller's numbering): the domain's rows, in ours.
   PointRows inOurNumbering(const Positions& positions) const;

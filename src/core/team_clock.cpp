@@ -1,6 +1,10 @@
 #include "team_clock.h"
 
 #include <pthread.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <string>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -47,6 +51,37 @@ double TeamClock::cpuSeconds() const {
     total += static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
   }
   return total;
+}
+
+void MachineIdleCores::mark() {
+  start_ = read();
+  wallStart_ = std::chrono::steady_clock::now();
+}
+
+std::optional<double> MachineIdleCores::sinceMark() const {
+  const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+  if (!start_) return static_cast<double>(cores > 0 ? cores : 1);
+  if (std::chrono::steady_clock::now() - wallStart_ < std::chrono::milliseconds(100)) return std::nullopt;
+  const std::optional<Ticks> now = read();
+  if (!now) return static_cast<double>(cores > 0 ? cores : 1);
+  const long long total = now->total - start_->total;
+  if (total <= 0) return std::nullopt;
+  return static_cast<double>(cores) * static_cast<double>(now->idle - start_->idle) / static_cast<double>(total);
+}
+
+std::optional<MachineIdleCores::Ticks> MachineIdleCores::read() {
+  // "cpu  user nice system idle iowait irq softirq steal guest guest_nice", in ticks since boot.
+  std::ifstream stat("/proc/stat");
+  std::string label;
+  long long value[8] = {};
+  if (!(stat >> label) || label != "cpu") return std::nullopt;
+  for (long long& v : value) {
+    if (!(stat >> v)) return std::nullopt;
+  }
+  Ticks ticks;
+  ticks.idle = value[3] + value[4];
+  for (const long long v : value) ticks.total += v;
+  return ticks;
 }
 
 }  // namespace arap

@@ -1,11 +1,16 @@
 #pragma once
-// Whether an iteration's threads had their cores: the CPU time they ran, read from each thread's own clock, against
-// the wall time the iteration took. TeamSize tries fewer threads only when they did not (see TeamSize::record).
+// What the machine gives the solver's team: whether an iteration's threads had their cores (the CPU time they ran,
+// read from each thread's own clock, against the wall time the iteration took), and whether the machine has a core
+// to spare (its idle time, from /proc/stat). TeamSize tries fewer threads only when they did not, and more only when
+// it has.
 
 #include <time.h>
 
 #include <chrono>
+#include <optional>
 #include <vector>
+
+#include "team_size.h"
 
 namespace arap {
 
@@ -25,6 +30,24 @@ class TeamClock {
 
   std::vector<clockid_t> clocks_;  ///< One per thread of the team, by OpenMP thread number.
   double cpuStart_ = -1;
+  std::chrono::steady_clock::time_point wallStart_;
+};
+
+/// The machine's idle cores over an interval, from the idle and iowait time of /proc/stat (steal time, the host
+/// taking a virtual CPU, is not idle). Where /proc/stat cannot be read every core counts as idle.
+class MachineIdleCores final : public IdleCoresProbe {
+ public:
+  void mark() override;
+  /// Nothing before 100 ms have passed (the kernel counts in 10 ms ticks).
+  std::optional<double> sinceMark() const override;
+
+ private:
+  struct Ticks {
+    long long idle = 0, total = 0;
+  };
+  static std::optional<Ticks> read();
+
+  std::optional<Ticks> start_;
   std::chrono::steady_clock::time_point wallStart_;
 };
 

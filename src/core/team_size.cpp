@@ -43,6 +43,9 @@ constexpr int kEarliestRecheck = 4;
 // 0.5-0.8 while the host took the second vCPU for itself (steal time up to 39%), when one thread can be as fast.
 constexpr double kLosingCoresShare = 0.9;
 
+// More threads are tried only after the machine had at least this many cores idle, on average, since the last check.
+constexpr double kIdleCoreNeeded = 0.5;
+
 }  // namespace
 
 double TeamSize::Samples::estimate() const {
@@ -78,6 +81,7 @@ void TeamSize::reset(int maximum) {
   sinceExplored_ = 0;
   period_ = kFirstPeriod;
   towardsFewer_ = true;
+  if (idle_) idle_->mark();
 }
 
 int TeamSize::next() const { return sizes_[static_cast<std::size_t>(exploring_ >= 0 ? exploring_ : current_)]; }
@@ -138,6 +142,7 @@ void TeamSize::decide() {
   if (explored <= (fewer ? 1.0 : kMoreThreadsMargin) * current) current_ = exploring_;
   exploring_ = -1;
   sinceExplored_ = 0;
+  if (idle_) idle_->mark();
   // Decisive: the size not chosen was far slower, so the next exploration can wait for the longest gap (the early
   // recheck notices a change of load meanwhile); but not on the first timings of the size it ran, which what ran
   // just before can slow (OpenBLAS's threads after the factorization), and that must not stick for long.
@@ -157,11 +162,26 @@ void TeamSize::decide() {
 
 int TeamSize::neighbour() {
   const int fewer = current_ + 1, more = current_ - 1;
-  const bool fewerAllowed = exists(fewer) && samples_[static_cast<std::size_t>(current_)].losingCores();
-  const bool pickFewer = fewerAllowed && (towardsFewer_ || !exists(more));
-  if (!pickFewer && !exists(more)) return -1;
-  towardsFewer_ = !pickFewer;  // The other way next time.
-  return pickFewer ? fewer : more;
+  const auto fewerAllowed = [&] { return exists(fewer) && samples_[static_cast<std::size_t>(current_)].losingCores(); };
+  const auto moreAllowed = [&] { return exists(more) && coreIdle(); };
+  int pick = -1;
+  if (towardsFewer_) {
+    pick = fewerAllowed() ? fewer : moreAllowed() ? more : -1;
+  } else {
+    pick = moreAllowed() ? more : fewerAllowed() ? fewer : -1;
+  }
+  if (pick >= 0) towardsFewer_ = pick == more;  // The other way next time.
+  return pick;
+}
+
+bool TeamSize::coreIdle() {
+  if (!idle_) return true;
+  const std::optional<double> idle = idle_->sinceMark();
+  if (!idle) return false;  // Too soon to tell: asked again at the next iteration.
+  if (*idle >= kIdleCoreNeeded) return true;
+  idle_->mark();  // Every core busy: the next check looks at what comes after this one.
+  sinceExplored_ = 0;
+  return false;
 }
 
 bool TeamSize::exists(int index) const { return index >= 0 && index < static_cast<int>(sizes_.size()); }

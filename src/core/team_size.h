@@ -5,9 +5,20 @@
 
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace arap {
+
+/// How many of the machine's cores sat idle over an interval (the solver's: MachineIdleCores; tests: their own).
+class IdleCoresProbe {
+ public:
+  virtual ~IdleCoresProbe() = default;
+  /// Starts an interval.
+  virtual void mark() = 0;
+  /// The mean number of idle cores since mark(), or nothing while the interval is too short to tell.
+  virtual std::optional<double> sinceMark() const = 0;
+};
 
 /// Chooses the team size of each iteration among `maximum`, `maximum` / 2, ..., 1 by timing like iterations: it
 /// keeps the size whose recent iterations were fastest (fewer threads when as fast), and now and then times two
@@ -15,6 +26,8 @@ namespace arap {
 /// size has become clearly slower than the neighbour was. A smaller size is tried only while the current size's
 /// threads are losing their cores to other work (their CPU time well short of the wall time): with a core each,
 /// fewer threads are not faster, and timing them would cost a short solve on an idle machine a fifth of its time.
+/// Likewise a larger size is tried only when the machine had a core idle since the last exploration (when a probe
+/// says so): beside a busy process, timing two threads cost a quarter of the one thread's time.
 /// The solver's results do not depend on the team size (its sums are split in fixed parts), so switching changes
 /// only the speed.
 class TeamSize {
@@ -24,6 +37,9 @@ class TeamSize {
 
   /// Forgets every timing and starts again at `maximum` threads: the work per iteration changed.
   void reset(int maximum);
+
+  /// Asks `probe` (not owned; null: never asked) whether a core is idle before trying more threads.
+  void setIdleCoresProbe(IdleCoresProbe* probe) { idle_ = probe; }
 
   /// The most threads it chooses.
   int maximum() const { return sizes_.front(); }
@@ -58,8 +74,11 @@ class TeamSize {
   /// After an exploration: the fastest size becomes the current one.
   void decide();
   /// The next size to explore beside the current one (alternating between the smaller and the larger neighbour;
-  /// never the smaller while the current size has its cores), or −1 when there is none to explore now.
+  /// never the smaller while the current size has its cores, nor the larger while no core is idle), or −1 when
+  /// there is none to explore now.
   int neighbour();
+  /// Whether more threads may be tried now: the machine had an idle core since the last exploration (or no probe).
+  bool coreIdle();
   /// Whether sizes_ has an entry `index`.
   bool exists(int index) const;
 
@@ -73,6 +92,7 @@ class TeamSize {
   int sinceExplored_ = 0;         ///< Iterations at current_ since the last exploration ended.
   int period_ = 0;                ///< Iterations at current_ between two explorations.
   bool towardsFewer_ = true;      ///< Which neighbour neighbour() gives next.
+  IdleCoresProbe* idle_ = nullptr;
 };
 
 }  // namespace arap
