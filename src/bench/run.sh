@@ -110,6 +110,21 @@ other_work() {
   done
   echo $((total > 0 ? 100 * busy / total : 0))
 }
+# steal_ticks: the machine's steal and total ticks since boot ("steal total"), from /proc/stat. Steal is the time the
+# host ran something else while this VM's cores wanted to run; it shows only while they are busy, so it is counted
+# over the benchmark's own runs (other_work, sampled while they wait, sees little of it).
+steal_ticks() {
+  local -a c
+  read -r -a c < <(grep '^cpu ' /proc/stat)
+  echo "${c[8]} $((c[1] + c[2] + c[3] + c[4] + c[5] + c[6] + c[7] + c[8]))"
+}
+steal_percent() {  # steal_percent "STEAL TOTAL" (from steal_ticks, before): the steal since then, in % of the ticks.
+  local -a a b
+  read -r -a a <<< "$1"
+  read -r -a b < <(steal_ticks)
+  local total=$((b[1] - a[1]))
+  echo $((total > 0 ? 100 * (b[0] - a[0]) / total : 0))
+}
 busiest=0
 busiest_case=
 note_other_work() {  # note_other_work CASE: samples other_work before CASE and keeps the largest.
@@ -120,6 +135,7 @@ note_other_work() {  # note_other_work CASE: samples other_work before CASE and 
 }
 
 "$bench" bandwidth --json "$results/bandwidth.json" | sed 's/^/== /'
+cases_start=$(steal_ticks)
 for entry in "${cases[@]}"; do
   folder=${entry%%:*}
   rest=${entry#*:}
@@ -154,6 +170,7 @@ for entry in "${cases[@]}"; do
   fi
 done
 
+cases_steal=$(steal_percent "$cases_start")
 echo
 echo "## ARAP benchmark: $(date -u '+%Y-%m-%d %H:%M UTC'), commit $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo '?')"
 echo
@@ -170,10 +187,16 @@ echo "peer whose result disagrees with ours by more than 1e-4 of the bounding-bo
 echo "Load average at the start: $load_at_start; at the end: $(cut -d' ' -f1-3 /proc/loadavg) (the end counts the"
 echo "benchmark's own runs). Other work on the machine, sampled for a second before each case: at most $busiest% of the"
 echo "cores${busiest_case:+ (before $busiest_case)}. Times in parentheses: the range of the rounds; after a ratio, the range of the rounds' ratios."
+echo "Steal time while the cases ran (the host running other work on this VM's cores): $cases_steal% of the cores' time."
 if ((busiest > 10)); then
   echo
   echo "⚠ The machine was busy (other work took $busiest% of the cores before $busiest_case): these figures are slower and"
   echo "noisier than a quiet machine's; run again when it is idle."
+fi
+if ((cases_steal > 5)); then
+  echo
+  echo "⚠ The host took $cases_steal% of this VM's core time while the cases ran: both cores were not both ours, so"
+  echo "two threads gained less than on a quiet host and every figure is slower and noisier; run again later."
 fi
 echo
 python3 "$root/src/bench/make_table.py" "$results" "${folders[@]}" --bandwidth "$results/bandwidth.json"
@@ -195,6 +218,7 @@ load_folder="$results/load"
 mkdir -p "$load_folder"
 rm -f "$load_folder"/*.json
 echo "== speed under load, load average $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+load_start=$(steal_ticks)
 time_bar() {  # time_bar CONDITION ROUND [ENV...]: 30 iterations of the 50K bar.
   env -u OMP_NUM_THREADS "${@:3}" "$bench" time bar:48 --iterations 30 --repeats 1 \
     --json "$load_folder/$1.$2.json" > /dev/null || echo "   arap_bench failed ($1)" >&2
@@ -215,6 +239,9 @@ echo "Speed under load: the 50K bar, 30 iterations (spokes, plain iteration), id
 echo "Python loop on one core), with the default threads and with one; $repeats rounds, the four back to back in each."
 echo
 python3 "$root/src/bench/load_table.py" "$load_folder"
+load_steal=$(steal_percent "$load_start")
+echo
+echo "Steal time meanwhile: $load_steal% of the cores' time$( ((load_steal > 5)) && echo " ⚠ (the host took part of both cores: two threads gain less than on a quiet host)")."
 echo
 
 # Time to settle: our solver to the settled shape (its own stopping rule at half the "settled" distance, so that it is
