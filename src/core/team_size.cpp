@@ -111,7 +111,8 @@ void TeamSize::record(int team, double milliseconds, double cpuShare) {
   if (index != current_) return;
   ++sinceExplored_;
   if (sinceExplored_ >= period_) {
-    // Without a neighbour to try now (all threads, and they have their cores), the next iteration asks again.
+    // Without a neighbour to try now (fewer while the threads have their cores, more while no core is idle, or too
+    // soon to tell), a later iteration asks again.
     if (const int other = neighbour(); other >= 0) explore(other);
     return;
   }
@@ -121,7 +122,7 @@ void TeamSize::record(int team, double milliseconds, double cpuShare) {
   for (const int other : {current_ - 1, current_ + 1}) {
     if (!exists(other) || (other > current_ && !mine.losingCores())) continue;
     const Samples& timed = samples_[static_cast<std::size_t>(other)];
-    if (timed.count > 0 && now > kRecheckRatio * timed.estimate()) {
+    if (timed.count > 0 && now > kRecheckRatio * timed.estimate() && (other > current_ || coreIdle())) {
       explore(other);
       return;
     }
