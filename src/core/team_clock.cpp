@@ -14,7 +14,8 @@ namespace arap {
 
 void TeamClock::start(int team) {
   if (team < 1) team = 1;
-  if (static_cast<int>(clocks_.size()) != team) {
+  if (team != team_) {
+    team_ = team;
     // Each thread's clock, asked by the thread itself. OpenMP keeps a team's threads from region to region while the
     // team size stays the same, so this is done again only when it changes.
     clocks_.assign(static_cast<std::size_t>(team), clockid_t{});
@@ -28,7 +29,8 @@ void TeamClock::start(int team) {
       failed[k] = pthread_getcpuclockid(pthread_self(), &clocks_[k]);
     }
     for (const int error : failed) {
-      if (error) clocks_.clear();  // Or OpenMP gave fewer threads than asked for: not the team's clocks.
+      // Or OpenMP gave fewer threads than asked for: not the team's clocks. Not asked again for this team size.
+      if (error) clocks_.clear();
     }
   }
   cpuStart_ = cpuSeconds();
@@ -54,19 +56,20 @@ double TeamClock::cpuSeconds() const {
 }
 
 void MachineIdleCores::mark() {
+  const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+  cores_ = cores > 0 ? static_cast<double>(cores) : 1.0;
   start_ = read();
   wallStart_ = std::chrono::steady_clock::now();
 }
 
 std::optional<double> MachineIdleCores::sinceMark() const {
-  const long cores = sysconf(_SC_NPROCESSORS_ONLN);
-  if (!start_) return static_cast<double>(cores > 0 ? cores : 1);
+  if (!start_) return cores_;
   if (std::chrono::steady_clock::now() - wallStart_ < std::chrono::milliseconds(100)) return std::nullopt;
   const std::optional<Ticks> now = read();
-  if (!now) return static_cast<double>(cores > 0 ? cores : 1);
+  if (!now) return cores_;
   const long long total = now->total - start_->total;
   if (total <= 0) return std::nullopt;
-  return static_cast<double>(cores) * static_cast<double>(now->idle - start_->idle) / static_cast<double>(total);
+  return cores_ * static_cast<double>(now->idle - start_->idle) / static_cast<double>(total);
 }
 
 std::optional<MachineIdleCores::Ticks> MachineIdleCores::read() {

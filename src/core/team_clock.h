@@ -28,7 +28,8 @@ class TeamClock {
   /// The CPU seconds the team's threads have run so far; negative when a clock cannot be read.
   double cpuSeconds() const;
 
-  std::vector<clockid_t> clocks_;  ///< One per thread of the team, by OpenMP thread number.
+  int team_ = 0;                   ///< The team size the clocks were asked for.
+  std::vector<clockid_t> clocks_;  ///< One per thread of the team, by OpenMP thread number; empty if unreadable.
   double cpuStart_ = -1;
   std::chrono::steady_clock::time_point wallStart_;
 };
@@ -47,6 +48,7 @@ class MachineIdleCores final : public IdleCoresProbe {
   };
   static std::optional<Ticks> read();
 
+  double cores_ = 1;  ///< Online cores, as of mark().
   std::optional<Ticks> start_;
   std::chrono::steady_clock::time_point wallStart_;
 };
