@@ -18,10 +18,14 @@ find_package(OpenMP COMPONENTS CXX)
 
 # CHOLMOD (libsuitesparse-dev) factors the global step several times faster than Eigen's simplicial LDLT when an
 # optimized BLAS (libopenblas0-pthread) is the system's BLAS; without it the Cholesky backend uses Eigen's.
+# CHOLMOD gives the ordering and the supernodes; the numeric factorization is ours and calls BLAS and LAPACK
+# (libblas-dev and liblapack-dev, which libsuitesparse-dev depends on) directly.
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
 find_library(CHOLMOD_LIBRARY cholmod)
-if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
-  set(ARAP_HAVE_CHOLMOD ON)  # src/core uses CHOLMOD_INCLUDE_DIR and CHOLMOD_LIBRARY privately.
+find_library(ARAP_BLAS_LIBRARY blas)
+find_library(ARAP_LAPACK_LIBRARY lapack)
+if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY AND ARAP_BLAS_LIBRARY AND ARAP_LAPACK_LIBRARY)
+  set(ARAP_HAVE_CHOLMOD ON)  # src/core uses CHOLMOD_INCLUDE_DIR, CHOLMOD_LIBRARY and the two above privately.
   message(STATUS "Cholesky backend: CHOLMOD (${CHOLMOD_LIBRARY}).")
 else()
   message(STATUS "Cholesky backend: Eigen's simplicial LDLT (install libsuitesparse-dev for CHOLMOD).")

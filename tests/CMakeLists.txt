@@ -26,7 +26,12 @@ add_executable(arap_core_tests
   team_size_test.cpp
 )
 target_link_libraries(arap_core_tests PRIVATE arap_core GTest::gtest_main)
-# team_size_test.cpp tests an internal class of the core, and sets OpenMP's thread count.
+if(ARAP_HAVE_CHOLMOD)  # Our supernodal factorization against CHOLMOD's, on CHOLMOD's analysis.
+  target_sources(arap_core_tests PRIVATE supernodal_cholesky_test.cpp)
+  target_include_directories(arap_core_tests SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(arap_core_tests PRIVATE ${CHOLMOD_LIBRARY})
+endif()
+# team_size_test.cpp and supernodal_cholesky_test.cpp test internal parts of the core, and set OpenMP's thread count.
 target_include_directories(arap_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(arap_core_tests PRIVATE OpenMP::OpenMP_CXX)

@@ -60,10 +60,11 @@ target_link_libraries(arap_core PUBLIC Eigen3::Eigen PRIVATE OpenMeshCore $<BUIL
 target_compile_definitions(arap_core PRIVATE _USE_MATH_DEFINES)
 # The local step and the right-hand side run in parallel when the compiler has OpenMP; results do not depend on it.
 if(ARAP_HAVE_CHOLMOD)
-  target_sources(arap_core PRIVATE cholmod_backend.cpp)
+  target_sources(arap_core PRIVATE cholmod_backend.cpp supernodal_cholesky.cpp supernodal_layout.cpp)
   target_include_directories(arap_core SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
   target_compile_definitions(arap_core PRIVATE ARAP_WITH_CHOLMOD)
-  target_link_libraries(arap_core PRIVATE ${CHOLMOD_LIBRARY} ${CMAKE_DL_LIBS})  # dlsym: see useOneBlasThread.
+  # dlsym: see useOneBlasThread.
+  target_link_libraries(arap_core PRIVATE ${CHOLMOD_LIBRARY} ${ARAP_LAPACK_LIBRARY} ${ARAP_BLAS_LIBRARY} ${CMAKE_DL_LIBS})
 endif()
 if(OpenMP_CXX_FOUND)
   target_link_libraries(arap_core PRIVATE OpenMP::OpenMP_CXX)

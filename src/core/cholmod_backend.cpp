@@ -1,10 +1,12 @@
-// CHOLMOD's supernodal LLᵀ (its own choice of AMD or METIS ordering), whose dense supernodes let an optimized BLAS
-// factor several times faster than a simplicial method. The solve is ours: CHOLMOD hands three right-hand sides to
-// BLAS routines made for many, and a sparse substitution pays an index per nonzero. Here each supernode (nr rows by
-// nc columns; its first nc rows are its own columns) is swept once: its rows are gathered into three contiguous
-// columns, every column of L is one vectorized axpy (down, four columns in one pass) or dot product (up) over all
-// the rows below its diagonal, and rows outside the supernode are scattered once each. The factor is repacked after
-// factorization so that these columns are contiguous and hold nothing the sweeps do not read (see packFactor).
+// CHOLMOD's supernodal analysis (its AMD ordering and the supernodes of L), whose dense supernodes let an optimized
+// BLAS factor several times faster than a simplicial method. The numeric factorization is ours
+// (supernodal_cholesky.cpp: CHOLMOD's left-looking method, with the subtrees of the elimination tree on several
+// threads), and so is the solve: CHOLMOD hands three right-hand sides to BLAS routines made for many, and a sparse
+// substitution pays an index per nonzero. Here each supernode (nr rows by nc columns; its first nc rows are its own
+// columns) is swept once: its rows are gathered into three contiguous columns, every column of L is one vectorized
+// axpy (down, four columns in one pass) or dot product (up) over all the rows below its diagonal, and rows outside
+// the supernode are scattered once each. The factor is repacked after factorization so that these columns are
+// contiguous and hold nothing the sweeps do not read (see packFactor).
 //
 // Both sweeps run on several threads: disjoint subtrees of the supernodal elimination tree are independent, so each
 // thread takes a set of subtrees of about equal work, and the supernodes above them (the "top") are done alone.
@@ -28,6 +30,8 @@
 
 #include "elapsed.h"
 #include "linear_backend.h"
+#include "supernodal_cholesky.h"
+#include "supernodal_layout.h"
 #include "vector_clones.h"
 
 namespace arap {
@@ -65,10 +69,11 @@ void prefetch(const double* begin, int count, std::ptrdiff_t ahead) {
 #endif
 }
 
-// CHOLMOD's BLAS runs on one thread. OpenBLAS's worker threads spin for about 0.1 s after each call (2^28 cycles),
-// and on two cores that took a core from the solver's OpenMP threads: at random, the first one or two iterations after
-// a factorization ran four times slower (16 ms instead of 4 for the global step at 50K vertices). A second BLAS thread
-// gains the factorization little: 0.74-0.81 s against 0.88-0.95 s at 200K vertices, 12.3 s against 12.5 s at 1M.
+// The BLAS runs on one thread: the factorization's threads call it at once, each on supernodes too small to share.
+// OpenBLAS's worker threads spin for about 0.1 s after each call (2^28 cycles), and on two cores that took a core
+// from the solver's OpenMP threads: at random, the first one or two iterations after a factorization ran four times
+// slower (16 ms instead of 4 for the global step at 50K vertices); and CHOLMOD's own factorization, which keeps to one
+// subtree at a time, gained little from a second BLAS thread (0.74-0.81 s against 0.88-0.95 s at 200K vertices).
 // Found at run time, so that any BLAS links; OPENBLAS_NUM_THREADS, when set, decides instead.
 void useOneBlasThread() {
   static std::once_flag once;
@@ -150,18 +155,27 @@ class CholmodBackend final : public LinearBackend {
     factor_ = cholmod_analyze(&view, &common_);
     phases_.analyzeMs = millisecondsSince(start);
     if (!factor_ || common_.status != CHOLMOD_OK) return false;
+    if (!factor_->is_super) return false;
     phases_.ordering = orderingName(common_.method[common_.selected].ordering);
     phases_.factorEntries = common_.lnz;
+    layout_ = {static_cast<int>(factor_->n),
+               static_cast<int>(factor_->nsuper),
+               static_cast<const int*>(factor_->super),
+               static_cast<const int*>(factor_->pi),
+               static_cast<const int*>(factor_->px),
+               static_cast<const int*>(factor_->s)};
+    const std::vector<int> parents = supernodeParents(layout_);
     start = Clock::now();
-    if (!cholmod_factorize(&view, factor_, &common_) || common_.status != CHOLMOD_OK || factor_->minor != factor_->n ||
-        !factor_->is_super) {
-      return false;  // Not positive definite (CHOLMOD_NOT_POSDEF), or out of memory.
-    }
+    const SubtreeSplit split =
+        splitSubtrees(parents, factorWork(layout_), threadsFor(layout_.columns), kBalanceSlack, kMaxTopSupernodes);
+    // Not value-initialized: each supernode's thread writes its block first (zeroing 124 MB took 85 ms at 200K).
+    values_.reset(new double[static_cast<std::size_t>(layout_.px[layout_.supernodes])]);
+    if (!factorSupernodes(layout_, A, static_cast<const int*>(factor_->Perm), split, values_.get())) return false;
     phases_.numericMs = millisecondsSince(start);
     start = Clock::now();
     work_.resize(A.rows(), 3);
     packFactor();
-    schedule_ = makeSchedule();
+    schedule_ = makeSchedule(parents);
     // Stored once per factorization: the same quotient as computing 1 / L_jj in every solve.
     inverseDiagonal_.resize(factor_->n);
     int maxRows = 0;
@@ -216,30 +230,34 @@ class CholmodBackend final : public LinearBackend {
  private:
   // Supernode s of the packed factor.
   Supernode supernode(int s) const {
-    const int* super = static_cast<const int*>(factor_->super);
-    const int* pi = static_cast<const int*>(factor_->pi);
-    return {super[s], super[s + 1] - super[s], pi[s + 1] - pi[s], static_cast<const int*>(factor_->s) + pi[s],
-            static_cast<const double*>(factor_->x) + packedOffset_[s]};
+    return {layout_.firstColumn(s), layout_.columnCount(s), layout_.rowCount(s), layout_.rows(s),
+            values_.get() + packedOffset_[s]};
   }
 
-  // Rewrites CHOLMOD's supernodes (nr by nc, column-major, the upper triangle of the diagonal block stored but never
-  // read: about a sixth of the factor on a 3-D bar) in place, in the same order, to the trapezoids of Supernode, so
-  // that the sweeps stream only what they use and each column is one contiguous run. A supernode never moves to a
-  // later offset, and is read through a copy of itself. factor_ is ours alone from then on: CHOLMOD may free it but
-  // can no longer solve with it.
+  // The threads the factorization and the solves are split for: OpenMP's, or one on a small system.
+  static int threadsFor(int n) {
+    int threads = 1;
+#ifdef _OPENMP
+    threads = omp_get_max_threads();
+#endif
+    return n < kParallelSolveThreshold ? 1 : threads;
+  }
+
+  // Rewrites the supernodes (nr by nc, column-major, the upper triangle of the diagonal block stored but never read:
+  // about a sixth of the factor on a 3-D bar) in place, in the same order, to the trapezoids of Supernode, so that
+  // the sweeps stream only what they use and each column is one contiguous run. A supernode never moves to a later
+  // offset, and is read through a copy of itself.
   void packFactor() {
-    const int count = static_cast<int>(factor_->nsuper);
-    const int* super = static_cast<const int*>(factor_->super);
-    const int* pi = static_cast<const int*>(factor_->pi);
-    const int* px = static_cast<const int*>(factor_->px);
-    double* x = static_cast<double*>(factor_->x);
+    const int count = layout_.supernodes;
+    double* x = values_.get();
     packedOffset_.assign(static_cast<std::size_t>(count), 0);
     std::vector<double> block;
     double* to = x;
     for (int s = 0; s < count; ++s) {
-      const int columns = super[s + 1] - super[s];
-      const int rows = pi[s + 1] - pi[s];
-      block.assign(x + px[s], x + px[s] + static_cast<std::ptrdiff_t>(rows) * columns);
+      const int columns = layout_.columnCount(s);
+      const int rows = layout_.rowCount(s);
+      const double* from = x + layout_.px[s];
+      block.assign(from, from + static_cast<std::ptrdiff_t>(rows) * columns);
       packedOffset_[s] = to - x;
       for (int c = 0; c < columns; ++c) {
         to = std::copy_n(block.data() + static_cast<std::ptrdiff_t>(c) * (rows + 1), rows - c, to);
@@ -247,84 +265,17 @@ class CholmodBackend final : public LinearBackend {
     }
   }
 
-  // Splits the supernodal elimination tree into one set of subtrees per thread plus the top.
-  SolveSchedule makeSchedule() const {
-    const int count = static_cast<int>(factor_->nsuper);
-    const int n = static_cast<int>(factor_->n);
-    int threads = 1;
-#ifdef _OPENMP
-    threads = omp_get_max_threads();
-#endif
-    if (n < kParallelSolveThreshold) threads = 1;
-
-    std::vector<int> superOfColumn(static_cast<std::size_t>(n));
-    std::vector<int> parent(static_cast<std::size_t>(count), -1);
-    std::vector<double> work(static_cast<std::size_t>(count));
-    for (int s = 0; s < count; ++s) {
-      const Supernode node = supernode(s);
-      for (int c = 0; c < node.columns; ++c) superOfColumn[node.first + c] = s;
-      work[s] = static_cast<double>(node.rows) * node.columns;
+  // The solves' split of the supernodal elimination tree (`parents`), by the factor's entries: what a sweep reads.
+  SolveSchedule makeSchedule(const std::vector<int>& parents) const {
+    std::vector<double> work(static_cast<std::size_t>(layout_.supernodes));
+    for (int s = 0; s < layout_.supernodes; ++s) {
+      work[s] = static_cast<double>(layout_.rowCount(s)) * layout_.columnCount(s);
     }
-    std::vector<std::vector<int>> children(static_cast<std::size_t>(count));
-    std::vector<int> roots;
-    for (int s = 0; s < count; ++s) {
-      const Supernode node = supernode(s);
-      if (node.rows > node.columns) {
-        parent[s] = superOfColumn[node.rowIndex[node.columns]];
-        children[parent[s]].push_back(s);
-      } else {
-        roots.push_back(s);
-      }
-    }
-    std::vector<double> subtreeWork = work;  // Children come before their parents.
-    for (int s = 0; s < count; ++s) {
-      if (parent[s] >= 0) subtreeWork[parent[s]] += subtreeWork[s];
-    }
-
-    // Greedy: hand the candidate subtrees, largest first, to the least loaded thread; while the result is
-    // unbalanced, move the largest candidate to the top and its children into the candidates.
+    SubtreeSplit split = splitSubtrees(parents, work, threadsFor(layout_.columns), kBalanceSlack, kMaxTopSupernodes);
     SolveSchedule schedule;
-    std::vector<int> candidates = roots;
-    std::vector<int> owner;
-    const double total = std::accumulate(work.begin(), work.end(), 0.0);
-    for (;;) {
-      std::sort(candidates.begin(), candidates.end(), [&](int a, int b) { return subtreeWork[a] > subtreeWork[b]; });
-      std::vector<double> load(static_cast<std::size_t>(threads), 0.0);
-      owner.assign(candidates.size(), 0);
-      for (std::size_t k = 0; k < candidates.size(); ++k) {
-        const auto least = std::min_element(load.begin(), load.end()) - load.begin();
-        owner[k] = static_cast<int>(least);
-        load[least] += subtreeWork[candidates[k]];
-      }
-      const double busiest = *std::max_element(load.begin(), load.end());
-      double topWork = 0;
-      for (const int s : schedule.top) topWork += work[s];
-      const double mean = (total - topWork) / threads;
-      if (threads == 1 || busiest <= (1 + kBalanceSlack) * mean || schedule.top.size() >= kMaxTopSupernodes ||
-          candidates.empty()) {
-        break;
-      }
-      const int largest = candidates.front();
-      candidates.erase(candidates.begin());
-      schedule.top.push_back(largest);
-      candidates.insert(candidates.end(), children[largest].begin(), children[largest].end());
-    }
-
-    // Each candidate's subtree goes to its owner.
-    std::vector<int> assigned(static_cast<std::size_t>(count), -1);
-    for (std::size_t k = 0; k < candidates.size(); ++k) assigned[candidates[k]] = owner[k];
-    for (int s = count - 1; s >= 0; --s) {  // Parents after children: walk down from each candidate.
-      if (assigned[s] < 0 && parent[s] >= 0 && assigned[parent[s]] >= 0 &&
-          std::find(schedule.top.begin(), schedule.top.end(), s) == schedule.top.end()) {
-        assigned[s] = assigned[parent[s]];
-      }
-    }
-    schedule.threadSupernodes.assign(static_cast<std::size_t>(threads), {});
-    for (int s = 0; s < count; ++s) {
-      if (assigned[s] >= 0) schedule.threadSupernodes[assigned[s]].push_back(s);
-    }
-    std::sort(schedule.top.begin(), schedule.top.end());
-    schedule.topSlot.assign(static_cast<std::size_t>(n), -1);
+    schedule.threadSupernodes = std::move(split.parts);
+    schedule.top = std::move(split.top);
+    schedule.topSlot.assign(static_cast<std::size_t>(layout_.columns), -1);
     for (const int s : schedule.top) {
       const Supernode node = supernode(s);
       for (int c = 0; c < node.columns; ++c) schedule.topSlot[node.first + c] = schedule.topColumns++;
@@ -515,7 +466,9 @@ class CholmodBackend final : public LinearBackend {
   }
 
   cholmod_common common_{};
-  cholmod_factor* factor_ = nullptr;
+  cholmod_factor* factor_ = nullptr;  // CHOLMOD's symbolic analysis: the ordering and the supernodes.
+  SupernodalLayout layout_;           // factor_'s supernodes.
+  std::unique_ptr<double[]> values_;  // L: px[nsuper] values, the supernodes packed by packFactor.
   FactorPhases phases_;
   SolveSchedule schedule_;
   RowMajorX3 work_;                           // The permuted right-hand side, then the solution, n by 3.
