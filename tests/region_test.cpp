@@ -9,6 +9,7 @@
 #include "arap/errors.h"
 #include "arap/primitive_meshes.h"
 #include "arap/solver.h"
+#include "solver_domain.h"
 #include "test_meshes.h"
 
 namespace arap {
@@ -124,6 +125,49 @@ TEST(Region, TheSolveWorksOnTheRegionAndOneRingAroundItOnly) {
   EXPECT_GT(solver.domainVertexCount(), solver.freeVertexCount() + 40);
   EXPECT_LE(solver.domainVertexCount(), regionSize + 2 * 40);
   EXPECT_LT(solver.domainVertexCount(), vertexCount / 3);
+}
+
+// The domain, found by sorting what a few movable vertices reach or by scanning the mesh when they are many, is by
+// definition: the cells are the movable vertices and the corners of their triangles, the triangles every one with a
+// corner among the cells, the ring their other corners; each sorted.
+TEST(SolveDomain, IsTheMovableVerticesCellsTheirTrianglesAndTheirRing) {
+  const MeshData bar = makeBox({1, 5, 1}, {6, 30, 6});
+  const Positions& p = bar.positions;
+  const auto vertexCount = static_cast<int>(p.rows());
+  const CompressedRows vertexFaces = incidentFaces(bar.triangles, vertexCount);
+  std::vector<char> mark(static_cast<std::size_t>(vertexCount), 0);
+  for (const double share : {0.0, 0.02, 0.1, 0.3, 0.6, 1.0}) {
+    std::vector<int> movable;
+    for (int v = 0; v < vertexCount; ++v) {
+      if (p(v, 1) >= 5 * (1 - share) - 1e-9 && share > 0) movable.push_back(v);
+    }
+    std::vector<char> isCell(static_cast<std::size_t>(vertexCount), 0);
+    for (Eigen::Index f = 0; f < bar.triangles.rows(); ++f) {
+      for (int k = 0; k < 3; ++k) {
+        if (!std::binary_search(movable.begin(), movable.end(), bar.triangles(f, k))) continue;
+        for (int m = 0; m < 3; ++m) isCell[bar.triangles(f, m)] = 1;
+      }
+    }
+    for (const int v : movable) isCell[v] = 1;
+    SolveDomain expected;
+    std::vector<char> isRing(static_cast<std::size_t>(vertexCount), 0);
+    for (Eigen::Index f = 0; f < bar.triangles.rows(); ++f) {
+      if (!isCell[bar.triangles(f, 0)] && !isCell[bar.triangles(f, 1)] && !isCell[bar.triangles(f, 2)]) continue;
+      expected.triangles.push_back(static_cast<int>(f));
+      for (int k = 0; k < 3; ++k) {
+        if (!isCell[bar.triangles(f, k)]) isRing[bar.triangles(f, k)] = 1;
+      }
+    }
+    for (int v = 0; v < vertexCount; ++v) {
+      if (isCell[v]) expected.cells.push_back(v);
+      if (isRing[v]) expected.ring.push_back(v);
+    }
+    const SolveDomain domain = findSolveDomain(movable, bar.triangles, vertexFaces, mark);
+    EXPECT_EQ(domain.cells, expected.cells) << "share " << share;
+    EXPECT_EQ(domain.triangles, expected.triangles) << "share " << share;
+    EXPECT_EQ(domain.ring, expected.ring) << "share " << share;
+    EXPECT_EQ(std::count(mark.begin(), mark.end(), 0), vertexCount) << "share " << share << ": the marks are left set";
+  }
 }
 
 // With the constrained vertices at a rigid motion of their rest positions (here: at rest, or all moved by one

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <unordered_map>
 #include <vector>
 
@@ -54,9 +55,9 @@ Eigen::MatrixX3d cornerWeights(const Positions& positions, const Triangles& tria
     return corner;
   }
   for (Eigen::Index f = 0; f < faceCount; ++f) {
-    Eigen::Vector3d half = halfCotangents(positions.row(triangles(f, 0)).transpose(),
-                                                positions.row(triangles(f, 1)).transpose(),
-                                                positions.row(triangles(f, 2)).transpose());
+    Eigen::Vector3d half =
+        halfCotangents(positions.row(triangles(f, 0)).transpose(), positions.row(triangles(f, 1)).transpose(),
+                       positions.row(triangles(f, 2)).transpose());
     if (weighting == Weighting::Clamped) half = half.cwiseMax(0.0);
     corner.row(f) = half.transpose();
   }
@@ -64,28 +65,56 @@ Eigen::MatrixX3d cornerWeights(const Positions& positions, const Triangles& tria
 }
 
 Eigen::SparseMatrix<double> laplacian(const Triangles& triangles, const Eigen::MatrixX3d& corner, int vertexCount) {
-  // The diagonal is summed apart, one entry per referenced vertex: half the triplets to sort.
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(static_cast<std::size_t>(triangles.rows()) * 6 + static_cast<std::size_t>(vertexCount));
+  // Compressed columns built directly (setFromTriplets took 100 ms at 200K vertices): each column's entries are
+  // bucketed in triangle order, then sorted by row (stably) and their duplicates summed in that order, the sums
+  // setFromTriplets forms. The diagonal is summed apart, one entry per referenced vertex.
+  const auto forEachEdge = [&](auto&& visit) {
+    for (Eigen::Index f = 0; f < triangles.rows(); ++f) {
+      for (int k = 0; k < 3; ++k) visit(triangles(f, (k + 1) % 3), triangles(f, (k + 2) % 3), corner(f, k));
+    }
+  };
+  std::vector<int> start(static_cast<std::size_t>(vertexCount) + 1, 0);
   Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(vertexCount);
-  std::vector<bool> referenced(static_cast<std::size_t>(vertexCount), false);
-  for (Eigen::Index f = 0; f < triangles.rows(); ++f) {
-    for (int k = 0; k < 3; ++k) {
-      const int i = triangles(f, (k + 1) % 3);
-      const int j = triangles(f, (k + 2) % 3);
-      const double w = corner(f, k);
-      entries.emplace_back(i, j, -w);
-      entries.emplace_back(j, i, -w);
-      diagonal(i) += w;
-      diagonal(j) += w;
-      referenced[i] = true;
+  std::vector<char> referenced(static_cast<std::size_t>(vertexCount), 0);
+  forEachEdge([&](int i, int j, double w) {
+    ++start[i + 1];
+    ++start[j + 1];
+    diagonal(i) += w;
+    diagonal(j) += w;
+    referenced[i] = 1;
+  });
+  for (int v = 0; v < vertexCount; ++v) start[v + 1] += referenced[v];
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<std::pair<int, double>> bucket(static_cast<std::size_t>(start[vertexCount]));
+  std::vector<int> next(start.begin(), start.end() - 1);
+  forEachEdge([&](int i, int j, double w) {
+    bucket[next[j]++] = {i, -w};  // Entry (i, j), then (j, i): the triplets' order.
+    bucket[next[i]++] = {j, -w};
+  });
+  for (int v = 0; v < vertexCount; ++v) {
+    if (referenced[v]) bucket[next[v]++] = {v, diagonal(v)};
+  }
+
+  Eigen::SparseMatrix<double> L(vertexCount, vertexCount);
+  L.reserve(start[vertexCount]);
+  for (int column = 0; column < vertexCount; ++column) {
+    const auto first = bucket.begin() + start[column], last = bucket.begin() + start[column + 1];
+    // Insertion sort: stable, and a column holds a dozen entries or so (std::stable_sort allocated for each).
+    for (auto entry = first + 1; entry < last; ++entry) {
+      const auto moving = *entry;
+      auto to = entry;
+      for (; to != first && (to - 1)->first > moving.first; --to) *to = *(to - 1);
+      *to = moving;
+    }
+    L.startVec(column);
+    for (auto entry = first; entry != last;) {
+      double sum = entry->second;
+      const int row = entry->first;
+      for (++entry; entry != last && entry->first == row; ++entry) sum += entry->second;
+      L.insertBack(row, column) = sum;
     }
   }
-  for (int v = 0; v < vertexCount; ++v) {
-    if (referenced[v]) entries.emplace_back(v, v, diagonal(v));
-  }
-  Eigen::SparseMatrix<double> L(vertexCount, vertexCount);
-  L.setFromTriplets(entries.begin(), entries.end());
+  L.finalize();
   return L;
 }
 
