@@ -83,7 +83,8 @@ The most threads the solver uses (default: one per core). Each iteration runs on
 iterations found fastest, so a busy core costs little.
 .TP
 .B OPENBLAS_NUM_THREADS
-Threads of the BLAS that factors (default: one, as more gain little and their spinning takes cores).
+Threads of each BLAS call of the factorization (default: one: the factorization's own threads call it at once,
+and spinning BLAS threads take cores).
 .TP
 .B ARAP_SHADER_DIR
 A folder of GLSL files that

@@ -30,13 +30,14 @@ class LinearBackend {
   virtual void solve(const Eigen::MatrixX3d& rhs, Eigen::MatrixX3d& x) = 0;
 };
 
-/// The backend for `backend`: Eigen's SparseLU (COLAMD ordering); for Cholesky, CHOLMOD's supernodal LLᵀ when the
-/// build found libsuitesparse-dev (ARAP_WITH_CHOLMOD), else Eigen's simplicial LDLᵀ (AMD ordering), both solved with
-/// a three-column substitution of our own.
+/// The backend for `backend`: Eigen's SparseLU (COLAMD ordering); for Cholesky, a supernodal LLᵀ on CHOLMOD's
+/// analysis when the build found libsuitesparse-dev (ARAP_WITH_CHOLMOD), else Eigen's simplicial LDLᵀ (AMD ordering),
+/// both solved with a three-column substitution of our own.
 std::unique_ptr<LinearBackend> makeLinearBackend(Backend backend);
 
 #ifdef ARAP_WITH_CHOLMOD
-/// CHOLMOD's supernodal LLᵀ with the project's own three-column supernodal solve (cholmod_backend.cpp).
+/// CHOLMOD's analysis, then the project's own supernodal factorization (supernodal_cholesky.h) and three-column
+/// supernodal solve (cholmod_backend.cpp).
 std::unique_ptr<LinearBackend> makeCholmodBackend();
 #endif
 

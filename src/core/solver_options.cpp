@@ -161,8 +161,8 @@ const std::vector<SolverSetting>& solverSettings() {
                     "Edge weights: cotangent (½(cot α + cot β), negatives kept, as libigl), clamped (each "
                     "half-cotangent clamped at 0, as CGAL) or uniform (1)."),
       choiceSetting("backend", &SolverOptions::backend, kBackendNames,
-                    "Factorization of the global step: cholesky (CHOLMOD's supernodal Cholesky, or Eigen's "
-                    "simplicial LDLᵀ without libsuitesparse-dev) or lu (Eigen's SparseLU)."),
+                    "Factorization of the global step: cholesky (a supernodal Cholesky on CHOLMOD's analysis, or "
+                    "Eigen's simplicial LDLᵀ without libsuitesparse-dev) or lu (Eigen's SparseLU)."),
   };
   return table;
 }
