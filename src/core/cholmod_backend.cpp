@@ -202,28 +202,20 @@ class CholmodBackend final : public LinearBackend {
   void solve(const Eigen::MatrixX3d& rhs, Eigen::MatrixX3d& x) override {
     x.resize(static_cast<Eigen::Index>(factor_->n), 3);
     const int parts = static_cast<int>(schedule_.threadSupernodes.size());
-    int team = 1;
-#ifdef _OPENMP
-    team = std::min(parts, omp_get_max_threads());
-#endif
+    const int team = partsTeam(parts);
 #pragma omp parallel num_threads(team) if (team > 1)
     {
-      int first = 0, stride = 1;
-#ifdef _OPENMP
-      first = omp_get_thread_num();
-      stride = omp_get_num_threads();
-#endif
-      for (int t = first; t < parts; t += stride) {
+      forThisThreadsParts(parts, [&](int t) {
         permuteIn(rhs, t);
         sweepDown(t);
-      }
+      });
 #pragma omp barrier
 #pragma omp single
       sweepTop();
-      for (int t = first; t < parts; t += stride) {
+      forThisThreadsParts(parts, [&](int t) {
         sweepUp(t);
         permuteOut(x, t);
-      }
+      });
     }
   }
 

@@ -15,10 +15,6 @@
 #include <cstddef>
 #include <numeric>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 extern "C" {
 // BLAS and LAPACK, Fortran calling convention (the trailing lengths are those of the character arguments).
 void dsyrk_(const char* uplo, const char* trans, const int* n, const int* k, const double* alpha, const double* a,
@@ -206,26 +202,18 @@ bool factorSupernodes(const SupernodalLayout& layout, const Eigen::SparseMatrix<
   const UpdateLists updates = updateLists(layout);
   const Factorization factorization(layout, C, updates, values);
   const int parts = static_cast<int>(split.parts.size());
-  int team = 1;
-#ifdef _OPENMP
-  team = std::min(parts, omp_get_max_threads());
-#endif
+  const int team = partsTeam(parts);
   std::atomic<bool> definite{true};
 #pragma omp parallel num_threads(team) if (team > 1)
   {
     Workspace work{std::vector<int>(static_cast<std::size_t>(layout.columns)),
                    std::vector<double>(static_cast<std::size_t>(updates.largest))};
-    int first = 0, stride = 1;
-#ifdef _OPENMP
-    first = omp_get_thread_num();
-    stride = omp_get_num_threads();
-#endif
-    for (int t = first; t < parts; t += stride) {
+    forThisThreadsParts(parts, [&](int t) {
       for (const int s : split.parts[t]) {
         if (!definite.load(std::memory_order_relaxed)) break;
         if (!factorization.factor(s, work)) definite = false;
       }
-    }
+    });
 #pragma omp barrier
 #pragma omp single
     for (const int s : split.top) {

@@ -2,7 +2,12 @@
 // The supernodal structure of a Cholesky factor L (as CHOLMOD's symbolic analysis lays it out), its elimination tree,
 // and how to split that tree into independent parts for several threads.
 
+#include <algorithm>
 #include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace arap {
 
@@ -41,5 +46,27 @@ struct SubtreeSplit {
 /// `maxTop` times. One part holds the whole tree.
 SubtreeSplit splitSubtrees(const std::vector<int>& parent, const std::vector<double>& work, int parts, double slack,
                            std::size_t maxTop);
+
+/// The threads that work on `parts` parts at once: OpenMP's allowed count now, at most one per part.
+inline int partsTeam(int parts) {
+#ifdef _OPENMP
+  return std::max(1, std::min(parts, omp_get_max_threads()));
+#else
+  (void)parts;
+  return 1;
+#endif
+}
+
+/// Inside a parallel region: run(t) for the calling thread's parts, t = its number, then every team size on, so that
+/// a team smaller than the parts takes several each (the same arithmetic, in the same part, whatever the team).
+template <typename Run>
+void forThisThreadsParts(int parts, Run&& run) {
+  int first = 0, stride = 1;
+#ifdef _OPENMP
+  first = omp_get_thread_num();
+  stride = omp_get_num_threads();
+#endif
+  for (int t = first; t < parts; t += stride) run(t);
+}
 
 }  // namespace arap
