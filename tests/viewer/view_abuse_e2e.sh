@@ -147,6 +147,7 @@ xdotool key --delay 1 "${keys[@]}"
 alive "1000 rapid key presses"
 sleep 0.5
 wait_idle
+wait_quiet  # On a loaded machine the last keys may still be on their way when wait_idle looks.
 save 5
 check "1000 rapid key presses" '
 if len(scene["handles"]) != 1: failures.append("%d handle groups" % len(scene["handles"]))

@@ -93,6 +93,24 @@ wait_idle() {
 }
 
 # alive WHAT: fails unless the viewer is still running (after WHAT).
+# wait_quiet: waits (up to 30 s) until the viewer's --stats has printed no rates line for 2 s: --stats prints one a
+# second while the solver works, so its work on every input read so far is done (a stronger wait than wait_idle when
+# a burst of input may still be queued on a loaded machine).
+wait_quiet() {
+  local lines quiet=0 last=-1
+  for _ in $(seq 60); do
+    lines=$(grep -c "iterations/s on the solver thread" viewer.out || true)
+    if [[ $lines == "$last" ]]; then
+      (( ++quiet >= 4 )) && return 0
+    else
+      quiet=0
+      last=$lines
+    fi
+    sleep 0.5
+  done
+  echo "FAIL: the solver did not stop working."; cat viewer.out viewer.err; exit 1
+}
+
 alive() {
   kill -0 "$viewer_pid" 2>/dev/null && return 0
   local status=0
