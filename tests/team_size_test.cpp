@@ -150,6 +150,29 @@ TEST(TeamSize, TriesMoreThreadsOnlyOnceACoreIsIdle) {
   EXPECT_EQ(teams.next(), 2);
 }
 
+TEST(TeamSize, AFreshSolveStartsWithinTheCoresThisProcessCouldUse) {
+  // Beside a busy process (about one core of two for us): one thread from the first iteration; with a core idle too,
+  // two; on eight cores with five for us, four.
+  TeamSize teams(2);
+  teams.startWithin(1.1);
+  EXPECT_EQ(teams.next(), 1);
+  teams.startWithin(1.7);
+  EXPECT_EQ(teams.next(), 2);
+  TeamSize many(8);
+  many.startWithin(5.0);
+  EXPECT_EQ(many.next(), 4);
+  many.startWithin(0.2);
+  EXPECT_EQ(many.next(), 1);
+  // Once an iteration was timed the timings decide, not the probe (two threads that had their cores stay); reset()
+  // starts over.
+  teams.record(2, 14.0, kOwnCores);
+  teams.startWithin(0.2);
+  EXPECT_EQ(teams.next(), 2);
+  teams.reset(2);
+  teams.startWithin(0.2);
+  EXPECT_EQ(teams.next(), 1);
+}
+
 TEST(TeamSize, IgnoresASingleSlowIteration) {
   TeamSize teams(2);
   // Two threads are faster, but one of their iterations is interrupted: no check of one thread follows it.
@@ -250,6 +273,24 @@ TEST(MachineIdleCores, TellsNothingTooSoonThenAShareOfTheCores) {
   ASSERT_TRUE(idle.has_value());
   EXPECT_GE(*idle, 0.0);
   EXPECT_LE(*idle, static_cast<double>(std::thread::hardware_concurrency()) + 1e-9);
+}
+
+TEST(MachineIdleCores, CountsThisProcesssOwnCpuTimeAsAvailable) {
+  MachineIdleCores machine;
+  EXPECT_FALSE(machine.availableSinceMark().has_value());  // Never marked.
+  machine.mark();
+  EXPECT_FALSE(machine.availableSinceMark().has_value());  // Within the kernel's ticks.
+  // This thread busy for 200 ms: besides the idle cores, the process used about one core itself.
+  const auto start = std::chrono::steady_clock::now();
+  volatile double sink = 0;
+  while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(200)) sink = sink + 1;
+  const std::optional<double> idle = machine.sinceMark();
+  const std::optional<double> available = machine.availableSinceMark();
+  ASSERT_TRUE(idle.has_value());
+  ASSERT_TRUE(available.has_value());
+  // Its own share of a core: a loaded test machine may take some of it, never most.
+  EXPECT_GE(*available, std::min(*idle + 0.25, static_cast<double>(std::thread::hardware_concurrency())) - 0.05);
+  EXPECT_LE(*available, static_cast<double>(std::thread::hardware_concurrency()) + 1e-9);
 }
 
 TEST(TeamSize, TheSolversResultDoesNotDependOnTheThreadsItRanOn) {

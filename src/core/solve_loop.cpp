@@ -277,6 +277,7 @@ SolveReport SolveLoop::run(const IterationCallback& onIteration) {
   TeamClock teamClock;
   impl_.teams.setIdleCoresProbe(&impl_.idleCores);
   if (impl_.teams.maximum() != threads.allowed()) impl_.teams.reset(threads.allowed());
+  if (const auto available = impl_.beforeSolve.availableSinceMark()) impl_.teams.startWithin(*available);
   threads.set(impl_.teams.next());
   impl_.currentRows = impl_.inOurNumbering(positions_);
   x_.resize(freeCount_, 3);
@@ -353,6 +354,7 @@ SolveReport SolveLoop::run(const IterationCallback& onIteration) {
     if (report.converged || !keepGoing) break;
   }
   report.solveMs = millisecondsSince(solveStart);
+  impl_.beforeSolve.mark();
   return report;
 }
 

@@ -376,6 +376,7 @@ void ArapSolver::setConstraints(const Constraints& constraints, const std::strin
 
 void ArapSolver::placeMovable(const std::vector<int>& movable, bool pinned) {
   auto& impl = *impl_;
+  impl.beforeSolve.mark();
   const int vertexCount = static_cast<int>(rest_.rows());
   const SolveDomain domain = findSolveDomain(movable, triangles_, impl.meshFaces, impl.mark);
   if (!impl.domainValid || domain.cells != impl.cells) {

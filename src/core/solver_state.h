@@ -91,6 +91,9 @@ struct ArapSolver::Impl {
   // settings, and what it asks before it tries more (SolveLoop::run hands it over).
   TeamSize teams;
   MachineIdleCores idleCores;
+  // Marked when the domain is (re)placed and after each solve: the cores this process could use until the next
+  // solve starts, where TeamSize starts a fresh team (TeamSize::startWithin).
+  MachineIdleCores beforeSolve;
 
   // `positions` (#V by 3, the caller's numbering): the domain's rows, in ours.
   PointRows inOurNumbering(const Positions& positions) const;

@@ -3,6 +3,7 @@
 #include <pthread.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <string>
 
@@ -55,11 +56,33 @@ double TeamClock::cpuSeconds() const {
   return total;
 }
 
+namespace {
+
+// This process's CPU seconds so far, every thread's.
+double processCpuSeconds() {
+  timespec now{};
+  if (clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now) != 0) return 0;
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+}  // namespace
+
 void MachineIdleCores::mark() {
   const long cores = sysconf(_SC_NPROCESSORS_ONLN);
   cores_ = cores > 0 ? static_cast<double>(cores) : 1.0;
   start_ = read();
+  processCpuStart_ = processCpuSeconds();
   wallStart_ = std::chrono::steady_clock::now();
+  marked_ = true;
+}
+
+std::optional<double> MachineIdleCores::availableSinceMark() const {
+  if (!marked_) return std::nullopt;
+  const std::optional<double> idle = sinceMark();
+  if (!idle) return std::nullopt;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart_).count();
+  const double own = wall > 0 ? (processCpuSeconds() - processCpuStart_) / wall : 0.0;
+  return std::min(cores_, *idle + own);
 }
 
 std::optional<double> MachineIdleCores::sinceMark() const {

@@ -41,6 +41,10 @@ class MachineIdleCores final : public IdleCoresProbe {
   void mark() override;
   /// Nothing before 100 ms have passed (the kernel counts in 10 ms ticks).
   std::optional<double> sinceMark() const override;
+  /// The cores this process could have used since mark(): the idle ones and those it used itself (its CPU time over
+  /// the wall time), at most every core; what other processes took is the rest. Nothing before 100 ms, nor before a
+  /// first mark().
+  std::optional<double> availableSinceMark() const;
 
  private:
   struct Ticks {
@@ -50,6 +54,8 @@ class MachineIdleCores final : public IdleCoresProbe {
 
   double cores_ = 1;  ///< Online cores, as of mark().
   std::optional<Ticks> start_;
+  double processCpuStart_ = 0;  ///< This process's CPU seconds at mark().
+  bool marked_ = false;
   std::chrono::steady_clock::time_point wallStart_;
 };
 

@@ -84,6 +84,17 @@ void TeamSize::reset(int maximum) {
   if (idle_) idle_->mark();
 }
 
+void TeamSize::startWithin(double availableCores) {
+  for (const Samples& s : samples_) {
+    if (s.count > 0) return;
+  }
+  if (exploring_ >= 0) return;
+  // A size fits when at most half a core of it is missing.
+  std::size_t index = 0;
+  while (index + 1 < sizes_.size() && sizes_[index] > availableCores + 0.5) ++index;
+  current_ = lastIndex_ = static_cast<int>(index);
+}
+
 int TeamSize::next() const { return sizes_[static_cast<std::size_t>(exploring_ >= 0 ? exploring_ : current_)]; }
 
 void TeamSize::record(int team, double milliseconds, double cpuShare) {

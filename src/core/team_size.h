@@ -38,6 +38,12 @@ class TeamSize {
   /// Forgets every timing and starts again at `maximum` threads: the work per iteration changed.
   void reset(int maximum);
 
+  /// Before the first iteration recorded since reset(): starts at the largest size that fits the cores this process
+  /// could have used lately (`availableCores`: the idle ones and its own; MachineIdleCores::availableSinceMark), so
+  /// that beside a busy process a fresh solve does not first time every thread against a taken core. Later, more
+  /// threads are tried as usual once a core is idle. No effect once an iteration was recorded.
+  void startWithin(double availableCores);
+
   /// Asks `probe` (not owned; null: never asked) whether a core is idle before trying more threads.
   void setIdleCoresProbe(IdleCoresProbe* probe) { idle_ = probe; }
 
