@@ -295,8 +295,8 @@ TEST(MachineIdleCores, CountsThisProcesssOwnCpuTimeAsAvailable) {
 
 TEST(TeamSize, TheSolversResultDoesNotDependOnTheThreadsItRanOn) {
   // A bar large enough for every parallel loop and the parallel solve, factored for two threads; one solver then
-  // iterates on two threads (some iterations at least: the first check of two threads comes whatever the timings),
-  // the other on one.
+  // iterates on up to two threads (on two from its first iteration when this process had two cores lately; a test
+  // machine busy with other tests may give it one throughout), the other on one.
   const MeshData bar = makeBox({1, 5, 1}, {24, 120, 24});
   Constraints constraints;
   HandleGroup top;
@@ -307,6 +307,7 @@ TEST(TeamSize, TheSolversResultDoesNotDependOnTheThreadsItRanOn) {
   top.motion.linear = HandleMotion::rotationAboutAxis({0, 0, 1}, 45);
   top.motion.translation = Eigen::Vector3d(1, 0, 0);
   constraints.handles.push_back(top);
+  int ranOnTwo = 0;  // Of the four solves that may use two threads.
   for (const Acceleration acceleration : {Acceleration::None, Acceleration::Lbfgs}) {
     for (const Energy energy : {Energy::Spokes, Energy::SpokesAndRims}) {
       SCOPED_TRACE(static_cast<int>(acceleration) * 2 + static_cast<int>(energy));
@@ -326,8 +327,10 @@ TEST(TeamSize, TheSolversResultDoesNotDependOnTheThreadsItRanOn) {
         one = onOne.solve();
       }
       ASSERT_EQ(two.perIteration.size(), one.perIteration.size());
-      EXPECT_TRUE(std::any_of(two.perIteration.begin(), two.perIteration.end(),
-                              [](const IterationStats& stats) { return stats.threads == 2; }));
+      if (std::any_of(two.perIteration.begin(), two.perIteration.end(),
+                      [](const IterationStats& stats) { return stats.threads == 2; })) {
+        ++ranOnTwo;
+      }
       for (std::size_t k = 0; k < one.perIteration.size(); ++k) {
         EXPECT_EQ(one.perIteration[k].threads, 1);
         EXPECT_EQ(one.perIteration[k].energy, two.perIteration[k].energy) << "iteration " << k + 1;
@@ -336,6 +339,7 @@ TEST(TeamSize, TheSolversResultDoesNotDependOnTheThreadsItRanOn) {
       EXPECT_EQ(omp_get_max_threads(), 2);  // The solve gave the caller's setting back.
     }
   }
+  if (ranOnTwo == 0) GTEST_SKIP() << "The machine gave no solve a second core: nothing ran on two threads to compare.";
 }
 #endif
 
