@@ -65,11 +65,12 @@ PermutedLower permuteLower(const Eigen::SparseMatrix<double>& A, const int* perm
   return C;
 }
 
-// Supernode d updates supernode s (an ancestor) from row firstRow of d's rows: the rows of d from there on that fall
-// in s's columns give the update's columns, and all of them its rows.
+// Supernode d updates supernode s (an ancestor) from row firstRow of d's rows: its rows firstRow .. pastRow − 1 fall
+// in s's columns and give the update's columns; all of its rows from firstRow on give the update's rows.
 struct Update {
   int from;
   int firstRow;
+  int pastRow;
 };
 
 // The updates each supernode receives, ascending by sender: the fixed order in which they are summed.
@@ -80,10 +81,7 @@ struct UpdateLists {
 };
 
 UpdateLists updateLists(const SupernodalLayout& layout) {
-  std::vector<int> superOfColumn(static_cast<std::size_t>(layout.columns));
-  for (int s = 0; s < layout.supernodes; ++s) {
-    std::fill_n(superOfColumn.begin() + layout.firstColumn(s), layout.columnCount(s), s);
-  }
+  const std::vector<int> superOfColumn = supernodeOfColumns(layout);
   UpdateLists lists;
   lists.start.assign(static_cast<std::size_t>(layout.supernodes) + 1, 0);
   // Two passes over each supernode's rows below its columns, grouped by the supernode they fall in: count, then fill.
@@ -106,7 +104,7 @@ UpdateLists updateLists(const SupernodalLayout& layout) {
   lists.items.resize(static_cast<std::size_t>(lists.start[layout.supernodes]));
   std::vector<int> next(lists.start.begin(), lists.start.end() - 1);
   forEachUpdate([&](int s, int d, int first, int past) {
-    lists.items[next[s]++] = {d, first};
+    lists.items[next[s]++] = {d, first, past};
     const std::ptrdiff_t values = static_cast<std::ptrdiff_t>(past - first) * (layout.rowCount(d) - first);
     lists.largest = std::max(lists.largest, values);
   });
@@ -153,12 +151,9 @@ class Factorization {
  private:
   // block −= L_d[rows from firstRow] · L_d[rows in s's columns]ᵀ, its lower part, scattered into s's rows and columns.
   void subtract(const Update& update, int s, double* block, Workspace& work) const {
-    const int d = update.from, p1 = update.firstRow;
+    const int d = update.from, p1 = update.firstRow, p2 = update.pastRow;
     const int ncd = layout_.columnCount(d), nrd = layout_.rowCount(d);
     const int* rowsD = layout_.rows(d);
-    const int end = layout_.firstColumn(s) + layout_.columnCount(s);
-    int p2 = p1;
-    while (p2 < nrd && rowsD[p2] < end) ++p2;
     const int m1 = p2 - p1;   // The update's columns: d's rows in s's columns.
     const int m2 = nrd - p1;  // Its rows: d's rows from p1 on.
     const double* Ld = values_ + layout_.px[d];

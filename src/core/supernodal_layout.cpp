@@ -5,11 +5,16 @@
 
 namespace arap {
 
-std::vector<int> supernodeParents(const SupernodalLayout& layout) {
+std::vector<int> supernodeOfColumns(const SupernodalLayout& layout) {
   std::vector<int> superOfColumn(static_cast<std::size_t>(layout.columns));
   for (int s = 0; s < layout.supernodes; ++s) {
     std::fill_n(superOfColumn.begin() + layout.firstColumn(s), layout.columnCount(s), s);
   }
+  return superOfColumn;
+}
+
+std::vector<int> supernodeParents(const SupernodalLayout& layout) {
+  const std::vector<int> superOfColumn = supernodeOfColumns(layout);
   std::vector<int> parent(static_cast<std::size_t>(layout.supernodes), -1);
   for (int s = 0; s < layout.supernodes; ++s) {
     if (layout.rowCount(s) > layout.columnCount(s)) parent[s] = superOfColumn[layout.rows(s)[layout.columnCount(s)]];

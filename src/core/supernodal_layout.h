@@ -28,6 +28,9 @@ struct SupernodalLayout {
   const int* rows(int s) const { return rowIndex + pi[s]; }
 };
 
+/// The supernode of each column of L (n entries). Cost: O(n).
+std::vector<int> supernodeOfColumns(const SupernodalLayout& layout);
+
 /// The parent of each supernode in the supernodal elimination tree (the supernode of its first row below its own
 /// columns), −1 for a root. Children come before their parents. Cost: O(nsuper + n).
 std::vector<int> supernodeParents(const SupernodalLayout& layout);
