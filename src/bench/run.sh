@@ -12,7 +12,8 @@
 #   --with-cgal    also build (≈40 s more) and run the CGAL peer
 #   --peers-at-1m  also run the peers on the 1M-vertex bar (minutes each)
 #   --no-viewer    skip the viewer path (`arap view` on the 50K bar under Xvfb, its handle dragged: viewer_path.sh)
-#   --iterations   iterations per run (default 10); --repeats: rounds per case (default 3), medians reported
+#   --iterations   iterations per run (default 10); --repeats: rounds per case (default 3), medians reported; the
+#                  speed-under-load table takes at least 7 rounds (3 s each), its ratios swing with the host's noise
 #   --threads      OMP_NUM_THREADS for our solver (default: unset, OpenMP uses every core); the peers are serial
 #
 # Results (every raw number, JSON) go to build-bench/bench-results/<case>/{ours,libigl,cgal}.<round>.json.
@@ -32,7 +33,7 @@ while [[ $# -gt 0 ]]; do
     --repeats) repeats="$2"; shift ;;
     --threads) threads="$2"; shift ;;
     --no-viewer) viewer=0 ;;
-    -h|--help) sed -n '2,17p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,18p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "run.sh: unknown option '$1' (see --help)." >&2; exit 1 ;;
   esac
   shift
@@ -223,7 +224,10 @@ time_bar() {  # time_bar CONDITION ROUND [ENV...]: 30 iterations of the 50K bar.
   env -u OMP_NUM_THREADS "${@:3}" "$bench" time bar:48 --iterations 30 --repeats 1 \
     --json "$load_folder/$1.$2.json" > /dev/null || echo "   arap_bench failed ($1)" >&2
 }
-for ((round = 1; round <= repeats; round++)); do
+# A round takes about 3 s, and one round's ratio swings with the host (idle 1.29-1.60 in one run of three): at least
+# seven of them, so that the median stands.
+load_rounds=$((repeats > 7 ? repeats : 7))
+for ((round = 1; round <= load_rounds; round++)); do
   time_bar idle "$round"
   time_bar idle-1thread "$round" OMP_NUM_THREADS=1
   python3 -c 'while True: pass' &
@@ -236,7 +240,7 @@ for ((round = 1; round <= repeats; round++)); do
 done
 echo
 echo "Speed under load: the 50K bar, 30 iterations (spokes, plain iteration), idle and beside one busy process (a"
-echo "Python loop on one core), with the default threads and with one; $repeats rounds, the four back to back in each."
+echo "Python loop on one core), with the default threads and with one; $load_rounds rounds, the four back to back in each."
 echo
 python3 "$root/src/bench/load_table.py" "$load_folder"
 load_steal=$(steal_percent "$load_start")
