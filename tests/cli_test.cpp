@@ -335,6 +335,28 @@ TEST_F(ArapCli, ADirectoryAsInputIsNamedAsADirectory) {
   EXPECT_NE(result.err.find("directory"), std::string::npos) << result.err;
 }
 
+TEST_F(ArapCli, SaysHowFarFromSettledItStoppedOrThatItDoesNotKnowYet) {
+  // Five accelerated iterations give the solver no estimate yet; thirty do; one plain iteration does.
+  const std::string deform = "deform --scene " + kDemoBarScene.string() + " -o " + path("out.off").string();
+  const RunResult early = run(deform + " --max-iterations 5");
+  ASSERT_EQ(early.exitCode, 0) << early.err;
+  EXPECT_NE(early.err.find("stopped at the cap of 5 iterations, not yet known how far from the settled shape "
+                           "(asked for 0.0001)"),
+            std::string::npos)
+      << early.err;
+  const RunResult later = run(deform + " --max-iterations 30");
+  ASSERT_EQ(later.exitCode, 0) << later.err;
+  EXPECT_NE(later.err.find("stopped at the cap of 30 iterations, about "), std::string::npos) << later.err;
+  EXPECT_NE(later.err.find(" of the diagonal from the settled shape (asked for 0.0001)"), std::string::npos)
+      << later.err;
+  const RunResult one = run(deform + " --max-iterations 1 --tolerance 0 --acceleration none");
+  ASSERT_EQ(one.exitCode, 0) << one.err;
+  EXPECT_NE(one.err.find("Ran the one iteration asked for in "), std::string::npos) << one.err;
+  for (const RunResult* result : {&early, &later, &one}) {
+    EXPECT_EQ(result->err.find("about unknown"), std::string::npos) << result->err;
+  }
+}
+
 TEST_F(ArapCli, OptionsOverrideTheSceneSolverSettings) {
   const RunResult result = run("deform --scene " + kDemoBarScene.string() + " -o " + path("out.off").string() +
                                " --max-iterations 3 --tolerance 0 --backend lu --weights uniform --energy spokes "

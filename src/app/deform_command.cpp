@@ -188,13 +188,17 @@ int runDeform(const DeformArguments& args) {
       std::to_string(solver.freeVertexCount()) + " free vertices" + extent + ".");
 
   const double diagonal = boundingBoxDiagonal(solver.restPositions());
-  auto distanceText = [&](double distance) {
-    return std::isfinite(distance) ? formatFraction(distance / diagonal) + " of the diagonal" : std::string("unknown");
+  auto distanceText = [&](double distance) { return formatFraction(distance / diagonal) + " of the diagonal"; };
+  // How far the last iterate is from the settled shape, as the solver estimates it (it has no estimate until it
+  // has seen the iteration contract for a few steps).
+  auto fromSettled = [&](double distance) {
+    return std::isfinite(distance) ? "about " + distanceText(distance) + " from the settled shape"
+                                   : std::string("not yet known how far from the settled shape");
   };
   const SolveReport report = solver.solve([&](int iteration, const IterationStats& stats, const Positions&) {
     if (iteration % 10 == 0) {
       say("  iteration " + std::to_string(iteration) + "/" + std::to_string(options.maxIterations) + ": energy " +
-          std::to_string(stats.energy) + ", settled to about " + distanceText(stats.settledDistance));
+          std::to_string(stats.energy) + ", " + fromSettled(stats.settledDistance));
     }
     return true;
   });
@@ -204,13 +208,14 @@ int runDeform(const DeformArguments& args) {
     say("Settled to " + distanceText(report.settledDistance) + " in " + std::to_string(report.iterations) +
         " iterations (" + formatDuration(report.solveMs) + finalEnergy + ").");
   } else if (options.tolerance == 0) {
-    say("Ran the " + std::to_string(report.iterations) + " iterations asked for in " +
-        formatDuration(report.solveMs) + finalEnergy + "; about " + distanceText(report.settledDistance) +
-        " from settled.");
+    const std::string asked =
+        report.iterations == 1 ? "the one iteration" : "the " + std::to_string(report.iterations) + " iterations";
+    say("Ran " + asked + " asked for in " + formatDuration(report.solveMs) + finalEnergy + "; " +
+        fromSettled(report.settledDistance) + ".");
   } else {
-    warn("stopped at the cap of " + std::to_string(options.maxIterations) + " iterations, about " +
-         distanceText(report.settledDistance) + " from the settled shape (asked for " +
-         formatFraction(options.tolerance) + "); raise --max-iterations to go on.");
+    warn("stopped at the cap of " + std::to_string(options.maxIterations) + " iterations, " +
+         fromSettled(report.settledDistance) + " (asked for " + formatFraction(options.tolerance) +
+         "); raise --max-iterations to go on.");
   }
 
   // The normals turn with their vertices' cells; fitting every cell costs the whole mesh's weights.

@@ -223,17 +223,20 @@ void SolverWorker::serve(Positions rest, Triangles triangles, SolverOptions opti
 }
 
 std::string settlingSummary(const SolverStatus& status) {
-  char distance[64] = "an unknown distance";
+  std::string distance;  // ", about 3.1e-03 of the diagonal from settled", or nothing before the first estimate.
   if (std::isfinite(status.settledDistance)) {
-    std::snprintf(distance, sizeof distance, "%.1e of the diagonal", status.settledDistance);
+    char text[64];
+    std::snprintf(text, sizeof text, ", about %.1e of the diagonal from settled", status.settledDistance);
+    distance = text;
   }
   if (status.iterations == 0) return status.busy ? "settling" : "at rest";
-  if (!status.finished) return std::string("settling, about ") + distance + " from settled";
+  if (!status.finished) return "settling" + distance;
   if (status.converged) {
-    return std::string("settled to ") + distance + " in " + std::to_string(status.iterations) + " iterations";
+    char text[64];
+    std::snprintf(text, sizeof text, "%.1e of the diagonal", status.settledDistance);
+    return std::string("settled to ") + text + " in " + std::to_string(status.iterations) + " iterations";
   }
-  return "stopped at the cap of " + std::to_string(status.iterations) + " iterations, about " + distance +
-         " from settled";
+  return "stopped at the cap of " + std::to_string(status.iterations) + " iterations" + distance;
 }
 
 }  // namespace arap::viewer

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <limits>
 #include <thread>
 
 #include "arap/primitive_meshes.h"
@@ -152,6 +153,29 @@ TEST(SolverWorker, StopWithoutPatienceReturnsAtOnceWhileTheSolverIsSetUp) {
   const auto start = std::chrono::steady_clock::now();
   worker.stop(std::chrono::milliseconds(0));
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(100));
+}
+
+TEST(SettlingSummary, SaysHowFarFromSettledOnlyOnceTheSolverEstimatesIt) {
+  SolverStatus status;
+  EXPECT_EQ(settlingSummary(status), "at rest");
+  status.busy = true;
+  EXPECT_EQ(settlingSummary(status), "settling");
+  status.iterations = 12;
+  status.settledDistance = std::numeric_limits<double>::infinity();  // No estimate yet.
+  EXPECT_EQ(settlingSummary(status), "settling");
+  status.settledDistance = 3.1e-3;
+  EXPECT_EQ(settlingSummary(status), "settling, about 3.1e-03 of the diagonal from settled");
+  status.busy = false;
+  status.finished = true;
+  status.iterations = 1000;
+  EXPECT_EQ(settlingSummary(status),
+            "stopped at the cap of 1000 iterations, about 3.1e-03 of the diagonal from settled");
+  status.settledDistance = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(settlingSummary(status), "stopped at the cap of 1000 iterations");
+  status.converged = true;
+  status.iterations = 143;
+  status.settledDistance = 2e-5;
+  EXPECT_EQ(settlingSummary(status), "settled to 2.0e-05 of the diagonal in 143 iterations");
 }
 
 }  // namespace
