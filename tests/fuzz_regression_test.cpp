@@ -77,7 +77,8 @@ TEST(ReadMeshStl, RefusesASolidNameHoldingOuter) {
 
 TEST(ReadMeshStl, DropsDegenerateFacetsWithAWarningAndWritesBackWhatItRead) {
   // stl_fuzzer: a binary cube with 8 of its 12 facets made degenerate; OpenMesh dropped them silently and kept their
-  // points as vertices no face used, which an STL written back cannot hold.
+  // points as vertices no face used, which an STL written back cannot hold. (Its coordinates that were not 0 but
+  // below 2^-100, which the reader now refuses, are written as 0 here; the same 8 facets drop.)
   const std::string path = findingPath("stl_fuzzer", "degenerate_facets.stl");
   const arap::LoadedMesh loaded = arap::readMesh(path);
   ASSERT_FALSE(loaded.warnings.empty());
@@ -88,6 +89,18 @@ TEST(ReadMeshStl, DropsDegenerateFacetsWithAWarningAndWritesBackWhatItRead) {
   const arap::LoadedMesh again = arap::readMesh(folder.path() / "copy.stl");
   EXPECT_EQ(again.mesh.cornerVertices, loaded.mesh.cornerVertices);
   EXPECT_EQ(again.mesh.positions, loaded.mesh.positions);
+}
+
+TEST(ReadMeshStl, RefusesACoordinateTooCloseToZeroForOpenMeshToMergeItsPointsConsistently) {
+  // stl_fuzzer: a binary cube with junk in its facets; one corner (1.2e-38, 5.8e-39, 1) stayed apart from (0, 0, 1)
+  // when read, but merged with it (OpenMesh merges points closer than FLT_MIN, in an order-dependent way) once the
+  // file was written back without the facets OpenMesh had dropped, so the copy read as one triangle fewer.
+  const std::string path = findingPath("stl_fuzzer", "tiny_coordinates.stl");
+  const std::string message = inputErrorOf([&] { arap::readMesh(path); });
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find(": triangle 1, corner 2: the coordinate 1.18e-38 is not 0 but smaller than 7.9e-31"),
+            std::string::npos)
+      << message;
 }
 
 TEST(ReadMeshPly, RefusesAFloatPropertyBeyondTheRangeOfFloat) {

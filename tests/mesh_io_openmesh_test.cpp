@@ -100,6 +100,23 @@ TEST(ReadStl, RefusesLinesOpenMeshWouldReadAsOtherCorners) {
                  {"line 3:", "only in lower or upper case"});
 }
 
+TEST(ReadStl, RefusesACoordinateTooCloseToZeroButKeepsZeroAndSmallOnes) {
+  // OpenMesh merges points whose coordinates differ by at most FLT_MIN; below 2^-100 that is not transitive.
+  const test::TemporaryFolder folder;
+  const auto facetWith = [](const std::string& x) {
+    return "solid s\n facet normal 0 0 1\n  outer loop\n   vertex " + x + " 0 0\n   vertex 1 0 0\n"
+           "   vertex 0 1 0\n  endloop\n endfacet\nendsolid s\n";
+  };
+  const auto path = folder.path() / "tiny.stl";
+  std::ofstream(path) << facetWith("1e-35");
+  expectMentions(test::inputErrorOf([&] { readMesh(path); }),
+                 {"line 4:", "the coordinate 1e-35 is not 0 but smaller than 7.9e-31", "write it as 0"});
+  for (const std::string kept : {"0", "-0", "1e-29", "-3.5e-20"}) {
+    std::ofstream(path) << facetWith(kept);
+    EXPECT_EQ(readMesh(path).mesh.triangleCount(), 1) << kept;
+  }
+}
+
 TEST(ReadStl, RefusesANonManifoldEdge) {
   expectRefused("nonmanifold_edge.stl", {"edge between vertices 0 and 1", "non-manifold", "3 faces"});
 }

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +23,40 @@ std::string lowercase(std::string_view word) {
 }
 
 
+// OpenMesh's STL reader merges the points whose coordinates all differ by at most FLT_MIN (1.2e-38), through a
+// std::map ordered by that comparison; among coordinates this close to 0 "equal" is not transitive, so which points
+// it merges depends on the order of the facets, and a mesh written back can read as other triangles. Two different
+// floats of at least this magnitude (or 0) always differ by more than FLT_MIN.
+constexpr double kSmallestSeparableCoordinate = 0x1p-100;
+
+bool tooCloseToZero(double coordinate) {
+  return coordinate != 0 && std::fabs(coordinate) < kSmallestSeparableCoordinate;
+}
+
+std::string tooCloseToZeroProblem(double coordinate) {
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "the coordinate %.3g is not 0 but smaller than 7.9e-31 (2^-100), where OpenMesh's STL reader cannot "
+                "tell which points are the same; write it as 0.",
+                coordinate);
+  return text;
+}
+
+// A binary STL's corners: a coordinate too close to 0 is refused, naming the triangle and corner.
+void precheckBinaryStl(const std::string& name, std::string_view text, std::uint64_t triangles) {
+  for (std::uint64_t t = 0; t < triangles; ++t) {
+    const char* corners = text.data() + 84 + 50 * t + 12;  // After the facet's normal.
+    for (int k = 0; k < 9; ++k) {
+      float coordinate;
+      std::memcpy(&coordinate, corners + 4 * k, 4);
+      if (tooCloseToZero(coordinate)) {
+        throw InputError(name + ": triangle " + std::to_string(t) + ", corner " + std::to_string(k / 3) + ": " +
+                         tooCloseToZeroProblem(coordinate));
+      }
+    }
+  }
+}
+
 }  // namespace
 
 void precheckStl(const std::filesystem::path& path, std::string_view text) {
@@ -27,7 +64,10 @@ void precheckStl(const std::filesystem::path& path, std::string_view text) {
   if (text.size() >= 84) {
     std::uint64_t declared = 0;
     for (int k = 3; k >= 0; --k) declared = declared << 8 | static_cast<unsigned char>(text[80 + k]);
-    if (84 + 50 * declared == text.size()) return;  // A binary STL of the size its header declares.
+    if (84 + 50 * declared == text.size()) {  // A binary STL of the size its header declares.
+      precheckBinaryStl(name, text, declared);
+      return;
+    }
   }
   WordCursor words(text);
   const auto first = words.next();
@@ -73,6 +113,10 @@ void precheckStl(const std::filesystem::path& path, std::string_view text) {
                quoteTokens(tokens) + "; the file is broken.");
       }
       if (!vertexIsFinite()) refuse("a vertex should be 3 finite numbers, but reads " + quoteTokens(tokens) + ".");
+      for (std::size_t k = 1; k < tokens.size(); ++k) {
+        const double coordinate = *parseFiniteDouble(tokens[k]);
+        if (tooCloseToZero(coordinate)) refuse(tooCloseToZeroProblem(coordinate));
+      }
       ++facetVertices;
       last = "vertex";
       continue;
