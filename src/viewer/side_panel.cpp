@@ -18,6 +18,8 @@ namespace arap::viewer {
 namespace {
 
 constexpr float kMinMessageLines = 3.f;  // The messages' area is never shorter, even in a short window.
+// The longest label beside a field of the panel: every field leaves room for it, scroll bar or not.
+constexpr const char* kLongestFieldLabel = "turn step (deg)";
 
 // One control per solver setting, from the settings table: a combo for a choice, a number field otherwise (applied
 // on Enter, and only when the setting accepts the value). Returns true when a value changed.
@@ -131,6 +133,7 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
   ImGui::SetNextWindowPos(ImVec2(0, 0));
   ImGui::SetNextWindowSize(ImVec2(kSidePanelWidth, io.DisplaySize.y));
   ImGui::Begin("ARAP", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  ImGui::PushItemWidth(-(ImGui::CalcTextSize(kLongestFieldLabel).x + ImGui::GetStyle().ItemInnerSpacing.x));
 
   if (!stats.error.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.f, 0.35f, 0.3f, 1.f));
@@ -176,7 +179,6 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
     if (ImGui::Button("grow (PgUp)")) actions.regionRings = 1;
     ImGui::SameLine();
     if (ImGui::Button("shrink (PgDn)")) actions.regionRings = -1;
-    ImGui::SameLine();
     actions.wholeMeshRegion = ImGui::Button("none (Ctrl+K)");
     actions.regionAroundHandles = ImGui::Button("around the handles (K)");
     ImGui::SameLine();
@@ -310,6 +312,7 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
     }
     ImGui::EndChild();
   }
+  ImGui::PopItemWidth();
   ImGui::End();
   return actions;
 }
