@@ -36,7 +36,7 @@ TEST(Constraints, RefuseIdsOutOfRangeNamingTheSourceAndTheId) {
 TEST(Constraints, RefuseAVertexThatIsBothStableAndHandle) {
   Constraints c;
   c.stable = {1, 2};
-  c.handles.push_back({{3, 2}, {}});
+  c.handles.push_back({{3, 2}, {}, {}});
   const std::string message = refusal(c, 10);
   EXPECT_NE(message.find("vertex 2"), std::string::npos) << message;
   EXPECT_NE(message.find("stable"), std::string::npos) << message;
@@ -45,8 +45,8 @@ TEST(Constraints, RefuseAVertexThatIsBothStableAndHandle) {
 
 TEST(Constraints, RefuseAVertexInTwoHandleGroups) {
   Constraints c;
-  c.handles.push_back({{1, 2}, {}});
-  c.handles.push_back({{4, 1}, {}});
+  c.handles.push_back({{1, 2}, {}, {}});
+  c.handles.push_back({{4, 1}, {}, {}});
   const std::string message = refusal(c, 10);
   EXPECT_NE(message.find("handle group 0"), std::string::npos) << message;
   EXPECT_NE(message.find("handle group 1"), std::string::npos) << message;
@@ -54,7 +54,7 @@ TEST(Constraints, RefuseAVertexInTwoHandleGroups) {
 
 TEST(Constraints, RefuseAnEmptyGroupAndANonFiniteMotion) {
   Constraints c;
-  c.handles.push_back({{}, {}});
+  c.handles.push_back({{}, {}, {}});
   EXPECT_NE(refusal(c, 10).find("handle group 0 has no vertices"), std::string::npos);
   c.handles[0].vertices = {1};
   c.handles[0].motion.translation.x() = std::numeric_limits<double>::quiet_NaN();
@@ -67,7 +67,7 @@ TEST(Constraints, RefuseAnEmptyGroupAndANonFiniteMotion) {
 TEST(Constraints, AcceptAVertexRepeatedWithinOneList) {
   Constraints c;
   c.stable = {1, 1};
-  c.handles.push_back({{2, 2, 3}, {}});
+  c.handles.push_back({{2, 2, 3}, {}, {}});
   EXPECT_EQ(refusal(c, 10), "");
   EXPECT_EQ(c.constrainedVertices(), (std::vector<int>{1, 2, 3}));
 }
@@ -100,7 +100,7 @@ TEST(Constraints, TargetsRotateAboutTheCentroidThenTranslate) {
   rest << 0, 0, 0, 2, 0, 0, 0, 2, 0, 5, 5, 5;
   Constraints c;
   c.stable = {3};
-  HandleGroup group{{0, 1}, {}};
+  HandleGroup group{{0, 1}, {}, {}};
   group.motion.linear = HandleMotion::rotationAboutAxis({0, 0, 1}, 90);
   group.motion.translation = Eigen::Vector3d(0, 0, 1);
   c.handles.push_back(group);
@@ -120,7 +120,7 @@ TEST(Constraints, MoveHandlesFromTheirStartPositions) {
   Positions rest(3, 3);
   rest << 0, 0, 0, 2, 0, 0, 9, 9, 9;
   Constraints c;
-  HandleGroup group{{0, 1}, {}};
+  HandleGroup group{{0, 1}, {}, {}};
   group.startPositions = {Eigen::Vector3d(0, 4, 0), Eigen::Vector3d(2, 4, 0)};  // Where a deformation left them.
   group.motion.linear = HandleMotion::rotationAboutAxis({0, 0, 1}, 90);
   c.handles.push_back(group);

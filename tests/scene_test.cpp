@@ -315,7 +315,7 @@ arap::Scene sceneWithEveryKindOfMotion(const std::filesystem::path& meshPath) {
   scene.mesh = meshPath;
   scene.constraints.stable = {0, 1, 2, 9};
   auto addHandle = [&scene](std::vector<int> vertices, const arap::HandleMotion& motion) {
-    scene.constraints.handles.push_back({std::move(vertices), motion});
+    scene.constraints.handles.push_back({std::move(vertices), motion, {}});
   };
   arap::HandleMotion rotationAboutCenter;
   rotationAboutCenter.linear = arap::HandleMotion::rotationAboutAxis({0.3, -1, 2}, 123.456);
@@ -392,7 +392,7 @@ TEST(WriteScene, RoundTripsHandleStartPositionsExactly) {
   arap::test::TemporaryFolder folder;
   arap::Scene written;
   written.constraints.handles.push_back({{7, 3}, {}, {Eigen::Vector3d(0.1, -2.5e-7, 3e8), Eigen::Vector3d(1.0 / 3, 0, 2)}});
-  written.constraints.handles.push_back({{5}, {}});  // From rest: no "start_positions".
+  written.constraints.handles.push_back({{5}, {}, {}});  // From rest: no "start_positions".
   const auto path = folder.path() / "grabbed.json";
   arap::writeScene(path, written);
   const arap::Scene read = arap::readScene(path);
@@ -425,7 +425,7 @@ TEST(WriteScene, WritesAFarMeshAbsoluteAndNoSolverOrRotationKeysWhenNoneAreSet) 
   arap::test::TemporaryFolder folder;
   arap::Scene scene;
   scene.mesh = "/nonexistent-root-for-test/mesh.off";
-  scene.constraints.handles.push_back({{0}, {}});
+  scene.constraints.handles.push_back({{0}, {}, {}});
   const auto scenePath = folder.path() / "plain.json";
   arap::writeScene(scenePath, scene);
   const auto read = arap::readScene(scenePath);
@@ -443,7 +443,7 @@ TEST(WriteScene, WrapsLongVertexListsAndReadsThemBack) {
   arap::test::TemporaryFolder folder;
   arap::Scene scene;
   for (int v = 0; v < 2000; ++v) scene.constraints.stable.push_back(v);
-  scene.constraints.handles.push_back({{2000, 2001}, {}});
+  scene.constraints.handles.push_back({{2000, 2001}, {}, {}});
   const auto scenePath = folder.path() / "long.json";
   arap::writeScene(scenePath, scene);
   std::istringstream lines(fileText(scenePath));
@@ -460,7 +460,7 @@ TEST(WriteScene, RefusesANonFiniteMotionAndLeavesThePreviousFile) {
   arap::Scene scene;
   arap::HandleMotion motion;
   motion.translation.x() = std::nan("");
-  scene.constraints.handles.push_back({{0}, motion});
+  scene.constraints.handles.push_back({{0}, motion, {}});
   EXPECT_THROW(arap::writeScene(scenePath, scene), arap::OutputError);
   EXPECT_EQ(fileText(scenePath), "{}");
   EXPECT_THROW(arap::writeScene(folder.path() / "missing-folder" / "scene.json", arap::Scene{}), arap::OutputError);

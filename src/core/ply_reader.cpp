@@ -431,7 +431,6 @@ class PlyParser {
 
   void finishAttributes() {
     MeshDocument& document = soup_.document;
-    const auto vertexCount = static_cast<Eigen::Index>(soup_.points.size());
     if (hasNormals_) {
       document.vertexNormals = stackedRows<Eigen::MatrixX3d>(normals_);
     }
