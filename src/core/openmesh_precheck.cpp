@@ -1,6 +1,7 @@
 #include "openmesh_precheck.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -36,9 +37,9 @@ bool tooCloseToZero(double coordinate) {
 std::string tooCloseToZeroProblem(double coordinate) {
   char text[160];
   std::snprintf(text, sizeof text,
-                "the coordinate %.3g is not 0 but smaller than 7.9e-31 (2^-100), where OpenMesh's STL reader cannot "
+                "the coordinate %.3g is not 0 but smaller than %.2g (2^-100), where OpenMesh's STL reader cannot "
                 "tell which points are the same; write it as 0.",
-                coordinate);
+                coordinate, kSmallestSeparableCoordinate);
   return text;
 }
 
@@ -101,10 +102,16 @@ void precheckStl(const std::filesystem::path& path, std::string_view text) {
     const auto refuse = [&](const std::string& problem) {
       throw InputError(name + ": line " + std::to_string(line) + ": " + problem);
     };
-    const auto vertexIsFinite = [&] {
-      return tokens.size() == 4 && std::all_of(tokens.begin() + 1, tokens.end(), [](std::string_view t) {
-               return parseFiniteDouble(t).has_value();
-             });
+    // A vertex line's 3 coordinates, when it has exactly 3 and each is a finite number.
+    const auto vertexCoordinates = [&]() -> std::optional<std::array<double, 3>> {
+      if (tokens.size() != 4) return std::nullopt;
+      std::array<double, 3> coordinates{};
+      for (int k = 0; k < 3; ++k) {
+        const auto value = parseFiniteDouble(tokens[k + 1]);
+        if (!value) return std::nullopt;
+        coordinates[k] = *value;
+      }
+      return coordinates;
     };
     if (cornersToRead > 0) {
       --cornersToRead;
@@ -112,9 +119,9 @@ void precheckStl(const std::filesystem::path& path, std::string_view text) {
         refuse("OpenMesh reads the 3 lines after 'outer loop' as the facet's vertices, but this one reads " +
                quoteTokens(tokens) + "; the file is broken.");
       }
-      if (!vertexIsFinite()) refuse("a vertex should be 3 finite numbers, but reads " + quoteTokens(tokens) + ".");
-      for (std::size_t k = 1; k < tokens.size(); ++k) {
-        const double coordinate = *parseFiniteDouble(tokens[k]);
+      const auto coordinates = vertexCoordinates();
+      if (!coordinates) refuse("a vertex should be 3 finite numbers, but reads " + quoteTokens(tokens) + ".");
+      for (const double coordinate : *coordinates) {
         if (tooCloseToZero(coordinate)) refuse(tooCloseToZeroProblem(coordinate));
       }
       ++facetVertices;

@@ -223,18 +223,14 @@ void SolverWorker::serve(Positions rest, Triangles triangles, SolverOptions opti
 }
 
 std::string settlingSummary(const SolverStatus& status) {
-  std::string distance;  // ", about 3.1e-03 of the diagonal from settled", or nothing before the first estimate.
-  if (std::isfinite(status.settledDistance)) {
-    char text[64];
-    std::snprintf(text, sizeof text, ", about %.1e of the diagonal from settled", status.settledDistance);
-    distance = text;
-  }
+  char fraction[32] = "";  // "3.1e-03 of the diagonal", once the solver estimates it.
+  const bool estimated = std::isfinite(status.settledDistance);
+  if (estimated) std::snprintf(fraction, sizeof fraction, "%.1e of the diagonal", status.settledDistance);
+  const std::string distance = estimated ? std::string(", about ") + fraction + " from settled" : std::string();
   if (status.iterations == 0) return status.busy ? "settling" : "at rest";
   if (!status.finished) return "settling" + distance;
   if (status.converged) {
-    char text[64];
-    std::snprintf(text, sizeof text, "%.1e of the diagonal", status.settledDistance);
-    return std::string("settled to ") + text + " in " + std::to_string(status.iterations) + " iterations";
+    return std::string("settled to ") + fraction + " in " + std::to_string(status.iterations) + " iterations";
   }
   return "stopped at the cap of " + std::to_string(status.iterations) + " iterations" + distance;
 }
