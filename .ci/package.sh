@@ -22,7 +22,8 @@ deb=$(ls "$build"/arap_*.deb)
 echo "package: $deb"
 dpkg-deb --field "$deb" Package Version Architecture Depends
 # Its manual page (looked for in the package: minimal images may exclude /usr/share/man from what dpkg unpacks).
-dpkg-deb --contents "$deb" | grep -q "/usr/share/man/man1/arap.1.gz" ||
+contents=$(dpkg-deb --contents "$deb")  # Whole first, as ldd's below.
+grep -q "/usr/share/man/man1/arap.1.gz" <<< "$contents" ||
   { echo "package: $deb holds no manual page" >&2; exit 1; }
 DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --reinstall "$(realpath "$deb")" >&2
 
@@ -41,6 +42,9 @@ echo "package: the installed arap ran from $scratch"
 cmake -S "$root/tests/install/consumer" -B consumer -G Ninja -DCMAKE_BUILD_TYPE=Release > consumer.log 2>&1 ||
   { cat consumer.log >&2; exit 1; }
 cmake --build consumer > consumer-build.log 2>&1 || { cat consumer-build.log >&2; exit 1; }
-ldd consumer/arap_consumer | grep -Eq "libarap.so.0 => (/usr)?/lib/" ||
-  { echo "package: the consumer does not use the installed libarap" >&2; exit 1; }
+# ldd's output is read whole first: `ldd | grep -q` under pipefail fails at random, when grep stops reading at its
+# match and ldd, still writing, dies of SIGPIPE.
+libraries=$(ldd consumer/arap_consumer)
+grep -Eq "libarap.so.0 => (/usr)?/lib/" <<< "$libraries" ||
+  { echo "$libraries" >&2; echo "package: the consumer does not use the installed libarap" >&2; exit 1; }
 consumer/arap_consumer

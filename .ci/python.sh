@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # `pip install .` into a fresh virtual environment (scikit-build-core builds the module from this checkout), then the
 # Python tests against the installed module, with libigl 2.6.3 from the package index so that the comparison with
-# libigl's own ARAP runs too. ARAP_EXECUTABLE (default build/src/app/arap) is the CLI the results are compared with.
-# Exits non-zero on any failure.
+# libigl's own ARAP runs too, and with trimesh, pillow and pymeshlab (MeshLab, headless) so that the client tests
+# open what the CLI writes as those programs do. ARAP_EXECUTABLE (default build/src/app/arap) is the CLI the results
+# are compared with. Exits non-zero on any failure.
 #
 #   .ci/python.sh [VENV_FOLDER]      (default build-python)
 set -euo pipefail
@@ -14,7 +15,7 @@ python3=/usr/bin/python3
 [[ -x $python3 ]] || python3=python3
 "$python3" -m venv "$venv"
 "$venv/bin/pip" install --quiet --upgrade pip
-"$venv/bin/pip" install --quiet . pytest libigl==2.6.3
+"$venv/bin/pip" install --quiet . pytest libigl==2.6.3 trimesh==5.2.5 pillow==13.0.0 pymeshlab==2025.7.post1
 root=$(pwd)
 executable=$(realpath "${ARAP_EXECUTABLE:-build/src/app/arap}")
 [[ -x $executable ]] || { echo "python: $executable does not exist; build the CLI first" >&2; exit 1; }

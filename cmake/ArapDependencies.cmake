@@ -25,7 +25,7 @@ find_library(CHOLMOD_LIBRARY cholmod)
 find_library(ARAP_BLAS_LIBRARY blas)
 find_library(ARAP_LAPACK_LIBRARY lapack)
 if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY AND ARAP_BLAS_LIBRARY AND ARAP_LAPACK_LIBRARY)
-  set(ARAP_HAVE_CHOLMOD ON)  # src/core uses CHOLMOD_INCLUDE_DIR, CHOLMOD_LIBRARY and the two above privately.
+  set(ARAP_HAVE_CHOLMOD ON)  # src/core/sparse uses CHOLMOD_INCLUDE_DIR, CHOLMOD_LIBRARY and the two above privately.
   message(STATUS "Cholesky backend: CHOLMOD (${CHOLMOD_LIBRARY}).")
 else()
   message(STATUS "Cholesky backend: Eigen's simplicial LDLT (install libsuitesparse-dev for CHOLMOD).")

@@ -4,7 +4,9 @@ include(GoogleTest)
 add_executable(arap_core_tests
   # scene and selection files
   scene_test.cpp
+  scene_selector_test.cpp
   selection_io_test.cpp
+  vertex_selector_test.cpp
   # mesh io
   atomic_file_test.cpp
   mesh_io_obj_test.cpp
@@ -12,6 +14,7 @@ add_executable(arap_core_tests
   mesh_io_openmesh_test.cpp
   mesh_io_shared_test.cpp
   mesh_io_write_test.cpp
+  mesh_io_materials_test.cpp
   mesh_round_trip_test.cpp
   # inputs found by the fuzz targets (tests/fuzz)
   fuzz_regression_test.cpp
@@ -20,6 +23,7 @@ add_executable(arap_core_tests
   hard_numerics_test.cpp
   constraints_test.cpp
   cotan_weights_test.cpp
+  deform_report_test.cpp
   region_test.cpp
   rotations_test.cpp
   solver_test.cpp
@@ -31,8 +35,12 @@ if(ARAP_HAVE_CHOLMOD)  # Our supernodal factorization against CHOLMOD's, on CHOL
   target_include_directories(arap_core_tests SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
   target_link_libraries(arap_core_tests PRIVATE ${CHOLMOD_LIBRARY})
 endif()
-# team_size_test.cpp and supernodal_cholesky_test.cpp test internal parts of the core, and set OpenMP's thread count.
-target_include_directories(arap_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
+# team_size_test.cpp, region_test.cpp and supernodal_cholesky_test.cpp test internal parts of the core (their headers
+# come with the parts' include folders), and set OpenMP's thread count.
+foreach(part IN ITEMS arap_parallel arap_sparse arap_solver)
+  target_include_directories(arap_core_tests PRIVATE $<TARGET_PROPERTY:${part},INTERFACE_INCLUDE_DIRECTORIES>)
+  target_compile_definitions(arap_core_tests PRIVATE $<TARGET_PROPERTY:${part},INTERFACE_COMPILE_DEFINITIONS>)
+endforeach()
 if(OpenMP_CXX_FOUND)
   target_link_libraries(arap_core_tests PRIVATE OpenMP::OpenMP_CXX)
 endif()
@@ -58,16 +66,18 @@ gtest_discover_tests(arap_settling_tests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SER
 # The `arap` executable, run as a user runs it.
 add_executable(arap_cli_tests
   cli_test.cpp
+  # typos and their suggestions, `arap help`, the help's layout, the progress printer (src/app/arap_cli)
+  cli_usage_test.cpp
   # every refused and warned fixture of tests/data, one test each
   cli_corpus_test.cpp
 )
-target_link_libraries(arap_cli_tests PRIVATE arap_core GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(arap_cli_tests PRIVATE arap_core arap_cli GTest::gtest_main nlohmann_json::nlohmann_json)
 if(ARAP_BUILD_VIEWER)
   target_compile_definitions(arap_cli_tests PRIVATE ARAP_WITH_VIEWER)  # `arap view` exists.
 endif()
 target_compile_definitions(arap_cli_tests PRIVATE
   ARAP_EXECUTABLE="$<TARGET_FILE:arap>"
-  ARAP_README_PATH="${PROJECT_SOURCE_DIR}/README.md"
+  ARAP_README_PATH="${PROJECT_SOURCE_DIR}/docs/cli.md"  # The solver settings' table.
   ARAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   ARAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ARAP_SHARED_MESHES_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
@@ -97,13 +107,52 @@ if(ARAP_BUILD_PYTHON)
     "PYTHONPATH=$<TARGET_FILE_DIR:arap_python>;ARAP_EXECUTABLE=$<TARGET_FILE:arap>;ARAP_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
 endif()
 
+# The user documents: the README is a front door of at most 200 lines, every relative link in it and in docs/
+# resolves, and its quick start runs as written in a clone of the committed tree with this build linked as `build`.
+if(NOT Python3_EXECUTABLE)
+  find_package(Python3 COMPONENTS Interpreter REQUIRED)
+endif()
+add_test(NAME ReadmeIsAFrontDoorOfAtMost200Lines
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py ${PROJECT_SOURCE_DIR} length)
+add_test(NAME DocsLinksPointAtFilesThatExist
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py ${PROJECT_SOURCE_DIR} links)
+add_test(NAME ReadmeQuickStartRunsVerbatim
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/quick_start_check.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/quick_start)
+set_tests_properties(ReadmeQuickStartRunsVerbatim PROPERTIES TIMEOUT 120)
+
+# The README's C++ and Python examples run as written: the C++ block is the body of a program built here against
+# libarap (written again at configure time when README.md changes), the Python block runs with the build's module.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/README.md)
+set(ARAP_README_EXAMPLE ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cpp)
+execute_process(COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_examples.py
+                        ${PROJECT_SOURCE_DIR} cpp ${ARAP_README_EXAMPLE} COMMAND_ERROR_IS_FATAL ANY)
+add_executable(arap_readme_example ${ARAP_README_EXAMPLE})
+target_link_libraries(arap_readme_example PRIVATE arap_core)
+arap_target_settings(arap_readme_example)
+add_test(NAME ReadmeCppExampleRuns
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_examples.py ${PROJECT_SOURCE_DIR} run
+                 $<TARGET_FILE:arap_readme_example> ${CMAKE_CURRENT_BINARY_DIR}/readme_cpp)
+if(TARGET arap_python)
+  add_test(NAME ReadmePythonExampleRuns
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_examples.py ${PROJECT_SOURCE_DIR}
+                   python ${CMAKE_CURRENT_BINARY_DIR}/readme_python)
+  set_tests_properties(ReadmePythonExampleRuns PROPERTIES ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:arap_python>")
+endif()
+
+# The benchmark writes docs/performance.md and the README's headline (src/bench/write_results.py), on results
+# made by the test.
+add_test(NAME BenchmarkWritesItsResultsFiles
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/write_results_test.py ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/write_results)
+
 # The core must know nothing of GL, windowing, Embree or ImGui.
 add_test(NAME CoreIncludesNoGuiHeaders
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/core_include_check.cmake)
 
 # viewer
 if(ARAP_BUILD_VIEWER)
-  # GL-free viewer logic and the Embree picker: no display needed.
+  # GL-free viewer logic, the window's key codes and the Embree picker: no display needed.
   add_executable(arap_viewer_tests
     viewer/camera_test.cpp
     viewer/click_pick_test.cpp
@@ -112,6 +161,7 @@ if(ARAP_BUILD_VIEWER)
     viewer/input_queue_test.cpp
     viewer/interaction_state_test.cpp
     viewer/key_bindings_test.cpp
+    viewer/key_codes_test.cpp
     viewer/mesh_files_test.cpp
     viewer/picker_test.cpp
     viewer/shader_library_test.cpp
@@ -119,10 +169,11 @@ if(ARAP_BUILD_VIEWER)
     viewer/surface_appearance_test.cpp
     viewer/vertex_selection_test.cpp
   )
-  target_link_libraries(arap_viewer_tests PRIVATE arap_viewer_logic arap_pick GTest::gtest_main)
+  # The render library for the window's key codes only (render/key_codes.cpp needs no window); GLFW for its names.
+  target_link_libraries(arap_viewer_tests PRIVATE arap_viewer_logic arap_viewer glfw arap_pick GTest::gtest_main)
   target_compile_definitions(arap_viewer_tests PRIVATE ARAP_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders"
     ARAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-    ARAP_README_PATH="${PROJECT_SOURCE_DIR}/README.md")
+    ARAP_README_PATH="${PROJECT_SOURCE_DIR}/docs/viewer.md")  # The key table.
   arap_target_settings(arap_viewer_tests)
   gtest_discover_tests(arap_viewer_tests DISCOVERY_TIMEOUT 60)
 

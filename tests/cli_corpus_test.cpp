@@ -357,14 +357,7 @@ class CorpusTest : public ::testing::TestWithParam<Case> {
   }
 
   RunResult run(const std::string& arguments) const {
-    const std::string command = std::string(ARAP_EXECUTABLE) + " " + arguments + " > " + quoted(path("stdout.txt")) +
-                                " 2> " + quoted(path("stderr.txt")) + " < /dev/null";
-    const int status = std::system(command.c_str());
-    RunResult result;
-    result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.out = readText(path("stdout.txt"));
-    result.err = readText(path("stderr.txt"));
-    return result;
+    return test::runArap(folder_, arguments);
   }
   fs::path path(const std::string& name) const { return folder_ / name; }
   void write(const std::string& name, const std::string& text) const { std::ofstream(path(name)) << text; }

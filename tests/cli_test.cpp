@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "arap/mesh_io.h"
@@ -38,16 +39,7 @@ class ArapCli : public ::testing::Test {
   void TearDown() override { fs::remove_all(folder_); }
 
   RunResult run(const std::string& arguments) const {
-    const auto out = folder_ / "stdout.txt";
-    const auto err = folder_ / "stderr.txt";
-    const std::string command = std::string(ARAP_EXECUTABLE) + " " + arguments + " > \"" + out.string() + "\" 2> \"" +
-                                err.string() + "\" < /dev/null";
-    const int status = std::system(command.c_str());
-    RunResult result;
-    result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.out = readText(out);
-    result.err = readText(err);
-    return result;
+    return test::runArap(folder_, arguments);
   }
 
   fs::path path(const std::string& name) const { return folder_ / name; }
@@ -109,6 +101,31 @@ TEST_F(ArapCli, DeformsTheDemoBarAndWritesTheResultAndReport) {
   EXPECT_TRUE(report["converged"].is_boolean());
 }
 
+TEST_F(ArapCli, ReportNamesTheMeshTheSceneNamesAndKeepsItsKeysInOrder) {
+  // No INPUT: the scene names the mesh, and the report names the file read.
+  const RunResult result = run("deform --scene " + kDemoBarScene.string() + " -o " + path("out.off").string() +
+                               " -q --report " + path("report.json").string());
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const auto report = nlohmann::ordered_json::parse(readText(path("report.json")));
+  EXPECT_EQ(report["input"], readScene(kDemoBarScene).mesh->string());
+  EXPECT_EQ(report["output"], path("out.off").string());
+  // The keys scripts read, in the order the report has always written them.
+  const std::vector<std::string> keys = {
+      "input", "output", "vertices", "faces", "triangles", "iterations", "converged", "diagonal", "settled_distance",
+      "energy", "max_step", "settled_distances", "contraction", "plain_step", "threads", "timings_ms",
+      "iteration_timings_ms", "solver", "warnings", "free_vertices", "region_vertices", "domain_vertices"};
+  std::vector<std::string> found;
+  for (const auto& item : report.items()) found.push_back(item.key());
+  EXPECT_EQ(found, keys);
+  EXPECT_TRUE(report["region_vertices"].is_null());
+  const double diagonal = boundingBoxDiagonal(readMesh(kDemoBar).mesh.positions);
+  EXPECT_EQ(report["diagonal"].get<double>(), diagonal);
+  // Converged: within the tolerance, a fraction of the diagonal.
+  ASSERT_TRUE(report["converged"].get<bool>());
+  EXPECT_LT(report["settled_distance"].get<double>(), SolverOptions{}.tolerance);
+  EXPECT_EQ(report["settled_distance"], report["settled_distances"].back());
+}
+
 TEST_F(ArapCli, DeformsOnlyTheRegionAndSaysHowLargeItIs) {
   const LoadedMesh rest = readMesh(kDemoBar);
   const Scene demo = readScene(kDemoBarScene);
@@ -153,6 +170,66 @@ TEST_F(ArapCli, DeformsOnlyTheRegionAndSaysHowLargeItIs) {
             std::string::npos)
       << refused.err;
   EXPECT_FALSE(fs::exists(path("refused.off")));
+}
+
+TEST_F(ArapCli, DeformsASceneWhoseVerticesSelectorsChooseAndSaysWhatEachChose) {
+  const Positions before = readMesh(kDemoBar).mesh.positions;
+  // The bar is 150 tall in layers 7.5 apart: its lowest 10% (y <= 15) is the 5 x 5 bottom cap and two rings of 16.
+  std::vector<int> bottom, top;
+  for (int v = 0; v < before.rows(); ++v) {
+    if (before(v, 1) <= 15) bottom.push_back(v);
+    if (before(v, 1) >= 135) top.push_back(v);
+  }
+  ASSERT_EQ(bottom.size(), 57u);
+  write("ends.json", "{\"mesh\": \"" + kDemoBar.string() + R"(", "fixed": {"lowest": 0.1},
+        "handles": [ {"vertices": [{"highest": 0.1}], "translate": [40, 0, 0]} ]})");
+  const RunResult result = run("deform --scene " + path("ends.json").string() + " -o " + path("out.off").string());
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_NE(result.err.find("fixed: the lowest 10% along y chose 57 vertices.\n"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("handles[0].vertices: the highest 10% along y chose 57 vertices.\n"), std::string::npos)
+      << result.err;
+  const Positions after = readMesh(path("out.off")).mesh.positions;
+  for (const int v : bottom) EXPECT_EQ(after.row(v), before.row(v)) << "fixed vertex " << v;
+  for (const int v : top) {
+    EXPECT_NEAR((after.row(v) - before.row(v) - Eigen::RowVector3d(40, 0, 0)).norm(), 0, 1e-12) << "handle " << v;
+  }
+  EXPECT_GT((after.row(177) - before.row(177)).norm(), 1.0);  // A free vertex between the ends (y = 105) bends.
+
+  // A selector that chooses nothing is refused, naming the scene and the key, and nothing is written.
+  write("none.json", R"({"fixed": {"sphere": {"center": [0, 1000, 0], "radius": 1}}})");
+  const RunResult refused =
+      run("deform " + kDemoBar.string() + " --scene " + path("none.json").string() + " -o " + path("no.off").string());
+  EXPECT_EQ(refused.exitCode, 2) << refused.err;
+  EXPECT_NE(refused.err.find("none.json: fixed: the sphere of radius 1 around (0, 1000, 0) chose no vertex"),
+            std::string::npos)
+      << refused.err;
+  EXPECT_FALSE(fs::exists(path("no.off")));
+}
+
+TEST_F(ArapCli, TheViewerResolvesASceneSelectorsBeforeItOpensItsWindow) {
+#ifndef ARAP_WITH_VIEWER
+  GTEST_SKIP() << "built without the viewer (-DARAP_BUILD_VIEWER=OFF).";
+#endif
+  // Without a display the viewer stops at its window (exit 4), after the scene was loaded and resolved.
+  std::vector<std::pair<std::string, std::string>> displays;
+  for (const char* name : {"DISPLAY", "WAYLAND_DISPLAY"}) {
+    if (const char* value = std::getenv(name)) displays.emplace_back(name, value);
+    ::unsetenv(name);
+  }
+  write("ends.json", R"({"fixed": {"lowest": 0.1}, "handles": [ {"vertices": {"highest": 0.1}} ]})");
+  const RunResult loaded = run("view " + kDemoBar.string() + " --scene " + path("ends.json").string() + " -o " +
+                               path("out.off").string());
+  write("none.json", R"({"fixed": {"lowest": 0.1}, "handles": [ {"vertices": {"rings": 0, "around": [0, 0, 0]}},
+                          {"vertices": {"box": {"min": [0, 500, 0], "max": [1, 501, 1]}}} ]})");
+  const RunResult refused = run("view " + kDemoBar.string() + " --scene " + path("none.json").string() + " -o " +
+                                path("out.off").string());
+  for (const auto& [name, value] : displays) ::setenv(name.c_str(), value.c_str(), 1);
+  EXPECT_EQ(loaded.exitCode, 4) << loaded.err;
+  EXPECT_NE(loaded.err.find("cannot open a window"), std::string::npos) << loaded.err;
+  EXPECT_EQ(refused.exitCode, 2) << refused.err;
+  EXPECT_NE(refused.err.find("none.json: handles[1].vertices: the box from (0, 500, 0) to (1, 501, 1) chose no vertex"),
+            std::string::npos)
+      << refused.err;
 }
 
 TEST_F(ArapCli, ReplaysABakedSceneAsTheChainOfEditsItRecords) {
@@ -320,6 +397,35 @@ TEST_F(ArapCli, AnObjComesBackWholeWithItsTextureCoordinatesMaterialsAndQuads) {
       << converted.err;
 }
 
+TEST_F(ArapCli, ATexturedSpotWrittenToAnotherFolderCarriesItsLibraryAndTextureBesideIt) {
+  // MeshLab resolves a texture against the OBJ's folder and trimesh follows no '..': the output names a library of
+  // its own, beside it, and the texture is copied there; a PLY names the same texture in its header.
+  ARAP_REQUIRE_SHARED_MESH(spot, "spot_textured.obj");
+  const fs::path shared = fs::path(spot).parent_path();
+  write("lift.json", "{\"fixed\": [0, 1, 2], \"handles\": [{\"vertices\": [100, 101], \"translate\": [0, 0.02, 0]}]}");
+  fs::create_directories(path("out"));
+  for (const char* name : {"spot_def.obj", "spot_def.ply"}) {
+    const RunResult result = run("deform " + spot + " --scene " + path("lift.json").string() + " -o " +
+                                 (path("out") / name).string());
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_EQ(result.err.find("does not exist"), std::string::npos) << "no missing texture: " << result.err;
+  }
+  std::istringstream obj(readText(path("out/spot_def.obj")));
+  std::string line;
+  while (std::getline(obj, line) && line.rfind("mtllib", 0) != 0) {
+  }
+  EXPECT_EQ(line, "mtllib spot_def.mtl");
+  EXPECT_EQ(readText(path("out/spot_def.mtl")), readText(shared / "spot.mtl"));
+  EXPECT_EQ(readText(path("out/spot_texture.png")), readText(shared / "spot_texture.png"));
+  const std::string ply = readText(path("out/spot_def.ply"));
+  EXPECT_NE(ply.substr(0, ply.find("end_header")).find("\ncomment TextureFile spot_texture.png\n"), std::string::npos);
+  const LoadedMesh reread = readMesh(path("out/spot_def.obj")), converted = readMesh(path("out/spot_def.ply"));
+  EXPECT_TRUE(reread.warnings.empty()) << reread.warnings.front();
+  ASSERT_EQ(reread.mesh.materials.size(), 1u);
+  EXPECT_TRUE(fs::equivalent(reread.mesh.materials[0].diffuseTexture, path("out/spot_texture.png")));
+  EXPECT_EQ(converted.mesh.cornerTexCoords.size(), reread.mesh.cornerTexCoords.size());
+}
+
 TEST_F(ArapCli, AnOutputFormatItCannotWriteIsRefusedBeforeAnyWork) {
   const RunResult result = run("deform --scene " + kDemoBarScene.string() + " -o " + path("out.xyz").string());
   EXPECT_EQ(result.exitCode, 2);
@@ -457,8 +563,9 @@ TEST_F(ArapCli, ManPageDocumentsEveryOptionAndRendersCleanly) {
   EXPECT_EQ(readText(path("groff.txt")), "") << "groff's warnings";
 }
 
-// The README's table of solver settings is the settings table itself: its row for each setting, as this test writes
-// it, must be there word for word (copy the rows from a failure's message after changing a setting).
+// docs/cli.md's table of solver settings (ARAP_README_PATH) is the settings table itself: its row for each setting,
+// as this test writes it, must be there word for word (copy the rows from a failure's message after changing a
+// setting).
 TEST(Readme, ListsEverySolverSettingAsTheProgramDefinesIt) {
   const std::string readme = readText(ARAP_README_PATH);
   for (const SolverSetting& setting : solverSettings()) {
@@ -468,7 +575,7 @@ TEST(Readme, ListsEverySolverSettingAsTheProgramDefinesIt) {
     }
     const std::string row = "| `" + setting.flag() + " " + placeholder + "` | " + std::string(setting.summary) +
                             " | " + setting.defaultValue() + " |";
-    EXPECT_NE(readme.find(row + "\n"), std::string::npos) << "README.md lacks this row:\n" << row;
+    EXPECT_NE(readme.find(row + "\n"), std::string::npos) << ARAP_README_PATH << " lacks this row:\n" << row;
   }
 }
 

@@ -98,8 +98,11 @@ void expectSameContent(const MeshDocument& expected, const MeshDocument& actual)
     ASSERT_EQ(actual.materials[m].diffuseTexture.empty(), texture.empty());
     if (texture.empty()) continue;
     EXPECT_EQ(actual.materials[m].diffuseTexture.filename(), texture.filename());
-    EXPECT_TRUE(fs::equivalent(actual.materials[m].diffuseTexture.parent_path(), texture.parent_path()))
-        << "the texture of " << expected.materials[m].name << " resolves to the same file";
+    // The output's library names the texture beside the output: the input's own file, or a copy of it.
+    if (fs::exists(texture)) {
+      EXPECT_EQ(readText(actual.materials[m].diffuseTexture), readText(texture))
+          << "the texture of " << expected.materials[m].name << " resolves to the same image";
+    }
   }
 }
 
@@ -134,10 +137,9 @@ TEST(RoundTripObj, ComesBackStatementForStatementWithOnlyVerticesAndNormalsMoved
         expectRowNear(is, 1, (used ? Eigen::Vector3d(motion.R * rest) : rest).transpose(), after[k]);
         ++normal;
       } else if (was[0] == "mtllib") {
-        for (std::size_t w = 1; w < is.size(); ++w) {
-          EXPECT_TRUE(fs::equivalent(output.parent_path() / is[w], fs::path(meshFixture(name)).parent_path() / was[w]))
-              << is[w] << " names the same library from the output's folder";
-        }
+        // The output's own library, beside it and named after it, in place of the input's.
+        EXPECT_EQ(is, (std::vector<std::string>{"mtllib", "moved.mtl"}));
+        EXPECT_TRUE(fs::is_regular_file(output.parent_path() / "moved.mtl"));
       } else {
         EXPECT_EQ(after[k], before[k]);
       }
@@ -235,7 +237,15 @@ TEST(RoundTrip, WritingWhatWasWrittenGivesTheSameBytes) {
     const fs::path first = folder.path() / ("first" + extension), second = folder.path() / ("second" + extension);
     writeMoved(meshFixture(name), first, RigidMotion());
     writeMesh(second, readMesh(first).mesh);
-    EXPECT_EQ(readText(second), readText(first));
+    std::string secondText = readText(second);
+    if (extension == ".obj") {
+      // Each OBJ names its own library, which is the same bytes.
+      const auto named = secondText.find("mtllib second.mtl");
+      ASSERT_NE(named, std::string::npos);
+      secondText.replace(named, std::string("mtllib second.mtl").size(), "mtllib first.mtl");
+      EXPECT_EQ(readText(folder.path() / "second.mtl"), readText(folder.path() / "first.mtl"));
+    }
+    EXPECT_EQ(secondText, readText(first));
   }
 }
 

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <sstream>
 #include <thread>
 #include <vector>
 
@@ -53,37 +54,67 @@ int countOf(const std::vector<int>& chosen, int team, std::size_t from = 0, std:
   return static_cast<int>(std::count(chosen.begin() + begin, chosen.begin() + end, team));
 }
 
+// Where each run of iterations on `team` starts in `chosen` (after iterations on other sizes, or at the start).
+std::vector<int> runsOf(const std::vector<int>& chosen, int team) {
+  std::vector<int> starts;
+  for (std::size_t k = 0; k < chosen.size(); ++k) {
+    if (chosen[k] == team && (k == 0 || chosen[k - 1] != team)) starts.push_back(static_cast<int>(k));
+  }
+  return starts;
+}
+
+// The first iteration from which `chosen` runs on `team` at least twice in a row, at or after `from`; −1 if none.
+int switchTo(const std::vector<int>& chosen, int team, std::size_t from = 0) {
+  for (std::size_t k = from; k + 1 < chosen.size(); ++k) {
+    if (chosen[k] == team && chosen[k + 1] == team) return static_cast<int>(k);
+  }
+  return -1;
+}
+
+// Once a size is chosen, the share of the iterations that still run on it: the others time a neighbour now and then,
+// rarely, whatever the gaps between two timings are tuned to.
+constexpr double kSettledShare = 0.85;
+// How soon "at once" is: a few iterations to see the change in the timings, far fewer than the tens between two
+// routine timings of a neighbour.
+constexpr int kPromptly = 10;
+
+// Whether chosen[from], ..., chosen[to − 1] ran on `team` for at least kSettledShare of the iterations.
+::testing::AssertionResult settledOn(const std::vector<int>& chosen, int team, std::size_t from, std::size_t to) {
+  const int on = countOf(chosen, team, from, to);
+  if (on >= kSettledShare * static_cast<double>(to - from)) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << on << " of iterations " << from << " to " << to << " ran on " << team;
+}
+
 TEST(TeamSize, StaysOnEveryThreadWhenThatIsFastestAndRarelyTriesFewer) {
   TeamSize teams(2);
   EXPECT_EQ(teams.next(), 2);
-  const auto chosen = run(teams, 200, [](int team, int) { return team == 2 ? 14.0 : 22.0; });
-  // One thread tried at the start (one iteration to change, two timed) and once more soon after (the first timings
-  // of a process decide nothing for long), then only after the longest gap: it was far slower.
-  EXPECT_EQ(countOf(chosen, 1, 0, 50), 6);
-  EXPECT_EQ(countOf(chosen, 1, 20, 60), 0);
-  // After the first comparisons, 3 iterations in 51 at most try one thread (one to change, two timed).
-  EXPECT_LE(countOf(chosen, 1, 50), 3 * (150 / 51 + 1));
-  EXPECT_GE(countOf(chosen, 1, 50), 1);  // It keeps checking.
-  EXPECT_EQ(teams.next(), 2);
+  const auto chosen = run(teams, 400, [](int team, int) { return team == 2 ? 14.0 : 22.0; });
+  // It tries one thread (the threads are losing cores), keeps checking to the end, and mostly stays on two.
+  const std::vector<int> tries = runsOf(chosen, 1);
+  ASSERT_GE(tries.size(), 3u);
+  EXPECT_GE(tries.back(), 200);
+  EXPECT_TRUE(settledOn(chosen, 2, 100, 400));
+  // Ever more rarely while one thread keeps being slower: the gaps between two tries never shrink, and grow.
+  for (std::size_t t = 2; t < tries.size(); ++t) {
+    EXPECT_GE(tries[t] - tries[t - 1], tries[t - 1] - tries[t - 2]) << "try " << t;
+  }
+  EXPECT_GT(tries.back() - tries[tries.size() - 2], tries[1] - tries[0]);
 }
 
 TEST(TeamSize, MovesToOneThreadWhenAnotherProcessTakesACore) {
   TeamSize teams(2);
-  // Idle for 100 iterations, then beside a busy process: two threads 33 ms, one 22 ms.
+  // Idle for 200 iterations, then beside a busy process for 300: two threads 33 ms, one 22 ms.
   const auto chosen =
-      run(teams, 300, [](int team, int k) { return k < 100 ? (team == 2 ? 14.0 : 22.0) : (team == 2 ? 33.0 : 22.0); });
-  // Within 50 iterations of the change (the longest gap between two checks) and for good after it.
-  int switched = -1;
-  for (int k = 100; k < 300 && switched < 0; ++k) {
-    if (chosen[k] == 1 && chosen[k + 1] == 1) switched = k;
-  }
+      run(teams, 500, [](int team, int k) { return k < 200 ? (team == 2 ? 14.0 : 22.0) : (team == 2 ? 33.0 : 22.0); });
+  EXPECT_TRUE(settledOn(chosen, 2, 100, 200));
+  // It moves, and for good: most of the busy time on one thread.
+  const int switched = switchTo(chosen, 1, 200);
   ASSERT_GE(switched, 0);
-  EXPECT_LE(switched - 100, 50);
-  EXPECT_LE(countOf(chosen, 2, 200), 4 * (100 / 52 + 1));  // Two iterations to change up, two timed.
-  // And back once the machine is idle again (within the longest gap and one check: 51 iterations).
-  const auto after = run(teams, 100, [](int team, int) { return team == 2 ? 14.0 : 22.0; });
-  EXPECT_EQ(after.back(), 2);
-  EXPECT_GE(countOf(after, 2, 55), 36);
+  EXPECT_TRUE(settledOn(chosen, 1, 300, 500));
+  // And back once the machine is idle again.
+  const auto after = run(teams, 300, [](int team, int) { return team == 2 ? 14.0 : 22.0; });
+  EXPECT_GE(switchTo(after, 2), 0);
+  EXPECT_TRUE(settledOn(after, 2, 100, 300));
 }
 
 TEST(TeamSize, NeverTriesFewerThreadsWhileTheyHaveTheirCores) {
@@ -109,13 +140,10 @@ TEST(TeamSize, TriesFewerThreadsAsSoonAsTheyLoseCores) {
   const auto share = [](int team, int k) { return team == 1 ? 1.0 : k < 100 ? kOwnCores : kLosingCores; };
   const auto chosen = run(teams, 160, milliseconds, share);
   EXPECT_EQ(countOf(chosen, 1, 0, 100), 0);
-  int switched = -1;
-  for (int k = 100; k + 1 < 160 && switched < 0; ++k) {
-    if (chosen[k] == 1 && chosen[k + 1] == 1) switched = k;
-  }
+  const int switched = switchTo(chosen, 1, 100);
   ASSERT_GE(switched, 0);
-  EXPECT_LE(switched - 100, 6);  // Three iterations to see the lost core in the mean, then the exploration.
-  EXPECT_EQ(teams.next(), 1);
+  EXPECT_LE(switched - 100, kPromptly);
+  EXPECT_TRUE(settledOn(chosen, 1, static_cast<std::size_t>(switched), 160));
 }
 
 // A machine whose idle cores the test sets.
@@ -132,22 +160,26 @@ TEST(TeamSize, TriesMoreThreadsOnlyOnceACoreIsIdle) {
   FakeIdleCores machine;
   teams.setIdleCoresProbe(&machine);
   // Beside a busy process (two threads lose a core: 33 ms, one thread 22 ms), with no core idle: once on one
-  // thread, two are never timed again, where they were every 8 to 48 iterations.
+  // thread, two are never timed again, where without the probe they are now and then.
   const auto busy = [](int team, int) { return team == 2 ? 33.0 : 22.0; };
   const auto share = [](int team, int) { return team == 1 ? 1.0 : kLosingCores; };
   const auto chosen = run(teams, 300, busy, share);
-  EXPECT_EQ(countOf(chosen, 2, 20), 0);
+  const int switched = switchTo(chosen, 1);
+  ASSERT_GE(switched, 0);
+  EXPECT_EQ(countOf(chosen, 2, static_cast<std::size_t>(switched)), 0);
   EXPECT_GT(machine.marks, 0);
+  TeamSize unprobed(2);
+  const auto timed = run(unprobed, 300, busy, share);
+  EXPECT_GT(countOf(timed, 2, static_cast<std::size_t>(switchTo(timed, 1))), 0);
   // Too soon to tell: still not.
   machine.idle.reset();
-  EXPECT_EQ(countOf(run(teams, 50, busy, share), 2), 0);
+  EXPECT_EQ(countOf(run(teams, 100, busy, share), 2), 0);
   // The busy process ends: a core is idle, two threads are timed, found faster and kept.
   machine.idle = 1.0;
   const auto idle = run(
-      teams, 120, [](int team, int) { return team == 2 ? 14.0 : 22.0; },
+      teams, 300, [](int team, int) { return team == 2 ? 14.0 : 22.0; },
       [](int team, int) { return team == 1 ? 1.0 : kOwnCores; });
-  EXPECT_GE(countOf(idle, 2, 60), 60);
-  EXPECT_EQ(teams.next(), 2);
+  EXPECT_TRUE(settledOn(idle, 2, 100, 300));
 }
 
 TEST(TeamSize, AFreshSolveStartsWithinTheCoresThisProcessCouldUse) {
@@ -174,38 +206,47 @@ TEST(TeamSize, AFreshSolveStartsWithinTheCoresThisProcessCouldUse) {
 }
 
 TEST(TeamSize, IgnoresASingleSlowIteration) {
-  TeamSize teams(2);
-  // Two threads are faster, but one of their iterations is interrupted: no check of one thread follows it.
-  const auto chosen = run(teams, 120, [](int team, int k) { return team == 1 ? 22.0 : (k == 40 ? 90.0 : 14.0); });
-  EXPECT_EQ(countOf(chosen, 1, 41, 60), 0);
-  EXPECT_LE(countOf(chosen, 1, 20), 3);
+  // Two threads are faster, but one of their iterations is interrupted: it changes no choice (no check of one thread
+  // follows it), against the same run without the interruption.
+  for (const int slow : {40, 100, 200}) {
+    SCOPED_TRACE(slow);
+    TeamSize teams(2), calm(2);
+    const auto chosen =
+        run(teams, 300, [&](int team, int k) { return team == 1 ? 22.0 : (k == slow ? 90.0 : 14.0); });
+    const auto expected = run(calm, 300, [](int team, int) { return team == 1 ? 22.0 : 14.0; });
+    ASSERT_EQ(chosen[static_cast<std::size_t>(slow)], 2);  // It hit two threads.
+    EXPECT_EQ(chosen, expected);
+  }
 }
 
 TEST(TeamSize, HalvesTowardsOneOnMoreCores) {
   TeamSize teams(8);
   // Two cores free of eight: four threads and more wait; two are the fastest.
   const auto chosen = run(teams, 300, [](int team, int) { return team == 2 ? 10.0 : team == 1 ? 16.0 : 25.0; });
-  EXPECT_EQ(teams.next(), 2);
-  EXPECT_GE(countOf(chosen, 2, 100), 180);
+  EXPECT_TRUE(settledOn(chosen, 2, 100, 300));
 }
 
 TEST(TeamSize, ClimbsBackToEveryCoreWhenTheMachineIsIdleAgain) {
   TeamSize teams(8);
-  // Six of eight cores busy for 150 iterations (two threads are the fastest), then an idle machine.
-  const auto chosen = run(teams, 400, [](int team, int k) {
-    if (k < 150) return team == 2 ? 10.0 : team == 1 ? 16.0 : 25.0;
+  // Six of eight cores busy for 200 iterations (two threads are the fastest), then an idle machine.
+  const auto chosen = run(teams, 600, [](int team, int k) {
+    if (k < 200) return team == 2 ? 10.0 : team == 1 ? 16.0 : 25.0;
     return 32.0 / team + 1.0;
   });
-  EXPECT_GE(countOf(chosen, 2, 60, 150), 80);
-  // 2 → 4 → 8: a check after the longest gap, then one step after another.
-  EXPECT_GE(countOf(chosen, 8, 300, 400), 90);
+  EXPECT_TRUE(settledOn(chosen, 2, 100, 200));
+  // 2 → 4 → 8, one step after another.
+  const int onFour = switchTo(chosen, 4, 200);
+  ASSERT_GE(onFour, 0);
+  EXPECT_GE(switchTo(chosen, 8, 200), onFour);
+  EXPECT_TRUE(settledOn(chosen, 8, 400, 600));
 }
 
 TEST(TeamSize, AFirstSlowIterationDoesNotKeepItOnOneThreadForLong) {
+  // The process's first iteration on two threads waits for cores still busy with what ran before: a short solve
+  // (tens of iterations) spends most of its second half on two threads again.
   TeamSize teams(2);
-  // The process's first iteration on two threads waits for cores still busy with what ran before.
   const auto chosen = run(teams, 40, [](int team, int k) { return k == 0 ? 33.0 : team == 2 ? 1.9 : 3.6; });
-  EXPECT_GE(countOf(chosen, 2, 20, 40), 17);
+  EXPECT_TRUE(settledOn(chosen, 2, 20, 40));
 }
 
 TEST(TeamSize, OneAllowedThreadIsAlwaysOne) {
@@ -214,6 +255,25 @@ TEST(TeamSize, OneAllowedThreadIsAlwaysOne) {
   EXPECT_EQ(countOf(chosen, 1), 50);
   teams.reset(0);
   EXPECT_EQ(teams.maximum(), 1);
+}
+
+TEST(TeamSize, APinnedTeamSizeIsChosenUntilItEnds) {
+  // The more threads, the slower, and losing their cores: unpinned, it would soon move to one thread.
+  const auto slow = [](int team, int) { return 10.0 * team; };
+  TeamSize teams(4);
+  {
+    const PinnedTeamSize pinned(2);
+    EXPECT_EQ(countOf(run(teams, 100, slow), 2), 100);
+    {
+      const PinnedTeamSize larger(8);  // At most the maximum; the inner pin wins while it lives.
+      EXPECT_EQ(teams.next(), 4);
+    }
+    EXPECT_EQ(teams.next(), 2);
+  }
+  // The pinned iterations were not timed: from there it chooses as one that never saw them.
+  TeamSize fresh(4);
+  EXPECT_EQ(run(teams, 100, slow), run(fresh, 100, slow));
+  EXPECT_TRUE(settledOn(run(teams, 100, slow), 1, 50, 100));
 }
 
 #ifdef _OPENMP
@@ -264,15 +324,113 @@ TEST(TeamClock, CountsTheCpuTimeOfTheTeamsThreadsOnly) {
   EXPECT_LT(clock.share(), 0.55);
 }
 
-TEST(MachineIdleCores, TellsNothingTooSoonThenAShareOfTheCores) {
+// A machine whose clock and samples a test makes up: the clock stands where the test put it last, and each read
+// gives the next sample, taken at that time (the last one again once they run out).
+class MadeUpMachine {
+ public:
+  // From now on the clock reads `ms` milliseconds after the start.
+  void at(int ms) { now_ = std::chrono::steady_clock::time_point() + std::chrono::milliseconds(ms); }
+  // The next read: `cores` cores, `ticks` idle of total since boot (nothing: unreadable), this process having run
+  // `cpuSeconds`.
+  void add(double cores, std::optional<MachineSample::Ticks> ticks, double cpuSeconds) {
+    MachineSample sample;
+    sample.cores = cores;
+    sample.ticks = ticks;
+    sample.processCpuSeconds = cpuSeconds;
+    samples_.push_back(sample);
+  }
+  MachineIdleCores::Source source() {
+    return [this] {
+      MachineSample sample = samples_[std::min(read_++, samples_.size() - 1)];
+      sample.wall = now_;
+      return sample;
+    };
+  }
+  MachineIdleCores::Clock clock() {
+    return [this] { return now_; };
+  }
+  std::size_t reads() const { return read_; }
+
+ private:
+  std::chrono::steady_clock::time_point now_;
+  std::vector<MachineSample> samples_;
+  std::size_t read_ = 0;
+};
+
+TEST(MachineIdleCores, ReportsTheIdleShareOfTheCoresBetweenTwoSamples) {
+  MadeUpMachine machine;
+  MachineIdleCores cores(machine.source(), machine.clock());
+  EXPECT_FALSE(cores.availableSinceMark().has_value());  // Never marked.
+  EXPECT_EQ(machine.reads(), 0u);                        // ... and nothing read for it.
+  machine.at(0);
+  machine.add(4, MachineSample::Ticks{1000, 4000}, 5.0);
+  cores.mark();
+  machine.at(50);  // Within the kernel's ticks: too soon, and nothing read.
+  EXPECT_FALSE(cores.sinceMark().has_value());
+  EXPECT_FALSE(cores.availableSinceMark().has_value());
+  EXPECT_EQ(machine.reads(), 1u);
+  machine.at(250);
+  machine.add(4, MachineSample::Ticks{1050, 4100}, 5.25);           // 50 of 100 ticks idle, a quarter second of CPU.
+  EXPECT_DOUBLE_EQ(cores.sinceMark().value_or(-1), 2.0);            // 4 cores × 50 / 100.
+  machine.add(4, MachineSample::Ticks{1050, 4100}, 5.25);
+  EXPECT_DOUBLE_EQ(cores.availableSinceMark().value_or(-1), 3.0);   // And one core of its own: 0.25 s in 0.25 s.
+  machine.add(4, MachineSample::Ticks{1050, 4100}, 6.0);            // A whole second of CPU in a quarter: capped.
+  EXPECT_DOUBLE_EQ(cores.availableSinceMark().value_or(-1), 4.0);   // At most every core.
+  machine.at(300);
+  machine.add(4, std::nullopt, 6.0);                                // /proc/stat unreadable: every core idle.
+  EXPECT_DOUBLE_EQ(cores.sinceMark().value_or(-1), 4.0);
+  machine.at(400);
+  machine.add(4, MachineSample::Ticks{1000, 4000}, 6.0);            // No tick counted since: nothing to tell.
+  EXPECT_FALSE(cores.sinceMark().has_value());
+}
+
+TEST(MachineIdleCores, CountsEveryCoreIdleWhenProcStatWasUnreadableAtTheMark) {
+  MadeUpMachine machine;
+  MachineIdleCores cores(machine.source(), machine.clock());
+  machine.at(0);
+  machine.add(2, std::nullopt, 0.0);
+  cores.mark();
+  machine.at(10);
+  machine.add(2, MachineSample::Ticks{0, 100}, 0.0);
+  EXPECT_DOUBLE_EQ(cores.sinceMark().value_or(-1), 2.0);
+}
+
+TEST(MachineIdleCores, ReadsIdleAndIowaitOfEveryStateFromProcStat) {
+  // user nice system idle iowait irq softirq steal guest guest_nice: guest time is in user already.
+  std::istringstream stat("cpu  10 20 30 40 50 60 70 80 90 100\ncpu0 5 10 15 20 25 30 35 40 45 50\n");
+  const std::optional<MachineSample::Ticks> ticks = parseProcStat(stat);
+  ASSERT_TRUE(ticks.has_value());
+  EXPECT_EQ(ticks->idle, 40 + 50);
+  EXPECT_EQ(ticks->total, 10 + 20 + 30 + 40 + 50 + 60 + 70 + 80);
+  std::istringstream other("intr 1 2 3 4 5 6 7 8\n"), cut("cpu  10 20 30\n");
+  EXPECT_FALSE(parseProcStat(other).has_value());
+  EXPECT_FALSE(parseProcStat(cut).has_value());
+}
+
+TEST(MachineIdleCores, TellsNothingTooSoonThenSeesThisThreadsCoreBusy) {
+  if (!readMachine().ticks) GTEST_SKIP() << "/proc/stat cannot be read here.";
   MachineIdleCores machine;
   machine.mark();
   EXPECT_FALSE(machine.sinceMark().has_value());  // Within the kernel's ticks.
-  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  // This thread busy for 300 ms: whatever else the machine runs, the core it ran on was not idle while it ran.
+  const auto threadCpu = [] {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  };
+  const double cpuStart = threadCpu();
+  const auto start = std::chrono::steady_clock::now();
+  volatile double sink = 0;
+  while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(300)) sink = sink + 1;
+  const double ran = (threadCpu() - cpuStart) /
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::optional<double> idle = machine.sinceMark();
   ASSERT_TRUE(idle.has_value());
+  // The kernel counts in 10 ms ticks, charging each to what runs at the tick: over 300 ms of a thread that other
+  // work preempts now and then, its share of a core can be off by a few ticks in 30, a quarter of a core at most.
+  constexpr double kTickSlack = 0.25;
   EXPECT_GE(*idle, 0.0);
-  EXPECT_LE(*idle, static_cast<double>(std::thread::hardware_concurrency()) + 1e-9);
+  EXPECT_LE(*idle, readMachine().cores - ran + kTickSlack) << "this thread ran " << ran << " of the time";
 }
 
 TEST(MachineIdleCores, CountsThisProcesssOwnCpuTimeAsAvailable) {
@@ -295,8 +453,7 @@ TEST(MachineIdleCores, CountsThisProcesssOwnCpuTimeAsAvailable) {
 
 TEST(TeamSize, TheSolversResultDoesNotDependOnTheThreadsItRanOn) {
   // A bar large enough for every parallel loop and the parallel solve, factored for two threads; one solver then
-  // iterates on up to two threads (on two from its first iteration when this process had two cores lately; a test
-  // machine busy with other tests may give it one throughout), the other on one.
+  // iterates on two threads (pinned: a busy machine would have the chooser pick one), the other on one.
   const MeshData bar = makeBox({1, 5, 1}, {24, 120, 24});
   Constraints constraints;
   HandleGroup top;
@@ -307,7 +464,6 @@ TEST(TeamSize, TheSolversResultDoesNotDependOnTheThreadsItRanOn) {
   top.motion.linear = HandleMotion::rotationAboutAxis({0, 0, 1}, 45);
   top.motion.translation = Eigen::Vector3d(1, 0, 0);
   constraints.handles.push_back(top);
-  int ranOnTwo = 0;  // Of the four solves that may use two threads.
   for (const Acceleration acceleration : {Acceleration::None, Acceleration::Lbfgs}) {
     for (const Energy energy : {Energy::Spokes, Energy::SpokesAndRims}) {
       SCOPED_TRACE(static_cast<int>(acceleration) * 2 + static_cast<int>(energy));
@@ -320,18 +476,19 @@ TEST(TeamSize, TheSolversResultDoesNotDependOnTheThreadsItRanOn) {
       ArapSolver onTwo(bar.positions, bar.triangles, options), onOne(bar.positions, bar.triangles, options);
       onTwo.setConstraints(constraints);
       onOne.setConstraints(constraints);
-      const SolveReport two = onTwo.solve();
+      SolveReport two;
+      {
+        const PinnedTeamSize pinnedToTwo(2);
+        two = onTwo.solve();
+      }
       SolveReport one;
       {
         const ThreadCount solvedOnOne(1);
         one = onOne.solve();
       }
       ASSERT_EQ(two.perIteration.size(), one.perIteration.size());
-      if (std::any_of(two.perIteration.begin(), two.perIteration.end(),
-                      [](const IterationStats& stats) { return stats.threads == 2; })) {
-        ++ranOnTwo;
-      }
       for (std::size_t k = 0; k < one.perIteration.size(); ++k) {
+        EXPECT_EQ(two.perIteration[k].threads, 2) << "iteration " << k + 1;
         EXPECT_EQ(one.perIteration[k].threads, 1);
         EXPECT_EQ(one.perIteration[k].energy, two.perIteration[k].energy) << "iteration " << k + 1;
       }
@@ -339,7 +496,6 @@ TEST(TeamSize, TheSolversResultDoesNotDependOnTheThreadsItRanOn) {
       EXPECT_EQ(omp_get_max_threads(), 2);  // The solve gave the caller's setting back.
     }
   }
-  if (ranOnTwo == 0) GTEST_SKIP() << "The machine gave no solve a second core: nothing ran on two threads to compare.";
 }
 #endif
 

@@ -20,7 +20,7 @@ enum class MeshFormat { Off, Obj, Ply, Stl };
 /// The format's usual extension with its dot (".off", ".obj", ".ply", ".stl").
 const char* extensionOf(MeshFormat format);
 
-/// A material of an OBJ's material library, as far as the viewer draws it.
+/// A material of an OBJ's material library (or a PLY's `comment TextureFile`), as far as the viewer draws it.
 struct Material {
   std::string name;                           ///< As `newmtl` and `usemtl` name it.
   Eigen::Vector3f diffuse{0.8f, 0.8f, 0.8f};  ///< `Kd`, linear RGB in [0, 1].
@@ -57,7 +57,7 @@ struct MeshDocument {
   std::vector<int> cornerNormals;    ///< Per corner, a row of normals or -1; empty when no corner has one.
 
   std::vector<std::string> materialLibraries;  ///< OBJ `mtllib` names, as written (relative to the file's folder).
-  std::vector<Material> materials;             ///< The materials of those libraries that could be read.
+  std::vector<Material> materials;             ///< Those libraries' materials that could be read, or a PLY's.
   std::vector<int> faceMaterials;              ///< #F: a material index or -1; empty when no face has one.
   std::vector<std::string> groups;             ///< OBJ `g` and `o` names, each once, in order of appearance.
 

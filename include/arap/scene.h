@@ -16,13 +16,14 @@
 /// Rules:
 /// - "mesh": a non-empty string; a relative path is resolved against the scene file's folder. The CLI uses it only
 ///   when no mesh is given on the command line.
-/// - "fixed": vertex ids (non-negative JSON integers) that keep their rest positions; empty when absent.
+/// - "fixed": vertex ids (non-negative JSON integers, or a selector, below) that keep their rest positions; empty when
+///   absent.
 /// - "fixed_positions": optional, one point [x, y, z] per "fixed" vertex, in the same order: where those vertices are
 ///   held instead of their rest positions (the viewer writes it for vertices pinned after a deformation). It cannot
 ///   be combined with "selection". An id
 ///   listed twice in one list ("fixed" or a handle's "vertices") is refused by readScene.
 /// - "handles": an array of handle objects (empty when absent). Each has exactly one of
-///   - "vertices": a non-empty array of vertex ids, or
+///   - "vertices": a non-empty array of vertex ids (or a selector, below), or
 ///   - "group": a group number k >= 0 of the scene's "selection" (see below),
 ///   optionally "start_positions": one point [x, y, z] per vertex of the handle, in the order of "vertices" (or of
 ///   ascending id for "group"): where the motion starts from instead of the rest positions (the viewer writes it for
@@ -57,6 +58,12 @@
 /// - "solver": an object whose keys are those of solverSettings() ("max_iterations" an integer >= 0, "tolerance" a
 ///   finite number >= 0, "acceleration", "energy", "weights" and "backend" one of their names as strings); each key
 ///   given overrides that setting.
+/// - Vertex selectors: wherever a vertex list goes ("fixed", a handle's "vertices", "region", and the same keys in
+///   each "baked" edit), a selector object or an array of them (their union) may stand instead of the ids:
+///   {"box": ...}, {"sphere": ...}, {"plane": ...}, {"lowest": f}, {"highest": f}, {"rings": k, "around": p},
+///   {"file": "feet.txt"} (see arap/vertex_selector.h; a file is found relative to the scene file's folder). They
+///   are resolved against the input mesh's rest positions once the mesh is known (Scene::resolveSelectors), inside
+///   "baked" too, and cannot be combined with "fixed_positions" or a handle's "start_positions", which need ids.
 /// - Any other key, anywhere, is refused with a message naming the key, where it is and the keys expected there;
 ///   so is a key written twice in one object.
 
@@ -68,7 +75,9 @@
 #include <vector>
 
 #include "arap/constraints.h"
+#include "arap/mesh.h"
 #include "arap/solver_options.h"
+#include "arap/vertex_selector.h"
 
 namespace arap {
 
@@ -84,6 +93,25 @@ struct SolverOverrides {
   void applyTo(SolverOptions& options) const;
 };
 
+/// A scene key whose vertices a selector chooses, kept by readScene until the mesh is known.
+struct SceneSelector {
+  /// The vertex list the selector fills.
+  enum class Target {
+    Fixed,   ///< Constraints::stable (before the stable groups of a selection, which stay appended).
+    Handle,  ///< Constraints::handles[handle].vertices.
+    Region,  ///< Constraints::region.
+  };
+  std::string file;  ///< The scene file, as messages name it.
+  std::string key;   ///< Its JSON path: "fixed", "handles[0].vertices", "baked[1].region".
+  int stage = -1;    ///< -1 for the scene's own constraints, i for baked[i].
+  Target target = Target::Fixed;  ///< The list it fills.
+  std::size_t handle = 0;  ///< The handle's index, for Target::Handle.
+  /// For Fixed and Handle: the stage's region is a selection group ({"group": k}), which takes in every constrained
+  /// vertex, so the chosen vertices join it too.
+  bool joinsRegion = false;
+  VertexSelector selector;  ///< What the key chooses.
+};
+
 /// The contents of a scene file, with paths resolved and selection groups expanded.
 struct Scene {
   std::optional<std::filesystem::path> mesh;  ///< Resolved against the scene file's folder; unset when not given.
@@ -93,8 +121,19 @@ struct Scene {
   std::vector<Constraints> baked;
   SolverOverrides solver;                     ///< Settings the scene overrides.
   std::optional<int> selectionLength;         ///< Entries of the .dmat, when one was used (must equal #V).
+  /// The keys chosen by selectors, not resolved yet: their lists in `constraints` and `baked` are empty (or hold
+  /// only a selection's stable groups) until resolveSelectors fills them. Empty for a scene of ids only.
+  std::vector<SceneSelector> selectors;
 
-  /// Throws InputError naming `scenePath` when the scene does not fit a mesh of `vertexCount` vertices: a selection
+  /// Resolves every selector against the input mesh's rest positions `positions` (#V by 3) and `triangles` (#F by
+  /// 3), in file order, fills the lists they stand for (ascending ids) and empties `selectors`. Returns one line per
+  /// selector for a person, `fixed: the lowest 10% along y chose 412 vertices.` (none for a scene of ids). Throws
+  /// InputError naming the scene file and the key when a selector chooses no vertex or a file's id is out of range
+  /// (VertexSelector::resolve); the scene is then unchanged. Call it before validate. Cost O(#V) per selector.
+  std::vector<std::string> resolveSelectors(const Positions& positions, const Triangles& triangles);
+
+  /// Throws InputError naming `scenePath` when the scene does not fit a mesh of `vertexCount` vertices: selectors
+  /// not yet resolved (resolveSelectors), a selection
   /// whose length is not `vertexCount`, or constraints refused by Constraints::validate (ids out of range, a vertex
   /// constrained twice, an empty group, a non-finite motion). Cost O(#constrained vertices).
   void validate(int vertexCount, const std::filesystem::path& scenePath) const;
@@ -102,8 +141,9 @@ struct Scene {
 
 /// Reads and checks a scene file (the format above): JSON syntax, types, finite numbers, non-zero rotation axes,
 /// non-negative integer ids and groups, solver settings as solverSettings() takes them, no unknown or repeated keys, no id twice in one list; reads the "selection" file, if any, and
-/// expands its groups. Ids are not checked against a mesh here (see Scene::validate). Throws InputError naming the
-/// file and the JSON path of the problem
+/// expands its groups; parses vertex selectors (reading their id files) and keeps them in Scene::selectors, since
+/// resolving them needs the mesh. Ids are not checked against a mesh here (see Scene::validate). Throws InputError
+/// naming the file and the JSON path of the problem
 /// (`bar.json: handles[1].rotate: unknown key "angle"; expected axis, degrees, center.`), or the line and column for
 /// malformed JSON; problems in the selection file are reported with that file's name and line, after the scene's.
 /// Not on the interactive path: O(file size + #selection entries).
@@ -113,7 +153,8 @@ Scene readScene(const std::filesystem::path& path);
 /// same constraints (to 1e-12) and solver overrides:
 /// - "mesh" is written relative to the scene file's folder when the two share a folder below the root (/work/a.json
 ///   and /work/meshes/bar.off give "meshes/bar.off"), absolute otherwise;
-/// - stable vertices are written as "fixed", each handle as "vertices", the region, when set, as an id list, and
+/// - vertices chosen by selectors are written as the ids they resolved to; stable vertices are written as
+///   "fixed", each handle as "vertices", the region, when set, as an id list, and
 ///   "baked" (each stage the same way) when there are earlier edits (a
 ///   selection is not written back, so `selectionLength` is dropped and the written scene does not depend on the
 ///   .dmat file);
@@ -121,8 +162,8 @@ Scene readScene(const std::filesystem::path& path);
 ///   from 6 up, that still rebuild it; "center" when set) when rotationAboutAxis() rebuilds it to 1e-12, as "matrix"
 ///   (with a handle-level "center" when set) otherwise, and not at all when it is exactly the identity and no centre
 ///   is set; "translate" is written when it is not zero.
-/// Throws OutputError when the file cannot be written (see writeFileAtomically) or a number is not finite (JSON
-/// cannot hold it).
+/// Throws OutputError when the scene has selectors not yet resolved (the file would lose those vertices), when the
+/// file cannot be written (see writeFileAtomically) or a number is not finite (JSON cannot hold it).
 void writeScene(const std::filesystem::path& path, const Scene& scene);
 
 }  // namespace arap

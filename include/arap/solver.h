@@ -12,6 +12,7 @@
 
 #include "arap/constraints.h"
 #include "arap/mesh.h"
+#include "arap/mesh_document.h"
 #include "arap/solver_options.h"
 
 namespace arap {
@@ -181,6 +182,12 @@ class ArapSolver {
 /// weights of `rest` and `triangles` under `options` first. Cost: O(#F).
 std::vector<Eigen::Matrix3d> fitVertexRotations(const Positions& rest, const Triangles& triangles,
                                                 const Positions& deformed, const SolverOptions& options);
+
+/// `document` (read with rest positions document.positions) with its vertices at `deformed` (#V by 3) and its
+/// stored normals, if it has any, turned by the rotations fitted under `options` (fitVertexRotations; not computed
+/// when it stores none): the file `arap deform`, the viewer and the Python module write. Throws
+/// std::invalid_argument when `deformed` does not have #V rows.
+MeshDocument deformedDocument(const MeshDocument& document, const Positions& deformed, const SolverOptions& options);
 
 /// Replays earlier edits on `solver`: for each of `stages` in order, setConstraints (naming `source` and the stage,
 /// "scene.json: baked[0]"), solve() and bake(). The solver is left at the last baked rest pose, unconstrained.

@@ -90,7 +90,7 @@ const SolverSetting* findSolverSetting(std::string_view key);
 /// setting and the problem for an unknown key or a value the setting does not take.
 void applySolverSetting(SolverOptions& options, std::string_view key, std::string_view text);
 
-/// "a, b or c": `names` joined as a sentence lists them.
-std::string listedAsSentence(const std::vector<std::string_view>& names);
+/// "a, b or c" (or "a, b and c" with `conjunction` "and"): `names` joined as a sentence lists them.
+std::string listedAsSentence(const std::vector<std::string_view>& names, std::string_view conjunction = "or");
 
 }  // namespace arap

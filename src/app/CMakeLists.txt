@@ -1,9 +1,22 @@
+# The command line's own parts, GL-free and tested on their own (tests/cli_usage_test.cpp): the help's layout, the
+# usage errors with their suggestions, the progress printer.
+add_library(arap_cli STATIC
+  closest_match.cpp
+  help_formatter.cpp
+  progress_printer.cpp
+  usage_error.cpp
+)
+target_include_directories(arap_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(arap_cli PUBLIC CLI11::CLI11 PRIVATE arap_core)
+arap_target_settings(arap_cli)
+
 add_executable(arap
   main.cpp
   man_page.cpp
   deform_command.cpp
+  help_command.cpp
 )
-target_link_libraries(arap PRIVATE arap_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(arap PRIVATE arap_cli arap_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 arap_target_settings(arap)
 
 if(ARAP_BUILD_VIEWER)

@@ -15,6 +15,10 @@ struct Command {
   std::function<int()> run;        ///< Runs it; returns the exit code. May throw; main() catches once.
 };
 
+/// `arap help [COMMAND]`: the help of the application or of one of its commands, as --help gives it. Add it last:
+/// its argument's description lists the commands added before it.
+Command addHelpCommand(CLI::App& app);
+
 /// `arap deform`: batch deformation from a scene or .sel/.def files.
 Command addDeformCommand(CLI::App& app);
 

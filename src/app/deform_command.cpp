@@ -1,22 +1,28 @@
 // `arap deform`: loads a mesh and its constraints, runs the ARAP solver, writes the result and an optional report.
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "arap/atomic_file.h"
+#include "arap/deform_report.h"
 #include "arap/errors.h"
 #include "arap/mesh_io.h"
 #include "arap/scene.h"
 #include "arap/selection_io.h"
 #include "arap/solver.h"
 #include "commands.h"
+#include "help_formatter.h"
+#include "progress_printer.h"
+#include "usage_error.h"
 
 namespace arap::app {
 namespace {
@@ -74,48 +80,9 @@ void addSolverSettingOptions(CLI::App& command, SolverOverrides& settings) {
   }
 }
 
-// JSON cannot hold an infinite estimate: it is written as null.
-nlohmann::ordered_json finiteOrNull(double value) {
-  return std::isfinite(value) ? nlohmann::ordered_json(value) : nlohmann::ordered_json();
-}
-
-nlohmann::ordered_json reportJson(const DeformArguments& args, const MeshDocument& mesh, const SolveReport& report,
-                                  const SolverOptions& options, double diagonal, double loadMs, double precomputeMs,
-                                  const std::vector<std::string>& warnings) {
-  nlohmann::ordered_json json;
-  json["input"] = args.input;
-  json["output"] = args.output;
-  json["vertices"] = mesh.vertexCount();
-  json["faces"] = mesh.faceCount();
-  json["triangles"] = mesh.triangleCount();
-  json["iterations"] = report.iterations;
-  json["converged"] = report.converged;
-  json["diagonal"] = diagonal;
-  json["settled_distance"] = finiteOrNull(report.settledDistance / diagonal);
-  const IterationSeries series = seriesOf(report);
-  json["energy"] = series.energy;
-  json["max_step"] = series.maxStep;
-  auto& settled = json["settled_distances"] = nlohmann::ordered_json::array();
-  for (const double distance : series.settledDistance) settled.push_back(finiteOrNull(distance / diagonal));
-  json["contraction"] = series.contraction;
-  json["plain_step"] = series.plainStep;
-  json["threads"] = series.threads;
-  json["timings_ms"] = {{"load", loadMs}, {"precompute", precomputeMs}, {"solve", report.solveMs}};
-  json["iteration_timings_ms"] = {{"local", series.localMs}, {"rhs", series.rhsMs}, {"global", series.globalMs}};
-  nlohmann::ordered_json solver = nlohmann::ordered_json::object();
-  for (const SolverSetting& setting : solverSettings()) {
-    const std::string text = setting.get(options);
-    solver[std::string(setting.key)] =
-        setting.kind == SettingKind::Choice ? nlohmann::ordered_json(text) : nlohmann::ordered_json::parse(text);
-  }
-  json["solver"] = solver;
-  json["warnings"] = warnings;
-  return json;
-}
-
 int runDeform(const DeformArguments& args) {
   auto say = [&](const std::string& line) {
-    if (!args.quiet) std::cerr << line << "\n";
+    if (!args.quiet) std::cerr << "arap: " << line << "\n";
   };
   std::vector<std::string> warnings;
   auto warn = [&](const std::string& line) {
@@ -128,8 +95,7 @@ int runDeform(const DeformArguments& args) {
   fs::path input = args.input;
   if (input.empty()) {
     if (!scene || !scene->mesh) {
-      std::cerr << "arap deform: no input mesh: give INPUT, or a scene whose \"mesh\" names one.\n";
-      return 1;
+      throw UsageError("arap: deform: no mesh to deform: give MESH, or a scene whose \"mesh\" names one.");
     }
     input = *scene->mesh;
   }
@@ -155,6 +121,7 @@ int runDeform(const DeformArguments& args) {
   std::string constraintSource;
   SolverOptions options;
   if (scene) {
+    for (const std::string& line : scene->resolveSelectors(mesh.positions, mesh.triangles)) say(line);
     scene->validate(vertexCount, args.scene);
     constraints = scene->constraints;
     constraintSource = args.scene;
@@ -166,7 +133,7 @@ int runDeform(const DeformArguments& args) {
   args.settings.applyTo(options);
 
   ProgressCallback progress;
-  if (!args.quiet) progress = [](const std::string& stage) { std::cerr << "  " << stage << " ...\n"; };
+  if (!args.quiet) progress = [](const std::string& stage) { std::cerr << "arap: " << stage << " ...\n"; };
   ArapSolver solver(mesh.positions, mesh.triangles, options, progress);
   if (scene && !scene->baked.empty()) {
     const auto bakeStart = Clock::now();
@@ -195,13 +162,18 @@ int runDeform(const DeformArguments& args) {
     return std::isfinite(distance) ? "about " + distanceText(distance) + " from the settled shape"
                                    : std::string("not yet known how far from the settled shape");
   };
+  // On a terminal one line rewritten in place, in a pipe or a log a line a second (progress_printer.h).
+  std::optional<ProgressPrinter> printer;
+  if (!args.quiet) {
+    const bool terminal = ::isatty(STDERR_FILENO);
+    printer.emplace(std::cerr, terminal ? ProgressPrinter::Mode::Terminal : ProgressPrinter::Mode::Log,
+                    options.maxIterations, ProgressPrinter::steadyClock(), terminalColumns(STDERR_FILENO));
+  }
   const SolveReport report = solver.solve([&](int iteration, const IterationStats& stats, const Positions&) {
-    if (iteration % 10 == 0) {
-      say("  iteration " + std::to_string(iteration) + "/" + std::to_string(options.maxIterations) + ": energy " +
-          std::to_string(stats.energy) + ", " + fromSettled(stats.settledDistance));
-    }
+    if (printer) printer->update({iteration, stats.energy, stats.settledDistance / diagonal, stats.plainStep});
     return true;
   });
+  if (printer) printer->finish(report.converged);
   const std::string finalEnergy =
       report.perIteration.empty() ? "" : "; energy " + std::to_string(report.perIteration.back().energy);
   if (report.converged) {
@@ -218,20 +190,18 @@ int runDeform(const DeformArguments& args) {
          "); raise --max-iterations to go on.");
   }
 
-  // The normals turn with their vertices' cells; fitting every cell costs the whole mesh's weights.
-  applyDeformation(loaded.mesh, solver.positions(),
-                   loaded.mesh.storesNormals()
-                       ? fitVertexRotations(mesh.positions, mesh.triangles, solver.positions(), options)
-                       : std::vector<Eigen::Matrix3d>{});
-  for (const auto& line : writeMesh(output, loaded.mesh)) warn(line);
+  for (const auto& line : writeMesh(output, deformedDocument(mesh, solver.positions(), options))) warn(line);
   say("Wrote " + output.string() + ".");
   if (!args.report.empty()) {
-    auto json = reportJson(args, mesh, report, options, diagonal, loadMs, precomputeMs, warnings);
-    json["free_vertices"] = solver.freeVertexCount();
-    json["region_vertices"] = constraints.region ? nlohmann::ordered_json(constraints.region->size())
-                                                 : nlohmann::ordered_json();
-    json["domain_vertices"] = solver.domainVertexCount();
-    writeFileAtomically(args.report, [&](std::ostream& stream) { stream << json.dump(2) << "\n"; });
+    DeformReportInputs known;
+    known.input = input.string();
+    known.output = output.string();
+    known.loadMs = loadMs;
+    known.faces = mesh.faceCount();
+    if (constraints.region) known.regionVertices = static_cast<int>(constraints.region->size());
+    known.warnings = warnings;
+    const std::string json = toJson(deformReport(solver, report, std::move(known)));
+    writeFileAtomically(args.report, [&](std::ostream& stream) { stream << json << "\n"; });
     say("Wrote " + args.report + ".");
   }
   return 0;
@@ -242,27 +212,35 @@ int runDeform(const DeformArguments& args) {
 Command addDeformCommand(CLI::App& app) {
   auto args = std::make_shared<DeformArguments>();
   CLI::App* command = app.add_subcommand(
-      "deform",
-      "Deform a mesh in batch: pin the stable vertices, move the handles, and write the ARAP result.\n"
-      "Exit codes: 0 done, 1 usage error, 2 bad input or output, 3 numerical failure.");
-  command->add_option("INPUT", args->input, "Mesh to deform (.off, .obj, .ply, .stl); optional with a scene that "
-                                            "names its mesh.");
+      "deform", "Deform a mesh in batch: pin the stable vertices, move the handles, and write the ARAP result.");
+  command->footer(exitCodesFooter({{0, "done (running out of iterations too: a warning says so)"},
+                                   {1, "usage error"},
+                                   {2, "bad input or output: a file that cannot be read or written"},
+                                   {3, "numerical failure"}}));
+  command->add_option("MESH", args->input, "Mesh to deform (.off, .obj, .ply, .stl); optional with a scene that "
+                                           "names its mesh.");
   command->add_option("-o,--output", args->output, "Where to write the deformed mesh (.off, .obj, .ply or .stl; in the input's format it is the input file with the vertices moved).")
-      ->required();
-  auto* scene = command->add_option("--scene", args->scene, "Scene file (JSON) with the constraints and settings.");
+      ->required()
+      ->type_name("FILE");
+  auto* scene = command->add_option("--scene", args->scene, "Scene file (JSON) with the constraints and settings.")
+                    ->type_name("FILE");
   auto* sel = command->add_option("--sel", args->sel, "Deformation-survey selection: one status per vertex "
-                                                      "(0 fixed, 1 free, 2 handle).");
-  auto* def = command->add_option("--def", args->def, "Deformation-survey handle transform: a 4x4 row-major matrix.");
+                                                      "(0 fixed, 1 free, 2 handle).")
+                  ->type_name("FILE");
+  auto* def = command->add_option("--def", args->def, "Deformation-survey handle transform: a 4x4 row-major matrix.")
+                  ->type_name("FILE");
   scene->excludes(sel)->excludes(def);
   sel->needs(def);
   def->needs(sel);
   addSolverSettingOptions(*command, args->settings);
-  command->add_option("--report", args->report, "Write a JSON report: iterations, energies, timings.");
+  command->add_option("--report", args->report, "Write a JSON report: iterations, energies, timings.")
+      ->type_name("FILE");
   command->add_flag("-q,--quiet", args->quiet, "Print nothing but warnings and errors.");
   command->add_flag("-f,--force", args->force, "Allow the output to replace the input file.");
   command->callback([command, scene, sel] {
     if (scene->count() == 0 && sel->count() == 0) {
-      throw CLI::RequiredError("deform needs constraints: --scene FILE, or --sel FILE with --def FILE");
+      throw CLI::RequiredError("no constraints given: use --scene FILE, or --sel FILE with --def FILE",
+                               CLI::ExitCodes::RequiredError);
     }
     (void)command;
   });

@@ -50,6 +50,15 @@ edits, each solved and made the rest pose before the next. \fB"solver"\fR takes 
 .BR "arap deform" ,
 with _ for \-; options given on the command line override them. An unknown key is an error naming it.
 .PP
+Wherever a scene lists vertex ids (\fB"fixed"\fR, a handle's \fB"vertices"\fR, \fB"region"\fR, also inside
+\fB"baked"\fR), a selector may choose them on the rest mesh instead: {"box": {"min": [x, y, z], "max": [x, y, z]}},
+{"sphere": {"center": [x, y, z], "radius": r}}, {"plane": {"point": [x, y, z], "normal": [x, y, z]}},
+{"lowest": f, "axis": "y"}, {"highest": f}, {"rings": k, "around": [x, y, z]} or {"file": "ids.txt"} (a .txt of
+ids or a one-column .dmat beside the scene). An array of selectors is their union; \fB"units": "fraction"\fR gives
+points as fractions of the bounding box and radii as fractions of its diagonal.
+.B arap deform
+prints what each selector chose; one that chooses no vertex is an error naming its key.
+.PP
 Deformation-survey constraints (Botsch and Sorkine 2008) are the other input of
 .BR "arap deform" :
 a .sel file with one status per vertex (0 fixed, 1 free, 2 handle) and a .def file with a 4 by 4 row-major matrix
@@ -138,7 +147,8 @@ arap view bar.off \-\-scene bar.json
 .fi
 .RE
 .SH SEE ALSO
-The README of the source tree, for the algorithm, the file rules and the benchmark; the Python module
+The documents in docs/ of the source tree: cli.md, scene-format.md, viewer.md, file-formats.md, algorithm.md,
+python.md, installing.md and performance.md; the Python module
 .BR arap ,
 and the C++ package arap::arap (find_package(arap CONFIG)).
 .PP

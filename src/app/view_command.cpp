@@ -1,4 +1,4 @@
-// `arap view MESH [-o OUT] [--scene SCENE.json]`: loads the mesh (and a scene), then runs the interactive viewer.
+// `arap view MESH [-o FILE] [--scene FILE]`: loads the mesh (and a scene), then runs the interactive viewer.
 
 #include <filesystem>
 #include <iostream>
@@ -10,6 +10,7 @@
 #include "arap/scene.h"
 #include "arap/solver.h"
 #include "commands.h"
+#include "help_formatter.h"
 #include "key_bindings.h"
 #include "viewer_app.h"
 
@@ -33,12 +34,15 @@ int runView(const ViewArguments& args) {
   checkMeshOutputPath(session.meshOutput);
 
   if (!args.scene.empty()) {
-    const Scene scene = readScene(args.scene);
+    Scene scene = readScene(args.scene);
+    for (const std::string& line : scene.resolveSelectors(session.mesh.positions, session.mesh.triangles)) {
+      session.messages.push_back(line);  // What each selector chose, in the panel.
+    }
     scene.validate(static_cast<int>(session.mesh.positions.rows()), args.scene);
     session.constraints = scene.constraints;
     scene.solver.applyTo(session.options);
     if (!scene.baked.empty()) {
-      std::cerr << "Replaying the scene's " << scene.baked.size() << " earlier edits ...\n";
+      std::cerr << "arap: Replaying the scene's " << scene.baked.size() << " earlier edits ...\n";
       ArapSolver replay(session.mesh.positions, session.mesh.triangles, session.options);
       session.bakedRests = bakeStages(replay, scene.baked, args.scene);
       session.bakedEdits = scene.baked;
@@ -59,13 +63,20 @@ int runView(const ViewArguments& args) {
 Command addViewCommand(CLI::App& app) {
   auto args = std::make_shared<ViewArguments>();
   CLI::App* command = app.add_subcommand("view", "Deform a mesh interactively (needs a display with OpenGL 3.3).");
-  command->add_option("mesh", args->input, "The mesh to deform (.off, .obj, .ply, .stl).")->required();
+  command->footer(exitCodesFooter({{0, "the window was closed"},
+                                   {1, "usage error"},
+                                   {2, "bad input or output: a file that cannot be read or written"},
+                                   {3, "numerical failure (replaying the scene's earlier edits)"},
+                                   {4, "the viewer cannot run here: no display, no OpenGL 3.3, unusable shaders"}}));
+  command->add_option("MESH", args->input, "The mesh to deform (.off, .obj, .ply, .stl).")->required();
   command->add_option("-o,--output", args->output,
                       "Where Ctrl+S saves the deformed mesh (.off, .obj, .ply, .stl; default <mesh stem>_deformed beside "
-                      "the mesh, in its format; never the mesh itself unless --force).");
+                      "the mesh, in its format; never the mesh itself unless --force).")
+      ->type_name("FILE");
   command->add_option("--scene", args->scene,
                       "A scene JSON to start from (Ctrl+Shift+S saves the session to <mesh stem>_scene.json "
-                      "beside the mesh).");
+                      "beside the mesh).")
+      ->type_name("FILE");
   command->add_flag("-f,--force", args->force, "Allow Ctrl+S to replace the input mesh.");
   command->add_flag("--stats", args->stats,
                     "Print the solver thread's iterations per second and the frames drawn per second, once a "

@@ -97,9 +97,10 @@ BenchCase loadMesh(const std::filesystem::path& path, const std::string& name) {
 }
 
 BenchCase loadSceneCase(const std::string& spec) {
-  const Scene scene = readScene(spec);
+  Scene scene = readScene(spec);
   if (!scene.mesh) throw InputError(spec + ": a bench case's scene must name its mesh (\"mesh\").");
   BenchCase result = loadMesh(*scene.mesh, std::filesystem::path(spec).stem().string());
+  scene.resolveSelectors(result.rest, result.triangles);
   scene.validate(static_cast<int>(result.rest.rows()), spec);
   result.constraints = scene.constraints;
   result.source = spec;

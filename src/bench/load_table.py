@@ -37,8 +37,8 @@ def main():
         def ratio(a, b):  # The median of the rounds' ratios a / b.
             return statistics.median(x / y for x, y in zip(times[a], times[b]))
         print()
-        print(f"Loaded, default ÷ loaded, one thread: {ratio('loaded', 'loaded-1thread'):.2f} (issue 14 asks ≤ 1.25); "
-              f"idle, one thread ÷ idle, default: {ratio('idle-1thread', 'idle'):.2f} (asks ≥ 1.4).")
+        print(f"Loaded, default ÷ loaded, one thread: {ratio('loaded', 'loaded-1thread'):.2f} (the aim: at most 1.25); "
+              f"idle, one thread ÷ idle, default: {ratio('idle-1thread', 'idle'):.2f} (the aim: at least 1.4).")
 
 
 if __name__ == "__main__":

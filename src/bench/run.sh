@@ -2,13 +2,16 @@
 # The ARAP benchmark in one command: installs what it needs (.ci/install-deps.sh, plus python3-venv and, with
 # --with-cgal, libcgal-dev), builds arap_bench (Release, in build-bench/ beside src/), creates the libigl
 # virtualenv (build-bench/venv) if needed, runs every case in processes of its own (ours, then the peers on the same
-# mesh, constraints and iteration count, each checked against ours first) and prints the tables.
+# mesh, constraints and iteration count, each checked against ours first) and prints the tables. A full run (not
+# --quick, not --no-write) also writes them to docs/performance.md, with the date, the machine and the commit, and
+# replaces the headline table of README.md between its bench:headline markers (write_results.py).
 #
-#   src/bench/run.sh [--quick] [--with-cgal] [--peers-at-1m] [--no-viewer] [--iterations K] [--repeats R]
-#                    [--threads N]
+#   src/bench/run.sh [--quick] [--with-cgal] [--peers-at-1m] [--no-viewer] [--no-write] [--iterations K]
+#                    [--repeats R] [--threads N]
 #
 #   --quick        only the 10K and 50K bars (and the time to settle on the small meshes and the 10K bar; no file
-#                  reading and writing times, no region of interest)
+#                  reading and writing times, no region of interest); prints the tables and writes no file
+#   --no-write     print the tables only: leave docs/performance.md and README.md as they are
 #   --with-cgal    also build (≈40 s more) and run the CGAL peer
 #   --peers-at-1m  also run the peers on the 1M-vertex bar (minutes each)
 #   --no-viewer    skip the viewer path (`arap view` on the 50K bar under Xvfb, its handle dragged: viewer_path.sh)
@@ -22,18 +25,20 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 build="$root/build-bench"
 meshes="$root/../shared/data/meshes"
-quick=0 with_cgal=0 peers_at_1m=0 viewer=1 iterations=10 repeats=3 threads=
+quick=0 with_cgal=0 peers_at_1m=0 viewer=1 write=1 iterations=10 repeats=3 threads=
+command="src/bench/run.sh${*:+ $*}"  # As docs/performance.md names the run.
 region_cases=()
 while [[ $# -gt 0 ]]; do
   case "$1" in
-    --quick) quick=1 ;;
+    --quick) quick=1 write=0 ;;
     --with-cgal) with_cgal=1 ;;
     --peers-at-1m) peers_at_1m=1 ;;
     --iterations) iterations="$2"; shift ;;
     --repeats) repeats="$2"; shift ;;
     --threads) threads="$2"; shift ;;
     --no-viewer) viewer=0 ;;
-    -h|--help) sed -n '2,18p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --no-write) write=0 ;;
+    -h|--help) sed -n '2,22p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "run.sh: unknown option '$1' (see --help)." >&2; exit 1 ;;
   esac
   shift
@@ -172,16 +177,31 @@ for entry in "${cases[@]}"; do
 done
 
 cases_steal=$(steal_percent "$cases_start")
+# From here on, what goes to stdout is the report: it is also kept in $report, which write_results.py puts into
+# docs/performance.md. Progress goes to stderr.
+report="$build/bench-report.md"
+exec 3>&1 > >(tee "$report")
+tee_pid=$!
+run_date=$(date -u '+%Y-%m-%d %H:%M UTC')
+commit=$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo '?')
+# The machine as the results name it: "2-core AMD EPYC (a virtual machine), 23 GB".
+machine="$cores-core $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')"
+grep -qw hypervisor /proc/cpuinfo && machine+=" (a virtual machine)"
+machine+=", $(free -g | awk '/^Mem:/ {print $2}') GB"
 echo
-echo "## ARAP benchmark: $(date -u '+%Y-%m-%d %H:%M UTC'), commit $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo '?')"
+echo "## ARAP benchmark: $run_date, commit $commit"
 echo
-echo "Machine: $cores cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')), $(free -g | awk '/^Mem:/ {print $2}') GB RAM;"
+echo "Machine: $machine RAM;"
 echo "our solver ran with OMP_NUM_THREADS=${OMP_NUM_THREADS:-unset (every core)}, libigl and CGAL are single-threaded."
 echo "Every figure is the median of $repeats rounds of $iterations iterations each (tolerance 0); in each round every"
 echo "tool ran once, back to back, in a process of its own, and a ratio is the median of the rounds' ratios; peak MB is"
 echo "the largest peak RSS of a tool's processes. Spokes energy. Ours is timed with cotangent"
 echo "weights (libigl's); CGAL's clamped weights cost the same (same sparsity), and its agreement is checked against ours"
-echo "run with clamped weights. libigl 2.6.3 (PyPI), CGAL $(dpkg-query -W -f '${Version}' libcgal-dev 2>/dev/null || echo '?')."
+if [[ $with_cgal == 1 ]]; then
+  echo "run with clamped weights. libigl 2.6.3 (PyPI), CGAL $(dpkg-query -W -f '${Version}' libcgal-dev 2>/dev/null || echo '?')."
+else
+  echo "run with clamped weights. libigl 2.6.3 (PyPI); CGAL not run (--with-cgal runs it)."
+fi
 echo "Precompute = weights + ordering + factorization (ours: constructor + setConstraints; libigl: arap_precomputation;"
 echo "CGAL: constructor + preprocess). Per iter = total solve time / $iterations. Ratios > 1 mean we are faster; ⚠ marks a"
 echo "peer whose result disagrees with ours by more than 1e-4 of the bounding-box diagonal (see the note below the table)."
@@ -326,4 +346,16 @@ if [[ $viewer == 1 ]]; then
   fi
 fi
 echo
-echo "Total benchmark time: $(( $(date +%s) - started )) s. Raw numbers: $results/<case>/*.json"
+echo "Total benchmark time: $(( $(date +%s) - started )) s. Raw numbers: build-bench/bench-results/<case>/*.json"
+exec 1>&3 3>&-
+wait "$tee_pid"
+if [[ $write == 1 ]]; then
+  # The headline: the 200K bar and the shared real meshes, ours against libigl.
+  headline=()
+  for folder in "${folders[@]}"; do
+    [[ $folder == bar-200k || $folder != bar-* ]] && headline+=("$folder")
+  done
+  python3 "$root/src/bench/write_results.py" "$report" "$results" "${headline[@]}" --root "$root" \
+    --date "$run_date" --commit "$commit" --machine "$machine" --command "$command" --repeats "$repeats" \
+    --iterations "$iterations"
+fi

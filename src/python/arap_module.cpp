@@ -1,20 +1,24 @@
-// The Python module `arap`: the solver, the mesh files and the scenes of libarap, with numpy arrays in and out.
-// Errors are the library's sentences, raised as arap.InputError (a ValueError), arap.OutputError (an OSError) and
-// arap.NumericalError (an ArithmeticError); the GIL is released while the solver factors and iterates.
+// The Python module `arap`: the solver, the mesh files and the scenes of libarap, with numpy arrays in and out, and
+// the solver's report as `arap deform --report` writes it (report_binding.cpp). Errors are the library's sentences,
+// raised as arap.InputError (a ValueError), arap.OutputError (an OSError) and arap.NumericalError (an
+// ArithmeticError); the GIL is released while the solver factors and iterates.
 
 #include <pybind11/eigen.h>
 #include <pybind11/functional.h>
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
 #include "arap/atomic_file.h"
 #include "arap/constraints.h"
+#include "arap/deform_report.h"
 #include "arap/errors.h"
 #include "arap/mesh_document.h"
 #include "arap/mesh_io.h"
@@ -22,77 +26,58 @@
 #include "arap/solver.h"
 #include "arap/solver_options.h"
 #include "arap/version.h"
+#include "arap/vertex_selector.h"
+#include "handle_transform.h"
+#include "report_binding.h"
+#include "setting_values.h"
 
 namespace py = pybind11;
 
 namespace arap::python {
 namespace {
 
-/// An affine map as Python hands it: 4 by 4 (its last row 0 0 0 1) or 3 by 4, x -> A x + t.
-using Affine = Eigen::Matrix<double, Eigen::Dynamic, 4>;
-
-HandleMotion motionOf(const Affine& transform, std::size_t group) {
-  const std::string where = "handles[" + std::to_string(group) + "]";
-  if (transform.rows() != 3 && transform.rows() != 4) {
-    throw InputError(where + ": a transform is a 3 by 4 or 4 by 4 matrix, but this one has " +
-                     std::to_string(transform.rows()) + " rows.");
-  }
-  if (transform.rows() == 4 && transform.row(3) != Eigen::RowVector4d(0, 0, 0, 1)) {
-    throw InputError(where + ": the last row of a 4 by 4 transform must be 0 0 0 1.");
-  }
-  HandleMotion motion;
-  motion.linear = transform.topLeftCorner<3, 3>();
-  motion.center = Eigen::Vector3d::Zero();  // x -> A (x - 0) + 0 + t
-  motion.translation = transform.topRightCorner<3, 1>();
-  return motion;
-}
-
-/// The solver's settings from keywords: each as the CLI and the scene spell it ("spokes-and-rims", 1000, 1e-4).
-SolverOptions optionsOf(const py::kwargs& settings) {
+/// The settings of `Solver` and `write_mesh`, as their keyword arguments (setting_values.h) give them; each checked
+/// by the settings table (InputError naming the setting).
+SolverOptions optionsOf(const std::vector<std::pair<std::string_view, std::string>>& settings) {
   SolverOptions options;
-  for (const auto& [key, value] : settings) {
-    const std::string name = py::str(key);
-    applySolverSetting(options, name, std::string(py::str(value)));  // 1000 and 1e-4 as Python writes them.
-  }
+  for (const auto& [key, text] : settings) applySolverSetting(options, key, text);
   return options;
 }
 
-py::dict settingsOf(const SolverOptions& options) {
-  py::dict settings;
-  for (const SolverSetting& setting : solverSettings()) {
-    const std::string text = setting.get(options);
-    const std::string key(setting.key);
-    if (setting.kind == SettingKind::Count) {
-      settings[key.c_str()] = std::stoi(text);
-    } else if (setting.kind == SettingKind::Number) {
-      settings[key.c_str()] = std::stod(text);
-    } else {
-      settings[key.c_str()] = text;
-    }
-  }
-  return settings;
+SolverOptions optionsOf(int maxIterations, double tolerance, const std::string& acceleration,
+                        const std::string& energy, const std::string& weights, const std::string& backend) {
+  return optionsOf({{"max_iterations", settingText(maxIterations)},
+                    {"tolerance", settingText(tolerance)},
+                    {"acceleration", acceleration},
+                    {"energy", energy},
+                    {"weights", weights},
+                    {"backend", backend}});
 }
 
-py::dict reportOf(const SolveReport& report) {
-  const IterationSeries series = seriesOf(report);
-  py::dict result;
-  result["iterations"] = report.iterations;
-  result["converged"] = report.converged;
-  result["settled_distance"] = report.settledDistance;
-  result["energy"] = series.energy;
-  result["max_step"] = series.maxStep;
-  result["plain_step"] = series.plainStep;
-  result["threads"] = series.threads;
-  result["solve_ms"] = report.solveMs;
-  result["iteration_ms"] =
-      py::dict(py::arg("local") = series.localMs, py::arg("rhs") = series.rhsMs, py::arg("global") = series.globalMs);
-  return result;
-}
+/// A handle group as Python gives it: (vertex ids, transform), the transform checked by motionOf.
+using PyHandle = std::pair<std::vector<int>, py::object>;
+
+/// The solver, with what the report needs and the solver does not know: the mesh file it came from (Solver(mesh))
+/// and the region of the latest constraints.
+struct Solver {
+  ArapSolver arap;
+  std::optional<std::string> input;   // The mesh file, for Solver(mesh).
+  std::optional<int> faces;           // Its polygons, for Solver(mesh).
+  std::optional<int> regionVertices;  // The latest constraints' region.
+
+  void setConstraints(const Constraints& constraints) {
+    {
+      const py::gil_scoped_release release;
+      arap.setConstraints(constraints);
+    }
+    regionVertices.reset();
+    if (constraints.region) regionVertices = static_cast<int>(constraints.region->size());
+  }
+};
 
 /// Constraints from keywords: `fixed` ids, `handles` as (ids, transform) pairs, `region` ids or None.
 Constraints constraintsOf(const std::vector<int>& fixed,
-                          const std::vector<std::pair<std::vector<int>, Affine>>& handles,
-                          const std::optional<std::vector<int>>& region) {
+                          const std::vector<PyHandle>& handles, const std::optional<std::vector<int>>& region) {
   Constraints constraints;
   constraints.stable = fixed;
   for (std::size_t g = 0; g < handles.size(); ++g) {
@@ -113,12 +98,20 @@ void writeDocument(const std::filesystem::path& path, const MeshDocument& mesh,
     writeMesh(path, mesh);
     return;
   }
-  MeshDocument moved = mesh;
-  // As `arap deform` does: stored normals turn with their vertices' fitted rotations.
-  applyDeformation(moved, *positions,
-                   mesh.storesNormals() ? fitVertexRotations(mesh.positions, mesh.triangles, *positions, options)
-                                        : std::vector<Eigen::Matrix3d>{});
-  writeMesh(path, moved);
+  writeMesh(path, deformedDocument(mesh, *positions, options));  // As `arap deform` writes it.
+}
+
+// The module needs numpy for every array it takes or gives; without it pybind11 would fail at the first array with
+// "numpy.core.multiarray failed to import", long after the import that should have said so.
+void requireNumpy() {
+  try {
+    py::module_::import("numpy");
+  } catch (py::error_already_set& error) {
+    if (!error.matches(PyExc_ImportError)) throw;
+    throw py::import_error("The module arap needs numpy, which could not be imported (" +
+                           std::string(py::str(error.value())) +
+                           "); install it with `python3 -m pip install numpy` (Debian: `apt install python3-numpy`).");
+  }
 }
 
 }  // namespace
@@ -127,15 +120,22 @@ void writeDocument(const std::filesystem::path& path, const MeshDocument& mesh,
 PYBIND11_MODULE(arap, m) {
   using namespace arap;
   using namespace arap::python;
+  requireNumpy();
   m.doc() =
       "As-Rigid-As-Possible surface deformation (Sorkine & Alexa 2007): the solver, mesh files and scenes of "
-      "libarap, with numpy arrays (float64 #V x 3 positions, int #F x 3 triangles).";
+      "libarap, with numpy arrays (float64 #V x 3 positions, int #F x 3 triangles). Solver.solve() returns a "
+      "Report, the same as `arap deform --report` writes.";
   m.attr("__version__") = arap::version();
   m.attr("build_commit") = arap::buildCommit();
 
   static py::exception<InputError> inputError(m, "InputError", PyExc_ValueError);
   static py::exception<OutputError> outputError(m, "OutputError", PyExc_OSError);
   static py::exception<NumericalError> numericalError(m, "NumericalError", PyExc_ArithmeticError);
+  inputError.attr("__doc__") =
+      "A file, an argument or a constraint the library refuses; the message names the file and the place.";
+  outputError.attr("__doc__") = "A file that could not be written (nothing half-written is left).";
+  numericalError.attr("__doc__") =
+      "A factorization or an iteration that failed (a degenerate mesh, weights that are not positive definite).";
   py::register_exception_translator([](std::exception_ptr error) {
     try {
       if (error) std::rethrow_exception(error);
@@ -150,7 +150,7 @@ PYBIND11_MODULE(arap, m) {
 
   py::class_<Constraints>(m, "Constraints", "A constraint set: fixed vertices, handle groups and a region.")
       .def_property_readonly(
-          "fixed", [](const Constraints& c) { return c.stable; }, "The vertices that never move.")
+          "fixed", [](const Constraints& c) { return c.stable; }, "The vertices that never move (ids).")
       .def_property_readonly(
           "handles",
           [](const Constraints& c) {
@@ -158,13 +158,14 @@ PYBIND11_MODULE(arap, m) {
             for (const auto& group : c.handles) groups.push_back(group.vertices);
             return groups;
           },
-          "Each handle group's vertices.")
+          "Each handle group's vertices (ids).")
       .def_property_readonly(
-          "region", [](const Constraints& c) { return c.region; }, "The only vertices that may move, or None for all.");
+          "region", [](const Constraints& c) { return c.region; },
+          "The only vertices that may move (ids), or None for all.");
 
   py::class_<MeshDocument>(m, "Mesh", "A mesh file as read: positions, triangles, and everything else it holds.")
       .def_property_readonly(
-          "positions", [](const MeshDocument& d) { return d.positions; }, "#V x 3 float64.")
+          "positions", [](const MeshDocument& d) { return d.positions; }, "#V x 3 float64, in the file's units.")
       .def_property_readonly(
           "triangles", [](const MeshDocument& d) { return d.triangles; },
           "#T x 3 vertex ids: the polygons fan-split from their first corner.")
@@ -174,8 +175,21 @@ PYBIND11_MODULE(arap, m) {
 
   py::class_<Scene>(m, "Scene", "A scene file: the mesh it names, its constraints and solver settings.")
       .def_property_readonly(
-          "mesh", [](const Scene& s) { return s.mesh; }, "The mesh's path, or None.")
-      .def_readonly("constraints", &Scene::constraints, "Its constraints (Solver.set_constraints takes them).")
+          "mesh", [](const Scene& s) { return s.mesh; },
+          "The mesh's path (resolved against the scene's folder), or None.")
+      .def_property_readonly(
+          "constraints",
+          [](const Scene& s) -> const Constraints& {
+            if (!s.selectors.empty()) {
+              const SceneSelector& first = s.selectors.front();
+              throw InputError(first.file + ": " + first.key + ": " + first.selector.description() +
+                               " is a selector, which needs the mesh; read the scene with arap.read_scene(path, "
+                               "mesh) to resolve it.");
+            }
+            return s.constraints;
+          },
+          py::return_value_policy::reference_internal,
+          "Its constraints (Solver.set_constraints takes them); raises InputError while selectors are unresolved.")
       .def_property_readonly(
           "baked_count", [](const Scene& s) { return s.baked.size(); },
           "Earlier edits baked before its constraints apply.")
@@ -183,10 +197,16 @@ PYBIND11_MODULE(arap, m) {
           "solver",
           [](const Scene& s) {
             py::dict settings;
-            for (const auto& [key, value] : s.solver.values) settings[key.c_str()] = value;
+            for (const auto& [key, text] : s.solver.values) {
+              const SolverSetting* setting = findSolverSetting(key);
+              settings[py::str(key)] = setting ? valueOf(*setting, text) : py::str(text);
+            }
             return settings;
           },
-          "The settings it overrides, as text (pass them to Solver as keywords).");
+          "The settings it overrides, typed as Solver takes them ({'energy': 'spokes', 'max_iterations': 50}): "
+          "pass them on as Solver(mesh, **scene.solver).");
+
+  bindReport(m);
 
   m.def(
       "read_mesh", [](const std::filesystem::path& path) { return readMesh(path).mesh; }, py::arg("path"),
@@ -195,80 +215,153 @@ PYBIND11_MODULE(arap, m) {
   m.def(
       "write_mesh",
       [](const std::filesystem::path& path, const MeshDocument& mesh, std::optional<Positions> positions,
-         bool overwrite, const py::kwargs& settings) {
-        const SolverOptions options = optionsOf(settings);
+         bool overwrite, const std::string& energy, const std::string& weights) {
+        const SolverOptions options = optionsOf({{"energy", energy}, {"weights", weights}});
         const py::gil_scoped_release release;
         writeDocument(path, mesh, positions, options, overwrite);
       },
       py::arg("path"), py::arg("mesh"), py::arg("positions") = py::none(), py::arg("overwrite") = false,
+      py::kw_only(), settingArgument("energy"), settingArgument("weights"),
       "Writes `mesh` (with its vertices at `positions`, #V x 3, when given) as the extension says, atomically; "
-      "written to the format it was read from, the file comes back whole with only the vertices moved, and its "
-      "stored normals turned by the rotations the solver's settings (keywords, as Solver's: energy, weights) fit "
-      "to the motion. Refuses to replace the file the mesh was read from unless overwrite=True; raises "
-      "OutputError.");
-  m.def("read_scene", &readScene, py::arg("path"),
-        "Reads a scene file (.json), as `arap deform --scene` does; raises InputError naming the file and the key.");
+      "written to the format it was read from, the file comes back whole with only the vertices moved. Its stored "
+      "normals turn by the rotations that `energy` and `weights` (as Solver takes them: give the solver's) fit to "
+      "the motion. An OBJ gets its own material library beside it, named after it, and a texture that lies outside "
+      "the output's folder is copied beside it, as for `arap deform`. Refuses to replace the file the mesh was read "
+      "from unless overwrite=True; raises OutputError, and InputError for a setting it does not take.");
+  // Vertex selectors: read_scene resolves a scene's selectors against the mesh it is given; select resolves one.
+  m.def(
+      "read_scene",
+      [](const std::filesystem::path& path, const MeshDocument* mesh) {
+        Scene scene = readScene(path);
+        if (mesh) {
+          scene.resolveSelectors(mesh->positions, mesh->triangles);
+          scene.validate(mesh->vertexCount(), path);
+        }
+        return scene;
+      },
+      py::arg("path"), py::arg("mesh") = py::none(),
+      "Reads a scene file (.json), as `arap deform --scene` does; with `mesh` (an arap.Mesh), resolves its vertex "
+      "selectors against the mesh's rest positions and checks its ids against it. Without a mesh, the constraints "
+      "of a scene with selectors raise InputError. Raises InputError naming the file and the key.");
+  m.def(
+      "select",
+      [](const MeshDocument& mesh, const py::object& selector) {
+        std::string text;
+        try {
+          // numpy values (a row of mesh.positions as a centre, an np.int64 k) are written as the lists and
+          // numbers they hold.
+          const py::cpp_function plain([](const py::object& value) -> py::object {
+            if (py::hasattr(value, "tolist")) return value.attr("tolist")();
+            throw py::type_error("a " + std::string(py::str(py::type::of(value).attr("__name__"))) +
+                                 " is not a JSON value");
+          });
+          text = py::str(py::module_::import("json").attr("dumps")(selector, py::arg("allow_nan") = false,
+                                                                   py::arg("default") = plain));
+        } catch (py::error_already_set& error) {
+          const std::string reason = py::str(error.value());
+          throw InputError("selector: cannot be written as JSON (" + reason +
+                           "); give a dict such as {\"lowest\": 0.1}, or a list of them.");
+        }
+        const VertexSelector chosen = VertexSelector::parse(text, "selector", std::filesystem::current_path());
+        const std::vector<int> ids = chosen.resolve(mesh.positions, mesh.triangles, "selector");
+        return py::array_t<int>(static_cast<py::ssize_t>(ids.size()), ids.data());
+      },
+      py::arg("mesh"), py::arg("selector"),
+      "The ids (ascending numpy int array) of the vertices of `mesh` (an arap.Mesh) that `selector` chooses: a "
+      "dict as a scene writes one ({\"lowest\": 0.1}, {\"sphere\": {\"center\": [0, 1, 0], \"radius\": 0.2}}, "
+      "...), or a list of them for their union; a \"file\" is found relative to the current directory. Raises "
+      "InputError naming the key when the selector is malformed or chooses no vertex.");
 
-  py::class_<ArapSolver>(m, "Solver", "The ARAP solver of one mesh: factors once per constraint set, then iterates.")
-      .def(py::init([](const Positions& positions, const Triangles& triangles, const py::kwargs& settings) {
-             const SolverOptions options = optionsOf(settings);
+  py::class_<Solver>(m, "Solver", "The ARAP solver of one mesh: factors once per constraint set, then iterates.")
+      .def(py::init([](const MeshDocument& mesh, int maxIterations, double tolerance, const std::string& acceleration,
+                       const std::string& energy, const std::string& weights, const std::string& backend) {
+             const SolverOptions options = optionsOf(maxIterations, tolerance, acceleration, energy, weights, backend);
              const py::gil_scoped_release release;
-             return ArapSolver(positions, triangles, options);
+             Solver solver{ArapSolver(mesh.positions, mesh.triangles, options)};
+             if (!mesh.source.empty()) solver.input = mesh.source.string();
+             solver.faces = mesh.faceCount();
+             return solver;
            }),
-           py::arg("positions"), py::arg("triangles"),
-           "Solver(V, F, **settings): V the rest positions (#V x 3), F the triangles (#F x 3); settings as "
-           "`arap deform` names them: energy, weights, acceleration, backend, max_iterations, tolerance.")
+           py::arg("mesh"), py::kw_only(), settingArgument("max_iterations"), settingArgument("tolerance"),
+           settingArgument("acceleration"), settingArgument("energy"), settingArgument("weights"),
+           settingArgument("backend"),
+           "The solver of `mesh` (read_mesh's): its reports name the file and its face count. The settings as "
+           "`arap deform` names them: max_iterations (iteration cap of a solve), tolerance (converged within this "
+           "fraction of the bounding-box diagonal of the settled shape; 0 runs exactly max_iterations), "
+           "acceleration ('lbfgs', 'none'), energy ('spokes-and-rims', 'spokes'), weights ('cotangent', 'clamped', "
+           "'uniform'), backend ('cholesky', 'lu'); raises InputError for a value a setting does not take.")
+      .def(py::init([](const Positions& positions, const Triangles& triangles, int maxIterations, double tolerance,
+                       const std::string& acceleration, const std::string& energy, const std::string& weights,
+                       const std::string& backend) {
+             const SolverOptions options = optionsOf(maxIterations, tolerance, acceleration, energy, weights, backend);
+             const py::gil_scoped_release release;
+             return Solver{ArapSolver(positions, triangles, options)};
+           }),
+           py::arg("positions"), py::arg("triangles"), py::kw_only(), settingArgument("max_iterations"),
+           settingArgument("tolerance"), settingArgument("acceleration"), settingArgument("energy"),
+           settingArgument("weights"), settingArgument("backend"),
+           "The solver of the mesh with rest positions `positions` (#V x 3) and `triangles` (#F x 3 vertex ids); "
+           "settings as for Solver(mesh). Its reports have no input file and no face count (None).")
       .def(
           "set_constraints",
-          [](ArapSolver& solver, const std::vector<int>& fixed,
-             const std::vector<std::pair<std::vector<int>, Affine>>& handles,
+          [](Solver& solver, const std::vector<int>& fixed, const std::vector<PyHandle>& handles,
              const std::optional<std::vector<int>>& region) {
-            const Constraints constraints = constraintsOf(fixed, handles, region);
-            const py::gil_scoped_release release;
-            solver.setConstraints(constraints);
+            solver.setConstraints(constraintsOf(fixed, handles, region));
           },
-          py::arg("fixed") = std::vector<int>{},
-          py::arg("handles") = std::vector<std::pair<std::vector<int>, Affine>>{}, py::arg("region") = py::none(),
-          "Fixes `fixed`, and moves each handle group (ids, transform) by its 4 x 4 or 3 x 4 affine transform of the "
-          "rest positions; `region` limits what may move. Factors when the constrained set changed.")
+          py::arg("fixed") = std::vector<int>{}, py::arg("handles") = std::vector<PyHandle>{},
+          py::arg("region") = py::none(),
+          "Fixes `fixed` (vertex ids), and moves each handle group (ids, transform) by its transform of the rest "
+          "positions: a 4 x 4 (last row 0 0 0 1) or 3 x 4 affine matrix, x -> A x + t; `region` (ids) limits what "
+          "may move. Factors when the constrained set changed. Raises InputError naming the handle group for a "
+          "transform of another shape, and naming the vertex for an id out of range.")
       .def(
-          "set_constraints",
-          [](ArapSolver& solver, const Constraints& constraints) {
-            const py::gil_scoped_release release;
-            solver.setConstraints(constraints);
-          },
-          py::arg("constraints"), "Takes a scene's constraints.")
+          "set_constraints", [](Solver& solver, const Constraints& constraints) { solver.setConstraints(constraints); },
+          py::arg("constraints"), "Takes a scene's constraints (Scene.constraints).")
       .def(
           "solve",
-          [](ArapSolver& solver, std::optional<int> maxIterations, std::optional<double> tolerance) {
-            SolverOptions options = solver.options();
+          [](Solver& solver, std::optional<int> maxIterations, std::optional<double> tolerance) {
+            SolverOptions options = solver.arap.options();
             if (maxIterations) options.maxIterations = *maxIterations;
             if (tolerance) options.tolerance = *tolerance;
-            SolveReport report;
-            {
-              const py::gil_scoped_release release;
-              if (maxIterations || tolerance) solver.setOptions(options);  // Checks them (InputError).
-              report = solver.solve();
-            }
-            return reportOf(report);
+            const py::gil_scoped_release release;
+            if (maxIterations || tolerance) solver.arap.setOptions(options);  // Checks them (InputError).
+            const SolveReport solve = solver.arap.solve();
+            DeformReportInputs known;
+            known.input = solver.input;
+            known.faces = solver.faces;
+            known.regionVertices = solver.regionVertices;
+            known.warnings = solver.arap.warnings();
+            return deformReport(solver.arap, solve, std::move(known));
           },
           py::arg("max_iterations") = py::none(), py::arg("tolerance") = py::none(),
-          "Iterates from the current positions until settled within `tolerance` of the diagonal or "
-          "`max_iterations` (given, they stay the solver's settings); returns the report (iterations, converged, "
-          "settled_distance, energy per iteration, "
-          "threads, times).")
+          "Iterates from the current positions until settled within `tolerance` (a fraction of the diagonal) or "
+          "at `max_iterations` (given, they stay the solver's settings); returns the Report, the same as "
+          "`arap deform --report` writes (Report.to_dict()).")
       .def_property_readonly(
-          "positions", [](const ArapSolver& s) { return s.positions(); }, "The current positions (#V x 3, a copy).")
+          "positions", [](const Solver& s) { return s.arap.positions(); },
+          "The current positions (#V x 3 float64, a copy).")
       .def_property_readonly(
-          "positions_view", [](const ArapSolver& s) -> const Positions& { return s.positions(); },
+          "positions_view", [](const Solver& s) -> const Positions& { return s.arap.positions(); },
           py::return_value_policy::reference_internal,
           "The current positions without a copy: a read-only #V x 3 view of the solver's own array (Fortran order), "
           "which every later solve, set_constraints, reset_to_rest or bake updates in place; it keeps the solver "
           "alive.")
-      .def_property_readonly("rest_positions", [](const ArapSolver& s) { return s.restPositions(); })
-      .def_property_readonly("triangles", [](const ArapSolver& s) { return s.triangles(); })
-      .def_property_readonly("settings", [](const ArapSolver& s) { return settingsOf(s.options()); })
-      .def_property_readonly("warnings", &ArapSolver::warnings)
-      .def("reset_to_rest", &ArapSolver::resetToRest, "Puts every vertex back at its rest position.")
-      .def("bake", &ArapSolver::bake, "Makes the current shape the rest pose.");
+      .def_property_readonly(
+          "rest_positions", [](const Solver& s) { return s.arap.restPositions(); },
+          "The rest pose (#V x 3 float64, a copy): the mesh's positions, or the shape the latest bake() kept.")
+      .def_property_readonly(
+          "triangles", [](const Solver& s) { return s.arap.triangles(); }, "The triangles (#F x 3 vertex ids).")
+      .def_property_readonly(
+          "settings", [](const Solver& s) { return settingsOf(s.arap.options()); },
+          "Every setting as Solver takes them: {'max_iterations': 1000, 'tolerance': 0.0001, ...}.")
+      .def_property_readonly(
+          "warnings", [](const Solver& s) { return s.arap.warnings(); },
+          "The warnings of the latest set_constraints (components held in place for want of a constraint, "
+          "negative weights under the spokes energy), one sentence each.")
+      .def(
+          "reset_to_rest", [](Solver& s) { s.arap.resetToRest(); },
+          "Puts every vertex back at its rest position (constrained ones at their targets).")
+      .def(
+          "bake", [](Solver& s) { s.arap.bake(); },
+          "Makes the current shape the rest pose, so that the next set_constraints starts a new edit from it.");
 }

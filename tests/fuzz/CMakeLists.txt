@@ -1,6 +1,6 @@
 # libFuzzer targets for the file readers: a standalone project, built with clang by .ci/fuzz.sh, so that the main
-# build (g++) never needs clang. It compiles the reader sources of src/core itself, with the fuzzer's coverage
-# instrumentation and AddressSanitizer + UndefinedBehaviorSanitizer; the solver sources are not needed.
+# build (g++) never needs clang. It compiles the reader sources of the core's parts itself, with the fuzzer's
+# coverage instrumentation and AddressSanitizer + UndefinedBehaviorSanitizer; the solver sources are not needed.
 #
 #   CXX=clang++ cmake -S tests/fuzz -B build-fuzz -G Ninja && cmake --build build-fuzz
 #   build-fuzz/off_fuzzer tests/fuzz/corpus/off_fuzzer      (see .ci/fuzz.sh for the CI settings)
@@ -34,31 +34,37 @@ endforeach()
 set(ARAP_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
 # The readers and what they call: mesh files (OFF, OBJ, and OpenMesh for PLY/STL, which readMesh links), the scene,
-# the .sel/.def/.dmat files and the constraints they build. Instrumented for coverage (fuzzer-no-link).
+# the .sel/.def/.dmat files, the vertex selectors and the constraints they build (a cube to resolve them on).
+# Instrumented for coverage (fuzzer-no-link).
 add_library(arap_fuzz_core STATIC
-  ${ARAP_ROOT}/src/core/atomic_file.cpp
-  ${ARAP_ROOT}/src/core/constraints.cpp
-  ${ARAP_ROOT}/src/core/file_layout.cpp
-  ${ARAP_ROOT}/src/core/material_library.cpp
-  ${ARAP_ROOT}/src/core/mesh.cpp
-  ${ARAP_ROOT}/src/core/mesh_builder.cpp
-  ${ARAP_ROOT}/src/core/mesh_document.cpp
-  ${ARAP_ROOT}/src/core/mesh_io.cpp
-  ${ARAP_ROOT}/src/core/obj_reader.cpp
-  ${ARAP_ROOT}/src/core/obj_writer.cpp
-  ${ARAP_ROOT}/src/core/off_reader.cpp
-  ${ARAP_ROOT}/src/core/off_writer.cpp
-  ${ARAP_ROOT}/src/core/ply_reader.cpp
-  ${ARAP_ROOT}/src/core/ply_writer.cpp
-  ${ARAP_ROOT}/src/core/stl_writer.cpp
-  ${ARAP_ROOT}/src/core/openmesh_precheck.cpp
-  ${ARAP_ROOT}/src/core/openmesh_reader.cpp
-  ${ARAP_ROOT}/src/core/scene.cpp
-  ${ARAP_ROOT}/src/core/selection_io.cpp
-  ${ARAP_ROOT}/src/core/solver_options.cpp
-  ${ARAP_ROOT}/src/core/text_file.cpp
+  ${ARAP_ROOT}/src/core/io/file_layout.cpp
+  ${ARAP_ROOT}/src/core/io/material_library.cpp
+  ${ARAP_ROOT}/src/core/io/mesh_io.cpp
+  ${ARAP_ROOT}/src/core/io/obj_material_files.cpp
+  ${ARAP_ROOT}/src/core/io/obj_reader.cpp
+  ${ARAP_ROOT}/src/core/io/obj_writer.cpp
+  ${ARAP_ROOT}/src/core/io/off_reader.cpp
+  ${ARAP_ROOT}/src/core/io/off_writer.cpp
+  ${ARAP_ROOT}/src/core/io/openmesh_precheck.cpp
+  ${ARAP_ROOT}/src/core/io/openmesh_reader.cpp
+  ${ARAP_ROOT}/src/core/io/ply_reader.cpp
+  ${ARAP_ROOT}/src/core/io/ply_writer.cpp
+  ${ARAP_ROOT}/src/core/io/stl_writer.cpp
+  ${ARAP_ROOT}/src/core/io/texture_placement.cpp
+  ${ARAP_ROOT}/src/core/mesh/atomic_file.cpp
+  ${ARAP_ROOT}/src/core/mesh/mesh.cpp
+  ${ARAP_ROOT}/src/core/mesh/mesh_builder.cpp
+  ${ARAP_ROOT}/src/core/mesh/mesh_document.cpp
+  ${ARAP_ROOT}/src/core/mesh/primitive_meshes.cpp
+  ${ARAP_ROOT}/src/core/mesh/text_file.cpp
+  ${ARAP_ROOT}/src/core/scene/scene.cpp
+  ${ARAP_ROOT}/src/core/scene/selection_io.cpp
+  ${ARAP_ROOT}/src/core/scene/vertex_selector.cpp
+  ${ARAP_ROOT}/src/core/solver/constraints.cpp
+  ${ARAP_ROOT}/src/core/solver/solver_options.cpp
 )
-target_include_directories(arap_fuzz_core PUBLIC ${ARAP_ROOT}/include ${ARAP_ROOT}/src/core)
+target_include_directories(arap_fuzz_core PUBLIC ${ARAP_ROOT}/include
+  ${ARAP_ROOT}/src/core/mesh ${ARAP_ROOT}/src/core/io ${ARAP_ROOT}/src/core/scene ${ARAP_ROOT}/src/core/solver)
 target_link_libraries(arap_fuzz_core PUBLIC Eigen3::Eigen OpenMeshCore PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(arap_fuzz_core PUBLIC _USE_MATH_DEFINES)
 target_compile_options(arap_fuzz_core PUBLIC ${ARAP_FUZZ_SANITIZERS} PRIVATE -fsanitize=fuzzer-no-link)

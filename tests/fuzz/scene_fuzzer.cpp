@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "arap/primitive_meshes.h"
 #include "arap/scene.h"
 #include "fuzz_input.h"
 
@@ -20,8 +21,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   const auto path = arap::fuzz::writeScratchFile("scene.json", scene);
   arap::fuzz::expectReturnOrInputError([&] {
-    const arap::Scene read = arap::readScene(path);
-    // validate() is what the CLI runs next; a small mesh exercises its range checks too.
+    arap::Scene read = arap::readScene(path);
+    // Resolving and validate() are what the CLI runs next; a small mesh (a cube's 8 vertices) exercises the
+    // selectors and the range checks too.
+    static const arap::MeshData cube = arap::makeBox(Eigen::Vector3d::Ones(), Eigen::Vector3i::Ones());
+    read.resolveSelectors(cube.positions, cube.triangles);
     read.validate(8, path);
   });
   return 0;

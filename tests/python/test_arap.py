@@ -37,13 +37,13 @@ def test_bends_a_bar_with_numpy_in_and_out():
     shift[:3, 3] = [0.5 * np.ptp(V[:, 1]), 0, 0]
     solver.set_constraints(fixed=bottom.tolist(), handles=[(top.tolist(), shift)])
     report = solver.solve(tolerance=1e-6)
-    assert report["converged"] and report["iterations"] > 0
+    assert report.converged and report.iterations > 0
     U = solver.positions
     assert np.array_equal(U[bottom], V[bottom])  # fixed: not moved at all
     np.testing.assert_allclose(U[top], V[top] + shift[:3, 3], rtol=0, atol=1e-12)
     free = np.setdiff1d(np.arange(len(V)), np.concatenate([bottom, top]))
     assert np.all(np.abs(U[free] - V[free]).max(axis=1) > 0)  # everything between bends
-    assert len(report["energy"]) == report["iterations"] and len(report["threads"]) == report["iterations"]
+    assert len(report.energy) == report.iterations and len(report.threads) == report.iterations
     assert solver.settings["energy"] == "spokes"
 
 
@@ -209,3 +209,53 @@ def test_one_iteration_equals_libigls_weights_and_global_step_with_double_rotati
     diagonal = diagonal_of(V)
     assert np.abs(X - initial).max() / diagonal > 1e-3  # the step moves the free vertices
     assert np.abs(plain_iterations(V, F, bottom, top, shift, 1) - X).max() / diagonal < 1e-9
+
+
+def test_select_chooses_what_a_scene_selector_chooses():
+    mesh, bottom, top = bar()
+    V = mesh.positions
+    chosen = arap.select(mesh, {"lowest": 0.05})
+    assert chosen.dtype.kind == "i" and np.array_equal(chosen, bottom)
+    assert np.array_equal(arap.select(mesh, [{"highest": 0.05}, {"lowest": 0.05, "axis": "y"}]),
+                          np.union1d(bottom, top))
+    low, high = V.min(axis=0), V.max(axis=0)
+    centre, radius = low + [0.5, 1, 0.5] * (high - low), 0.1 * np.linalg.norm(high - low)
+    expected = np.flatnonzero(np.linalg.norm(V - centre, axis=1) <= radius)
+    assert len(expected) > 1
+    fraction = arap.select(mesh, {"sphere": {"center": [0.5, 1, 0.5], "radius": 0.1}, "units": "fraction"})
+    assert np.array_equal(fraction, expected)
+    with pytest.raises(arap.InputError, match=r"^selector\.sphere\.radius: expected a number > 0, found the string"):
+        arap.select(mesh, {"sphere": {"center": [0, 0, 0], "radius": "big"}})
+    with pytest.raises(arap.InputError, match=r"^selector\[1\]: the box .* chose no vertex"):
+        arap.select(mesh, [{"lowest": 0.1}, {"box": {"min": [100, 0, 0], "max": [101, 1, 1]}}])
+    # numpy values are taken as the numbers they hold: a vertex's own position is the centre of a sphere.
+    assert np.array_equal(arap.select(mesh, {"rings": np.int64(0), "around": V[top[3]]}), [top[3]])
+    with pytest.raises(arap.InputError, match="cannot be written as JSON"):
+        arap.select(mesh, {"lowest": float("nan")})
+    with pytest.raises(arap.InputError, match="a set is not a JSON value"):
+        arap.select(mesh, {"lowest": {0.1}})
+
+
+def test_read_scene_resolves_its_selectors_against_the_mesh_it_is_given(tmp_path):
+    mesh, bottom, top = bar()
+    (tmp_path / "top.txt").write_text(" ".join(str(v) for v in top) + "\n")
+    scene_path = tmp_path / "ends.json"
+    scene_path.write_text(json.dumps({"mesh": os.path.abspath(mesh.source), "fixed": {"lowest": 0.05},
+                                      "handles": [{"vertices": {"file": "top.txt"}, "translate": [20, 0, 0]}]}))
+    unresolved = arap.read_scene(scene_path)
+    assert os.path.samefile(unresolved.mesh, mesh.source)
+    with pytest.raises(arap.InputError, match=r"ends\.json: fixed: the lowest 5% along y is a selector, which needs "
+                                              r"the mesh; read the scene with arap\.read_scene\(path, mesh\)"):
+        unresolved.constraints
+    scene = arap.read_scene(scene_path, mesh)
+    assert scene.constraints.fixed == bottom.tolist()
+    assert scene.constraints.handles == [top.tolist()]
+    solver = arap.Solver(mesh.positions, mesh.triangles)
+    solver.set_constraints(scene.constraints)
+    solver.solve()
+    np.testing.assert_allclose(solver.positions[top], mesh.positions[top] + [20, 0, 0], rtol=0, atol=1e-12)
+    # With the mesh, the scene's ids are checked against it too.
+    (tmp_path / "top.txt").write_text(f"{len(mesh.positions)}\n")
+    with pytest.raises(arap.InputError, match=r"ends\.json: handles\[0\]\.vertices\.file: .*top\.txt: line 1: vertex "
+                                              rf"{len(mesh.positions)} is out of range"):
+        arap.read_scene(scene_path, mesh)

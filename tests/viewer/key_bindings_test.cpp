@@ -1,4 +1,4 @@
-// One table of bindings: each key does one thing, each command has a key, and the README lists the table.
+// One table of bindings: each key does one thing, each command has a key, and docs/viewer.md lists the table.
 
 #include "key_bindings.h"
 
@@ -40,7 +40,8 @@ TEST(KeyBindings, ModifiersAndRepeatsSelectTheCommand) {
   EXPECT_EQ(commandFor(Key::W, true, false, false), std::nullopt);
 }
 
-/// The rows of the README's key table: the cells of each line between "Keys and mouse" and the next blank line.
+/// The rows of docs/viewer.md's key table (ARAP_README_PATH): the cells of each line between "Keys and mouse" and
+/// the next blank line.
 std::vector<std::pair<std::string, std::string>> readmeKeyRows() {
   std::ifstream readme(ARAP_README_PATH);
   std::vector<std::pair<std::string, std::string>> rows;

@@ -1,5 +1,5 @@
 # Fails when a file breaks the viewer's layering: Embree only in src/pick; GL, GLFW, epoxy, ImGui and stb only in
-# src/viewer; and the viewer's GL-free logic (unit-tested without a display) includes none of them.
+# src/viewer; and the viewer's GL-free logic, src/viewer/logic (unit-tested without a display), includes none of them.
 # Usage: cmake -DROOT=<source dir> -P layering_check.cmake
 set(violations "")
 function(check_files description regex)
@@ -20,11 +20,7 @@ set(outside_viewer ${all_sources})
 list(FILTER outside_viewer EXCLUDE REGEX "/src/viewer/")
 check_files("GL, windowing or ImGui outside src/viewer" "GL/|GLFW|epoxy|imgui|backends/|stb_" ${outside_viewer})
 
-set(logic_files "")
-foreach(name camera click_pick gizmo handle_drag input_queue mesh_files interaction_state key_bindings shader_library surface_appearance vertex_selection
-             solver_worker)
-  list(APPEND logic_files "${ROOT}/src/viewer/${name}.h" "${ROOT}/src/viewer/${name}.cpp")
-endforeach()
+file(GLOB_RECURSE logic_files "${ROOT}/src/viewer/logic/*.h" "${ROOT}/src/viewer/logic/*.cpp")
 check_files("GL-free viewer logic" "GL/|GLFW|epoxy|imgui|backends/|stb_|embree|rtcore" ${logic_files})
 
 if(violations)

@@ -1,0 +1,130 @@
+// The local step of ArapSolver::Impl: the best-fitting rotation of each cell and the energy of the shape under them.
+
+#include <algorithm>
+#include <array>
+
+#include "arap/rotations.h"
+#include "fixed_order_sum.h"
+#include "solver_impl.h"
+#include "vector_clones.h"
+
+namespace arap {
+namespace {
+
+// Vertices whose covariances the local step gathers, then fits at once.
+constexpr int kRotationBlock = 64;
+
+// Triangles whose energies one thread sums in order (spokes-and-rims): a part of the energy's fixedOrderSum.
+constexpr int kEnergyChunk = 512;
+
+// One block of the spokes local step (see localStep), the cells [first, end): their rotations into R, their energy
+// returned. A function of its own so that its vector clone is what runs on fixedOrderSum's team.
+ARAP_VECTOR_CLONES double spokesBlock(const ArapSolver::Impl& impl, int first, int end, const PointRows& rest,
+                                      const PointRows& current, std::vector<Eigen::Matrix3d>& R) {
+  const int count = end - first;
+  std::array<Eigen::Matrix3d, kRotationBlock> S;
+  int k = 0;
+  do {  // A part is never empty (and so the compiler sees S written before fitRotations reads it).
+    S[k] = impl.spokesCovariance(first + k, rest, current);
+  } while (++k < count);
+  arap::fitRotations(S.data(), R.data() + first, count);
+  double sum = 0;
+  for (k = 0; k < count; ++k) sum += impl.spokesEnergy(first + k, rest, current, R[first + k]);
+  return sum;
+}
+
+// The spokes-and-rims energy of the triangles [first, end), summed in order (a vector clone, as spokesBlock).
+ARAP_VECTOR_CLONES double trianglesEnergy(const ArapSolver::Impl& impl, int first, int end, const Triangles& T,
+                                          const PointRows& rest, const PointRows& current,
+                                          const std::vector<Eigen::Matrix3d>& R) {
+  double sum = 0;
+  for (int f = first; f < end; ++f) sum += impl.triangleEnergy(f, T, rest, current, R);
+  return sum;
+}
+
+}  // namespace
+
+Eigen::Matrix3d ArapSolver::Impl::spokesCovariance(int i, const PointRows& rest, const PointRows& current) const {
+  Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+  for (int k = neighbours.offsets[i]; k < neighbours.offsets[i + 1]; ++k) {
+    const int j = neighbours.items[k];
+    const Eigen::Vector3d e = (rest.row(i) - rest.row(j)).transpose();
+    const Eigen::Vector3d eDeformed = (current.row(i) - current.row(j)).transpose();
+    S.noalias() += neighbourWeights[k] * e * eDeformed.transpose();
+  }
+  return S;
+}
+
+double ArapSolver::Impl::spokesEnergy(int i, const PointRows& rest, const PointRows& current,
+                                      const Eigen::Matrix3d& R) const {
+  double energy = 0;
+  for (int k = neighbours.offsets[i]; k < neighbours.offsets[i + 1]; ++k) {
+    const int j = neighbours.items[k];
+    const Eigen::Vector3d e = (rest.row(i) - rest.row(j)).transpose();
+    const Eigen::Vector3d eDeformed = (current.row(i) - current.row(j)).transpose();
+    energy += neighbourWeights[k] * (eDeformed - R * e).squaredNorm();
+  }
+  return energy;
+}
+
+Eigen::Matrix3d ArapSolver::Impl::triangleCovariance(Eigen::Index f, const Triangles& T, const PointRows& rest,
+                                                     const PointRows& current) const {
+  Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+  for (int k = 0; k < 3; ++k) {
+    const int a = T(f, (k + 1) % 3);
+    const int b = T(f, (k + 2) % 3);
+    const Eigen::Vector3d e = (rest.row(a) - rest.row(b)).transpose();
+    const Eigen::Vector3d eDeformed = (current.row(a) - current.row(b)).transpose();
+    S.noalias() += corner(f, k) * e * eDeformed.transpose();
+  }
+  return S;
+}
+
+double ArapSolver::Impl::triangleEnergy(Eigen::Index f, const Triangles& T, const PointRows& rest,
+                                        const PointRows& current, const std::vector<Eigen::Matrix3d>& R) const {
+  double energy = 0;
+  for (int k = 0; k < 3; ++k) {
+    const int a = T(f, (k + 1) % 3);
+    const int b = T(f, (k + 2) % 3);
+    const Eigen::Vector3d e = (rest.row(a) - rest.row(b)).transpose();
+    const Eigen::Vector3d eDeformed = (current.row(a) - current.row(b)).transpose();
+    for (int m = 0; m < 3; ++m) {
+      if (T(f, m) < cellCount) energy += corner(f, k) * (eDeformed - R[T(f, m)] * e).squaredNorm();
+    }
+  }
+  return energy;
+}
+
+ARAP_VECTOR_CLONES double ArapSolver::Impl::localStep(Energy energy, const Triangles& T, const PointRows& rest,
+                                                      const PointRows& current, std::vector<Eigen::Matrix3d>& R,
+                                                      std::vector<Eigen::Matrix3d>& triangleS,
+                                                      std::vector<double>& partial) const {
+  R.resize(static_cast<std::size_t>(rest.rows()), Eigen::Matrix3d::Identity());
+  if (energy == Energy::Spokes) {
+    return fixedOrderSum(cellCount, kRotationBlock, partial, [&](int, int first, int end) {
+      return spokesBlock(*this, first, end, rest, current, R);
+    });
+  }
+  const auto faceCount = static_cast<int>(T.rows());
+  triangleS.resize(static_cast<std::size_t>(faceCount));
+#pragma omp parallel for schedule(static) if (faceCount >= kParallelThreshold)
+  for (int f = 0; f < faceCount; ++f) triangleS[f] = triangleCovariance(f, T, rest, current);
+  const int blockCount = (cellCount + kRotationBlock - 1) / kRotationBlock;
+#pragma omp parallel for schedule(static) if (cellCount >= kParallelThreshold)
+  for (int block = 0; block < blockCount; ++block) {
+    const int first = block * kRotationBlock;
+    const int count = std::min(kRotationBlock, cellCount - first);
+    std::array<Eigen::Matrix3d, kRotationBlock> S;
+    for (int k = 0; k < count; ++k) {
+      S[k].setZero();
+      const int i = first + k;
+      for (int p = faces.offsets[i]; p < faces.offsets[i + 1]; ++p) S[k] += triangleS[faces.items[p]];
+    }
+    arap::fitRotations(S.data(), R.data() + first, count);
+  }
+  return fixedOrderSum(faceCount, kEnergyChunk, partial, [&](int, int first, int end) {
+    return trianglesEnergy(*this, first, end, T, rest, current, R);
+  });
+}
+
+}  // namespace arap

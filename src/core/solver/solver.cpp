@@ -1,0 +1,448 @@
+#include "arap/solver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include "arap/cotan_weights.h"
+#include "arap/errors.h"
+#include "solver_impl.h"
+#include "vertex_order.h"
+
+namespace arap {
+namespace {
+
+// Connected components of the triangle graph; an unreferenced vertex is a component of its own.
+std::vector<int> connectedComponents(const Triangles& triangles, int vertexCount, int& componentCount) {
+  std::vector<int> parent(static_cast<std::size_t>(vertexCount));
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f) {
+    for (int k = 1; k < 3; ++k) {
+      const int a = find(triangles(f, 0));
+      const int b = find(triangles(f, k));
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+  std::vector<int> component(static_cast<std::size_t>(vertexCount), -1);
+  componentCount = 0;
+  for (int v = 0; v < vertexCount; ++v) {
+    const int root = find(v);
+    if (component[root] < 0) component[root] = componentCount++;
+    component[v] = component[root];
+  }
+  return component;
+}
+
+void checkOptions(const SolverOptions& options) {
+  if (options.maxIterations < 0) {
+    throw InputError("The iteration cap must not be negative; found " + std::to_string(options.maxIterations) + ".");
+  }
+  if (!(options.tolerance >= 0) || !std::isfinite(options.tolerance)) {
+    throw InputError("The tolerance must be a finite number that is not negative; found " +
+                     std::to_string(options.tolerance) + ".");
+  }
+}
+
+}  // namespace
+
+PointRows ArapSolver::Impl::inOurNumbering(const Positions& positions) const {
+  const auto count = static_cast<Eigen::Index>(external.size());
+  PointRows rows(count, 3);
+  for (Eigen::Index k = 0; k < count; ++k) rows.row(k) = positions.row(external[k]);
+  return rows;
+}
+
+void ArapSolver::Impl::buildDomain(const SolveDomain& domain, const Positions& rest, const Triangles& triangles,
+                                   Weighting weighting) {
+  for (const int v : external) internal[v] = -1;
+  // Each part along its own Morton curve: the cells, then the ring.
+  external.clear();
+  for (const std::vector<int>* part : {&domain.cells, &domain.ring}) {
+    Positions where(static_cast<Eigen::Index>(part->size()), 3);
+    for (std::size_t k = 0; k < part->size(); ++k) where.row(static_cast<Eigen::Index>(k)) = rest.row((*part)[k]);
+    for (const int k : spatialOrder(where)) external.push_back((*part)[k]);
+  }
+  const auto vertexCount = static_cast<int>(external.size());
+  for (int k = 0; k < vertexCount; ++k) internal[external[k]] = k;
+  cells = domain.cells;
+  cellCount = static_cast<int>(domain.cells.size());
+  restRows = inOurNumbering(rest);
+  orderedTriangles.resize(static_cast<Eigen::Index>(domain.triangles.size()), 3);
+  for (std::size_t f = 0; f < domain.triangles.size(); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      orderedTriangles(static_cast<Eigen::Index>(f), k) = internal[triangles(domain.triangles[f], k)];
+    }
+  }
+  computeWeights(restRows, orderedTriangles, weighting);
+  faces = incidentFaces(orderedTriangles, vertexCount);
+  int componentCount = 0;
+  component = connectedComponents(orderedTriangles, vertexCount, componentCount);
+  componentHasFaces.assign(static_cast<std::size_t>(componentCount), false);
+  for (Eigen::Index f = 0; f < orderedTriangles.rows(); ++f) {
+    componentHasFaces[component[orderedTriangles(f, 0)]] = true;
+  }
+  rotations.assign(static_cast<std::size_t>(vertexCount), Eigen::Matrix3d::Identity());
+  freeIndex.assign(static_cast<std::size_t>(vertexCount), -1);
+  eliminated.clear();
+  factorValid = false;
+  domainValid = true;
+}
+
+void ArapSolver::Impl::computeWeights(const PointRows& rest, const Triangles& triangles, Weighting weighting) {
+  const int vertexCount = static_cast<int>(rest.rows());
+  corner = cornerWeights(Positions(rest), triangles, weighting);
+  L = laplacian(triangles, corner, vertexCount);
+  neighbours.offsets.assign(static_cast<std::size_t>(vertexCount) + 1, 0);
+  neighbours.items.clear();
+  neighbourWeights.clear();
+  neighbours.items.reserve(static_cast<std::size_t>(L.nonZeros()));
+  neighbourWeights.reserve(static_cast<std::size_t>(L.nonZeros()));
+  // L is symmetric, so column i holds the neighbours of vertex i.
+  for (int i = 0; i < vertexCount; ++i) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(L, i); it; ++it) {
+      if (it.row() == i) continue;
+      neighbours.items.push_back(static_cast<int>(it.row()));
+      neighbourWeights.push_back(-it.value());
+    }
+    neighbours.offsets[static_cast<std::size_t>(i) + 1] = static_cast<int>(neighbours.items.size());
+  }
+  restLaplacian = L * rest;
+  negativeEdges = 0;
+  for (const double w : neighbourWeights) negativeEdges += w < 0 ? 1 : 0;
+  negativeEdges /= 2;  // Each edge is listed by both its vertices.
+  edgeCount = static_cast<long>(neighbourWeights.size() / 2);
+}
+
+ArapSolver::ArapSolver(Positions rest, Triangles triangles, SolverOptions options, ProgressCallback progress)
+    : options_(options),
+      progress_(std::move(progress)),
+      rest_(std::move(rest)),
+      triangles_(std::move(triangles)),
+      positions_(rest_),
+      impl_(std::make_unique<Impl>()) {
+  checkOptions(options_);
+  const int vertexCount = static_cast<int>(rest_.rows());
+  for (Eigen::Index f = 0; f < triangles_.rows(); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      if (triangles_(f, k) < 0 || triangles_(f, k) >= vertexCount) {
+        throw InputError("Triangle " + std::to_string(f) + " refers to vertex " + std::to_string(triangles_(f, k)) +
+                         ", but the mesh has " + std::to_string(vertexCount) + " vertices.");
+      }
+    }
+  }
+  if (!rest_.allFinite()) throw InputError("The mesh has a vertex position that is not a finite number.");
+  impl_->meshFaces = incidentFaces(triangles_, vertexCount);
+  impl_->mark.assign(static_cast<std::size_t>(vertexCount), 0);
+  impl_->internal.assign(static_cast<std::size_t>(vertexCount), -1);
+  impl_->diagonal = boundingBoxDiagonal(rest_);
+}
+
+ArapSolver::~ArapSolver() = default;
+ArapSolver::ArapSolver(ArapSolver&&) noexcept = default;
+ArapSolver& ArapSolver::operator=(ArapSolver&&) noexcept = default;
+
+void ArapSolver::setOptions(const SolverOptions& options) {
+  checkOptions(options);
+  const bool weightsChanged = options.weights != options_.weights;
+  const bool backendChanged = options.backend != options_.backend;
+  const bool mapChanged = weightsChanged || options.energy != options_.energy;
+  options_ = options;
+  if (!impl_->domainValid) return;  // The weights come with the first constraints.
+  if (weightsChanged) {
+    const auto start = Clock::now();
+    impl_->computeWeights(impl_->restRows, impl_->orderedTriangles, options_.weights);
+    timings_.weightsMs = millisecondsSince(start);
+  }
+  if (weightsChanged || backendChanged) impl_->factorValid = false;
+  if (mapChanged) {
+    impl_->settling.clear();
+    impl_->teams.reset(impl_->teams.maximum());
+  }
+  if (!impl_->factorValid) refactor();
+}
+
+namespace {
+
+// The vertices of `constraints` that may move: the region's (every vertex's when it has none) that are not
+// constrained. `constrained` is sorted. Sorted, each once.
+std::vector<int> movableVertices(const Constraints& constraints, const std::vector<int>& constrained, int vertexCount) {
+  std::vector<int> candidates;
+  if (constraints.region) {
+    candidates = *constraints.region;
+    if (!std::is_sorted(candidates.begin(), candidates.end())) std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  } else {
+    candidates.resize(static_cast<std::size_t>(vertexCount));
+    std::iota(candidates.begin(), candidates.end(), 0);
+  }
+  std::vector<int> movable;
+  movable.reserve(candidates.size());
+  std::set_difference(candidates.begin(), candidates.end(), constrained.begin(), constrained.end(),
+                      std::back_inserter(movable));
+  return movable;
+}
+
+}  // namespace
+
+void ArapSolver::setConstraints(const Constraints& constraints, const std::string& source) {
+  auto& impl = *impl_;
+  const int vertexCount = static_cast<int>(rest_.rows());
+  constraints.validate(vertexCount, source);
+  std::vector<int> constrained = constraints.constrainedVertices();
+  Positions targets = constraints.targets(rest_);
+  std::vector<int> movable = movableVertices(constraints, constrained, vertexCount);
+  // A handle dragged changes the targets only: the domain, the eliminated set and the factor stay.
+  const bool pinned = !constrained.empty() || constraints.region.has_value();
+  if (!impl.domainValid || !impl.factorValid || movable != impl.movable || pinned != impl.pinned) {
+    placeMovable(movable, pinned);
+    impl.movable = std::move(movable);
+    impl.pinned = pinned;
+  }
+  std::vector<std::string> warnings;
+  if (options_.energy == Energy::Spokes && impl.negativeEdges > 0) {
+    warnings.push_back(std::to_string(impl.negativeEdges) + " of the " + std::to_string(impl.edgeCount) +
+                       " edges have a negative weight (their opposite angles add up to more than 180 degrees); with "
+                       "the spokes energy such weights leave the ARAP energy unbounded below, so the shape may drift "
+                       "even where no handle moves. The spokes-and-rims energy (the default) or clamped weights hold "
+                       "it.");
+  }
+  warnings.insert(warnings.end(), impl.heldWarnings.begin(), impl.heldWarnings.end());
+  impl.constrainedIds = std::move(constrained);
+  impl.constrainedTargets = std::move(targets);
+  holdEliminated();
+  warnings_ = std::move(warnings);
+}
+
+void ArapSolver::placeMovable(const std::vector<int>& movable, bool pinned) {
+  auto& impl = *impl_;
+  impl.beforeSolve.mark();
+  const int vertexCount = static_cast<int>(rest_.rows());
+  const SolveDomain domain = findSolveDomain(movable, triangles_, impl.meshFaces, impl.mark);
+  if (!impl.domainValid || domain.cells != impl.cells) {
+    if (progress_) {
+      progress_("computing weights for " + std::to_string(domain.cells.size() + domain.ring.size()) + " vertices");
+    }
+    const auto start = Clock::now();
+    impl.buildDomain(domain, rest_, triangles_, options_.weights);
+    timings_.weightsMs = millisecondsSince(start);
+  }
+  const auto domainSize = static_cast<int>(impl.external.size());
+  std::vector<char> isMovable(static_cast<std::size_t>(domainSize), 0);
+  for (const int v : movable) isMovable[impl.internal[v]] = 1;
+
+  // Components without a vertex that cannot move are held where they are, so the free block stays definite.
+  std::vector<bool> anchored(impl.componentHasFaces.size(), false);
+  for (int k = 0; k < domainSize; ++k) {
+    if (!isMovable[k]) anchored[impl.component[k]] = true;
+  }
+  std::vector<int> componentSize(anchored.size(), 0);
+  std::vector<int> componentExample(anchored.size(), vertexCount);
+  std::vector<int> eliminated;  // In our numbering.
+  for (int k = 0; k < domainSize; ++k) {
+    const int c = impl.component[k];
+    if (!isMovable[k] || !anchored[c]) eliminated.push_back(k);
+    if (anchored[c]) continue;
+    componentExample[c] = std::min(componentExample[c], impl.external[k]);
+    ++componentSize[c];
+  }
+  impl.heldWarnings.clear();
+  if (pinned) {
+    for (std::size_t c = 0; c < anchored.size(); ++c) {
+      if (anchored[c] || !impl.componentHasFaces[c]) continue;
+      impl.heldWarnings.push_back("The connected component of vertex " + std::to_string(componentExample[c]) + " (" +
+                                  std::to_string(componentSize[c]) +
+                                  " vertices) has no constrained vertex; it is held rigidly where it is.");
+    }
+  }
+  if (!impl.factorValid || eliminated != impl.eliminated) {
+    impl.eliminated = std::move(eliminated);
+    refactor();
+  }
+}
+
+void ArapSolver::holdEliminated() {
+  auto& impl = *impl_;
+  const auto& ids = impl.constrainedIds;
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    positions_.row(ids[k]) = impl.constrainedTargets.row(static_cast<Eigen::Index>(k));
+  }
+  // In the domain: the constrained vertices at their targets, the others where the positions have them.
+  auto& E = impl.eliminatedTargets;
+  E.resize(static_cast<Eigen::Index>(impl.eliminated.size()), 3);
+  for (std::size_t r = 0; r < impl.eliminated.size(); ++r) {
+    E.row(static_cast<Eigen::Index>(r)) = positions_.row(impl.external[impl.eliminated[r]]);
+  }
+  impl.rhsConstant = impl.Lfc * E;
+}
+
+void ArapSolver::refactor() {
+  auto& impl = *impl_;
+  const auto vertexCount = static_cast<int>(impl.external.size());
+  std::vector<int> eliminatedIndex(static_cast<std::size_t>(vertexCount), -1);
+  for (std::size_t r = 0; r < impl.eliminated.size(); ++r) eliminatedIndex[impl.eliminated[r]] = static_cast<int>(r);
+  impl.freeVertices.clear();
+  for (int v = 0; v < vertexCount; ++v) {
+    impl.freeIndex[v] = eliminatedIndex[v] < 0 ? static_cast<int>(impl.freeVertices.size()) : -1;
+    if (eliminatedIndex[v] < 0) impl.freeVertices.push_back(v);
+  }
+  const auto freeCount = static_cast<Eigen::Index>(impl.freeVertices.size());
+  const auto eliminatedCount = static_cast<Eigen::Index>(impl.eliminated.size());
+
+  // Split L into the free block Lff and the coupling Lfc (L p' = b  ⇒  Lff p_f = b_f − Lfc p_c). Free and eliminated
+  // indices both grow with the vertex index, so walking L's columns in order fills both in order, without sorting.
+  Eigen::SparseMatrix<double>& Lff = impl.Lff;
+  Lff.resize(freeCount, freeCount);
+  Lff.setZero();
+  impl.Lfc.setZero();
+  impl.Lfc.resize(freeCount, eliminatedCount);
+  Lff.reserve(impl.L.nonZeros());
+  impl.Lfc.reserve(impl.L.nonZeros() / std::max<Eigen::Index>(vertexCount, 1) * eliminatedCount);
+  for (int column = 0; column < vertexCount; ++column) {
+    const bool free = impl.freeIndex[column] >= 0;
+    auto& block = free ? Lff : impl.Lfc;
+    const int target = free ? impl.freeIndex[column] : eliminatedIndex[column];
+    block.startVec(target);
+    for (Eigen::SparseMatrix<double>::InnerIterator it(impl.L, column); it; ++it) {
+      const int row = impl.freeIndex[it.row()];
+      if (row >= 0) block.insertBack(row, target) = it.value();
+    }
+  }
+  Lff.finalize();
+  impl.Lfc.finalize();
+
+  if (progress_) progress_("factoring " + std::to_string(freeCount) + " unknowns");
+  const auto start = Clock::now();
+  impl.backend = makeLinearBackend(options_.backend);
+  if (freeCount > 0 && !impl.backend->factor(Lff)) {
+    impl.factorValid = false;
+    throw NumericalError("Factoring the " + std::to_string(freeCount) + " by " + std::to_string(freeCount) +
+                         " free block of the Laplacian with the " + std::string(toString(options_.backend)) +
+                         " backend failed; the weights may be degenerate (try --weights clamped or uniform).");
+  }
+  timings_.factorMs = millisecondsSince(start);
+  ++timings_.factorizations;
+  const FactorPhases phases = freeCount > 0 ? impl.backend->phases() : FactorPhases{};
+  timings_.analyzeMs = phases.analyzeMs;
+  timings_.numericMs = phases.numericMs;
+  timings_.factorSetupMs = phases.setupMs;
+  timings_.ordering = phases.ordering;
+  timings_.factorEntries = phases.factorEntries;
+  impl.settling.clear();
+  impl.teams.reset(impl.teams.maximum());
+  impl.factorValid = true;
+  impl.rhs.resize(freeCount, 3);
+  impl.solution.resize(freeCount, 3);
+}
+
+void ArapSolver::setPositions(const Positions& positions) {
+  if (positions.rows() != rest_.rows()) {
+    throw std::invalid_argument("ArapSolver::setPositions: expected " + std::to_string(rest_.rows()) +
+                                " rows, found " + std::to_string(positions.rows()) + ".");
+  }
+  positions_ = positions;
+  holdEliminated();
+}
+
+void ArapSolver::resetToRest() { setPositions(rest_); }
+
+void ArapSolver::setRestPositions(Positions rest) {
+  if (rest.rows() != rest_.rows() || rest.cols() != 3) {
+    throw std::invalid_argument("ArapSolver::setRestPositions: expected " + std::to_string(rest_.rows()) +
+                                " rows of 3, found " + std::to_string(rest.rows()) + " of " +
+                                std::to_string(rest.cols()) + ".");
+  }
+  if (!rest.allFinite()) throw InputError("The new rest pose has a vertex position that is not a finite number.");
+  rest_ = std::move(rest);
+  impl_->diagonal = boundingBoxDiagonal(rest_);
+  impl_->domainValid = false;  // Its weights were the old rest pose's.
+  impl_->factorValid = false;
+  impl_->settling.clear();
+}
+
+void ArapSolver::bake() { setRestPositions(positions_); }
+
+namespace {
+
+// One local step over the whole mesh (every vertex a cell) for `positions` (#V by 3): every vertex's rotation, in
+// the caller's numbering, into `rotations`, and the energy of every cell, returned. Cost: the whole mesh's weights.
+double wholeMeshLocalStep(const Positions& rest, const Triangles& triangles, const SolverOptions& options,
+                          const Positions& positions, std::vector<Eigen::Matrix3d>& rotations) {
+  ArapSolver::Impl whole;
+  const auto vertexCount = static_cast<int>(rest.rows());
+  SolveDomain domain;
+  domain.cells.resize(static_cast<std::size_t>(vertexCount));
+  std::iota(domain.cells.begin(), domain.cells.end(), 0);
+  domain.triangles.resize(static_cast<std::size_t>(triangles.rows()));
+  std::iota(domain.triangles.begin(), domain.triangles.end(), 0);
+  whole.internal.assign(static_cast<std::size_t>(vertexCount), -1);
+  whole.buildDomain(domain, rest, triangles, options.weights);
+  std::vector<Eigen::Matrix3d> ours;
+  const double energy = whole.localStep(options.energy, whole.orderedTriangles, whole.restRows,
+                                        whole.inOurNumbering(positions), ours, whole.faceCovariance, whole.energyParts);
+  rotations.resize(ours.size());
+  for (std::size_t k = 0; k < ours.size(); ++k) rotations[whole.external[k]] = ours[k];
+  return energy;
+}
+
+}  // namespace
+
+double ArapSolver::energy(const Positions& positions) const {
+  std::vector<Eigen::Matrix3d> rotations;
+  return wholeMeshLocalStep(rest_, triangles_, options_, positions, rotations);
+}
+
+std::vector<Eigen::Matrix3d> ArapSolver::fittedRotations(const Positions& positions) const {
+  if (positions.rows() != rest_.rows()) {
+    throw std::invalid_argument("fittedRotations: the mesh has " + std::to_string(rest_.rows()) + " vertices but " +
+                                std::to_string(positions.rows()) + " positions were given.");
+  }
+  std::vector<Eigen::Matrix3d> rotations;
+  wholeMeshLocalStep(rest_, triangles_, options_, positions, rotations);
+  return rotations;
+}
+
+int ArapSolver::freeVertexCount() const { return static_cast<int>(impl_->freeVertices.size()); }
+
+int ArapSolver::domainVertexCount() const { return static_cast<int>(impl_->external.size()); }
+
+std::vector<Eigen::Matrix3d> fitVertexRotations(const Positions& rest, const Triangles& triangles,
+                                                const Positions& deformed, const SolverOptions& options) {
+  return ArapSolver(rest, triangles, options).fittedRotations(deformed);
+}
+
+MeshDocument deformedDocument(const MeshDocument& document, const Positions& deformed, const SolverOptions& options) {
+  MeshDocument moved = document;
+  applyDeformation(moved, deformed,
+                   document.storesNormals()
+                       ? fitVertexRotations(document.positions, document.triangles, deformed, options)
+                       : std::vector<Eigen::Matrix3d>{});
+  return moved;
+}
+
+std::vector<Positions> bakeStages(ArapSolver& solver, const std::vector<Constraints>& stages,
+                                  const std::string& source) {
+  std::vector<Positions> rests;
+  for (std::size_t i = 0; i < stages.size(); ++i) {
+    solver.setConstraints(stages[i], source + ": baked[" + std::to_string(i) + "]");
+    solver.solve();
+    solver.bake();
+    rests.push_back(solver.restPositions());
+  }
+  return rests;
+}
+
+SolveReport deform(const Positions& rest, const Triangles& triangles, const Constraints& constraints,
+                   const SolverOptions& options, Positions& result) {
+  ArapSolver solver(rest, triangles, options);
+  solver.setConstraints(constraints);
+  SolveReport report = solver.solve();
+  result = solver.positions();
+  return report;
+}
+
+}  // namespace arap

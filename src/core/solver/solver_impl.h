@@ -1,0 +1,133 @@
+#pragma once
+// The state an ArapSolver keeps between calls (ArapSolver::Impl): its own vertex numbering, weights, the
+// factorization of the current constrained set, targets and work buffers; and the local step and right-hand side
+// that work on them. Internal to the core: solver.cpp sets it up, local_step.cpp and right_hand_side.cpp are its
+// kernels, solve_loop.cpp iterates on it.
+
+#include <Eigen/Sparse>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "arap/solver.h"
+#include "elapsed.h"
+#include "linear_backend.h"
+#include "parallel_threshold.h"
+#include "settling_estimate.h"
+#include "solver_domain.h"
+#include "team_clock.h"
+#include "team_size.h"
+
+namespace arap {
+
+struct ArapSolver::Impl {
+  // The whole mesh, in the caller's numbering.
+  CompressedRows meshFaces;   // The triangles incident to each vertex.
+  std::vector<char> mark;     // #V bytes of scratch for findSolveDomain, all zero between calls.
+  std::vector<int> constrainedIds;  // The constrained vertices, sorted ...
+  Positions constrainedTargets;     // ... and their targets, aligned.
+  std::vector<int> movable;         // The vertices that may move (caller's numbering, sorted), as last placed ...
+  bool pinned = false;              // ... with something constrained or a region set ...
+  std::vector<std::string> heldWarnings;  // ... and the components it holds for want of a pin, one sentence each.
+
+  // The domain of the current movable set (solver_domain.h): the only vertices and triangles the solver works on.
+  // Every array below is the domain's, in the solver's own numbering of its vertices: the cells first, then the
+  // ring, each part along a Morton curve (spatialOrder), so that a vertex's neighbours are near it in memory. The
+  // public interface keeps the caller's numbering, and so do the warnings.
+  bool domainValid = false;
+  std::vector<int> cells;       // The domain's cells (caller's numbering, sorted): what identifies the domain.
+  int cellCount = 0;            // Our vertices 0 .. cellCount−1 are the cells; the ring follows.
+  std::vector<int> external;    // Our vertex k is the caller's external[k].
+  std::vector<int> internal;    // #V: the caller's vertex v is our internal[v], or −1 outside the domain.
+  Triangles orderedTriangles;   // The domain's triangles, in our numbering.
+
+  // Weights (recomputed when the weighting changes).
+  Eigen::MatrixX3d corner;            // The domain's triangles' corner weights (cornerWeights).
+  Eigen::SparseMatrix<double> L;      // The domain's Laplacian of the corner weights.
+  CompressedRows neighbours;          // Spokes: the neighbours j of each vertex i ...
+  std::vector<double> neighbourWeights;  // ... and w_ij, aligned with neighbours.items.
+  CompressedRows faces;               // Spokes-and-rims: the triangles incident to each vertex.
+  long negativeEdges = 0;             // Edges whose weight w_ij is negative.
+  long edgeCount = 0;
+
+  // Topology.
+  std::vector<int> component;  // Component id of each vertex of the domain (its triangles' graph).
+  std::vector<bool> componentHasFaces;
+  double diagonal = 0;  // Rest bounding-box diagonal: the unit of the tolerance.
+
+  // The constrained set of the current factorization.
+  bool factorValid = false;
+  std::vector<int> eliminated;   // Sorted: constrained vertices and vertices of unconstrained components (ours).
+  std::vector<int> freeIndex;    // Per domain vertex: row in the free block, or -1.
+  std::vector<int> freeVertices;  // The free vertices in row order.
+  Eigen::SparseMatrix<double> Lff;  // The free block of L, as factored.
+  Eigen::SparseMatrix<double> Lfc;  // Free rows, eliminated columns of L.
+  std::unique_ptr<LinearBackend> backend;
+
+  // Per constraint targets.
+  Eigen::MatrixX3d eliminatedTargets;  // Rows aligned with `eliminated`.
+  Eigen::MatrixX3d rhsConstant;        // Lfc · eliminatedTargets (#free by 3).
+
+  PointRows restRows;     // The domain's rest positions, in our numbering (as every array here).
+  PointRows restLaplacian;  // L · restRows: Σ_j w_ij (p_i − p_j) for each vertex i (recomputed with the weights).
+  PointRows currentRows;  // The domain's current positions during a solve.
+
+  // Per-iteration work buffers, allocated once per factorization.
+  std::vector<Eigen::Matrix3d> rotations;       // Fitted rotations R_i, one per domain vertex.
+  std::vector<Eigen::Matrix3d> faceCovariance;  // Per domain triangle covariances (spokes-and-rims only).
+  std::vector<double> energyParts;              // The local step's energy, part by part.
+  Eigen::MatrixX3d rhs, solution;               // #free by 3.
+
+  // The plain map's contraction, observed over the solves of the current factorization and settings.
+  SettlingEstimate settling;
+  // The threads of each iteration, chosen from the timings of the iterations of the current factorization and
+  // settings, and what it asks before it tries more (SolveLoop::run hands it over).
+  TeamSize teams;
+  MachineIdleCores idleCores;
+  // Marked when the domain is (re)placed and after each solve: the cores this process could use until the next
+  // solve starts, where TeamSize starts a fresh team (TeamSize::startWithin).
+  MachineIdleCores beforeSolve;
+
+  // `positions` (#V by 3, the caller's numbering): the domain's rows, in ours.
+  PointRows inOurNumbering(const Positions& positions) const;
+
+  // Makes `domain` of the mesh (`rest`, `triangles`) the current one: numbering, weights of `weighting`, incident
+  // triangles, components. Drops the factorization. Cost O(size of the domain) (`internal` aside).
+  void buildDomain(const SolveDomain& domain, const Positions& rest, const Triangles& triangles, Weighting weighting);
+
+  // The weights of `weighting` for the rest positions and triangles (our numbering), their Laplacian L, the spokes
+  // lists, L·rest and the count of negative weights.
+  void computeWeights(const PointRows& rest, const Triangles& triangles, Weighting weighting);
+
+  // S_i = Σ_j w_ij e_ij e'_ijᵀ of vertex i for the positions `current`.
+  Eigen::Matrix3d spokesCovariance(int i, const PointRows& rest, const PointRows& current) const;
+
+  // Vertex i's share Σ_j w_ij |e'_ij − R e_ij|² of the spokes energy of `current` under its rotation R.
+  double spokesEnergy(int i, const PointRows& rest, const PointRows& current, const Eigen::Matrix3d& R) const;
+
+  // Σ_k c_k e_k e'_kᵀ over the three edges of triangle f (edge k is opposite corner k).
+  Eigen::Matrix3d triangleCovariance(Eigen::Index f, const Triangles& T, const PointRows& rest,
+                                     const PointRows& current) const;
+
+  // Triangle f's share Σ_k c_k Σ_m |e'_k − R_m e_k|² (m its corners among the cells) of the spokes-and-rims energy.
+  double triangleEnergy(Eigen::Index f, const Triangles& T, const PointRows& rest, const PointRows& current,
+                        const std::vector<Eigen::Matrix3d>& R) const;
+
+  // The local step for the positions `current`: the rotation R_i that best fits each cell into `R` (one per vertex
+  // of the domain; the ring's are left as they are), and the ARAP energy of the cells of `current` under those
+  // rotations, which is the energy of the shape (the minimum over rotations) but for the constant cells outside the
+  // domain, returned. Spokes: in blocks, each gathering its covariances, fitting them at once (fitRotations is
+  // faster per rotation on many) and summing its energy while the block's neighbours are still in cache.
+  // Spokes-and-rims: per-triangle covariances, summed per vertex and fitted, then the energy per triangle.
+  // The energy is a fixedOrderSum (`energyParts` its scratch): the same bits for any number of threads. Compiled
+  // for two instruction sets (ARAP_VECTOR_CLONES, on the definition).
+  double localStep(Energy energy, const Triangles& T, const PointRows& rest, const PointRows& current,
+                   std::vector<Eigen::Matrix3d>& R, std::vector<Eigen::Matrix3d>& triangleS,
+                   std::vector<double>& energyParts) const;
+
+  // b_i for the free vertices, minus the eliminated columns (rhsConstant), into `rhs`. Compiled for two
+  // instruction sets (ARAP_VECTOR_CLONES, on the definition).
+  void formRightHandSide(Energy energy, const Triangles& T, const PointRows& rest);
+};
+
+}  // namespace arap

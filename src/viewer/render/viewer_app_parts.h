@@ -1,0 +1,269 @@
+#pragma once
+// The viewer application: one object per window, whose member functions are defined by job in
+//   viewer_app.cpp      its life and the frame loop (pacing, --stats, the solver thread),
+//   viewer_window.cpp   the GLFW window, ImGui and the GPU set-up,
+//   viewer_events.cpp   the input queue: events handed to the viewer and to the panel, one state change a frame,
+//   viewer_input.cpp    keys (named by key_codes.cpp, looked up in key_bindings.cpp) and mouse gestures,
+//   viewer_saving.cpp   saving the mesh and the scene,
+//   viewer_drawing.cpp  drawing a frame: the panel, the mesh, the overlays, screenshots.
+// Internal to src/viewer.
+
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <deque>
+#include <filesystem>
+#include <glm/glm.hpp>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "arap/pick/picker.h"
+#include "camera.h"
+#include "click_pick.h"
+#include "gizmo.h"
+#include "handle_drag.h"
+#include "input_queue.h"
+#include "interaction_state.h"
+#include "key_bindings.h"
+#include "mesh_renderer.h"
+#include "side_panel.h"
+#include "solver_worker.h"
+#include "vertex_selection.h"
+#include "viewer_app.h"
+
+struct GLFWwindow;
+
+namespace arap::viewer {
+
+// Frame cap, so the render loop leaves the cores to the solver.
+inline constexpr double kFrameSeconds = 1.0 / 60.0;
+// Event wait when nothing moves.
+inline constexpr double kIdleWaitSeconds = 0.1;
+// While the solver works, the wait after a frame is at least this many times the frame's own time (a frame takes at
+// most 1 / (1 + this) of the wall time).
+inline constexpr double kSolverShareOfFrame = 3.0;
+// Panel refresh while the solver works and nothing else changes.
+inline constexpr double kBusyRedrawSeconds = 0.25;
+// Frames drawn are counted over this window.
+inline constexpr double kFpsWindowSeconds = 0.5;
+// Factor of one `]` press.
+inline constexpr double kBrushGrowth = 1.5;
+// `]` from radius 0 gives 2% of the diagonal.
+inline constexpr double kFirstBrushFraction = 0.02;
+// × diagonal: how far before a vertex a box-select ray may stop.
+inline constexpr double kOcclusionSlack = 1e-3;
+// A press and release closer than this is a click, not a drag.
+inline constexpr double kClickPixels = 3.0;
+inline constexpr int kCircleSegments = 64;
+// The gizmo's arrows on screen, in pixels.
+inline constexpr double kGizmoArmPixels = 90.0;
+// Messages the panel keeps (it scrolls through them).
+inline constexpr size_t kLogLines = 200;
+// ImGui needs a few frames to settle hover and focus after an event.
+inline constexpr int kFramesAfterEvent = 3;
+// --stats prints one line per this much wall time of work.
+inline constexpr double kStatsSeconds = 1.0;
+// Longest wait for the solver thread on close.
+inline constexpr auto kClosePatience = std::chrono::milliseconds(500);
+
+inline Eigen::Vector3d toEigen(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+inline glm::dvec3 toGlm(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+/// What a mouse button is doing between press and release.
+enum class Gesture { None, Orbit, Pan, Drag, Box, Click, Gizmo };
+
+/// The viewer's window and everything it shows and edits (runViewer makes one).
+class ViewerApp {
+ public:
+  explicit ViewerApp(ViewerSession session);
+  ~ViewerApp();
+  int run();
+
+ private:
+  // The window goes at once. The solver thread stops after its current iteration; inside the weights or a
+  // factorization, which cannot be interrupted, the process ends without waiting (every save has completed by now).
+  void close();
+  // The window's close button and Ctrl+Q: quit at once when nothing is unsaved, else ask Save / Discard / Cancel.
+  void requestClose();
+  void answerUnsavedQuestion(CloseChoice choice);
+  void askAboutUnsavedChanges(const std::string& before);  // Opens the question; says so on stdout.
+  // Opening another mesh (the panel, a recent file, a file dropped on the window): asks first as a close does.
+  void requestOpen(const std::filesystem::path& mesh);
+  // Reads `mesh` and shows it in place of the current one; a mesh that cannot be read changes nothing.
+  void openMesh(const std::filesystem::path& mesh);
+  // The constraints or the shape on screen changed since the mesh was last saved (or since the start).
+  bool hasUnsavedChanges() const;
+
+  // --stats: one line per second of work, and one whenever the solver thread's stage changes.
+  void printRates(double seconds, int frames, std::uint64_t iterations) const;
+  void printStageChange();
+
+  // ---- set-up ----
+
+  void openWindow();
+  static void redraw(GLFWwindow* window);
+  static void queueEvent(GLFWwindow* window, const InputEvent& event);
+  void setUpGraphics();
+  // Everything that belongs to the mesh of session_: the shape, selections, camera framing, picker, GPU buffers,
+  // solver thread, save paths and window title. At the start and whenever another mesh is opened.
+  void showMesh();
+
+  // The 3-D view fills the window right of the side panel; camera pixels are relative to its top-left corner.
+  void updateViewport();
+  static glm::dvec2 toViewPixel(double x, double y) { return {x - kSidePanelWidth, y}; }
+  glm::dvec2 cursorInView() const;
+
+  // ---- messages ----
+
+  void log(const std::string& line);
+  void report(const std::string& line);
+  void reportError(const std::string& line);
+
+  // ---- picking ----
+
+  std::optional<pick::RayHit> pickAt(const glm::dvec2& pixel) const;
+  // The picker, refitted to the shape on screen first if that changed since (one O(#F) refit per solve, not per
+  // frame).
+  pick::Picker& currentPicker() const;
+  // With a region: the vertices a solve can move (the region and the handles), sorted; else nullptr.
+  const std::vector<int>* movingVertices();
+  // The vertex a click at `pixel` selects (never a hidden one; markers first), and what a brush there covers.
+  std::optional<VertexPick> pickVertexAt(const glm::dvec2& pixel) const;
+  std::vector<int> brushAt(const VertexPick& pick) const;
+  VisibilityTest visibility() const;
+  void applySelection(const std::vector<int>& vertices, bool remove);
+  // The gizmo, in grab mode on a non-empty current group, at its centroid; and its part under a pixel.
+  std::optional<GizmoPlacement> gizmoPlacement() const;
+  std::optional<GizmoPart> gizmoAt(const glm::dvec2& pixel) const;
+  void dragGizmo(const glm::dvec2& cursor);
+  ScreenFrame screenFrame() const;
+
+  // ---- input ----
+
+  // Keys are looked up in the one table of bindings (key_bindings.cpp), which the help window shows.
+  void onKey(int key, int /*scancode*/, int action, int mods);
+  void step(StepKey key, bool large);
+  void scaleTranslationStep(double factor);
+
+  // What each command of the key table does; `shift` makes a step or a turn large.
+  void carryOut(Command command, bool shift);
+  void onMouseButton(int button, int action, int mods);
+  void finishGesture(const glm::dvec2& cursor);
+  void onCursor(double x, double y);
+  void onScroll(double /*dx*/, double dy);
+
+  // ---- actions ----
+
+  glm::dvec3 currentBoxLo() const;
+  // Focuses the camera on the current group (else every constrained vertex), keeping the scene's clipping.
+  void frameSelection();
+  glm::dvec3 currentBoxHi() const;
+
+  // Every motion back to the identity and every pin back to rest, selections kept (one undo step). The solve starts
+  // from the rest pose, which these constraints hold exactly, instead of unwinding the deformation iteratively.
+  // With the constraints already at rest the solve is still restarted from rest: a shape warm-started back from a
+  // deformation (e.g. after undoing every move) stops at the tolerance, a little away from the rest pose.
+  void resetShape();
+  // The shape on screen becomes the rest pose (one undo step); the solver gets it with the next constraints.
+  void bakeShape();
+  // The region grown (rings > 0) or shrunk by |rings| rings of vertices; one undo step.
+  void changeRegionByRings(int rings);
+  // The region becomes the handles and view_.regionRings rings around them; one undo step.
+  void regionAroundHandles();
+  // No region: every vertex may move again; one undo step.
+  void removeRegion();
+
+  // A failed save changes nothing on disk or on screen; the panel's "Save to" fields let the user try elsewhere.
+  static constexpr const char* kKeptAfterFailedSave =
+      " Your work is kept: type another path under \"Save to\" and press Enter.";
+  bool saveMesh();  // True when saved.
+  static std::filesystem::path requireSavePath(const std::string& path, const std::string& what);
+  void saveScene();
+  void reloadShaders();
+
+  // ---- events ----
+
+  // Every event queued by the callbacks, in batches (InputQueue::takeBatch): each is handed to the viewer's handlers
+  // (which leave to the panel what it captures) and to the panel, and a panel-only frame follows each batch, so
+  // nothing typed or clicked is lost or reordered however slow the drawn frames are.
+  void processInput();
+  void feedPanel(const InputEvent& event);
+  void handToViewer(const InputEvent& event);
+  // ImGui's frame start with the queued pointer and buttons (not the live ones, which may be ahead of the queue).
+  void beginPanelFrame();
+  void panelOnlyFrame();
+
+  // ---- per frame ----
+
+  void sendConstraints();
+  void syncWithSolver();
+  void drawBrushCircle(const glm::mat4& clipFromWorld);
+  void drawSelectionBox();
+  void drawGizmo(const glm::mat4& clipFromWorld);
+  // While a gizmo drag goes on, its numbers beside the pointer.
+  void drawGizmoNumbers();
+  PanelActions drawPanels();
+  void carryOutPanel(const PanelActions& actions);
+  void frame();
+  void drawFatal();
+
+  ViewerSession session_;  // The mesh shown now (replaced when another is opened).
+  InteractionState state_;
+  SolverOptions options_;
+  SavePaths savePaths_;
+  Positions positions_;  // The shape on screen (#V by 3), as last published by the solver thread.
+  std::uint64_t positionsVersion_ = 1;
+  VertexAdjacency adjacency_;
+  double diagonal_ = 1;
+  glm::dvec3 boxLo_{0.0}, boxHi_{1.0};
+  GLFWwindow* window_ = nullptr;
+  bool imguiReady_ = false;
+  Camera camera_;
+  std::unique_ptr<pick::Picker> picker_;  // On positions_ once refitted: use currentPicker().
+  mutable bool pickerStale_ = false;      // positions_ changed since the picker's last refit.
+  bool partlyDrawn_ = false;              // The renderer was last given only the moving vertices of positions_.
+  std::vector<int> moving_;               // movingVertices(), as of state_.revision() movingRevision_.
+  std::uint64_t movingRevision_ = ~std::uint64_t{0};
+  std::unique_ptr<MeshRenderer> renderer_;
+  bool canColor_ = false;  // The file has colours to show (SurfaceAppearance::hasColors).
+  std::unique_ptr<SolverWorker> worker_;
+  ViewSettings view_;
+  std::uint64_t sentRevision_ = 0;
+  std::uint64_t sentRestRevision_ = 0;  // state_.restRevision() the solver has.
+  std::uint64_t markersRevision_ = ~std::uint64_t{0};
+  std::uint64_t regionRevision_ = ~std::uint64_t{0};  // state_.regionRevision() the renderer's dimming shows.
+  Gesture gesture_ = Gesture::None;
+  int gestureButton_ = -1;
+  bool removing_ = false;
+  glm::dvec2 pressCursor_{0.0}, lastCursor_{0.0};
+  bool cursorKnown_ = false;
+  std::optional<HandleDrag> drag_;
+  std::optional<GizmoDrag> gizmoDrag_;
+  std::optional<GizmoPart> gizmoHover_;  // The part under the pointer, drawn brighter.
+  bool screenshotRequested_ = false;
+  double fps_ = 0;
+  double frameMs_ = 0;  // Wall time of the latest frame drawn.
+  int framesToDraw_ = kFramesAfterEvent;
+  InputQueue input_;
+  glm::dvec2 panelCursor_{0.0};  // Window coordinates, as far as the queue has been handed on.
+  bool panelCursorKnown_ = false;
+  std::array<bool, 5> panelButtons_{};  // ImGui's first mouse buttons, likewise.
+  std::deque<std::string> log_;
+  std::uint64_t logCount_ = 0;  // Messages ever logged, so the panel knows when one is new.
+  std::string printedStage_;  // --stats: the solver stage printed last.
+  std::string error_;
+  std::string fatal_;
+  int exitCode_ = 0;
+  bool quit_ = false;               // The frame loop ends.
+  bool unsavedQuestionOpen_ = false;  // Asking Save / Discard / Cancel.
+  std::optional<std::filesystem::path> pendingOpen_;  // What the question is asked for; none: for closing.
+  std::optional<std::filesystem::path> dropped_;      // A mesh dropped on the window, opened by the frame loop.
+  OpenPanel openPanel_;
+  RecentFiles recent_{RecentFiles::defaultStore()};
+  std::uint64_t savedRevision_ = 0;      // state_.revision() when the mesh was last saved, or at the start.
+  std::uint64_t savedShapeVersion_ = 1;  // positionsVersion_ likewise.
+};
+
+}  // namespace arap::viewer
