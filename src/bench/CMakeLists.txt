@@ -17,6 +17,14 @@ target_link_libraries(arap_bench PRIVATE arap_bench_support OpenMeshCore CLI11::
 if(OpenMP_CXX_FOUND)
   target_link_libraries(arap_bench PRIVATE OpenMP::OpenMP_CXX)  # The bandwidth probe reads on every core.
 endif()
+if(ARAP_HAVE_CHOLMOD)
+  # `arap_bench factor`: our numeric factorization against cholmod_factorize, through the backend's own header.
+  target_sources(arap_bench PRIVATE factor_compare.cpp)
+  target_include_directories(arap_bench PRIVATE ${PROJECT_SOURCE_DIR}/src/core/sparse)
+  target_include_directories(arap_bench SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
+  target_compile_definitions(arap_bench PRIVATE ARAP_WITH_CHOLMOD)
+  target_link_libraries(arap_bench PRIVATE ${CHOLMOD_LIBRARY} ${CMAKE_DL_LIBS})
+endif()
 arap_target_settings(arap_bench)
 
 if(ARAP_BUILD_CGAL_PEER)

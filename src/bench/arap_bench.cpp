@@ -27,6 +27,9 @@
 #include "median.h"
 #include "peak_memory.h"
 #include "file_io.h"
+#ifdef ARAP_WITH_CHOLMOD
+#include "factor_compare.h"
+#endif
 #include "settle.h"
 
 namespace {
@@ -309,8 +312,22 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   bandwidthCommand->add_option("--json", bandwidth.jsonPath, "Where to write the result");
 
+#ifdef ARAP_WITH_CHOLMOD
+  arap::bench::FactorCompareSettings factor;
+  CLI::App* factorCommand = app.add_subcommand(
+      "factor", "Time our numeric factorization against CHOLMOD's cholmod_factorize on the same analysis.");
+  factorCommand->add_option("case", factor.spec, "bar:CELLS, a scene (.json), a survey selection (.sel) or a mesh")
+      ->required();
+  factorCommand->add_option("-r,--repeats", factor.repeats, "Factorizations per method (medians are reported)")
+      ->check(CLI::PositiveNumber);
+  factorCommand->add_option("--json", factor.jsonPath, "Where to write every raw number");
+#endif
+
   try {
     app.parse(argc, argv);
+#ifdef ARAP_WITH_CHOLMOD
+    if (*factorCommand) arap::bench::runFactorCompare(factor);
+#endif
     if (*bandwidthCommand) arap::bench::runBandwidth(bandwidth);
     if (*agreeCommand) runAgree(agree);
     if (*ioCommand) arap::bench::runFileIo(io);

@@ -32,6 +32,32 @@ def load(folder, tool):
     return merged
 
 
+def load_factor_comparison(folder):
+    """`arap_bench factor`'s runs of a case (factor.*.json): the run where CHOLMOD's own fared best against ours in
+    the same process, back to back; None if none ran."""
+    runs = []
+    for path in sorted(glob.glob(os.path.join(folder, "factor.*.json"))):
+        with open(path) as stream:
+            run = json.load(stream)
+        runs.append({"cholmod_ms": run["cholmod_ms"], "ratio": run["cholmod_ms"] / run["ours_ms"]})
+    return min(runs, key=lambda run: run["ratio"]) if runs else None
+
+
+def factor_verdict(comparisons):
+    """The note under the phase table: what the CHOLMOD column measures, and where our factorization earns its keep
+    (at least 1.5× faster than cholmod_factorize)."""
+    slower = [case for case, c in comparisons.items() if c["ratio"] < 1.5]
+    text = ("CHOLMOD's numeric: `cholmod_factorize` on the same matrix and the same AMD analysis (`arap_bench "
+            "factor`), the best of its runs as Debian builds it (CHOLMOD_OMP_NUM_THREADS 4) and with its OpenMP team "
+            "limited to the cores (OMP_THREAD_LIMIT, passive waiting), each with the BLAS on one thread and on every "
+            "core; ÷ ours: its time over our numeric factorization's in the same process, in the run where CHOLMOD fared "
+            "best. ")
+    if slower:
+        return text + ("Ours is less than 1.5× faster on " + ", ".join(slower) + ": there CHOLMOD's own would do.")
+    return text + ("Ours is at least 1.5× faster on every size measured (" + ", ".join(comparisons) + "), so it is "
+                   "kept.")
+
+
 def duration(ms):
     if ms is None:
         return "–"
@@ -115,9 +141,10 @@ def main():
                     "CGAL peak MB", "precompute CGAL/ours", "per iter CGAL/ours", "agreement (max dist / bbox diag)"]),
                row(["---"] * 2 + ["---:"] * 14 + ["---"])]
     phases = [row(["case", "vertices", "free", "load", "weights", "factor (analyze + numeric + setup)", "factor entries",
-                   "precompute", "local", "rhs", "global", "global floor", "other (step, copy)", "per iter",
-                   "peak MB"]),
-              row(["---"] + ["---:"] * 14)]
+                   "CHOLMOD's numeric (÷ ours)", "precompute", "local", "rhs", "global", "global floor",
+                   "other (step, copy)", "per iter", "peak MB"]),
+              row(["---"] + ["---:"] * 15)]
+    comparisons = {}
     bandwidth = None
     if args.bandwidth:
         with open(args.bandwidth) as stream:
@@ -145,8 +172,13 @@ def main():
         if "numeric" in m:
             factor += f" ({duration(m['analyze'])} + {duration(m['numeric'])} + {duration(m['factor_setup'])})"
         entries = f"{ours['factor_entries'] / 1e6:.1f}M {ours.get('ordering', '')}" if ours.get("factor_entries") else "–"
+        comparison = load_factor_comparison(folder)
+        cholmod = "–"
+        if comparison is not None:
+            comparisons[ours["case"]] = comparison
+            cholmod = f"{duration(comparison['cholmod_ms'])} ({comparison['ratio']:.2f}×)"
         phases.append(row([ours["case"], f"{ours['vertices']:,}", f"{ours['free_vertices']:,}", duration(m["load"]),
-                           duration(m["weights"]), factor, entries, duration(m["precompute"]),
+                           duration(m["weights"]), factor, entries, cholmod, duration(m["precompute"]),
                            duration(m["local"]), duration(m["rhs"]), duration(m["global"]),
                            floor(ours.get("factor_entries"), bandwidth), duration(m["other"]),
                            duration(m["iteration"]), megabytes(ours)]))
@@ -163,6 +195,9 @@ def main():
           f"local, rhs and global{floor_note}):")
     print()
     print("\n".join(phases))
+    if comparisons:
+        print()
+        print(factor_verdict(comparisons))
     if flagged:
         print()
         print("⚠: the peer's result is further than 1e-4 of the bounding-box diagonal from ours. For libigl on meshes with "

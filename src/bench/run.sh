@@ -149,7 +149,7 @@ for entry in "${cases[@]}"; do
   spec=${rest%:*}
   out="$results/$folder"
   mkdir -p "$out"
-  rm -f "$out"/{ours,libigl,cgal}.json "$out"/{ours,libigl,cgal}.[0-9]*.json
+  rm -f "$out"/{ours,libigl,cgal}.json "$out"/{ours,libigl,cgal}.[0-9]*.json "$out"/factor.*.json
   [[ $folder == *-region || $folder == *-fixed-outside ]] || folders+=("$folder")
   echo "== $folder ($spec), load average $(cut -d' ' -f1-3 /proc/loadavg)"
   note_other_work "$folder"
@@ -171,6 +171,15 @@ for entry in "${cases[@]}"; do
       fi
     fi
   done
+  # Is our numeric factorization still worth owning? CHOLMOD's own on the same analysis, at its best: as built
+  # (an OpenMP team of 4 whatever the cores) and limited to the cores, where libgomp's spinning waits would make
+  # it many times slower on a busy core, so it waits passively.
+  if [[ $folder == bar-50k || $folder == bar-200k || $folder == bar-1m ]]; then
+    "$bench" factor "$spec" --repeats "$repeats" --json "$out/factor.plain.json" | sed 's/^/   /' ||
+      echo "   the factorization comparison failed on $folder (exit $?)"
+    OMP_THREAD_LIMIT=$cores OMP_WAIT_POLICY=passive "$bench" factor "$spec" --repeats "$repeats" \
+      --json "$out/factor.capped.json" | sed 's/^/   /' || echo "   the capped comparison failed on $folder (exit $?)"
+  fi
   if [[ $peers == 1 ]]; then
     rm -f "$out/mesh.off" "$out"/ours_*.txt "$out/constraints.txt"  # Large, and rewritten on every run.
   fi
@@ -320,9 +329,11 @@ echo
 echo "Time to settle: to within 1e-4 of the bounding-box diagonal of the settled shape (the fixed point, from a run of"
 echo "our solver to 1e-9), spokes energy and cotangent weights (the peers'). Ours: L-BFGS with its own stopping rule at"
 echo "5e-5, from nothing (load and precompute not counted: see the table above), distance checked against the settled"
-echo "shape. libigl: its median per-iteration time times the plain iteration's count to come as close (the plain"
-echo "iteration, step for step libigl's). After one W step: the settled shape's handle moved by 1% of the diagonal, the"
-echo "viewer's default settings (spokes-and-rims), iterations until each settles again to 1e-4."
+echo "shape. Plain-iteration equivalents: our time to settle over one plain iteration's time on the same mesh (any"
+echo "factorization during the solve counted in it). libigl: its median per-iteration time times the plain"
+echo "iteration's count to come as close (the plain iteration, step for step libigl's). After one W step: the settled"
+echo "shape's handle moved by 1% of the diagonal, the viewer's default settings (spokes-and-rims), iterations until"
+echo "each settles again to 1e-4."
 echo
 python3 "$root/src/bench/settle_table.py" "$results" "${settle_entries[@]}"
 if [[ $quick == 0 ]]; then

@@ -15,20 +15,28 @@ def row(cells):
     return "| " + " | ".join(cells) + " |"
 
 
+def equivalents(ours):
+    """Our time to settle in plain iterations: the whole solve (any factorization it makes included) over one plain
+    iteration's time on the same mesh. The first factorization is left out: the plain iteration needs it too."""
+    per_plain = ours["plain_ms_per_iteration"]
+    return f"{ours['solve_ms'] / per_plain:,.0f}" if per_plain > 0 else "–"
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("results", help="folder with one sub-folder per case")
     parser.add_argument("cases", nargs="+", help="CASE or CASE:LIBIGL_FOLDER (where libigl's times are), in order")
     args = parser.parse_args()
     lines = [row(["case", "vertices", "plain iterations to settle", "libigl per iter", "libigl to settle",
-                  "ours: iterations", "ours: time to settle", "ours: distance to settled (estimated)",
-                  "libigl ÷ ours", "after one W step: ours / plain iterations"]),
-             row(["---"] + ["---:"] * 9)]
+                  "ours: iterations", "ours: time to settle", "ours: plain-iteration equivalents",
+                  "ours: distance to settled (estimated)", "libigl ÷ ours",
+                  "after one W step: ours / plain iterations"]),
+             row(["---"] + ["---:"] * 10)]
     for entry in args.cases:
         case, _, libigl_case = entry.partition(":")
         path = os.path.join(args.results, case, "settle.json")
         if not os.path.exists(path):
-            lines.append(row([case, "did not run"] + [""] * 8))
+            lines.append(row([case, "did not run"] + [""] * 9))
             continue
         with open(path) as stream:
             ours = json.load(stream)
@@ -49,7 +57,7 @@ def main():
         step = f"{ours['step_iterations']} / {ours['plain_step_iterations']}"
         lines.append(row([ours["case"], f"{ours['vertices']:,}", count, cells[0], cells[1],
                           f"{ours['iterations']} ({ours['accelerated_iterations']} accelerated)", duration(ours_ms),
-                          distance, cells[2], step]))
+                          equivalents(ours), distance, cells[2], step]))
     print("\n".join(lines))
 
 

@@ -41,7 +41,7 @@ std::unique_ptr<LinearBackend> makeLinearBackend(Backend backend);
 
 #ifdef ARAP_WITH_CHOLMOD
 /// CHOLMOD's analysis, then the project's own supernodal factorization (supernodal_cholesky.h) and three-column
-/// supernodal solve (cholmod_backend.cpp).
+/// supernodal solve (supernodal_sweeps.cpp).
 std::unique_ptr<LinearBackend> makeCholmodBackend();
 #endif
 

@@ -4,9 +4,9 @@
 // and solves for the rows below (dtrsm). A supernode reads only its descendants, so disjoint subtrees are independent:
 // here each thread takes whole subtrees, and only the top of the tree is left to one thread.
 //
-// Why not CHOLMOD's own (cholmod_factorize)? On the same analysis and the same BLAS it took 1.03-1.16 s at 200K
-// vertices against 0.26-0.30 s here, on one thread or two: perf put a third of its time in the kernel, waking and
-// switching threads (futex_wake under GOMP_parallel: its assembly loops open OpenMP regions of their own).
+// Why not CHOLMOD's own (cholmod_factorize)? Its assembly loops open OpenMP regions of their own, each waking and
+// switching threads, and Debian builds it for a team of four whatever the cores. `arap_bench factor` times both on
+// the same analysis, and the benchmark's phase table says whether this one still earns its keep.
 
 #include "supernodal_cholesky.h"
 

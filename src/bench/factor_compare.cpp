@@ -1,0 +1,162 @@
+#include "factor_compare.h"
+
+#include <cholmod.h>
+#include <dlfcn.h>
+
+#include <chrono>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "arap/atomic_file.h"
+#include "arap/cotan_weights.h"
+#include "bench_case.h"
+#include "linear_backend.h"
+#include "median.h"
+
+namespace arap::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// The cotangent Laplacian's block of the vertices that are neither stable nor in a handle: the matrix the solver
+// factors, up to the order of its rows, which AMD makes its own.
+Eigen::SparseMatrix<double> freeBlock(const BenchCase& benchCase) {
+  const auto n = static_cast<int>(benchCase.rest.rows());
+  std::vector<int> index(static_cast<std::size_t>(n), 0);
+  for (const int v : benchCase.constraints.stable) index[v] = -1;
+  for (const HandleGroup& group : benchCase.constraints.handles) {
+    for (const int v : group.vertices) index[v] = -1;
+  }
+  int free = 0;
+  for (int& i : index) i = i < 0 ? -1 : free++;
+  const Eigen::SparseMatrix<double> L = laplacian(
+      benchCase.triangles, cornerWeights(benchCase.rest, benchCase.triangles, Weighting::Cotangent), n);
+  std::vector<Eigen::Triplet<double>> entries;
+  for (int column = 0; column < L.outerSize(); ++column) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(L, column); it; ++it) {
+      if (index[it.row()] >= 0 && index[column] >= 0) entries.emplace_back(index[it.row()], index[column], it.value());
+    }
+  }
+  Eigen::SparseMatrix<double> A(free, free);
+  A.setFromTriplets(entries.begin(), entries.end());
+  return A;
+}
+
+// OpenBLAS's thread count, when the BLAS is OpenBLAS (found at run time, as the backend does).
+void setBlasThreads(int threads) {
+  using SetThreads = void (*)(int);
+  if (const auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(threads);
+}
+
+// CHOLMOD's supernodal analysis of `A` with the backend's settings (AMD alone, postordered), and its own
+// numeric factorization on it, timed.
+class CholmodOwn {
+ public:
+  explicit CholmodOwn(Eigen::SparseMatrix<double>& A) {
+    cholmod_start(&common_);
+    common_.print = 0;
+    common_.supernodal = CHOLMOD_SUPERNODAL;
+    common_.nmethods = 1;
+    common_.method[0].ordering = CHOLMOD_AMD;
+    common_.postorder = 1;
+    view_.nrow = view_.ncol = static_cast<std::size_t>(A.rows());
+    view_.nzmax = static_cast<std::size_t>(A.nonZeros());
+    view_.p = A.outerIndexPtr();
+    view_.i = A.innerIndexPtr();
+    view_.x = A.valuePtr();
+    view_.stype = -1;
+    view_.itype = CHOLMOD_INT;
+    view_.xtype = CHOLMOD_REAL;
+    view_.dtype = CHOLMOD_DOUBLE;
+    view_.sorted = 1;
+    view_.packed = 1;
+    factor_ = cholmod_analyze(&view_, &common_);
+    if (!factor_ || !factor_->is_super) throw std::runtime_error("CHOLMOD's analysis is not supernodal");
+  }
+  ~CholmodOwn() {
+    cholmod_free_factor(&factor_, &common_);
+    cholmod_finish(&common_);
+  }
+  CholmodOwn(const CholmodOwn&) = delete;
+  CholmodOwn& operator=(const CholmodOwn&) = delete;
+
+  double factorMs() {
+    const auto start = Clock::now();
+    if (!cholmod_factorize(&view_, factor_, &common_) || common_.status != CHOLMOD_OK) {
+      throw std::runtime_error("cholmod_factorize failed");
+    }
+    return millisecondsSince(start);
+  }
+
+ private:
+  cholmod_common common_{};
+  cholmod_sparse view_{};
+  cholmod_factor* factor_ = nullptr;
+};
+
+}  // namespace
+
+void runFactorCompare(const FactorCompareSettings& settings) {
+  const BenchCase benchCase = loadBenchCase(settings.spec);
+  Eigen::SparseMatrix<double> A = freeBlock(benchCase);
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int threadLimit = cores;
+#ifdef _OPENMP
+  threadLimit = omp_get_thread_limit();
+#endif
+
+  // Ours first: the backend keeps the BLAS on one thread, as the solver has it.
+  std::vector<double> ours, cholmodOneBlas, cholmodAllBlas;
+  double entries = 0;
+  for (int repeat = 0; repeat < settings.repeats; ++repeat) {
+    const std::unique_ptr<LinearBackend> backend = makeCholmodBackend();
+    if (!backend->factor(A)) throw std::runtime_error("our factorization failed");
+    ours.push_back(backend->phases().numericMs);
+    entries = backend->phases().factorEntries;
+  }
+  {
+    CholmodOwn cholmod(A);
+    for (int repeat = 0; repeat < settings.repeats; ++repeat) {
+      setBlasThreads(1);
+      cholmodOneBlas.push_back(cholmod.factorMs());
+      setBlasThreads(cores);
+      cholmodAllBlas.push_back(cholmod.factorMs());
+    }
+    setBlasThreads(1);
+  }
+  const double oursMs = median(ours);
+  const double cholmodMs = std::min(median(cholmodOneBlas), median(cholmodAllBlas));
+  const int bestBlas = median(cholmodOneBlas) <= median(cholmodAllBlas) ? 1 : cores;
+  std::printf(
+      "factor %-16s %8ld free  %.1e entries  numeric: ours %8.1f ms, cholmod_factorize %8.1f ms (BLAS on %d "
+      "thread%s; OpenMP limited to %d of %d cores): CHOLMOD/ours %.2f×\n",
+      benchCase.name.c_str(), static_cast<long>(A.rows()), entries, oursMs, cholmodMs, bestBlas,
+      bestBlas == 1 ? "" : "s", threadLimit, cores, cholmodMs / oursMs);
+  if (!settings.jsonPath.empty()) {
+    const nlohmann::json result = {{"case", benchCase.name},
+                                   {"free_vertices", A.rows()},
+                                   {"factor_entries", entries},
+                                   {"cores", cores},
+                                   {"omp_thread_limit", threadLimit},
+                                   {"ours_numeric_ms", ours},
+                                   {"cholmod_numeric_ms_one_blas_thread", cholmodOneBlas},
+                                   {"cholmod_numeric_ms_blas_on_every_core", cholmodAllBlas},
+                                   {"ours_ms", oursMs},
+                                   {"cholmod_ms", cholmodMs},
+                                   {"cholmod_blas_threads", bestBlas}};
+    writeFileAtomically(settings.jsonPath, [&](std::ostream& out) { out << result.dump(1) << '\n'; });
+  }
+}
+
+}  // namespace arap::bench
