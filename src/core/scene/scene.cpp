@@ -123,6 +123,24 @@ class SceneReader {
     return ids;
   }
 
+  /// Refuses `value` unless it is an array of `count` points, one per `each` ("vertex of the handle"); the points
+  /// themselves are read by points().
+  void requirePointCount(const Json& value, const std::string& path, std::size_t count, const char* each) const {
+    if (!value.is_array() || value.size() != count) {
+      fail(path, "expected an array of " + std::to_string(count) + " points, one per " + each + ", found " +
+                     describe(value) + ".");
+    }
+  }
+
+  /// The points [x, y, z] of an array.
+  std::vector<Eigen::Vector3d> points(const Json& value, const std::string& path) const {
+    std::vector<Eigen::Vector3d> result;
+    for (std::size_t k = 0; k < value.size(); ++k) {
+      result.push_back(vector3(value[k], path + "[" + std::to_string(k) + "]"));
+    }
+    return result;
+  }
+
   std::string nonEmptyString(const Json& value, const std::string& path, const char* what) const {
     if (!value.is_string() || value.get<std::string>().empty()) {
       fail(path, std::string("expected ") + what + " (a non-empty string), found " + describe(value) + ".");
@@ -479,167 +497,198 @@ struct SelectorSink {
   }
 };
 
-// The constraint keys of `object` (the scene, or one of its "baked" stages) with the scene's selection (`selection`
-// read from `selectionName`; `hasSelection` when the scene names one), JSON paths written after `prefix`; selectors
-// go to `sink`, their lists left empty.
-Constraints readConstraints(const SceneReader& reader, const Json& object, const std::string& prefix,
-                            const std::vector<int>& selection, const std::string& selectionName, bool hasSelection,
-                            SelectorSink& sink) {
-  Constraints constraints;
-  const std::size_t firstSelector = sink.selectors.size();
-  bool fixedBySelector = false;
-  if (object.contains("fixed")) {
-    fixedBySelector = sink.keep(reader, object["fixed"], prefix + "fixed", SceneSelector::Target::Fixed);
-    if (!fixedBySelector) constraints.stable = reader.idList(object["fixed"], prefix + "fixed");
-  }
-  if (object.contains("fixed_positions")) {
-    const Json& positions = object["fixed_positions"];
-    if (fixedBySelector) {
-      reader.fail(prefix + "fixed_positions", "cannot be combined with a selector in \"fixed\"; fixed positions "
-                                              "go one per listed id, so list the ids instead.");
-    }
-    if (!positions.is_array() || positions.size() != constraints.stable.size()) {
-      reader.fail(prefix + "fixed_positions", "expected an array of " + std::to_string(constraints.stable.size()) +
-                                         " points, one per \"fixed\" vertex, found " + describe(positions) + ".");
-    }
-    if (hasSelection) {
-      reader.fail(prefix + "fixed_positions",
-                  "cannot be combined with a \"selection\", whose unmoved groups stay at rest.");
-    }
-    for (std::size_t k = 0; k < positions.size(); ++k) {
-      constraints.stablePositions.push_back(
-          reader.vector3(positions[k], prefix + "fixed_positions[" + std::to_string(k) + "]"));
-    }
+/// The scene's selection as its constraints read it: the group of each vertex (-1 for none), read from the file
+/// `name`; `given` when the scene names one.
+struct SceneSelection {
+  std::vector<int> groups;
+  std::string name;
+  bool given = false;
+};
+
+/// Why positions cannot go with a selector: they go one per listed id. `key` holds the selector; `what` names the
+/// positions ("fixed", "start").
+std::string positionsBesideSelector(const char* key, const char* what) {
+  return std::string("cannot be combined with a selector in \"") + key + "\"; " + what +
+         " positions go one per listed id, so list the ids instead.";
+}
+
+/// Reads the constraint keys of one object (the scene, or one of its "baked" stages) against the scene's selection,
+/// JSON paths written after `prefix`; selectors go to `sink`, their lists left empty. One reader per object.
+class ConstraintsReader {
+ public:
+  ConstraintsReader(const SceneReader& reader, std::string prefix, const SceneSelection& selection, SelectorSink& sink)
+      : reader_(reader),
+        prefix_(std::move(prefix)),
+        selection_(selection),
+        sink_(sink),
+        firstSelector_(sink.selectors.size()) {}
+
+  Constraints read(const Json& object) {
+    if (object.contains("fixed")) readFixed(object["fixed"]);
+    if (object.contains("fixed_positions")) readFixedPositions(object["fixed_positions"]);
+    if (object.contains("handles")) readHandles(object["handles"]);
+    if (object.contains("region")) readRegion(object["region"]);
+    holdUnmovedGroups();
+    if (regionGroup_) addConstrainedToRegion();
+    return std::move(constraints_);
   }
 
-  std::map<int, std::size_t> groupOwner;  // selection group -> index of the handle that moves it
-  if (object.contains("handles")) {
-    const Json& handles = object["handles"];
+ private:
+  void readFixed(const Json& fixed) {
+    fixedBySelector_ = sink_.keep(reader_, fixed, prefix_ + "fixed", SceneSelector::Target::Fixed);
+    if (!fixedBySelector_) constraints_.stable = reader_.idList(fixed, prefix_ + "fixed");
+  }
+
+  void readFixedPositions(const Json& positions) {
+    const std::string key = prefix_ + "fixed_positions";
+    if (fixedBySelector_) reader_.fail(key, positionsBesideSelector("fixed", "fixed"));
+    reader_.requirePointCount(positions, key, constraints_.stable.size(), "\"fixed\" vertex");
+    if (selection_.given) {
+      reader_.fail(key, "cannot be combined with a \"selection\", whose unmoved groups stay at rest.");
+    }
+    constraints_.stablePositions = reader_.points(positions, key);
+  }
+
+  void readHandles(const Json& handles) {
     if (!handles.is_array()) {
-      reader.fail(prefix + "handles", "expected an array of handle objects, found " + describe(handles) + ".");
+      reader_.fail(prefix_ + "handles", "expected an array of handle objects, found " + describe(handles) + ".");
     }
-    for (std::size_t i = 0; i < handles.size(); ++i) {
-      const Json& handle = handles[i];
-      const std::string place = prefix + "handles[" + std::to_string(i) + "]";
-      reader.requireObject(handle, place, "a handle");
-      reader.checkKeys(handle, place,
-                       {"vertices", "group", "start_positions", "translate", "rotate", "matrix", "center"});
-      const bool listed = handle.contains("vertices");
-      const bool grouped = handle.contains("group");
-      if (listed == grouped) {
-        reader.fail(place, listed ? "give either \"vertices\" or \"group\", not both."
-                                  : "a handle needs \"vertices\" (a list of vertex ids) or \"group\" (a group number "
-                                    "of the scene's selection).");
-      }
-      HandleGroup group;
-      bool bySelector = false;
-      if (listed) {
-        bySelector = sink.keep(reader, handle["vertices"], place + ".vertices", SceneSelector::Target::Handle, i);
-        if (!bySelector) group.vertices = reader.idList(handle["vertices"], place + ".vertices");
-        if (!bySelector && group.vertices.empty()) {
-          reader.fail(place + ".vertices", "the list is empty; a handle needs at least one vertex.");
-        }
-      } else {
-        const int k = reader.nonNegativeInteger(handle["group"], place + ".group", "a group number");
-        if (!hasSelection) {
-          reader.fail(place + ".group", "the scene has no \"selection\" to take group " + std::to_string(k) +
-                                            " from; add \"selection\": \"file.dmat\" or list the \"vertices\".");
-        }
-        const auto [owner, inserted] = groupOwner.emplace(k, i);
-        if (!inserted) {
-          reader.fail(place + ".group", "group " + std::to_string(k) + " is already moved by " + prefix + "handles[" +
-                                            std::to_string(owner->second) + "]; a group belongs to one handle only.");
-        }
-        for (std::size_t v = 0; v < selection.size(); ++v) {
-          if (selection[v] == k) group.vertices.push_back(static_cast<int>(v));
-        }
-        if (group.vertices.empty()) {
-          reader.fail(place + ".group", "the selection " + selectionName + " has no vertex in group " +
-                                            std::to_string(k) + ".");
-        }
-      }
-      if (handle.contains("start_positions")) {
-        const Json& positions = handle["start_positions"];
-        const std::string key = place + ".start_positions";
-        if (bySelector) {
-          reader.fail(key, "cannot be combined with a selector in \"vertices\"; start positions go one per listed "
-                           "id, so list the ids instead.");
-        }
-        if (!positions.is_array() || positions.size() != group.vertices.size()) {
-          reader.fail(key, "expected an array of " + std::to_string(group.vertices.size()) +
-                               " points, one per vertex of the handle, found " + describe(positions) + ".");
-        }
-        for (std::size_t k = 0; k < positions.size(); ++k) {
-          group.startPositions.push_back(reader.vector3(positions[k], key + "[" + std::to_string(k) + "]"));
-        }
-      }
-      group.motion = reader.motion(handle, place);
-      constraints.handles.push_back(std::move(group));
-    }
+    for (std::size_t i = 0; i < handles.size(); ++i) constraints_.handles.push_back(readHandle(handles[i], i));
   }
 
-  // The region: listed, or a selection group (which then is no stable group) with every constrained vertex.
-  std::optional<int> regionGroup;
-  if (object.contains("region")) {
-    const Json& region = object["region"];
+  HandleGroup readHandle(const Json& handle, std::size_t i) {
+    const std::string place = handlePath(i);
+    reader_.requireObject(handle, place, "a handle");
+    reader_.checkKeys(handle, place,
+                      {"vertices", "group", "start_positions", "translate", "rotate", "matrix", "center"});
+    const bool listed = handle.contains("vertices");
+    const bool grouped = handle.contains("group");
+    if (listed == grouped) {
+      reader_.fail(place, listed ? "give either \"vertices\" or \"group\", not both."
+                                 : "a handle needs \"vertices\" (a list of vertex ids) or \"group\" (a group number "
+                                   "of the scene's selection).");
+    }
+    HandleGroup group;
+    bool bySelector = false;
+    if (listed) {
+      const std::string key = place + ".vertices";
+      bySelector = sink_.keep(reader_, handle["vertices"], key, SceneSelector::Target::Handle, i);
+      if (!bySelector) {
+        group.vertices = reader_.idList(handle["vertices"], key);
+        if (group.vertices.empty()) reader_.fail(key, "the list is empty; a handle needs at least one vertex.");
+      }
+    } else {
+      group.vertices = handleGroupVertices(handle["group"], place + ".group", i);
+    }
+    if (handle.contains("start_positions")) {
+      const std::string key = place + ".start_positions";
+      if (bySelector) reader_.fail(key, positionsBesideSelector("vertices", "start"));
+      reader_.requirePointCount(handle["start_positions"], key, group.vertices.size(), "vertex of the handle");
+      group.startPositions = reader_.points(handle["start_positions"], key);
+    }
+    group.motion = reader_.motion(handle, place);
+    return group;
+  }
+
+  // The vertices of the selection group that handle `i` moves, read at `place`; a group belongs to one handle.
+  std::vector<int> handleGroupVertices(const Json& value, const std::string& place, std::size_t i) {
+    const int k = groupNumber(value, place, "list the \"vertices\"");
+    const auto [owner, inserted] = groupOwner_.emplace(k, i);
+    if (!inserted) {
+      reader_.fail(place, "group " + std::to_string(k) + " is already moved by " + handlePath(owner->second) +
+                              "; a group belongs to one handle only.");
+    }
+    return groupVertices(k, place);
+  }
+
+  // The region: listed, chosen by a selector, or a selection group (which then is no stable group) that every
+  // constrained vertex joins (addConstrainedToRegion).
+  void readRegion(const Json& region) {
+    const std::string place = prefix_ + "region";
     // An object is a group ({"group": k}) unless it names a selector kind.
     const bool bySelector = (!region.is_object() || (!region.contains("group") && namesSelectorKind(region))) &&
-                            sink.keep(reader, region, prefix + "region", SceneSelector::Target::Region);
-    if (bySelector) {
-      // Chosen once the mesh is known.
-    } else if (region.is_object()) {
-      reader.checkKeys(region, prefix + "region", {"group"});
-      if (!region.contains("group")) {
-        reader.fail(prefix + "region",
-                    "expected an array of vertex ids or {\"group\": k} (a group of the scene's selection).");
-      }
-      const int k = reader.nonNegativeInteger(region["group"], prefix + "region.group", "a group number");
-      if (!hasSelection) {
-        reader.fail(prefix + "region.group", "the scene has no \"selection\" to take group " + std::to_string(k) +
-                                                 " from; add \"selection\": \"file.dmat\" or list the region's "
-                                                 "vertices.");
-      }
-      if (groupOwner.count(k)) {
-        reader.fail(prefix + "region.group", "group " + std::to_string(k) + " is moved by " + prefix + "handles[" +
-                                                 std::to_string(groupOwner.at(k)) +
-                                                 "]; the region is the group that may move.");
-      }
-      regionGroup = k;
-    } else {
-      constraints.region = reader.idList(region, prefix + "region");
+                            sink_.keep(reader_, region, place, SceneSelector::Target::Region);
+    if (bySelector) return;  // Chosen once the mesh is known.
+    if (!region.is_object()) {
+      constraints_.region = reader_.idList(region, place);
+      return;
     }
+    reader_.checkKeys(region, place, {"group"});
+    if (!region.contains("group")) {
+      reader_.fail(place, "expected an array of vertex ids or {\"group\": k} (a group of the scene's selection).");
+    }
+    const int k = groupNumber(region["group"], place + ".group", "list the region's vertices");
+    if (groupOwner_.count(k)) {
+      reader_.fail(place + ".group", "group " + std::to_string(k) + " is moved by " + handlePath(groupOwner_.at(k)) +
+                                         "; the region is the group that may move.");
+    }
+    regionGroup_ = k;
+    regionGroupVertices_ = groupVertices(k, place + ".group");
   }
 
-  // Every selection group no handle moves stays where it is (libigl's tutorial 405 constrains every S >= 0).
-  if (!selection.empty()) {
-    std::set<int> stable(constraints.stable.begin(), constraints.stable.end());
+  // Every selection group that no handle moves and that is not the region stays where it is (libigl's tutorial 405
+  // constrains every S >= 0).
+  void holdUnmovedGroups() {
+    const std::vector<int>& selection = selection_.groups;
+    if (selection.empty()) return;
+    std::set<int> stable(constraints_.stable.begin(), constraints_.stable.end());
     std::map<int, std::vector<int>> unmoved;
     for (std::size_t v = 0; v < selection.size(); ++v) {
       const int k = selection[v];
       const int vertex = static_cast<int>(v);
-      if (k >= 0 && k != regionGroup && !groupOwner.count(k) && !stable.count(vertex)) unmoved[k].push_back(vertex);
+      if (k >= 0 && k != regionGroup_ && !groupOwner_.count(k) && !stable.count(vertex)) unmoved[k].push_back(vertex);
     }
     for (const auto& [k, vertices] : unmoved) {
-      constraints.stable.insert(constraints.stable.end(), vertices.begin(), vertices.end());
+      constraints_.stable.insert(constraints_.stable.end(), vertices.begin(), vertices.end());
     }
-  }
-  if (regionGroup) {
-    std::vector<int> region = constraints.constrainedVertices();
-    const std::size_t constrainedCount = region.size();
-    for (std::size_t v = 0; v < selection.size(); ++v) {
-      if (selection[v] == *regionGroup) region.push_back(static_cast<int>(v));
-    }
-    if (region.size() == constrainedCount) {
-      reader.fail(prefix + "region.group", "the selection " + selectionName + " has no vertex in group " +
-                                               std::to_string(*regionGroup) + ".");
-    }
-    std::sort(region.begin(), region.end());
-    constraints.region = std::move(region);
-    for (std::size_t i = firstSelector; i < sink.selectors.size(); ++i) sink.selectors[i].joinsRegion = true;
   }
 
-  return constraints;
-}
+  // The region of a selection group: its vertices and every constrained one; the vertices this object's selectors
+  // choose join it when they are resolved (joinsRegion).
+  void addConstrainedToRegion() {
+    std::vector<int> region = constraints_.constrainedVertices();
+    region.insert(region.end(), regionGroupVertices_.begin(), regionGroupVertices_.end());
+    std::sort(region.begin(), region.end());
+    constraints_.region = std::move(region);
+    for (std::size_t i = firstSelector_; i < sink_.selectors.size(); ++i) sink_.selectors[i].joinsRegion = true;
+  }
+
+  // A group number at `place`, of the scene's selection; `instead` is the remedy for a scene without one.
+  int groupNumber(const Json& value, const std::string& place, const char* instead) const {
+    const int k = reader_.nonNegativeInteger(value, place, "a group number");
+    if (!selection_.given) {
+      reader_.fail(place, "the scene has no \"selection\" to take group " + std::to_string(k) +
+                              " from; add \"selection\": \"file.dmat\" or " + instead + ".");
+    }
+    return k;
+  }
+
+  // The vertices of selection group `k` (read at `place`), sorted; refuses an empty group.
+  std::vector<int> groupVertices(int k, const std::string& place) const {
+    std::vector<int> vertices;
+    for (std::size_t v = 0; v < selection_.groups.size(); ++v) {
+      if (selection_.groups[v] == k) vertices.push_back(static_cast<int>(v));
+    }
+    if (vertices.empty()) {
+      reader_.fail(place, "the selection " + selection_.name + " has no vertex in group " + std::to_string(k) + ".");
+    }
+    return vertices;
+  }
+
+  std::string handlePath(std::size_t i) const { return prefix_ + "handles[" + std::to_string(i) + "]"; }
+
+  const SceneReader& reader_;
+  const std::string prefix_;
+  const SceneSelection& selection_;
+  SelectorSink& sink_;
+  const std::size_t firstSelector_;  // The first of sink_'s selectors that this object adds.
+
+  Constraints constraints_;
+  bool fixedBySelector_ = false;
+  std::map<int, std::size_t> groupOwner_;  // Selection group -> index of the handle that moves it.
+  std::optional<int> regionGroup_;         // The selection group that is the region, if one is.
+  std::vector<int> regionGroupVertices_;   // ... and its vertices.
+};
 
 }  // namespace
 
@@ -657,22 +706,22 @@ Scene readScene(const std::filesystem::path& path) {
     scene.mesh = resolveAgainst(folder, reader.nonEmptyString(root["mesh"], "mesh", "a mesh path"));
   }
 
-  std::vector<int> selection;
-  std::string selectionName;
+  SceneSelection selection;
   if (root.contains("selection")) {
     const auto selectionPath =
         resolveAgainst(folder, reader.nonEmptyString(root["selection"], "selection", "a .dmat path"));
-    selectionName = selectionPath.string();
+    selection.name = selectionPath.string();
+    selection.given = true;
     try {
-      selection = readDmatSelection(selectionPath);
+      selection.groups = readDmatSelection(selectionPath);
     } catch (const InputError& error) {
       reader.fail("selection", error.what());
     }
-    scene.selectionLength = static_cast<int>(selection.size());
+    scene.selectionLength = static_cast<int>(selection.groups.size());
   }
 
   SelectorSink sink{scene.selectors, -1, folder};
-  scene.constraints = readConstraints(reader, root, "", selection, selectionName, root.contains("selection"), sink);
+  scene.constraints = ConstraintsReader(reader, "", selection, sink).read(root);
   if (root.contains("baked")) {
     const Json& stages = root["baked"];
     if (!stages.is_array()) {
@@ -684,8 +733,7 @@ Scene readScene(const std::filesystem::path& path) {
       reader.requireObject(stages[i], place, "an earlier edit");
       reader.checkKeys(stages[i], place, {"fixed", "fixed_positions", "handles", "region"});
       SelectorSink stageSink{scene.selectors, static_cast<int>(i), folder};
-      scene.baked.push_back(readConstraints(reader, stages[i], place + ".", selection, selectionName,
-                                            root.contains("selection"), stageSink));
+      scene.baked.push_back(ConstraintsReader(reader, place + ".", selection, stageSink).read(stages[i]));
     }
   }
   if (root.contains("solver")) scene.solver = reader.solver(root["solver"], "solver");
