@@ -139,6 +139,35 @@ class ThreadLimit {
   int allowed_ = 1;
 };
 
+// The threads of one solve's iterations: TeamSize (the solver's `teams`) chooses each iteration's team from the
+// timings of like iterations, within what OpenMP allowed when the solve started, which is restored at the end.
+class IterationTeams {
+ public:
+  // Readies `impl`'s TeamSize for a solve, and sets the team of the work before the first iteration.
+  explicit IterationTeams(ArapSolver::Impl& impl) : teams_(impl.teams) {
+    teams_.setIdleCoresProbe(&impl.idleCores);
+    if (teams_.maximum() != limit_.allowed()) teams_.reset(limit_.allowed());
+    if (const auto available = impl.beforeSolve.availableSinceMark()) teams_.startWithin(*available);
+    limit_.set(teams_.next());
+  }
+
+  // Sets the team of the next iteration and starts its clocks; returns its size.
+  int startIteration() {
+    const int team = teams_.next();
+    limit_.set(team);
+    clock_.start(team);
+    return team;
+  }
+
+  // The iteration started last took `milliseconds` on `team` threads. Pass only like iterations.
+  void record(int team, double milliseconds) { teams_.record(team, milliseconds, clock_.share()); }
+
+ private:
+  TeamSize& teams_;
+  const ThreadLimit limit_;
+  TeamClock clock_;
+};
+
 // One solve: the iterate x (the free vertices, #free by 3, in the solver's numbering), its energy, and what the
 // acceleration and the settling estimate keep from step to step.
 class SolveLoop {
@@ -157,6 +186,25 @@ class SolveLoop {
   SolveReport run(const IterationCallback& onIteration);
 
  private:
+  // Takes x from the solver's current positions, with its energy (and for L-BFGS its gradient); returns the work
+  // done, which counts towards the first iteration.
+  IterationStats start();
+  // One iteration's step from x: accelerated when it may be, plain otherwise (or when the accelerated one fails).
+  // Then x is the new iterate, trial_ the previous one, energy_ the new energy.
+  void step(IterationStats& stats, int iteration);
+  // The size of the step just taken (for L-BFGS, recorded in its history), with the contraction rate it shows.
+  LbfgsHistory::StepSize measureStep(IterationStats& stats);
+  // From the step just taken: the estimated distance to the settled shape, and whether the next step is a plain one
+  // that checks it.
+  void estimateSettledDistance(IterationStats& stats, const LbfgsHistory::StepSize& size);
+  // Writes x into the caller's positions.
+  void scatterIterate();
+  // Whether an iteration's timing is like the others' (what TeamSize compares): not the first (it does the work
+  // before the first step too), not a plain step of the accelerated iteration (a check, or after a failed
+  // direction), not one that backtracked.
+  bool timedLikeTheOthers(int iteration, const IterationStats& stats) const {
+    return iteration > 1 && stats.plainStep == !lbfgs_ && stats.backtracks == 0;
+  }
   // The plain step from x into trial_ (the global step for the rotations of x), and its energy.
   double plainStep(IterationStats& stats, int iteration);
   // The L-BFGS step from x into trial_, with a backtracking line search, and its energy; nullopt when it fails.
@@ -266,86 +314,92 @@ LbfgsHistory::StepSize SolveLoop::recordAcceleratedStep(IterationStats& stats) {
   return size;
 }
 
-SolveReport SolveLoop::run(const IterationCallback& onIteration) {
-  SolveReport report;
-  report.settledDistance = std::numeric_limits<double>::infinity();  // Until an iteration estimates it.
-  const auto solveStart = Clock::now();
-  const ThreadLimit threads;
-  TeamClock teamClock;
-  impl_.teams.setIdleCoresProbe(&impl_.idleCores);
-  if (impl_.teams.maximum() != threads.allowed()) impl_.teams.reset(threads.allowed());
-  if (const auto available = impl_.beforeSolve.availableSinceMark()) impl_.teams.startWithin(*available);
-  threads.set(impl_.teams.next());
+IterationStats SolveLoop::start() {
   impl_.currentRows = impl_.inOurNumbering(positions_);
   x_.resize(freeCount_, 3);
   trial_.resize(freeCount_, 3);
   for (int r = 0; r < freeCount_; ++r) x_.row(r) = impl_.currentRows.row(impl_.freeVertices[r]);
-  IterationStats first;  // The work before the first step counts towards the first iteration.
-  energy_ = localStep(first);
+  IterationStats work;
+  energy_ = localStep(work);
   if (lbfgs_) {
     history_.emplace(kLbfgsHistory, 3 * static_cast<Eigen::Index>(freeCount_));
     direction_.resize(3 * static_cast<Eigen::Index>(freeCount_));
-    rightHandSide(first);
+    rightHandSide(work);
     const auto start = Clock::now();
     multiplySymmetricMinus(impl_.Lff, x_, impl_.rhs, gradient_);
-    first.globalMs += millisecondsSince(start);
+    work.globalMs += millisecondsSince(start);
   }
+  return work;
+}
 
+void SolveLoop::step(IterationStats& stats, int iteration) {
+  stats.plainStep = !lbfgs_ || checkSettled_ || history_->size() == 0;
+  std::optional<double> newEnergy;
+  if (!stats.plainStep) newEnergy = acceleratedStep(stats, iteration);
+  if (!newEnergy) {
+    // The plain step always descends; when the quasi-Newton direction failed, its history goes.
+    if (!stats.plainStep) history_->clear();
+    stats.plainStep = true;
+    newEnergy = plainStep(stats, iteration);
+  }
+  x_.swap(trial_);  // trial_ now holds the previous iterate.
+  energy_ = *newEnergy;
+  stats.energy = energy_;
+}
+
+LbfgsHistory::StepSize SolveLoop::measureStep(IterationStats& stats) {
+  const LbfgsHistory::StepSize size =
+      lbfgs_ ? recordAcceleratedStep(stats) : sizeOf(x_, trial_, stepParts_, stepLargest_);
+  stats.maxStep = size.largestMove;
+  if (lbfgs_ && size.largestMove > kShortestAcceleratedStep * impl_.diagonal) {
+    impl_.settling.observe(history_->rayleighRitzRate());
+  } else if (!lbfgs_ && previousStepSquared_ > 0 && size.largestMove > kShortestPlainStep * impl_.diagonal) {
+    impl_.settling.observe(std::sqrt(size.squaredNorm / previousStepSquared_));
+  }
+  previousStepSquared_ = size.squaredNorm;
+  impl_.settling.endIteration();
+  return size;
+}
+
+void SolveLoop::estimateSettledDistance(IterationStats& stats, const LbfgsHistory::StepSize& size) {
+  stats.contraction = impl_.settling.rate();
+  if (stats.plainStep) {
+    stats.settledDistance = impl_.settling.afterPlainStep(stats.maxStep);
+    acceleratedSteps_.clear();
+    if (checkSettled_ && stats.settledDistance > tolerance_) {
+      checkBelowStep_ = lastAcceleratedStep_ * tolerance_ / stats.settledDistance;
+    }
+    checkSettled_ = false;
+  } else {
+    stats.settledDistance = acceleratedSteps_.afterStep(size);
+    lastAcceleratedStep_ = std::sqrt(size.squaredNorm);
+    checkSettled_ =
+        checkBelowStep_ > 0 ? lastAcceleratedStep_ <= checkBelowStep_ : stats.settledDistance <= tolerance_;
+  }
+}
+
+void SolveLoop::scatterIterate() {
+#pragma omp parallel for schedule(static) if (freeCount_ >= kParallelThreshold)
+  for (int r = 0; r < freeCount_; ++r) positions_.row(impl_.external[impl_.freeVertices[r]]) = x_.row(r);
+}
+
+SolveReport SolveLoop::run(const IterationCallback& onIteration) {
+  SolveReport report;
+  report.settledDistance = std::numeric_limits<double>::infinity();  // Until an iteration estimates it.
+  const auto solveStart = Clock::now();
+  IterationTeams teams(impl_);
+  const IterationStats first = start();
   for (int iteration = 1; iteration <= options_.maxIterations; ++iteration) {
     const auto iterationStart = Clock::now();
-    IterationStats stats;
-    if (iteration == 1) stats = first;
-    stats.threads = impl_.teams.next();
-    threads.set(stats.threads);
-    teamClock.start(stats.threads);
-    stats.plainStep = !lbfgs_ || checkSettled_ || history_->size() == 0;
-    std::optional<double> newEnergy;
-    if (!stats.plainStep) newEnergy = acceleratedStep(stats, iteration);
-    if (!newEnergy) {
-      // The plain step always descends; when the quasi-Newton direction failed, its history goes.
-      if (!stats.plainStep) history_->clear();
-      stats.plainStep = true;
-      newEnergy = plainStep(stats, iteration);
-    }
-    x_.swap(trial_);  // trial_ now holds the previous iterate.
-    energy_ = *newEnergy;
-    stats.energy = energy_;
-
-    const LbfgsHistory::StepSize size =
-        lbfgs_ ? recordAcceleratedStep(stats) : sizeOf(x_, trial_, stepParts_, stepLargest_);
-    stats.maxStep = size.largestMove;
-    if (lbfgs_ && size.largestMove > kShortestAcceleratedStep * impl_.diagonal) {
-      impl_.settling.observe(history_->rayleighRitzRate());
-    } else if (!lbfgs_ && previousStepSquared_ > 0 && size.largestMove > kShortestPlainStep * impl_.diagonal) {
-      impl_.settling.observe(std::sqrt(size.squaredNorm / previousStepSquared_));
-    }
-    previousStepSquared_ = size.squaredNorm;
-    impl_.settling.endIteration();
-
-    stats.contraction = impl_.settling.rate();
-    if (stats.plainStep) {
-      stats.settledDistance = impl_.settling.afterPlainStep(stats.maxStep);
-      acceleratedSteps_.clear();
-      if (checkSettled_ && stats.settledDistance > tolerance_) {
-        checkBelowStep_ = lastAcceleratedStep_ * tolerance_ / stats.settledDistance;
-      }
-      checkSettled_ = false;
-    } else {
-      stats.settledDistance = acceleratedSteps_.afterStep(size);
-      lastAcceleratedStep_ = std::sqrt(size.squaredNorm);
-      checkSettled_ =
-          checkBelowStep_ > 0 ? lastAcceleratedStep_ <= checkBelowStep_ : stats.settledDistance <= tolerance_;
-    }
+    IterationStats stats = iteration == 1 ? first : IterationStats{};
+    stats.threads = teams.startIteration();
+    step(stats, iteration);
+    estimateSettledDistance(stats, measureStep(stats));
+    // Only a plain step's estimate is trusted: the accelerated steps' is what schedules the next check.
     report.converged = stats.plainStep && options_.tolerance > 0 && stats.settledDistance <= tolerance_;
     report.settledDistance = stats.settledDistance;
-
-#pragma omp parallel for schedule(static) if (freeCount_ >= kParallelThreshold)
-    for (int r = 0; r < freeCount_; ++r) positions_.row(impl_.external[impl_.freeVertices[r]]) = x_.row(r);
-    // Like iterations only: not the first (it does the work before the first step too), not a plain step of the
-    // accelerated iteration (a check, or after a failed direction), not one that backtracked.
-    if (iteration > 1 && stats.plainStep == !lbfgs_ && stats.backtracks == 0) {
-      impl_.teams.record(stats.threads, millisecondsSince(iterationStart), teamClock.share());
-    }
+    scatterIterate();
+    if (timedLikeTheOthers(iteration, stats)) teams.record(stats.threads, millisecondsSince(iterationStart));
     report.perIteration.push_back(stats);
     report.iterations = iteration;
     const bool keepGoing = !onIteration || onIteration(iteration, stats, positions_);

@@ -81,7 +81,7 @@ struct ArapSolver::Impl {
   // The plain map's contraction, observed over the solves of the current factorization and settings.
   SettlingEstimate settling;
   // The threads of each iteration, chosen from the timings of the iterations of the current factorization and
-  // settings, and what it asks before it tries more (SolveLoop::run hands it over).
+  // settings, and what it asks before it tries more (solve_loop.cpp's IterationTeams hands it over).
   TeamSize teams;
   MachineIdleCores idleCores;
   // Marked when the domain is (re)placed and after each solve: the cores this process could use until the next
