@@ -82,6 +82,7 @@ Eigen::Matrix3d ArapSolver::Impl::triangleCovariance(Eigen::Index f, const Trian
 
 double ArapSolver::Impl::triangleEnergy(Eigen::Index f, const Triangles& T, const PointRows& rest,
                                         const PointRows& current, const std::vector<Eigen::Matrix3d>& R) const {
+  const int firstRing = cellCount();  // Read once: the loop below compares nine corners with it.
   double energy = 0;
   for (int k = 0; k < 3; ++k) {
     const int a = T(f, (k + 1) % 3);
@@ -89,7 +90,7 @@ double ArapSolver::Impl::triangleEnergy(Eigen::Index f, const Triangles& T, cons
     const Eigen::Vector3d e = (rest.row(a) - rest.row(b)).transpose();
     const Eigen::Vector3d eDeformed = (current.row(a) - current.row(b)).transpose();
     for (int m = 0; m < 3; ++m) {
-      if (T(f, m) < cellCount) energy += corner(f, k) * (eDeformed - R[T(f, m)] * e).squaredNorm();
+      if (T(f, m) < firstRing) energy += corner(f, k) * (eDeformed - R[T(f, m)] * e).squaredNorm();
     }
   }
   return energy;
@@ -101,7 +102,7 @@ ARAP_VECTOR_CLONES double ArapSolver::Impl::localStep(Energy energy, const Trian
                                                       std::vector<double>& partial) const {
   R.resize(static_cast<std::size_t>(rest.rows()), Eigen::Matrix3d::Identity());
   if (energy == Energy::Spokes) {
-    return fixedOrderSum(cellCount, kRotationBlock, partial, [&](int, int first, int end) {
+    return fixedOrderSum(cellCount(), kRotationBlock, partial, [&](int, int first, int end) {
       return spokesBlock(*this, first, end, rest, current, R);
     });
   }
@@ -109,11 +110,11 @@ ARAP_VECTOR_CLONES double ArapSolver::Impl::localStep(Energy energy, const Trian
   triangleS.resize(static_cast<std::size_t>(faceCount));
 #pragma omp parallel for schedule(static) if (faceCount >= kParallelThreshold)
   for (int f = 0; f < faceCount; ++f) triangleS[f] = triangleCovariance(f, T, rest, current);
-  const int blockCount = (cellCount + kRotationBlock - 1) / kRotationBlock;
-#pragma omp parallel for schedule(static) if (cellCount >= kParallelThreshold)
+  const int blockCount = (cellCount() + kRotationBlock - 1) / kRotationBlock;
+#pragma omp parallel for schedule(static) if (cellCount() >= kParallelThreshold)
   for (int block = 0; block < blockCount; ++block) {
     const int first = block * kRotationBlock;
-    const int count = std::min(kRotationBlock, cellCount - first);
+    const int count = std::min(kRotationBlock, cellCount() - first);
     std::array<Eigen::Matrix3d, kRotationBlock> S;
     for (int k = 0; k < count; ++k) {
       S[k].setZero();

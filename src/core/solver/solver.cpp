@@ -70,7 +70,6 @@ void ArapSolver::Impl::buildDomain(const SolveDomain& domain, const Positions& r
   const auto vertexCount = static_cast<int>(external.size());
   for (int k = 0; k < vertexCount; ++k) internal[external[k]] = k;
   cells = domain.cells;
-  cellCount = static_cast<int>(domain.cells.size());
   restRows = inOurNumbering(rest);
   orderedTriangles.resize(static_cast<Eigen::Index>(domain.triangles.size()), 3);
   for (std::size_t f = 0; f < domain.triangles.size(); ++f) {
@@ -115,7 +114,6 @@ void ArapSolver::Impl::computeWeights(const PointRows& rest, const Triangles& tr
   negativeEdges = 0;
   for (const double w : neighbourWeights) negativeEdges += w < 0 ? 1 : 0;
   negativeEdges /= 2;  // Each edge is listed by both its vertices.
-  edgeCount = static_cast<long>(neighbourWeights.size() / 2);
 }
 
 ArapSolver::ArapSolver(Positions rest, Triangles triangles, SolverOptions options, ProgressCallback progress)
@@ -205,7 +203,7 @@ void ArapSolver::setConstraints(const Constraints& constraints, const std::strin
   }
   std::vector<std::string> warnings;
   if (options_.energy == Energy::Spokes && impl.negativeEdges > 0) {
-    warnings.push_back(std::to_string(impl.negativeEdges) + " of the " + std::to_string(impl.edgeCount) +
+    warnings.push_back(std::to_string(impl.negativeEdges) + " of the " + std::to_string(impl.edgeCount()) +
                        " edges have a negative weight (their opposite angles add up to more than 180 degrees); with "
                        "the spokes energy such weights leave the ARAP energy unbounded below, so the shape may drift "
                        "even where no handle moves. The spokes-and-rims energy (the default) or clamped weights hold "

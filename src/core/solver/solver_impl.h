@@ -36,7 +36,6 @@ struct ArapSolver::Impl {
   // public interface keeps the caller's numbering, and so do the warnings.
   bool domainValid = false;
   std::vector<int> cells;       // The domain's cells (caller's numbering, sorted): what identifies the domain.
-  int cellCount = 0;            // Our vertices 0 .. cellCount−1 are the cells; the ring follows.
   std::vector<int> external;    // Our vertex k is the caller's external[k].
   std::vector<int> internal;    // #V: the caller's vertex v is our internal[v], or −1 outside the domain.
   Triangles orderedTriangles;   // The domain's triangles, in our numbering.
@@ -48,7 +47,6 @@ struct ArapSolver::Impl {
   std::vector<double> neighbourWeights;  // ... and w_ij, aligned with neighbours.items.
   CompressedRows faces;               // Spokes-and-rims: the triangles incident to each vertex.
   long negativeEdges = 0;             // Edges whose weight w_ij is negative.
-  long edgeCount = 0;
 
   // Topology.
   std::vector<int> component;  // Component id of each vertex of the domain (its triangles' graph).
@@ -87,6 +85,11 @@ struct ArapSolver::Impl {
   // Marked when the domain is (re)placed and after each solve: the cores this process could use until the next
   // solve starts, where TeamSize starts a fresh team (TeamSize::startWithin).
   MachineIdleCores beforeSolve;
+
+  // Our vertices 0 .. cellCount()−1 are the cells; the ring follows.
+  int cellCount() const { return static_cast<int>(cells.size()); }
+  // The domain's edges: `neighbours` lists each by both its vertices.
+  long edgeCount() const { return static_cast<long>(neighbourWeights.size() / 2); }
 
   // `positions` (#V by 3, the caller's numbering): the domain's rows, in ours.
   PointRows inOurNumbering(const Positions& positions) const;
