@@ -164,6 +164,7 @@ if(ARAP_BUILD_VIEWER)
     viewer/key_codes_test.cpp
     viewer/mesh_files_test.cpp
     viewer/picker_test.cpp
+    viewer/revision_test.cpp
     viewer/shader_library_test.cpp
     viewer/solver_worker_test.cpp
     viewer/surface_appearance_test.cpp

@@ -21,6 +21,7 @@ add_library(arap_viewer_logic STATIC
   interaction_state.cpp
   key_bindings.cpp
   mesh_files.cpp
+  revision.cpp
   shader_library.cpp
   solver_worker.cpp
   surface_appearance.cpp
