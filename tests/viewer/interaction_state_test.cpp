@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <filesystem>
+#include <functional>
 
 #include "arap/primitive_meshes.h"
 #include "arap/scene.h"
@@ -444,6 +446,69 @@ TEST_F(InteractionStateTest, BakesTheShapeIntoTheRestPoseAndUndoesIt) {
   EXPECT_EQ(state.rest(), shape);
   EXPECT_EQ(state.bakedConstraints().size(), 1u);
   EXPECT_THROW(state.bake(Positions::Zero(2, 3)), std::invalid_argument);
+}
+
+
+// Every stable vertex is held at `shape`'s row for it, stable() is sorted without repeats, and the two lists agree.
+void expectPinsHeldAt(const InteractionState& state, const Positions& shape) {
+  const std::vector<int> stable = state.stable();
+  const std::vector<Eigen::Vector3d> positions = state.stablePositions();
+  ASSERT_EQ(positions.size(), stable.size());
+  EXPECT_TRUE(std::adjacent_find(stable.begin(), stable.end(), std::greater_equal<>()) == stable.end())
+      << "stable() is sorted, each vertex once";
+  for (size_t k = 0; k < stable.size(); ++k) {
+    EXPECT_EQ(positions[k], Eigen::Vector3d(shape.row(stable[k]).transpose())) << "vertex " << stable[k];
+  }
+}
+
+TEST_F(InteractionStateTest, EveryPinStaysWithItsPositionThroughEveryEdit) {
+  // A shape in which every vertex is somewhere of its own, far from rest, so a position that strays to another
+  // vertex shows.
+  Positions shape = bar.positions;
+  for (int v = 0; v < shape.rows(); ++v) shape(v, 0) += 0.01 * (v + 1);
+  state.clear();
+  state.addStable(middle, shape);
+  state.addStable(top, shape);
+  expectPinsHeldAt(state, shape);
+  EXPECT_EQ(state.stable().size(), middle.size() + top.size());
+
+  state.addHandles({top[0], top[2]}, shape);  // Grabbed: no longer pinned.
+  expectPinsHeldAt(state, shape);
+  const std::vector<int> afterGrab = state.stable();
+  EXPECT_FALSE(std::binary_search(afterGrab.begin(), afterGrab.end(), top[0]));
+  state.removeVertices({middle[1], top[1]});
+  expectPinsHeldAt(state, shape);
+  EXPECT_EQ(state.stable().size(), middle.size() + top.size() - 4);
+  state.addStable(bottom, shape);
+  expectPinsHeldAt(state, shape);
+  const std::vector<int> pinned = state.stable();
+
+  for (int k = 0; k < 4; ++k) ASSERT_TRUE(state.undo());
+  expectPinsHeldAt(state, shape);
+  EXPECT_EQ(state.stable(), middle);
+  for (int k = 0; k < 4; ++k) ASSERT_TRUE(state.redo());
+  expectPinsHeldAt(state, shape);
+  EXPECT_EQ(state.stable(), pinned);
+
+  // A bake holds every pin at the new rest pose; undoing it gives the positions back.
+  state.bake(shape);
+  expectPinsHeldAt(state, shape);
+  EXPECT_TRUE(state.constraints().stablePositions.empty());
+  ASSERT_TRUE(state.undo());
+  expectPinsHeldAt(state, shape);
+  EXPECT_EQ(state.stable(), pinned);
+  ASSERT_TRUE(state.resetPose());
+  expectPinsHeldAt(state, bar.positions);
+}
+
+TEST_F(InteractionStateTest, ALoadedStableVertexListedTwiceKeepsItsFirstPosition) {
+  Constraints scene;
+  scene.stable = {middle[1], middle[0], middle[1]};
+  const Eigen::Vector3d first(1, 2, 3), second(4, 5, 6), repeated(7, 8, 9);
+  scene.stablePositions = {first, second, repeated};
+  state.load(scene);
+  EXPECT_EQ(state.stable(), (std::vector<int>{middle[0], middle[1]}));
+  EXPECT_EQ(state.stablePositions(), (std::vector<Eigen::Vector3d>{second, first}));
 }
 
 }  // namespace

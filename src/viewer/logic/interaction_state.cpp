@@ -57,12 +57,11 @@ InteractionState::InteractionState(Positions rest) : original_(rest), rest_(std:
 }
 
 InteractionState::Snapshot InteractionState::snapshot() const {
-  return {stable_, stablePositions_, groups_, current_, region_, bakedCount_};
+  return {pins_, groups_, current_, region_, bakedCount_};
 }
 
 void InteractionState::restore(Snapshot snapshot) {
-  stable_ = std::move(snapshot.stable);
-  stablePositions_ = std::move(snapshot.stablePositions);
+  pins_ = std::move(snapshot.pins);
   groups_ = std::move(snapshot.groups);
   current_ = snapshot.current;
   if (snapshot.region != region_) ++regionRevision_;
@@ -84,17 +83,10 @@ void InteractionState::record() {
 
 void InteractionState::removeFromAll(const std::vector<char>& mask) {
   const auto masked = [&](int v) { return mask[v] != 0; };
-  size_t kept = 0;
-  for (size_t k = 0; k < stable_.size(); ++k) {
-    if (masked(stable_[k])) continue;
-    stable_[kept] = stable_[k];
-    stablePositions_[kept] = stablePositions_[k];
-    ++kept;
-  }
-  stable_.resize(kept);
-  stablePositions_.resize(kept);
+  pins_.erase(std::remove_if(pins_.begin(), pins_.end(), [&](const Pin& pin) { return masked(pin.vertex); }),
+              pins_.end());
   for (auto& group : groups_) {
-    kept = 0;
+    size_t kept = 0;
     for (size_t k = 0; k < group.vertices.size(); ++k) {
       if (masked(group.vertices[k])) continue;
       group.vertices[kept] = group.vertices[k];
@@ -125,26 +117,20 @@ void InteractionState::addStable(const std::vector<int>& vertices, const Positio
   if (vertices.empty()) return;
   record();
   auto mask = maskOf(vertices, rest_.rows());
-  for (const int v : stable_) mask[v] = 0;  // Already stable: keeps where it is held.
+  for (const Pin& pin : pins_) mask[pin.vertex] = 0;  // Already stable: keeps where it is held.
   removeFromAll(mask);
   // Merge the new vertices into the sorted stable list, each held where it is on screen now.
-  std::vector<int> stable;
-  std::vector<Eigen::Vector3d> positions;
-  stable.reserve(stable_.size() + vertices.size());
-  positions.reserve(stable.capacity());
+  std::vector<Pin> pins;
+  pins.reserve(pins_.size() + vertices.size());
   size_t k = 0;
   for (Eigen::Index v = 0; v < rest_.rows(); ++v) {
-    if (k < stable_.size() && stable_[k] == v) {
-      stable.push_back(stable_[k]);
-      positions.push_back(stablePositions_[k]);
-      ++k;
+    if (k < pins_.size() && pins_[k].vertex == v) {
+      pins.push_back(pins_[k++]);
     } else if (mask[v]) {
-      stable.push_back(static_cast<int>(v));
-      positions.push_back(heldAt(static_cast<int>(v), current));
+      pins.push_back({static_cast<int>(v), heldAt(static_cast<int>(v), current)});
     }
   }
-  stable_ = std::move(stable);
-  stablePositions_ = std::move(positions);
+  pins_ = std::move(pins);
   changed();
 }
 
@@ -192,10 +178,9 @@ void InteractionState::nextGroup() {
 }
 
 void InteractionState::clear() {
-  if (stable_.empty() && groups_.empty() && !region_) return;
+  if (pins_.empty() && groups_.empty() && !region_) return;
   record();
-  stable_.clear();
-  stablePositions_.clear();
+  pins_.clear();
   groups_.clear();
   current_ = -1;
   if (region_) ++regionRevision_;
@@ -230,22 +215,17 @@ void InteractionState::load(const Constraints& constraints, std::vector<BakedEdi
   rest_ = bakedCount_ == 0 ? original_ : baked_.back().rest;
   ++restRevision_;
   // Sort the stable vertices together with their positions; a repeated vertex keeps its first position.
-  std::vector<std::pair<int, Eigen::Vector3d>> pins;
-  pins.reserve(constraints.stable.size());
+  pins_.clear();
+  pins_.reserve(constraints.stable.size());
   for (size_t k = 0; k < constraints.stable.size(); ++k) {
     const int v = constraints.stable[k];
-    pins.emplace_back(v, constraints.stablePositions.empty() ? Eigen::Vector3d(rest_.row(v).transpose())
-                                                             : constraints.stablePositions[k]);
+    pins_.push_back({v, constraints.stablePositions.empty() ? Eigen::Vector3d(rest_.row(v).transpose())
+                                                            : constraints.stablePositions[k]});
   }
-  std::stable_sort(pins.begin(), pins.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  pins.erase(std::unique(pins.begin(), pins.end(), [](const auto& a, const auto& b) { return a.first == b.first; }),
-             pins.end());
-  stable_.clear();
-  stablePositions_.clear();
-  for (const auto& [v, position] : pins) {
-    stable_.push_back(v);
-    stablePositions_.push_back(position);
-  }
+  const auto byVertex = [](const Pin& a, const Pin& b) { return a.vertex < b.vertex; };
+  const auto sameVertex = [](const Pin& a, const Pin& b) { return a.vertex == b.vertex; };
+  std::stable_sort(pins_.begin(), pins_.end(), byVertex);
+  pins_.erase(std::unique(pins_.begin(), pins_.end(), sameVertex), pins_.end());
   groups_ = constraints.handles;
   for (auto& group : groups_) {
     if (group.startPositions.empty()) {
@@ -280,7 +260,7 @@ void InteractionState::bake(const Positions& shape) {
 }
 
 void InteractionState::holdAllAtRest() {
-  for (size_t k = 0; k < stable_.size(); ++k) stablePositions_[k] = rest_.row(stable_[k]).transpose();
+  for (Pin& pin : pins_) pin.position = rest_.row(pin.vertex).transpose();
   for (auto& group : groups_) {
     group.motion.linear.setIdentity();
     group.motion.translation.setZero();
@@ -296,8 +276,8 @@ std::vector<Constraints> InteractionState::bakedConstraints() const {
 
 bool InteractionState::resetPose() {
   bool atRest = true;
-  for (size_t k = 0; k < stable_.size() && atRest; ++k) {
-    atRest = stablePositions_[k] == Eigen::Vector3d(rest_.row(stable_[k]).transpose());
+  for (size_t k = 0; k < pins_.size() && atRest; ++k) {
+    atRest = pins_[k].position == Eigen::Vector3d(rest_.row(pins_[k].vertex).transpose());
   }
   for (const auto& group : groups_) atRest = atRest && isIdentityMotion(group.motion) && startsAtRest(group);
   if (atRest) return false;
@@ -395,10 +375,10 @@ bool InteractionState::redo() {
 
 Constraints InteractionState::constraints() const {
   Constraints constraints;
-  constraints.stable = stable_;
-  for (size_t k = 0; k < stable_.size(); ++k) {
-    if (stablePositions_[k] != Eigen::Vector3d(rest_.row(stable_[k]).transpose())) {
-      constraints.stablePositions = stablePositions_;
+  constraints.stable = stable();
+  for (const Pin& pin : pins_) {
+    if (pin.position != Eigen::Vector3d(rest_.row(pin.vertex).transpose())) {
+      constraints.stablePositions = stablePositions();
       break;
     }
   }
@@ -415,6 +395,20 @@ Constraints InteractionState::constraints() const {
     constraints.region = std::move(merged);
   }
   return constraints;
+}
+
+std::vector<int> InteractionState::stable() const {
+  std::vector<int> vertices;
+  vertices.reserve(pins_.size());
+  for (const Pin& pin : pins_) vertices.push_back(pin.vertex);
+  return vertices;
+}
+
+std::vector<Eigen::Vector3d> InteractionState::stablePositions() const {
+  std::vector<Eigen::Vector3d> positions;
+  positions.reserve(pins_.size());
+  for (const Pin& pin : pins_) positions.push_back(pin.position);
+  return positions;
 }
 
 std::vector<int> InteractionState::handleVertices() const {

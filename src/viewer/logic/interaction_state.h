@@ -137,10 +137,10 @@ class InteractionState {
   /// Increases on every change, so a caller can tell when to resend constraints().
   std::uint64_t revision() const { return revision_; }
 
-  /// The stable vertices, sorted.
-  const std::vector<int>& stable() const { return stable_; }
-  /// Where each stable vertex is held (mesh coordinates), aligned with stable().
-  const std::vector<Eigen::Vector3d>& stablePositions() const { return stablePositions_; }
+  /// The stable vertices, sorted. Cost: O(#stable), a copy.
+  std::vector<int> stable() const;
+  /// Where each stable vertex is held (mesh coordinates), aligned with stable(). Cost: O(#stable), a copy.
+  std::vector<Eigen::Vector3d> stablePositions() const;
   /// All groups, including an empty current one; each with its startPositions filled in.
   const std::vector<HandleGroup>& groups() const { return groups_; }
   /// Index into groups() of the current group (-1 when there is none).
@@ -165,9 +165,13 @@ class InteractionState {
   static constexpr std::size_t kHistoryLimit = 500;
 
  private:
+  // A stable vertex and where it is held, kept together so that no edit can move one without the other.
+  struct Pin {
+    int vertex = -1;
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();  // Mesh coordinates.
+  };
   struct Snapshot {
-    std::vector<int> stable;
-    std::vector<Eigen::Vector3d> stablePositions;
+    std::vector<Pin> pins;
     std::vector<HandleGroup> groups;
     int current = -1;
     std::optional<std::vector<int>> region;
@@ -194,8 +198,7 @@ class InteractionState {
   Positions rest_;  // original_, or baked_[bakedCount_ − 1].rest.
   double diagonal_ = 0;
   Mode mode_ = Mode::Camera;
-  std::vector<int> stable_;                       // Sorted.
-  std::vector<Eigen::Vector3d> stablePositions_;  // Aligned with stable_.
+  std::vector<Pin> pins_;  // The stable vertices, sorted by vertex.
   std::vector<HandleGroup> groups_;
   int current_ = -1;
   std::optional<std::vector<int>> region_;  // Sorted.
