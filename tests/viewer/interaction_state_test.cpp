@@ -511,5 +511,59 @@ TEST_F(InteractionStateTest, ALoadedStableVertexListedTwiceKeepsItsFirstPosition
   EXPECT_EQ(state.stablePositions(), (std::vector<Eigen::Vector3d>{second, first}));
 }
 
+TEST(InteractionStateRevisions, ANewStateIsNeverTakenForOneAConsumerHasSeen) {
+  const MeshData bar = makeBox({1, 4, 1}, {2, 8, 2});
+  InteractionState state(bar.positions);
+  state.paintRegion({0, 1});
+  SeenRevision edits, region, rest;
+  edits.markSeen(state.revision());
+  region.markSeen(state.regionRevision());
+  rest.markSeen(state.restRevision());
+  // As when the viewer opens another mesh: the state starts over, and every consumer catches up with it.
+  state = InteractionState(bar.positions);
+  EXPECT_TRUE(edits.outdated(state.revision()));
+  EXPECT_TRUE(region.outdated(state.regionRevision()));
+  EXPECT_TRUE(rest.outdated(state.restRevision()));
+}
+
+TEST_F(InteractionStateTest, EachRevisionChangesWithWhatItFollowsAndOnlyThen) {
+  SeenRevision edits, region, rest;
+  const auto markAll = [&] {
+    edits.markSeen(state.revision());
+    region.markSeen(state.regionRevision());
+    rest.markSeen(state.restRevision());
+  };
+  markAll();
+  state.addStable(middle, bar.positions);
+  EXPECT_TRUE(edits.outdated(state.revision()));
+  EXPECT_FALSE(region.outdated(state.regionRevision()));
+  EXPECT_FALSE(rest.outdated(state.restRevision()));
+  markAll();
+  state.paintRegion(middle);
+  EXPECT_TRUE(edits.outdated(state.revision()));
+  EXPECT_TRUE(region.outdated(state.regionRevision()));
+  EXPECT_FALSE(rest.outdated(state.restRevision()));
+  markAll();
+  EXPECT_FALSE(state.setRegion(state.region())) << "the same region is no change";
+  EXPECT_FALSE(edits.outdated(state.revision()));
+  EXPECT_FALSE(region.outdated(state.regionRevision()));
+  state.bake(bar.positions);
+  EXPECT_TRUE(edits.outdated(state.revision()));
+  EXPECT_FALSE(region.outdated(state.regionRevision()));
+  EXPECT_TRUE(rest.outdated(state.restRevision()));
+  markAll();
+  ASSERT_TRUE(state.undo());  // The bake: the rest pose changes back, the region stays.
+  EXPECT_TRUE(edits.outdated(state.revision()));
+  EXPECT_FALSE(region.outdated(state.regionRevision()));
+  EXPECT_TRUE(rest.outdated(state.restRevision()));
+  markAll();
+  ASSERT_TRUE(state.undo());  // The painting: the region changes back.
+  EXPECT_TRUE(region.outdated(state.regionRevision()));
+  EXPECT_FALSE(rest.outdated(state.restRevision()));
+  markAll();
+  state.clear();
+  EXPECT_FALSE(region.outdated(state.regionRevision())) << "there was no region to clear";
+}
+
 }  // namespace
 }  // namespace arap::viewer

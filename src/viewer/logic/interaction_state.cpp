@@ -52,24 +52,22 @@ std::vector<int> listOf(const std::vector<char>& mask) {
 }  // namespace
 
 InteractionState::InteractionState(Positions rest) : original_(rest), rest_(std::move(rest)) {
-  diagonal_ = boundingBoxDiagonal(rest_);
+  diagonal_ = boundingBoxDiagonal(rest_.value());
   translationStep_ = diagonal_ > 0 ? kDefaultStepFraction * diagonal_ : kDefaultStepFraction;
 }
 
 InteractionState::Snapshot InteractionState::snapshot() const {
-  return {pins_, groups_, current_, region_, bakedCount_};
+  return {pins_, groups_, current_, region(), bakedCount_};
 }
 
 void InteractionState::restore(Snapshot snapshot) {
   pins_ = std::move(snapshot.pins);
   groups_ = std::move(snapshot.groups);
   current_ = snapshot.current;
-  if (snapshot.region != region_) ++regionRevision_;
-  region_ = std::move(snapshot.region);
+  if (snapshot.region != region()) region_.set(std::move(snapshot.region));
   if (snapshot.bakedCount != bakedCount_) {
     bakedCount_ = snapshot.bakedCount;
-    rest_ = bakedCount_ == 0 ? original_ : baked_[bakedCount_ - 1].rest;
-    ++restRevision_;
+    rest_.set(bakedCount_ == 0 ? original_ : baked_[bakedCount_ - 1].rest);
   }
   changed();
 }
@@ -99,15 +97,15 @@ void InteractionState::removeFromAll(const std::vector<char>& mask) {
 }
 
 void InteractionState::requireShapeOf(const Positions& current, const char* caller) const {
-  if (current.rows() != rest_.rows() || current.cols() != 3) {
+  if (current.rows() != rest().rows() || current.cols() != 3) {
     throw std::invalid_argument(std::string("InteractionState::") + caller + ": the current positions are " +
                                 std::to_string(current.rows()) + " by " + std::to_string(current.cols()) +
-                                ", expected " + std::to_string(rest_.rows()) + " by 3.");
+                                ", expected " + std::to_string(rest().rows()) + " by 3.");
   }
 }
 
 Eigen::Vector3d InteractionState::heldAt(int vertex, const Positions& current) const {
-  const Eigen::Vector3d restPosition = rest_.row(vertex).transpose();
+  const Eigen::Vector3d restPosition = rest().row(vertex).transpose();
   const Eigen::Vector3d now = current.row(vertex).transpose();
   return (now - restPosition).norm() <= kRestSnapFraction * diagonal_ ? restPosition : now;
 }
@@ -116,14 +114,14 @@ void InteractionState::addStable(const std::vector<int>& vertices, const Positio
   requireShapeOf(current, "addStable");
   if (vertices.empty()) return;
   record();
-  auto mask = maskOf(vertices, rest_.rows());
+  auto mask = maskOf(vertices, rest().rows());
   for (const Pin& pin : pins_) mask[pin.vertex] = 0;  // Already stable: keeps where it is held.
   removeFromAll(mask);
   // Merge the new vertices into the sorted stable list, each held where it is on screen now.
   std::vector<Pin> pins;
   pins.reserve(pins_.size() + vertices.size());
   size_t k = 0;
-  for (Eigen::Index v = 0; v < rest_.rows(); ++v) {
+  for (Eigen::Index v = 0; v < rest().rows(); ++v) {
     if (k < pins_.size() && pins_[k].vertex == v) {
       pins.push_back(pins_[k++]);
     } else if (mask[v]) {
@@ -138,7 +136,7 @@ void InteractionState::addHandles(const std::vector<int>& vertices, const Positi
   requireShapeOf(current, "addHandles");
   if (vertices.empty()) return;
   record();
-  const auto mask = maskOf(vertices, rest_.rows());
+  const auto mask = maskOf(vertices, rest().rows());
   const bool moved = current_ >= 0 && !groups_[current_].vertices.empty() &&
                      !isIdentityMotion(groups_[current_].motion);
   if (current_ < 0 || moved) {
@@ -147,7 +145,7 @@ void InteractionState::addHandles(const std::vector<int>& vertices, const Positi
   }
   removeFromAll(mask);
   HandleGroup& group = groups_[current_];
-  for (Eigen::Index v = 0; v < rest_.rows(); ++v) {
+  for (Eigen::Index v = 0; v < rest().rows(); ++v) {
     if (!mask[v]) continue;
     group.vertices.push_back(static_cast<int>(v));
     group.startPositions.push_back(heldAt(static_cast<int>(v), current));
@@ -159,7 +157,7 @@ void InteractionState::addHandles(const std::vector<int>& vertices, const Positi
 void InteractionState::removeVertices(const std::vector<int>& vertices) {
   if (vertices.empty()) return;
   record();
-  removeFromAll(maskOf(vertices, rest_.rows()));
+  removeFromAll(maskOf(vertices, rest().rows()));
   changed();
 }
 
@@ -178,33 +176,31 @@ void InteractionState::nextGroup() {
 }
 
 void InteractionState::clear() {
-  if (pins_.empty() && groups_.empty() && !region_) return;
+  if (pins_.empty() && groups_.empty() && !region()) return;
   record();
   pins_.clear();
   groups_.clear();
   current_ = -1;
-  if (region_) ++regionRevision_;
-  region_.reset();
+  if (region()) region_.set(std::nullopt);
   changed();
 }
 
 void InteractionState::paintRegion(const std::vector<int>& vertices) {
-  std::vector<char> inside = maskOf(region_ ? *region_ : std::vector<int>{}, rest_.rows());
+  std::vector<char> inside = maskOf(region() ? *region() : std::vector<int>{}, rest().rows());
   for (const int v : vertices) inside[v] = 1;
   setRegion(listOf(inside));
 }
 
 void InteractionState::eraseRegion(const std::vector<int>& vertices) {
-  std::vector<char> inside = region_ ? maskOf(*region_, rest_.rows()) : std::vector<char>(rest_.rows(), 1);
+  std::vector<char> inside = region() ? maskOf(*region(), rest().rows()) : std::vector<char>(rest().rows(), 1);
   for (const int v : vertices) inside[v] = 0;
   setRegion(listOf(inside));
 }
 
 bool InteractionState::setRegion(std::optional<std::vector<int>> region) {
-  if (region == region_) return false;
+  if (region == region_.value()) return false;
   record();
-  region_ = std::move(region);
-  ++regionRevision_;
+  region_.set(std::move(region));
   changed();
   return true;
 }
@@ -212,14 +208,13 @@ bool InteractionState::setRegion(std::optional<std::vector<int>> region) {
 void InteractionState::load(const Constraints& constraints, std::vector<BakedEdit> baked) {
   baked_ = std::move(baked);
   bakedCount_ = baked_.size();
-  rest_ = bakedCount_ == 0 ? original_ : baked_.back().rest;
-  ++restRevision_;
+  rest_.set(bakedCount_ == 0 ? original_ : baked_.back().rest);
   // Sort the stable vertices together with their positions; a repeated vertex keeps its first position.
   pins_.clear();
   pins_.reserve(constraints.stable.size());
   for (size_t k = 0; k < constraints.stable.size(); ++k) {
     const int v = constraints.stable[k];
-    pins_.push_back({v, constraints.stablePositions.empty() ? Eigen::Vector3d(rest_.row(v).transpose())
+    pins_.push_back({v, constraints.stablePositions.empty() ? Eigen::Vector3d(rest().row(v).transpose())
                                                             : constraints.stablePositions[k]});
   }
   const auto byVertex = [](const Pin& a, const Pin& b) { return a.vertex < b.vertex; };
@@ -229,17 +224,17 @@ void InteractionState::load(const Constraints& constraints, std::vector<BakedEdi
   groups_ = constraints.handles;
   for (auto& group : groups_) {
     if (group.startPositions.empty()) {
-      for (const int v : group.vertices) group.startPositions.push_back(rest_.row(v).transpose());
+      for (const int v : group.vertices) group.startPositions.push_back(rest().row(v).transpose());
     }
     sortGroup(group);
   }
   current_ = groups_.empty() ? -1 : 0;
-  region_ = constraints.region;
-  if (region_) {
-    std::sort(region_->begin(), region_->end());
-    region_->erase(std::unique(region_->begin(), region_->end()), region_->end());
+  std::optional<std::vector<int>> region = constraints.region;
+  if (region) {
+    std::sort(region->begin(), region->end());
+    region->erase(std::unique(region->begin(), region->end()), region->end());
   }
-  ++regionRevision_;
+  region_.set(std::move(region));
   undo_.clear();
   redo_.clear();
   changed();
@@ -251,8 +246,7 @@ void InteractionState::bake(const Positions& shape) {
   baked_.resize(bakedCount_);  // A bake after an undo replaces the bakes undone.
   baked_.push_back({constraints(), shape});
   bakedCount_ = baked_.size();
-  rest_ = shape;
-  ++restRevision_;
+  rest_.set(shape);
   // Everything starts from the new rest pose, unmoved; a centre set for the old pose goes too.
   holdAllAtRest();
   for (auto& group : groups_) group.motion.center.reset();
@@ -260,11 +254,11 @@ void InteractionState::bake(const Positions& shape) {
 }
 
 void InteractionState::holdAllAtRest() {
-  for (Pin& pin : pins_) pin.position = rest_.row(pin.vertex).transpose();
+  for (Pin& pin : pins_) pin.position = rest().row(pin.vertex).transpose();
   for (auto& group : groups_) {
     group.motion.linear.setIdentity();
     group.motion.translation.setZero();
-    for (size_t k = 0; k < group.vertices.size(); ++k) group.startPositions[k] = rest_.row(group.vertices[k]).transpose();
+    for (size_t k = 0; k < group.vertices.size(); ++k) group.startPositions[k] = rest().row(group.vertices[k]).transpose();
   }
 }
 
@@ -277,7 +271,7 @@ std::vector<Constraints> InteractionState::bakedConstraints() const {
 bool InteractionState::resetPose() {
   bool atRest = true;
   for (size_t k = 0; k < pins_.size() && atRest; ++k) {
-    atRest = pins_[k].position == Eigen::Vector3d(rest_.row(pins_[k].vertex).transpose());
+    atRest = pins_[k].position == Eigen::Vector3d(rest().row(pins_[k].vertex).transpose());
   }
   for (const auto& group : groups_) atRest = atRest && isIdentityMotion(group.motion) && startsAtRest(group);
   if (atRest) return false;
@@ -290,25 +284,25 @@ bool InteractionState::resetPose() {
 
 bool InteractionState::startsAtRest(const HandleGroup& group) const {
   for (size_t k = 0; k < group.vertices.size(); ++k) {
-    if (group.startPositions[k] != Eigen::Vector3d(rest_.row(group.vertices[k]).transpose())) return false;
+    if (group.startPositions[k] != Eigen::Vector3d(rest().row(group.vertices[k]).transpose())) return false;
   }
   return true;
 }
 
 Eigen::Vector3d InteractionState::centerOf(const HandleGroup& group) const {
-  return group.motion.center.value_or(startCentroid(group, rest_));
+  return group.motion.center.value_or(startCentroid(group, rest()));
 }
 
 Eigen::Vector3d InteractionState::currentCentroid(int group) const {
   const HandleGroup& g = groups_.at(static_cast<size_t>(group));
   if (g.vertices.empty()) return Eigen::Vector3d::Zero();
   const Eigen::Vector3d c = centerOf(g);
-  return g.motion.linear * (startCentroid(g, rest_) - c) + c + g.motion.translation;
+  return g.motion.linear * (startCentroid(g, rest()) - c) + c + g.motion.translation;
 }
 
 Eigen::Vector3d InteractionState::displacement(int group) const {
   const HandleGroup& g = groups_.at(static_cast<size_t>(group));
-  return g.vertices.empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(currentCentroid(group) - startCentroid(g, rest_));
+  return g.vertices.empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(currentCentroid(group) - startCentroid(g, rest()));
 }
 
 bool InteractionState::translateCurrentGroup(const Eigen::Vector3d& delta) {
@@ -377,7 +371,7 @@ Constraints InteractionState::constraints() const {
   Constraints constraints;
   constraints.stable = stable();
   for (const Pin& pin : pins_) {
-    if (pin.position != Eigen::Vector3d(rest_.row(pin.vertex).transpose())) {
+    if (pin.position != Eigen::Vector3d(rest().row(pin.vertex).transpose())) {
       constraints.stablePositions = stablePositions();
       break;
     }
@@ -387,11 +381,11 @@ Constraints InteractionState::constraints() const {
     constraints.handles.push_back(group);
     if (startsAtRest(group)) constraints.handles.back().startPositions.clear();
   }
-  if (region_) {
+  if (const auto& painted = region()) {
     std::vector<int> region = constraints.constrainedVertices();
     std::vector<int> merged;
-    merged.reserve(region.size() + region_->size());
-    std::set_union(region_->begin(), region_->end(), region.begin(), region.end(), std::back_inserter(merged));
+    merged.reserve(region.size() + painted->size());
+    std::set_union(painted->begin(), painted->end(), region.begin(), region.end(), std::back_inserter(merged));
     constraints.region = std::move(merged);
   }
   return constraints;

@@ -4,12 +4,12 @@
 /// the viewer turns events into calls on it and sends constraints() to the solver whenever revision() changes.
 
 #include <Eigen/Core>
-#include <cstdint>
 #include <optional>
 #include <vector>
 
 #include "arap/constraints.h"
 #include "arap/mesh.h"
+#include "revision.h"
 
 namespace arap::viewer {
 
@@ -83,9 +83,9 @@ class InteractionState {
   /// changes; returns whether it did.
   bool setRegion(std::optional<std::vector<int>> region);
   /// The region as painted, sorted (nullopt = none); constraints() adds the pinned and grabbed vertices to it.
-  const std::optional<std::vector<int>>& region() const { return region_; }
+  const std::optional<std::vector<int>>& region() const { return region_.value(); }
   /// Increases whenever the region changes (also by undo, redo and load), so the viewer redraws its dimming.
-  std::uint64_t regionRevision() const { return regionRevision_; }
+  Revision regionRevision() const { return region_.revision(); }
   /// Replaces the whole state with `constraints` (e.g. loaded from a scene, with its stablePositions and region
   /// when given) on the rest pose the `baked` edits left (the scene's "baked" stages, replayed); clears the history.
   void load(const Constraints& constraints, std::vector<BakedEdit> baked = {});
@@ -95,13 +95,13 @@ class InteractionState {
   /// pose and constraints. Throws std::invalid_argument when `shape` does not have #V rows.
   void bake(const Positions& shape);
   /// The current rest pose: the mesh's, or the shape of the latest bake in effect.
-  const Positions& rest() const { return rest_; }
+  const Positions& rest() const { return rest_.value(); }
   /// The constraints of the bakes in effect, oldest first (the scene's "baked").
   std::vector<Constraints> bakedConstraints() const;
   /// How many bakes are in effect.
   std::size_t bakedCount() const { return bakedCount_; }
   /// Increases whenever rest() changes (bake, undo or redo across one, load), so the viewer tells the solver.
-  std::uint64_t restRevision() const { return restRevision_; }
+  Revision restRevision() const { return rest_.revision(); }
   /// Returns to the rest pose without losing any selection: every group's motion becomes the identity from its
   /// vertices' rest positions and every stable vertex is held at its rest position; the stable set, the groups and the current group stay. Recorded
   /// for undo; returns false (and records nothing) when the state is already at rest.
@@ -134,8 +134,9 @@ class InteractionState {
   /// rest position, so a scene saved from a fresh session stays minimal. The region, when there is one, includes
   /// every pinned and grabbed vertex: pinning or grabbing outside it widens it.
   Constraints constraints() const;
-  /// Increases on every change, so a caller can tell when to resend constraints().
-  std::uint64_t revision() const { return revision_; }
+  /// Increases on every change (never to a revision another state had), so a caller can tell when to resend
+  /// constraints().
+  Revision revision() const { return revision_; }
 
   /// The stable vertices, sorted. Cost: O(#stable), a copy.
   std::vector<int> stable() const;
@@ -180,7 +181,7 @@ class InteractionState {
   Snapshot snapshot() const;
   void restore(Snapshot snapshot);
   void record();  // Pushes the current state on the undo stack before a change and clears redo.
-  void changed() { ++revision_; }
+  void changed() { revision_ = freshRevision(); }
   void removeFromAll(const std::vector<char>& mask);
   Eigen::Vector3d centerOf(const HandleGroup& group) const;
   bool startsAtRest(const HandleGroup& group) const;
@@ -194,19 +195,17 @@ class InteractionState {
   Positions original_;            // The mesh's rest pose.
   std::vector<BakedEdit> baked_;  // Bakes, oldest first; the first bakedCount_ are in effect (redo keeps the rest).
   std::size_t bakedCount_ = 0;
-  std::uint64_t restRevision_ = 0;
-  Positions rest_;  // original_, or baked_[bakedCount_ − 1].rest.
+  Versioned<Positions> rest_;  // original_, or baked_[bakedCount_ − 1].rest.
   double diagonal_ = 0;
   Mode mode_ = Mode::Camera;
   std::vector<Pin> pins_;  // The stable vertices, sorted by vertex.
   std::vector<HandleGroup> groups_;
   int current_ = -1;
-  std::optional<std::vector<int>> region_;  // Sorted.
-  std::uint64_t regionRevision_ = 0;
+  Versioned<std::optional<std::vector<int>>> region_;  // Sorted.
   bool dragging_ = false;
   std::vector<Snapshot> undo_;
   std::vector<Snapshot> redo_;
-  std::uint64_t revision_ = 0;
+  Revision revision_ = freshRevision();
   double translationStep_ = 0;
   double rotationStepDegrees_ = 5.0;
 };
