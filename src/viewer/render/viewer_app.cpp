@@ -59,7 +59,7 @@ int ViewerApp::run() {
     // way events that arrive early do not make frames come faster than that, so drawing leaves the cores to the
     // solver.
     const bool solving = !worker_->idle();
-    const bool wasInteracting = state_.revision() != sentRevision_ || gesture_ != Gesture::None;
+    const bool wasInteracting = solverHas_.outdated(state_.revision()) || gesture_ != Gesture::None;
     glfwWaitEventsTimeout(
         std::max(0.0, (solving || wasInteracting ? kFrameSeconds : kIdleWaitSeconds) - secondsSince(lastFrame)));
     for (double since = secondsSince(lastFrame); since < kFrameSeconds; since = secondsSince(lastFrame)) {
@@ -70,7 +70,7 @@ int ViewerApp::run() {
     // Draw only when something changed: an event, an edit, a new shape from the solver, or (while it works) a
     // slow heartbeat for the panel's progress. A frame of a big mesh costs hundreds of milliseconds in software
     // GL, and every frame drawn for nothing is taken from the solver's cores.
-    const bool interacting = state_.revision() != sentRevision_ || gesture_ != Gesture::None;
+    const bool interacting = solverHas_.outdated(state_.revision()) || gesture_ != Gesture::None;
     const bool newShape = worker_->publishedVersion() > positionsVersion_;
     const bool heartbeat = solving && secondsSince(lastDraw) >= kBusyRedrawSeconds;
     sendConstraints();  // At once, drawn or not: the solver works on the newest edit.
@@ -114,7 +114,7 @@ int ViewerApp::run() {
 }
 
 bool ViewerApp::hasUnsavedChanges() const {
-  return state_.revision() != savedRevision_ || positionsVersion_ != savedShapeVersion_;
+  return savedEdits_.outdated(state_.revision()) || savedShape_.outdated(positionsVersion_);
 }
 
 void ViewerApp::requestClose() {
@@ -222,14 +222,14 @@ void ViewerApp::reportError(const std::string& line) {
 }
 
 void ViewerApp::sendConstraints() {
-  if (state_.revision() == sentRevision_) return;
-  if (state_.restRevision() != sentRestRevision_) {
+  if (!solverHas_.outdated(state_.revision())) return;
+  if (solverHasRest_.outdated(state_.restRevision())) {
     worker_->submitRebased(state_.constraints(), state_.rest(), positions_);
-    sentRestRevision_ = state_.restRevision();
+    solverHasRest_.markSeen(state_.restRevision());
   } else {
     worker_->submit(state_.constraints());
   }
-  sentRevision_ = state_.revision();
+  solverHas_.markSeen(state_.revision());
 }
 
 void ViewerApp::syncWithSolver() {
@@ -240,7 +240,6 @@ void ViewerApp::syncWithSolver() {
     const std::vector<int>* moving = worker_->idle() ? nullptr : movingVertices();
     if (renderer_) renderer_->updatePositions(positions_, moving);
     partlyDrawn_ = moving != nullptr;
-    pickerStale_ = true;
   }
   if (worker_->idle()) {
     if (partlyDrawn_ && renderer_) {
@@ -249,9 +248,9 @@ void ViewerApp::syncWithSolver() {
     }
     partlyDrawn_ = false;
     // Picking follows the deformed surface: refitted once the solve is done, or at the first pick before that.
-    if (pickerStale_) currentPicker();
+    currentPicker();
   }
-  if (renderer_ && markersRevision_ != state_.revision()) {
+  if (renderer_ && drawnMarkers_.outdated(state_.revision())) {
     MarkerSets markers;
     markers.stable = state_.stable();
     for (int g = 0; g < static_cast<int>(state_.groups().size()); ++g) {
@@ -260,30 +259,29 @@ void ViewerApp::syncWithSolver() {
       list.insert(list.end(), vertices.begin(), vertices.end());
     }
     renderer_->updateMarkers(markers);
-    markersRevision_ = state_.revision();
+    drawnMarkers_.markSeen(state_.revision());
   }
-  if (renderer_ && regionRevision_ != state_.regionRevision()) {
+  if (renderer_ && drawnRegion_.outdated(state_.regionRevision())) {
     renderer_->updateRegion(state_.region());
-    regionRevision_ = state_.regionRevision();
+    drawnRegion_.markSeen(state_.regionRevision());
   }
 }
 
 const std::vector<int>* ViewerApp::movingVertices() {
   if (!state_.region()) return nullptr;
-  if (movingRevision_ != state_.revision()) {
+  return &moving_.get(state_.revision(), [&] {
     const std::vector<int> handles = state_.handleVertices();
-    moving_.clear();
+    std::vector<int> moving;
     std::set_union(state_.region()->begin(), state_.region()->end(), handles.begin(), handles.end(),
-                   std::back_inserter(moving_));
-    movingRevision_ = state_.revision();
-  }
-  return &moving_;
+                   std::back_inserter(moving));
+    return moving;
+  });
 }
 
 pick::Picker& ViewerApp::currentPicker() const {
-  if (pickerStale_) {
+  if (pickerFitted_.outdated(positionsVersion_)) {
     picker_->refit(positions_);
-    pickerStale_ = false;
+    pickerFitted_.markSeen(positionsVersion_);
   }
   return *picker_;
 }

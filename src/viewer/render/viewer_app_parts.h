@@ -28,6 +28,7 @@
 #include "interaction_state.h"
 #include "key_bindings.h"
 #include "mesh_renderer.h"
+#include "revision.h"
 #include "side_panel.h"
 #include "solver_worker.h"
 #include "vertex_selection.h"
@@ -127,7 +128,8 @@ class ViewerApp {
   // The picker, refitted to the shape on screen first if that changed since (one O(#F) refit per solve, not per
   // frame).
   pick::Picker& currentPicker() const;
-  // With a region: the vertices a solve can move (the region and the handles), sorted; else nullptr.
+  // With a region: the vertices a solve can move (the region and the handles), sorted; else nullptr. Made again only
+  // when the state changed.
   const std::vector<int>* movingVertices();
   // The vertex a click at `pixel` selects (never a hidden one; markers first), and what a brush there covers.
   std::optional<VertexPick> pickVertexAt(const glm::dvec2& pixel) const;
@@ -197,6 +199,8 @@ class ViewerApp {
 
   // ---- per frame ----
 
+  // The constraints to the solver thread when the state changed since it last had them (with the rest pose, when
+  // that changed too).
   void sendConstraints();
   void syncWithSolver();
   void drawBrushCircle(const glm::mat4& clipFromWorld);
@@ -214,26 +218,24 @@ class ViewerApp {
   SolverOptions options_;
   SavePaths savePaths_;
   Positions positions_;  // The shape on screen (#V by 3), as last published by the solver thread.
-  std::uint64_t positionsVersion_ = 1;
+  std::uint64_t positionsVersion_ = 1;  // The solver thread's version of positions_ (its publishedVersion()).
   VertexAdjacency adjacency_;
   double diagonal_ = 1;
-  glm::dvec3 boxLo_{0.0}, boxHi_{1.0};
   GLFWwindow* window_ = nullptr;
   bool imguiReady_ = false;
   Camera camera_;
   std::unique_ptr<pick::Picker> picker_;  // On positions_ once refitted: use currentPicker().
-  mutable bool pickerStale_ = false;      // positions_ changed since the picker's last refit.
+  mutable SeenRevision pickerFitted_;     // positionsVersion_ the picker was last refitted to.
   bool partlyDrawn_ = false;              // The renderer was last given only the moving vertices of positions_.
-  std::vector<int> moving_;               // movingVertices(), as of state_.revision() movingRevision_.
-  std::uint64_t movingRevision_ = ~std::uint64_t{0};
+  Cached<std::vector<int>> moving_;       // movingVertices(), made from state_.revision().
   std::unique_ptr<MeshRenderer> renderer_;
   bool canColor_ = false;  // The file has colours to show (SurfaceAppearance::hasColors).
   std::unique_ptr<SolverWorker> worker_;
   ViewSettings view_;
-  std::uint64_t sentRevision_ = 0;
-  std::uint64_t sentRestRevision_ = 0;  // state_.restRevision() the solver has.
-  std::uint64_t markersRevision_ = ~std::uint64_t{0};
-  std::uint64_t regionRevision_ = ~std::uint64_t{0};  // state_.regionRevision() the renderer's dimming shows.
+  SeenRevision solverHas_;      // state_.revision() whose constraints the solver thread has.
+  SeenRevision solverHasRest_;  // state_.restRevision() the solver thread has.
+  SeenRevision drawnMarkers_;   // state_.revision() the renderer's markers show.
+  SeenRevision drawnRegion_;    // state_.regionRevision() the renderer's dimming shows.
   Gesture gesture_ = Gesture::None;
   int gestureButton_ = -1;
   bool removing_ = false;
@@ -262,8 +264,8 @@ class ViewerApp {
   std::optional<std::filesystem::path> dropped_;      // A mesh dropped on the window, opened by the frame loop.
   OpenPanel openPanel_;
   RecentFiles recent_{RecentFiles::defaultStore()};
-  std::uint64_t savedRevision_ = 0;      // state_.revision() when the mesh was last saved, or at the start.
-  std::uint64_t savedShapeVersion_ = 1;  // positionsVersion_ likewise.
+  SeenRevision savedEdits_;  // state_.revision() when the mesh was last saved, or at the start.
+  SeenRevision savedShape_;  // positionsVersion_ likewise.
 };
 
 }  // namespace arap::viewer

@@ -408,7 +408,7 @@ void ViewerApp::bakeShape() {
 void ViewerApp::resetShape() {
   const bool changed = state_.resetPose();
   worker_->submit(state_.constraints(), /*fromRest=*/true);
-  sentRevision_ = state_.revision();
+  solverHas_.markSeen(state_.revision());
   log(changed ? "Reset the shape to the rest pose (Ctrl+Z undoes it)." : "Re-solved from the rest pose.");
 }
 

@@ -20,8 +20,8 @@ bool ViewerApp::saveMesh() {
     error_.clear();
     report("saved the deformed mesh to " + path.string());
     for (const std::string& line : dropped) log(line);
-    savedRevision_ = state_.revision();
-    savedShapeVersion_ = positionsVersion_;
+    savedEdits_.markSeen(state_.revision());
+    savedShape_.markSeen(positionsVersion_);
     return true;
   } catch (const std::exception& error) {
     reportError(std::string("The mesh was not saved: ") + error.what() + kKeptAfterFailedSave);

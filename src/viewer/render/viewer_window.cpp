@@ -129,8 +129,6 @@ void ViewerApp::showMesh() {
   drag_.reset();
   gizmoDrag_.reset();
   gizmoHover_.reset();
-  markersRevision_ = ~std::uint64_t{0};
-  regionRevision_ = ~std::uint64_t{0};
   for (const auto& message : session_.messages) log(message);
   const std::string title = "arap view: " + session_.input.filename().string();
   glfwSetWindowTitle(window_, title.c_str());
@@ -138,16 +136,15 @@ void ViewerApp::showMesh() {
   updateViewport();
   const Eigen::RowVector3d lo = mesh.positions.colwise().minCoeff();
   const Eigen::RowVector3d hi = mesh.positions.colwise().maxCoeff();
-  boxLo_ = glm::dvec3(lo.x(), lo.y(), lo.z());
-  boxHi_ = glm::dvec3(hi.x(), hi.y(), hi.z());
   camera_.resetOrientation();
-  camera_.frame(boxLo_, boxHi_);
+  camera_.frame(glm::dvec3(lo.x(), lo.y(), lo.z()), glm::dvec3(hi.x(), hi.y(), hi.z()));
 
   picker_ = std::make_unique<pick::Picker>(mesh.positions, mesh.triangles);
-  pickerStale_ = false;
+  pickerFitted_.markSeen(positionsVersion_);
   partlyDrawn_ = false;
-  movingRevision_ = ~std::uint64_t{0};
   renderer_.reset();  // Its GPU buffers go before the next mesh's are made.
+  drawnMarkers_.forget();  // The next renderer shows no markers and no region yet.
+  drawnRegion_.forget();
   try {
     SurfaceAppearance appearance = SurfaceAppearance::of(mesh);
     view_.shading = appearance.defaultShading();
@@ -171,18 +168,23 @@ void ViewerApp::showMesh() {
     baked.push_back({session_.bakedEdits[k], session_.bakedRests[k]});
   }
   state_.load(session_.constraints, std::move(baked));
-  sentRestRevision_ = state_.restRevision();
   if (!session_.bakedEdits.empty()) {  // The scene's chain of edits, replayed: its last shape is the rest pose.
     positions_ = state_.rest();
     if (renderer_) renderer_->updatePositions(positions_);
-    pickerStale_ = true;
+    pickerFitted_.forget();  // It was built on the mesh as read.
     log("Replayed the scene's " + std::to_string(session_.bakedEdits.size()) + " baked edits.");
   }
   worker_ = std::make_unique<SolverWorker>(state_.rest(), mesh.triangles, options_);
-  sentRevision_ = session_.constraints.empty() ? state_.revision() : 0;
-  if (!session_.constraints.empty()) log("Loaded the scene's constraints; solving.");
-  savedRevision_ = state_.revision();
-  savedShapeVersion_ = positionsVersion_;
+  // The solver thread starts on the rest pose, with no constraints.
+  solverHasRest_.markSeen(state_.restRevision());
+  if (session_.constraints.empty()) {
+    solverHas_.markSeen(state_.revision());
+  } else {
+    solverHas_.forget();
+    log("Loaded the scene's constraints; solving.");
+  }
+  savedEdits_.markSeen(state_.revision());
+  savedShape_.markSeen(positionsVersion_);
 }
 
 void ViewerApp::updateViewport() {
