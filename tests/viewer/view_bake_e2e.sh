@@ -2,7 +2,8 @@
 # Baking in the viewer (issue 13): on data/bar.off, pin the bottom, grab the top and push it right; B bakes the bent
 # bar into the rest pose; W then lifts the handle from there. The saved scene records the baked edit and replays
 # the viewer's shape with `arap deform --scene` and in a second viewer; undoing the lift and the bake brings back
-# the bent bar, with the history from before the bake still there.
+# the bent bar, with the history from before the bake still there. A bake undone and R pressed in one go (so the
+# solver thread gets both at once) bring back the rest bar itself.
 # Usage: view_bake_e2e.sh ARAP_EXECUTABLE WORK_DIR. Exits 77 (CTest: skipped) when Xvfb, xdotool, ImageMagick or
 # python3 is missing.
 set -euo pipefail
@@ -42,6 +43,14 @@ wait_idle
 xdotool key ctrl+s
 wait_for "saved the deformed mesh" 4
 cp bar_out.off before_bake.off
+# Bake, then undo it and reset before the viewer has sent the undo to the solver thread.
+xdotool key b
+wait_idle
+xdotool key --delay 0 ctrl+z r
+wait_idle
+xdotool key ctrl+s
+wait_for "saved the deformed mesh" 5
+cp bar_out.off reset_after_undo.off
 "$arap" deform --scene bar_scene.json -o replay.off -q
 
 # The scene in a second viewer: the baked edit replayed, then the lift.
@@ -56,7 +65,8 @@ wait_for "saved the deformed mesh" 1
 python3 - <<'EOF'
 import json, math, sys
 from first_view import *
-shapes = {name: read_off(name + ".off")[0] for name in ("bent", "lifted", "undone", "before_bake", "replay", "reopened")}
+shapes = {name: read_off(name + ".off")[0] for name in ("bar", "bent", "lifted", "undone", "before_bake", "reset_after_undo", "replay",
+                                             "reopened")}
 scene = json.load(open("bar_scene.json"))
 failures = []
 def gap(a, b):
@@ -79,6 +89,10 @@ back = gap("before_bake", "bent")
 print("one more undo (a push from before the bake): moved %.2f" % back)
 if back < 0.5 * step:
     failures.append("the undo history from before the bake is gone (the last undo moved %.4f)" % back)
+reset = gap("reset_after_undo", "bar")
+print("a bake undone and R in one go: %.2e from the rest bar" % reset)
+if reset > 1e-6 * diagonal:
+    failures.append("undoing a bake and resetting at once left the bar %.4f from its rest pose" % reset)
 for f in failures:
     print("FAIL: " + f)
 sys.exit(1 if failures else 0)

@@ -221,13 +221,13 @@ void ViewerApp::reportError(const std::string& line) {
   log(line);
 }
 
-void ViewerApp::sendConstraints() {
-  if (!solverHas_.outdated(state_.revision())) return;
+void ViewerApp::sendConstraints(bool fromRest) {
+  if (!fromRest && !solverHas_.outdated(state_.revision())) return;
   if (solverHasRest_.outdated(state_.restRevision())) {
-    worker_->submitRebased(state_.constraints(), state_.rest(), positions_);
+    worker_->submitRebased(state_.constraints(), state_.rest(), fromRest ? state_.rest() : positions_);
     solverHasRest_.markSeen(state_.restRevision());
   } else {
-    worker_->submit(state_.constraints());
+    worker_->submit(state_.constraints(), fromRest);
   }
   solverHas_.markSeen(state_.revision());
 }

@@ -200,8 +200,8 @@ class ViewerApp {
   // ---- per frame ----
 
   // The constraints to the solver thread when the state changed since it last had them (with the rest pose, when
-  // that changed too).
-  void sendConstraints();
+  // that changed too). `fromRest` sends them in any case, the solve starting from the rest pose (a reset).
+  void sendConstraints(bool fromRest = false);
   void syncWithSolver();
   void drawBrushCircle(const glm::mat4& clipFromWorld);
   void drawSelectionBox();

@@ -407,8 +407,7 @@ void ViewerApp::bakeShape() {
 
 void ViewerApp::resetShape() {
   const bool changed = state_.resetPose();
-  worker_->submit(state_.constraints(), /*fromRest=*/true);
-  solverHas_.markSeen(state_.revision());
+  sendConstraints(/*fromRest=*/true);  // With the rest pose too, when an edit not sent yet (an undone bake) moved it.
   log(changed ? "Reset the shape to the rest pose (Ctrl+Z undoes it)." : "Re-solved from the rest pose.");
 }
 
