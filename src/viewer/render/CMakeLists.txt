@@ -1,5 +1,6 @@
 # The viewer's window: every GL, GLFW and ImGui call, on top of the logic in ../logic.
 add_library(arap_viewer STATIC
+  gl_objects.cpp
   gl_program.cpp
   key_codes.cpp
   mesh_renderer.cpp

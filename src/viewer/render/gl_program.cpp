@@ -12,20 +12,19 @@
 namespace arap::viewer {
 
 namespace {
-GLuint compile(GLenum stage, const std::string& file) {
+GlShader compile(GLenum stage, const std::string& file) {
   const std::string source = shaderSource(file);
-  const GLuint shader = glCreateShader(stage);
+  GlShader shader = GlShader::create(stage);
   const char* text = source.c_str();
-  glShaderSource(shader, 1, &text, nullptr);
-  glCompileShader(shader);
+  glShaderSource(shader.id(), 1, &text, nullptr);
+  glCompileShader(shader.id());
   GLint ok = GL_FALSE;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
   if (ok != GL_TRUE) {
     GLint length = 0;
-    glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+    glGetShaderiv(shader.id(), GL_INFO_LOG_LENGTH, &length);
     std::string log(static_cast<size_t>(std::max(length, 1)), '\0');
-    glGetShaderInfoLog(shader, length, nullptr, log.data());
-    glDeleteShader(shader);
+    glGetShaderInfoLog(shader.id(), length, nullptr, log.data());
     throw std::runtime_error("The shader " + file + " (" + shaderOrigin() + ") failed to compile: " + log);
   }
   return shader;
@@ -33,55 +32,30 @@ GLuint compile(GLenum stage, const std::string& file) {
 }  // namespace
 
 GlProgram::GlProgram(const std::string& vertexFile, const std::string& fragmentFile) {
-  const GLuint vertex = compile(GL_VERTEX_SHADER, vertexFile);
-  GLuint fragment = 0;
-  try {
-    fragment = compile(GL_FRAGMENT_SHADER, fragmentFile);
-  } catch (...) {
-    glDeleteShader(vertex);
-    throw;
-  }
-  id_ = glCreateProgram();
-  glAttachShader(id_, vertex);
-  glAttachShader(id_, fragment);
-  glLinkProgram(id_);
-  glDeleteShader(vertex);
-  glDeleteShader(fragment);
+  const GlShader vertex = compile(GL_VERTEX_SHADER, vertexFile);
+  const GlShader fragment = compile(GL_FRAGMENT_SHADER, fragmentFile);
+  GlProgramObject program = GlProgramObject::create();
+  glAttachShader(program.id(), vertex.id());
+  glAttachShader(program.id(), fragment.id());
+  glLinkProgram(program.id());
   GLint ok = GL_FALSE;
-  glGetProgramiv(id_, GL_LINK_STATUS, &ok);
+  glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
   if (ok != GL_TRUE) {
     GLint length = 0;
-    glGetProgramiv(id_, GL_INFO_LOG_LENGTH, &length);
+    glGetProgramiv(program.id(), GL_INFO_LOG_LENGTH, &length);
     std::string log(static_cast<size_t>(std::max(length, 1)), '\0');
-    glGetProgramInfoLog(id_, length, nullptr, log.data());
-    glDeleteProgram(id_);
-    id_ = 0;
+    glGetProgramInfoLog(program.id(), length, nullptr, log.data());
     throw std::runtime_error("The shaders " + vertexFile + " and " + fragmentFile + " failed to link: " + log);
   }
+  program_ = std::move(program);
 }
 
-GlProgram::~GlProgram() {
-  if (id_) glDeleteProgram(id_);
-}
-
-GlProgram::GlProgram(GlProgram&& other) noexcept
-    : id_(std::exchange(other.id_, 0)), locations_(std::move(other.locations_)) {}
-
-GlProgram& GlProgram::operator=(GlProgram&& other) noexcept {
-  if (this != &other) {
-    if (id_) glDeleteProgram(id_);
-    id_ = std::exchange(other.id_, 0);
-    locations_ = std::move(other.locations_);
-  }
-  return *this;
-}
-
-void GlProgram::use() const { glUseProgram(id_); }
+void GlProgram::use() const { glUseProgram(program_.id()); }
 
 GLint GlProgram::location(const char* name) {
   const auto found = locations_.find(name);
   if (found != locations_.end()) return found->second;
-  const GLint where = glGetUniformLocation(id_, name);
+  const GLint where = glGetUniformLocation(program_.id(), name);
   locations_.emplace(name, where);
   return where;
 }

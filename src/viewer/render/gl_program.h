@@ -8,6 +8,8 @@
 #include <string>
 #include <unordered_map>
 
+#include "gl_objects.h"
+
 namespace arap::viewer {
 
 /// An OpenGL program object; moves, never copies.
@@ -17,14 +19,9 @@ class GlProgram {
   /// Compiles `vertexFile` and `fragmentFile` (names in shaders/, see shaderSource()) and links them. Throws
   /// std::runtime_error with the file name and the driver's log when compiling or linking fails.
   GlProgram(const std::string& vertexFile, const std::string& fragmentFile);
-  ~GlProgram();
-  GlProgram(GlProgram&& other) noexcept;
-  GlProgram& operator=(GlProgram&& other) noexcept;
-  GlProgram(const GlProgram&) = delete;
-  GlProgram& operator=(const GlProgram&) = delete;
 
   /// True when a program has been linked.
-  bool valid() const { return id_ != 0; }
+  bool valid() const { return static_cast<bool>(program_); }
   /// Binds the program.
   void use() const;
 
@@ -38,7 +35,7 @@ class GlProgram {
 
  private:
   GLint location(const char* name);
-  GLuint id_ = 0;
+  GlProgramObject program_;
   std::unordered_map<std::string, GLint> locations_;
 };
 

@@ -22,12 +22,12 @@ const glm::vec4 kWireColor(0.10f, 0.12f, 0.16f, 1.0f);
 constexpr float kMarkerDepthBias = 0.002f;  // In clip-space depth; enough to clear the surface's own fragments.
 constexpr float kWireDepthBias = 0.0005f;
 
-void bindFloats(GLuint buffer, GLuint location, int components) {
-  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+void bindFloats(const GlBuffer& buffer, GLuint location, int components) {
+  glBindBuffer(GL_ARRAY_BUFFER, buffer.id());
   glEnableVertexAttribArray(location);
   glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, components * sizeof(float), nullptr);
 }
-void bindFloat3(GLuint buffer, GLuint location) { bindFloats(buffer, location, 3); }
+void bindFloat3(const GlBuffer& buffer, GLuint location) { bindFloats(buffer, location, 3); }
 
 // The attribute locations of surface.vert.
 constexpr GLuint kPositionLocation = 0, kNormalLocation = 1, kTexCoordLocation = 2, kColorLocation = 3,
@@ -60,30 +60,21 @@ MeshRenderer::MeshRenderer(const Triangles& triangles, int vertexCount, SurfaceA
   for (Eigen::Index f = 0; f < triangles.rows(); ++f) {
     for (int k = 0; k < 3; ++k) indices[3 * f + k] = static_cast<unsigned>(triangles(f, k));
   }
-  glGenVertexArrays(1, &vao_);
-  glGenBuffers(1, &positionBuffer_);
-  glGenBuffers(1, &normalBuffer_);
-  glGenBuffers(1, &indexBuffer_);
-  glBindVertexArray(vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, positionBuffer_);
+  glBindVertexArray(vao_.id());
+  glBindBuffer(GL_ARRAY_BUFFER, positionBuffer_.id());
   glBufferData(GL_ARRAY_BUFFER, 3 * sizeof(float) * vertexCount_, nullptr, GL_DYNAMIC_DRAW);
   bindFloat3(positionBuffer_, 0);
-  glBindBuffer(GL_ARRAY_BUFFER, normalBuffer_);
+  glBindBuffer(GL_ARRAY_BUFFER, normalBuffer_.id());
   glBufferData(GL_ARRAY_BUFFER, 3 * sizeof(float) * vertexCount_, nullptr, GL_DYNAMIC_DRAW);
   bindFloat3(normalBuffer_, 1);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indexBuffer_);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indexBuffer_.id());
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof(unsigned) * indices.size(), indices.data(), GL_STATIC_DRAW);
 
   // Markers share the position buffer; each marker set is its own element buffer bound at draw time.
-  glGenVertexArrays(1, &markerVao_);
-  glBindVertexArray(markerVao_);
+  glBindVertexArray(markerVao_.id());
   bindFloat3(positionBuffer_, 0);
-  glGenBuffers(3, markerBuffers_);
 
-  glGenVertexArrays(1, &overlayVao_);
-  glGenBuffers(1, &overlayBuffer_);
-  glBindVertexArray(overlayVao_);
-  glBindBuffer(GL_ARRAY_BUFFER, overlayBuffer_);
+  glBindVertexArray(overlayVao_.id());
   bindFloat3(overlayBuffer_, 0);
   glBindVertexArray(0);
   createSurface();
@@ -92,46 +83,41 @@ MeshRenderer::MeshRenderer(const Triangles& triangles, int vertexCount, SurfaceA
 
 void MeshRenderer::createSurface() {
   const auto drawn = static_cast<GLsizeiptr>(appearance_.meshVertex.size());
-  glGenVertexArrays(1, &surfaceVao_);
-  glGenBuffers(1, &texCoordBuffer_);
-  glGenBuffers(1, &colorBuffer_);
-  glGenBuffers(1, &surfaceIndexBuffer_);
-  glBindVertexArray(surfaceVao_);
+  glBindVertexArray(surfaceVao_.id());
   if (appearance_.sharesMeshVertices()) {
     bindFloat3(positionBuffer_, kPositionLocation);
     bindFloat3(normalBuffer_, kNormalLocation);
   } else {
     // Split at seams: positions and normals are gathered from the mesh's on each update.
-    glGenBuffers(1, &surfacePositionBuffer_);
-    glGenBuffers(1, &surfaceNormalBuffer_);
-    for (const GLuint buffer : {surfacePositionBuffer_, surfaceNormalBuffer_}) {
-      glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    surfacePositionBuffer_ = GlBuffer::create();
+    surfaceNormalBuffer_ = GlBuffer::create();
+    for (const GlBuffer* buffer : {&surfacePositionBuffer_, &surfaceNormalBuffer_}) {
+      glBindBuffer(GL_ARRAY_BUFFER, buffer->id());
       glBufferData(GL_ARRAY_BUFFER, 3 * sizeof(float) * drawn, nullptr, GL_DYNAMIC_DRAW);
     }
     bindFloat3(surfacePositionBuffer_, kPositionLocation);
     bindFloat3(surfaceNormalBuffer_, kNormalLocation);
   }
-  glBindBuffer(GL_ARRAY_BUFFER, texCoordBuffer_);
+  glBindBuffer(GL_ARRAY_BUFFER, texCoordBuffer_.id());
   glBufferData(GL_ARRAY_BUFFER, sizeof(float) * appearance_.texCoords.size(), appearance_.texCoords.data(),
                GL_STATIC_DRAW);
   bindFloats(texCoordBuffer_, kTexCoordLocation, 2);
-  glBindBuffer(GL_ARRAY_BUFFER, colorBuffer_);
+  glBindBuffer(GL_ARRAY_BUFFER, colorBuffer_.id());
   glBufferData(GL_ARRAY_BUFFER, sizeof(float) * appearance_.colors.size(), appearance_.colors.data(),
                GL_STATIC_DRAW);
   bindFloats(colorBuffer_, kColorLocation, 4);
-  glGenBuffers(1, &regionBuffer_);
   const std::vector<float> inside(appearance_.meshVertex.size(), 1.f);
-  glBindBuffer(GL_ARRAY_BUFFER, regionBuffer_);
+  glBindBuffer(GL_ARRAY_BUFFER, regionBuffer_.id());
   glBufferData(GL_ARRAY_BUFFER, sizeof(float) * inside.size(), inside.data(), GL_DYNAMIC_DRAW);
   bindFloats(regionBuffer_, kInRegionLocation, 1);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, surfaceIndexBuffer_);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, surfaceIndexBuffer_.id());
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof(unsigned) * appearance_.indices.size(), appearance_.indices.data(),
                GL_STATIC_DRAW);
   glBindVertexArray(0);
 }
 
 void MeshRenderer::loadTextures() {
-  textures_.assign(appearance_.textures.size(), 0);
+  textures_.resize(appearance_.textures.size());
   if (!appearance_.hasTexCoords) return;
   // OBJ's texture coordinates start at the image's bottom row, stb's rows at its top.
   stbi_set_flip_vertically_on_load(1);
@@ -145,8 +131,8 @@ void MeshRenderer::loadTextures() {
                                  "); its material is drawn in its colour.");
       continue;
     }
-    glGenTextures(1, &textures_[m]);
-    glBindTexture(GL_TEXTURE_2D, textures_[m]);
+    textures_[m] = GlTexture::create();
+    glBindTexture(GL_TEXTURE_2D, textures_[m].id());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
     glGenerateMipmap(GL_TEXTURE_2D);
@@ -160,27 +146,8 @@ void MeshRenderer::loadTextures() {
 }
 
 bool MeshRenderer::hasTexture() const {
-  return std::any_of(textures_.begin(), textures_.end(), [](GLuint texture) { return texture != 0; });
-}
-
-MeshRenderer::~MeshRenderer() {
-  for (const GLuint texture : textures_) {
-    if (texture != 0) glDeleteTextures(1, &texture);
-  }
-  const GLuint surfaceBuffers[] = {surfacePositionBuffer_, surfaceNormalBuffer_, texCoordBuffer_, colorBuffer_,
-                                   regionBuffer_, surfaceIndexBuffer_};
-  for (const GLuint buffer : surfaceBuffers) {
-    if (buffer != 0) glDeleteBuffers(1, &buffer);
-  }
-  glDeleteVertexArrays(1, &surfaceVao_);
-  glDeleteBuffers(3, markerBuffers_);
-  glDeleteBuffers(1, &overlayBuffer_);
-  glDeleteBuffers(1, &indexBuffer_);
-  glDeleteBuffers(1, &normalBuffer_);
-  glDeleteBuffers(1, &positionBuffer_);
-  glDeleteVertexArrays(1, &overlayVao_);
-  glDeleteVertexArrays(1, &markerVao_);
-  glDeleteVertexArrays(1, &vao_);
+  return std::any_of(textures_.begin(), textures_.end(),
+                     [](const GlTexture& texture) { return static_cast<bool>(texture); });
 }
 
 void MeshRenderer::reloadShaders() { programs_ = compilePrograms(); }
@@ -228,9 +195,9 @@ void MeshRenderer::updatePositions(const Positions& positions, const std::vector
   // One span from the lowest to the highest id changed: what lies between holds the values last uploaded.
   const auto offset = static_cast<GLintptr>(3 * sizeof(float) * lo);
   const auto bytes = static_cast<GLsizeiptr>(3 * sizeof(float) * (hi - lo + 1));
-  glBindBuffer(GL_ARRAY_BUFFER, positionBuffer_);
+  glBindBuffer(GL_ARRAY_BUFFER, positionBuffer_.id());
   glBufferSubData(GL_ARRAY_BUFFER, offset, bytes, scratchPositions_.data() + 3 * lo);
-  glBindBuffer(GL_ARRAY_BUFFER, normalBuffer_);
+  glBindBuffer(GL_ARRAY_BUFFER, normalBuffer_.id());
   glBufferSubData(GL_ARRAY_BUFFER, offset, bytes, scratchNormals_.data() + 3 * lo);
   if (!appearance_.sharesMeshVertices()) copySplitVertices();  // Every split vertex: a gather, no normals.
 }
@@ -259,9 +226,9 @@ void MeshRenderer::updateAllPositions(const Positions& positions) {
       scratchNormals_[3 * v + k] = length > 0 ? static_cast<float>(normals(v, k) / length) : 0.f;
     }
   }
-  glBindBuffer(GL_ARRAY_BUFFER, positionBuffer_);
+  glBindBuffer(GL_ARRAY_BUFFER, positionBuffer_.id());
   glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof(float) * scratchPositions_.size(), scratchPositions_.data());
-  glBindBuffer(GL_ARRAY_BUFFER, normalBuffer_);
+  glBindBuffer(GL_ARRAY_BUFFER, normalBuffer_.id());
   glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof(float) * scratchNormals_.size(), scratchNormals_.data());
   if (!appearance_.sharesMeshVertices()) copySplitVertices();
 }
@@ -270,12 +237,12 @@ void MeshRenderer::updateAllPositions(const Positions& positions) {
 void MeshRenderer::copySplitVertices() {
   const std::vector<int>& meshVertex = appearance_.meshVertex;
   scratchSurface_.resize(3 * meshVertex.size());
-  for (const auto& [source, buffer] : {std::pair{&scratchPositions_, surfacePositionBuffer_},
-                                       std::pair{&scratchNormals_, surfaceNormalBuffer_}}) {
+  for (const auto& [source, buffer] : {std::pair{&scratchPositions_, &surfacePositionBuffer_},
+                                       std::pair{&scratchNormals_, &surfaceNormalBuffer_}}) {
     for (std::size_t d = 0; d < meshVertex.size(); ++d) {
       for (int k = 0; k < 3; ++k) scratchSurface_[3 * d + k] = (*source)[3 * meshVertex[d] + k];
     }
-    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    glBindBuffer(GL_ARRAY_BUFFER, buffer->id());
     glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof(float) * scratchSurface_.size(), scratchSurface_.data());
   }
 }
@@ -288,7 +255,7 @@ void MeshRenderer::updateRegion(const std::optional<std::vector<int>>& region) {
   const std::vector<int>& meshVertex = appearance_.meshVertex;
   std::vector<float> flags(meshVertex.size());
   for (std::size_t d = 0; d < meshVertex.size(); ++d) flags[d] = inside[static_cast<std::size_t>(meshVertex[d])];
-  glBindBuffer(GL_ARRAY_BUFFER, regionBuffer_);
+  glBindBuffer(GL_ARRAY_BUFFER, regionBuffer_.id());
   glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof(float) * flags.size(), flags.data());
 }
 
@@ -296,13 +263,13 @@ void MeshRenderer::updateMarkers(const MarkerSets& markers) {
   const std::vector<int>* lists[3] = {&markers.stable, &markers.handles, &markers.currentHandles};
   glBindVertexArray(0);
   for (int i = 0; i < 3; ++i) {
-    glBindBuffer(GL_ARRAY_BUFFER, markerBuffers_[i]);
+    glBindBuffer(GL_ARRAY_BUFFER, markerBuffers_[i].id());
     glBufferData(GL_ARRAY_BUFFER, sizeof(int) * lists[i]->size(), lists[i]->data(), GL_DYNAMIC_DRAW);
     markerCounts_[i] = static_cast<GLsizei>(lists[i]->size());
   }
 }
 
-void MeshRenderer::drawMarkers(GLuint buffer, GLsizei count, const glm::vec3& color, float size,
+void MeshRenderer::drawMarkers(const GlBuffer& indices, GLsizei count, const glm::vec3& color, float size,
                                const glm::mat4& modelView, const glm::mat4& projection) {
   if (count == 0) return;
   programs_.marker.use();
@@ -311,8 +278,8 @@ void MeshRenderer::drawMarkers(GLuint buffer, GLsizei count, const glm::vec3& co
   programs_.marker.set("u_pointSize", size);
   programs_.marker.set("u_depthBias", kMarkerDepthBias);
   programs_.marker.set("u_color", color);
-  glBindVertexArray(markerVao_);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffer);
+  glBindVertexArray(markerVao_.id());
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices.id());
   glDrawElements(GL_POINTS, count, GL_UNSIGNED_INT, nullptr);
 }
 
@@ -336,9 +303,9 @@ void MeshRenderer::draw(const Camera& camera, const DrawStyle& style) {
   }
   programs_.surface.set("u_texture", 0);
   glActiveTexture(GL_TEXTURE0);
-  glBindVertexArray(surfaceVao_);
+  glBindVertexArray(surfaceVao_.id());
   for (const SurfaceAppearance::Range& range : appearance_.ranges) {
-    const GLuint texture = range.material >= 0 ? textures_[range.material] : 0;
+    const GLuint texture = range.material >= 0 ? textures_[range.material].id() : 0;
     programs_.surface.set("u_hasTexture", texture != 0 ? 1 : 0);
     glBindTexture(GL_TEXTURE_2D, texture);
     glDrawElements(GL_TRIANGLES, 3 * range.triangleCount, GL_UNSIGNED_INT,
@@ -347,7 +314,7 @@ void MeshRenderer::draw(const Camera& camera, const DrawStyle& style) {
   glBindTexture(GL_TEXTURE_2D, 0);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
-  glBindVertexArray(vao_);
+  glBindVertexArray(vao_.id());
 
   if (style.wireframe) {
     programs_.line.use();
@@ -363,7 +330,8 @@ void MeshRenderer::draw(const Camera& camera, const DrawStyle& style) {
   const float size = style.markerSize;
   drawMarkers(markerBuffers_[0], markerCounts_[0], kStableColor, size, modelView, projection);
   drawMarkers(markerBuffers_[1], markerCounts_[1], kHandleColor, size, modelView, projection);
-  drawMarkers(markerBuffers_[2], markerCounts_[2], kCurrentHandleColor, kCurrentMarkerScale * size, modelView, projection);
+  drawMarkers(markerBuffers_[2], markerCounts_[2], kCurrentHandleColor, kCurrentMarkerScale * size, modelView,
+              projection);
   glEnable(GL_DEPTH_TEST);
   glBindVertexArray(0);
 }
@@ -392,8 +360,8 @@ void MeshRenderer::drawOverlay(const std::vector<glm::vec3>& points, OverlayShap
   programs_.line.set("u_transform", transform);
   programs_.line.set("u_depthBias", 0.f);
   programs_.line.set("u_color", color);
-  glBindVertexArray(overlayVao_);
-  glBindBuffer(GL_ARRAY_BUFFER, overlayBuffer_);
+  glBindVertexArray(overlayVao_.id());
+  glBindBuffer(GL_ARRAY_BUFFER, overlayBuffer_.id());
   glBufferData(GL_ARRAY_BUFFER, sizeof(glm::vec3) * points.size(), points.data(), GL_STREAM_DRAW);
   glDrawArrays(mode, 0, static_cast<GLsizei>(points.size()));
   glBindVertexArray(0);

@@ -5,14 +5,15 @@
 
 #include <epoxy/gl.h>
 
+#include <array>
 #include <glm/glm.hpp>
 #include <optional>
-#include <vector>
-
 #include <string>
+#include <vector>
 
 #include "arap/mesh.h"
 #include "camera.h"
+#include "gl_objects.h"
 #include "gl_program.h"
 #include "surface_appearance.h"
 
@@ -53,7 +54,6 @@ class MeshRenderer {
   /// textures are read now: one that cannot be read is a sentence in textureProblems(), and its material is drawn in
   /// its colour), and compiles the shaders (throws std::runtime_error naming the shader file when one fails).
   MeshRenderer(const Triangles& triangles, int vertexCount, SurfaceAppearance appearance);
-  ~MeshRenderer();
   MeshRenderer(const MeshRenderer&) = delete;
   MeshRenderer& operator=(const MeshRenderer&) = delete;
 
@@ -90,8 +90,8 @@ class MeshRenderer {
     GlProgram line;
   };
   static Programs compilePrograms();
-  void drawMarkers(GLuint buffer, GLsizei count, const glm::vec3& color, float size, const glm::mat4& modelView,
-                   const glm::mat4& projection);
+  void drawMarkers(const GlBuffer& indices, GLsizei count, const glm::vec3& color, float size,
+                   const glm::mat4& modelView, const glm::mat4& projection);
 
   void createSurface();
   void loadTextures();
@@ -103,22 +103,27 @@ class MeshRenderer {
   Programs programs_;
   int vertexCount_ = 0;
   GLsizei indexCount_ = 0;
-  GLuint vao_ = 0;  // The mesh's own vertices: the wireframe (and the surface, when it shares them).
-  GLuint positionBuffer_ = 0;
-  GLuint normalBuffer_ = 0;
-  GLuint indexBuffer_ = 0;
+  // The mesh's own vertices: the wireframe (and the surface, when it shares them).
+  GlVertexArray vao_ = GlVertexArray::create();
+  GlBuffer positionBuffer_ = GlBuffer::create();
+  GlBuffer normalBuffer_ = GlBuffer::create();
+  GlBuffer indexBuffer_ = GlBuffer::create();
   SurfaceAppearance appearance_;
-  GLuint surfaceVao_ = 0;  // The drawn vertices of appearance_, split at seams.
-  GLuint surfacePositionBuffer_ = 0, surfaceNormalBuffer_ = 0, texCoordBuffer_ = 0, colorBuffer_ = 0;
-  GLuint regionBuffer_ = 0;  // Per drawn vertex: 1 inside the region, 0 outside (dimmed).
-  GLuint surfaceIndexBuffer_ = 0;
-  std::vector<GLuint> textures_;  // Per material; 0 where it has none or it could not be read.
+  // The drawn vertices of appearance_, split at seams; positions and normals of their own only when split.
+  GlVertexArray surfaceVao_ = GlVertexArray::create();
+  GlBuffer surfacePositionBuffer_, surfaceNormalBuffer_;
+  GlBuffer texCoordBuffer_ = GlBuffer::create();
+  GlBuffer colorBuffer_ = GlBuffer::create();
+  GlBuffer regionBuffer_ = GlBuffer::create();  // Per drawn vertex: 1 inside the region, 0 outside (dimmed).
+  GlBuffer surfaceIndexBuffer_ = GlBuffer::create();
+  std::vector<GlTexture> textures_;  // Per material; none where it has none or it could not be read.
   std::vector<std::string> textureProblems_;
-  GLuint markerVao_ = 0;
-  GLuint markerBuffers_[3] = {0, 0, 0};  // stable, handles, current handles
-  GLsizei markerCounts_[3] = {0, 0, 0};
-  GLuint overlayVao_ = 0;
-  GLuint overlayBuffer_ = 0;
+  GlVertexArray markerVao_ = GlVertexArray::create();
+  // The marker sets' element buffers: stable, handles, current handles.
+  std::array<GlBuffer, 3> markerBuffers_{GlBuffer::create(), GlBuffer::create(), GlBuffer::create()};
+  std::array<GLsizei, 3> markerCounts_{0, 0, 0};
+  GlVertexArray overlayVao_ = GlVertexArray::create();
+  GlBuffer overlayBuffer_ = GlBuffer::create();
   Triangles triangles_;
   std::vector<float> scratchPositions_;
   std::vector<float> scratchNormals_;
