@@ -1,5 +1,6 @@
 #version 330 core
 // Lines in mesh coordinates (wireframe, brush circle) or in pixels (selection box), by the matrix given.
+// Attribute locations: as src/viewer/render/vertex_attributes.h names them (the viewer refuses others).
 layout(location = 0) in vec3 a_position;
 
 uniform mat4 u_transform;

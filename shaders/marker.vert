@@ -1,6 +1,7 @@
 #version 330 core
 // Constrained vertices drawn as round point sprites, pulled slightly towards the eye so the surface does not hide
 // them.
+// Attribute locations: as src/viewer/render/vertex_attributes.h names them (the viewer refuses others).
 layout(location = 0) in vec3 a_position;
 
 uniform mat4 u_modelView;

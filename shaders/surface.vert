@@ -1,6 +1,7 @@
 #version 330 core
 // Smooth-shaded surface: positions and normals in mesh coordinates, lit in eye space; the texture coordinate,
 // colour and region flag of each drawn vertex pass through.
+// Attribute locations: as src/viewer/render/vertex_attributes.h names them (the viewer refuses others).
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_texCoord;

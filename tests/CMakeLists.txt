@@ -167,6 +167,7 @@ if(ARAP_BUILD_VIEWER)
     viewer/shader_library_test.cpp
     viewer/solver_worker_test.cpp
     viewer/surface_appearance_test.cpp
+    viewer/vertex_attributes_test.cpp
     viewer/vertex_selection_test.cpp
   )
   # The render library for the window's key codes only (render/key_codes.cpp needs no window); GLFW for its names.

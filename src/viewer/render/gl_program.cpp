@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <glm/gtc/type_ptr.hpp>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "shader_library.h"
+#include "vertex_attributes.h"
 
 namespace arap::viewer {
 
@@ -29,6 +31,19 @@ GlShader compile(GLenum stage, const std::string& file) {
   }
   return shader;
 }
+
+// The renderer feeds each attribute at its location in vertex_attributes.h; a shader that reads one elsewhere
+// would draw from the wrong buffer, so it is refused (an attribute the program does not use has no location).
+void checkAttributeLocations(GLuint program, const std::string& vertexFile) {
+  for (const VertexAttribute& attribute : kVertexAttributes) {
+    const GLint location = glGetAttribLocation(program, attribute.name);
+    if (location < 0 || static_cast<unsigned>(location) == attribute.location) continue;
+    const std::string expected = std::to_string(attribute.location);
+    throw std::runtime_error("The shader " + vertexFile + " (" + shaderOrigin() + ") reads " + attribute.name +
+                             " at location " + std::to_string(location) + ", but the viewer feeds it at location " +
+                             expected + ": declare it with layout(location = " + expected + ").");
+  }
+}
 }  // namespace
 
 GlProgram::GlProgram(const std::string& vertexFile, const std::string& fragmentFile) {
@@ -47,6 +62,7 @@ GlProgram::GlProgram(const std::string& vertexFile, const std::string& fragmentF
     glGetProgramInfoLog(program.id(), length, nullptr, log.data());
     throw std::runtime_error("The shaders " + vertexFile + " and " + fragmentFile + " failed to link: " + log);
   }
+  checkAttributeLocations(program.id(), vertexFile);
   program_ = std::move(program);
 }
 

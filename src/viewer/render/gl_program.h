@@ -17,7 +17,8 @@ class GlProgram {
  public:
   GlProgram() = default;
   /// Compiles `vertexFile` and `fragmentFile` (names in shaders/, see shaderSource()) and links them. Throws
-  /// std::runtime_error with the file name and the driver's log when compiling or linking fails.
+  /// std::runtime_error with the file name and the driver's log when compiling or linking fails, and naming the
+  /// attribute when the program reads one of vertex_attributes.h at another location than the renderer feeds it.
   GlProgram(const std::string& vertexFile, const std::string& fragmentFile);
 
   /// True when a program has been linked.

@@ -10,6 +10,8 @@
 #include <glm/gtc/matrix_inverse.hpp>
 #include <utility>
 
+#include "vertex_attributes.h"
+
 namespace arap::viewer {
 
 namespace {
@@ -22,16 +24,13 @@ const glm::vec4 kWireColor(0.10f, 0.12f, 0.16f, 1.0f);
 constexpr float kMarkerDepthBias = 0.002f;  // In clip-space depth; enough to clear the surface's own fragments.
 constexpr float kWireDepthBias = 0.0005f;
 
-void bindFloats(const GlBuffer& buffer, GLuint location, int components) {
+// Feeds `attribute` of the bound vertex array from `buffer`, tightly packed floats.
+void bindAttribute(const GlBuffer& buffer, const VertexAttribute& attribute) {
   glBindBuffer(GL_ARRAY_BUFFER, buffer.id());
-  glEnableVertexAttribArray(location);
-  glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, components * sizeof(float), nullptr);
+  glEnableVertexAttribArray(attribute.location);
+  glVertexAttribPointer(attribute.location, attribute.components, GL_FLOAT, GL_FALSE,
+                        attribute.components * static_cast<GLsizei>(sizeof(float)), nullptr);
 }
-void bindFloat3(const GlBuffer& buffer, GLuint location) { bindFloats(buffer, location, 3); }
-
-// The attribute locations of surface.vert.
-constexpr GLuint kPositionLocation = 0, kNormalLocation = 1, kTexCoordLocation = 2, kColorLocation = 3,
-                kInRegionLocation = 4;
 
 // The values of surface.frag's u_shading.
 int shadingUniform(SurfaceShading shading) {
@@ -63,19 +62,19 @@ MeshRenderer::MeshRenderer(const Triangles& triangles, int vertexCount, SurfaceA
   glBindVertexArray(vao_.id());
   glBindBuffer(GL_ARRAY_BUFFER, positionBuffer_.id());
   glBufferData(GL_ARRAY_BUFFER, 3 * sizeof(float) * vertexCount_, nullptr, GL_DYNAMIC_DRAW);
-  bindFloat3(positionBuffer_, 0);
+  bindAttribute(positionBuffer_, kPositionAttribute);
   glBindBuffer(GL_ARRAY_BUFFER, normalBuffer_.id());
   glBufferData(GL_ARRAY_BUFFER, 3 * sizeof(float) * vertexCount_, nullptr, GL_DYNAMIC_DRAW);
-  bindFloat3(normalBuffer_, 1);
+  bindAttribute(normalBuffer_, kNormalAttribute);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indexBuffer_.id());
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof(unsigned) * indices.size(), indices.data(), GL_STATIC_DRAW);
 
   // Markers share the position buffer; each marker set is its own element buffer bound at draw time.
   glBindVertexArray(markerVao_.id());
-  bindFloat3(positionBuffer_, 0);
+  bindAttribute(positionBuffer_, kPositionAttribute);
 
   glBindVertexArray(overlayVao_.id());
-  bindFloat3(overlayBuffer_, 0);
+  bindAttribute(overlayBuffer_, kPositionAttribute);
   glBindVertexArray(0);
   createSurface();
   loadTextures();
@@ -85,8 +84,8 @@ void MeshRenderer::createSurface() {
   const auto drawn = static_cast<GLsizeiptr>(appearance_.meshVertex.size());
   glBindVertexArray(surfaceVao_.id());
   if (appearance_.sharesMeshVertices()) {
-    bindFloat3(positionBuffer_, kPositionLocation);
-    bindFloat3(normalBuffer_, kNormalLocation);
+    bindAttribute(positionBuffer_, kPositionAttribute);
+    bindAttribute(normalBuffer_, kNormalAttribute);
   } else {
     // Split at seams: positions and normals are gathered from the mesh's on each update.
     surfacePositionBuffer_ = GlBuffer::create();
@@ -95,21 +94,21 @@ void MeshRenderer::createSurface() {
       glBindBuffer(GL_ARRAY_BUFFER, buffer->id());
       glBufferData(GL_ARRAY_BUFFER, 3 * sizeof(float) * drawn, nullptr, GL_DYNAMIC_DRAW);
     }
-    bindFloat3(surfacePositionBuffer_, kPositionLocation);
-    bindFloat3(surfaceNormalBuffer_, kNormalLocation);
+    bindAttribute(surfacePositionBuffer_, kPositionAttribute);
+    bindAttribute(surfaceNormalBuffer_, kNormalAttribute);
   }
   glBindBuffer(GL_ARRAY_BUFFER, texCoordBuffer_.id());
   glBufferData(GL_ARRAY_BUFFER, sizeof(float) * appearance_.texCoords.size(), appearance_.texCoords.data(),
                GL_STATIC_DRAW);
-  bindFloats(texCoordBuffer_, kTexCoordLocation, 2);
+  bindAttribute(texCoordBuffer_, kTexCoordAttribute);
   glBindBuffer(GL_ARRAY_BUFFER, colorBuffer_.id());
   glBufferData(GL_ARRAY_BUFFER, sizeof(float) * appearance_.colors.size(), appearance_.colors.data(),
                GL_STATIC_DRAW);
-  bindFloats(colorBuffer_, kColorLocation, 4);
+  bindAttribute(colorBuffer_, kColorAttribute);
   const std::vector<float> inside(appearance_.meshVertex.size(), 1.f);
   glBindBuffer(GL_ARRAY_BUFFER, regionBuffer_.id());
   glBufferData(GL_ARRAY_BUFFER, sizeof(float) * inside.size(), inside.data(), GL_DYNAMIC_DRAW);
-  bindFloats(regionBuffer_, kInRegionLocation, 1);
+  bindAttribute(regionBuffer_, kInRegionAttribute);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, surfaceIndexBuffer_.id());
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof(unsigned) * appearance_.indices.size(), appearance_.indices.data(),
                GL_STATIC_DRAW);
