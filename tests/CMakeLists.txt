@@ -168,6 +168,7 @@ if(ARAP_BUILD_VIEWER)
     viewer/solver_worker_test.cpp
     viewer/surface_appearance_test.cpp
     viewer/vertex_attributes_test.cpp
+    viewer/vertex_normals_test.cpp
     viewer/vertex_selection_test.cpp
   )
   # The render library for the window's key codes only (render/key_codes.cpp needs no window); GLFW for its names.

@@ -1,5 +1,6 @@
-# The viewer's GL-free logic: camera, picking, selections, drags, interaction state, the solver thread and the
-# embedded shader sources. It links no GL, windowing or ImGui library, so it is unit-tested without a display.
+# The viewer's GL-free logic: camera, picking, selections, drags, interaction state, the solver thread, vertex
+# normals and the embedded shader sources. It links no GL, windowing or ImGui library, so it is unit-tested without a
+# display.
 
 # shaders/*.{vert,frag} become string literals in embedded_shaders.cpp, regenerated when a shader changes.
 file(GLOB ARAP_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag)
@@ -24,6 +25,7 @@ add_library(arap_viewer_logic STATIC
   shader_library.cpp
   solver_worker.cpp
   surface_appearance.cpp
+  vertex_normals.cpp
   vertex_selection.cpp
   ${ARAP_EMBEDDED_SHADERS}
 )

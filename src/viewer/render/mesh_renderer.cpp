@@ -5,7 +5,6 @@
 
 #include <stb_image.h>
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <utility>
@@ -53,7 +52,7 @@ MeshRenderer::Programs MeshRenderer::compilePrograms() {
 
 MeshRenderer::MeshRenderer(const Triangles& triangles, int vertexCount, SurfaceAppearance appearance)
     : programs_(compilePrograms()), vertexCount_(vertexCount), appearance_(std::move(appearance)),
-      triangles_(triangles) {
+      normals_(triangles, vertexCount) {
   indexCount_ = static_cast<GLsizei>(3 * triangles.rows());
   std::vector<unsigned> indices(static_cast<size_t>(indexCount_));
   for (Eigen::Index f = 0; f < triangles.rows(); ++f) {
@@ -153,82 +152,38 @@ void MeshRenderer::reloadShaders() { programs_ = compilePrograms(); }
 
 void MeshRenderer::updatePositions(const Positions& positions, const std::vector<int>* moving) {
   if (!moving || scratchPositions_.empty()) {
-    updateAllPositions(positions);
+    scratchPositions_.resize(static_cast<size_t>(3 * vertexCount_));
+    for (int v = 0; v < vertexCount_; ++v) {
+      for (int k = 0; k < 3; ++k) scratchPositions_[3 * v + k] = static_cast<float>(positions(v, k));
+    }
+    normals_.computeAll(positions);
+    uploadVertices(0, vertexCount_);
     return;
   }
   if (moving->empty()) return;
-  if (vertexFaces_.empty()) {
-    vertexFaces_.assign(static_cast<size_t>(vertexCount_), {});
-    for (Eigen::Index f = 0; f < triangles_.rows(); ++f) {
-      for (int k = 0; k < 3; ++k) vertexFaces_[triangles_(f, k)].push_back(static_cast<int>(f));
-    }
-    affected_.assign(static_cast<size_t>(vertexCount_), 0);
-  }
   // The moved vertices' positions; the normals of every corner of their triangles.
-  std::vector<int>& corners = cornersScratch_;
-  corners.clear();
-  for (const int v : *moving) {
-    for (int k = 0; k < 3; ++k) scratchPositions_[3 * v + k] = static_cast<float>(positions(v, k));
-    for (const int f : vertexFaces_[v]) {
-      for (int k = 0; k < 3; ++k) {
-        const int corner = triangles_(f, k);
-        if (!affected_[corner]) corners.push_back(corner);
-        affected_[corner] = 1;
-      }
-    }
-  }
   int lo = vertexCount_, hi = -1;
-  for (const int v : corners) {
-    affected_[v] = 0;
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-    Eigen::RowVector3d sum = Eigen::RowVector3d::Zero();
-    for (const int f : vertexFaces_[v]) sum += faceNormal(positions, f);
-    const double length = sum.norm();
-    for (int k = 0; k < 3; ++k) scratchNormals_[3 * v + k] = length > 0 ? static_cast<float>(sum(k) / length) : 0.f;
-  }
   for (const int v : *moving) {  // One without triangles is in no corner list.
+    for (int k = 0; k < 3; ++k) scratchPositions_[3 * v + k] = static_cast<float>(positions(v, k));
     lo = std::min(lo, v);
     hi = std::max(hi, v);
   }
-  // One span from the lowest to the highest id changed: what lies between holds the values last uploaded.
-  const auto offset = static_cast<GLintptr>(3 * sizeof(float) * lo);
-  const auto bytes = static_cast<GLsizeiptr>(3 * sizeof(float) * (hi - lo + 1));
-  glBindBuffer(GL_ARRAY_BUFFER, positionBuffer_.id());
-  glBufferSubData(GL_ARRAY_BUFFER, offset, bytes, scratchPositions_.data() + 3 * lo);
-  glBindBuffer(GL_ARRAY_BUFFER, normalBuffer_.id());
-  glBufferSubData(GL_ARRAY_BUFFER, offset, bytes, scratchNormals_.data() + 3 * lo);
-  if (!appearance_.sharesMeshVertices()) copySplitVertices();  // Every split vertex: a gather, no normals.
+  for (const int v : normals_.computeAround(positions, *moving)) {
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  uploadVertices(lo, hi - lo + 1);
 }
 
-Eigen::RowVector3d MeshRenderer::faceNormal(const Positions& positions, Eigen::Index f) const {
-  const Eigen::Vector3d a = positions.row(triangles_(f, 0));
-  const Eigen::Vector3d b = positions.row(triangles_(f, 1));
-  const Eigen::Vector3d c = positions.row(triangles_(f, 2));
-  return (b - a).cross(c - a).transpose();  // Unnormalised: summing them weights each face by its area.
-}
-
-void MeshRenderer::updateAllPositions(const Positions& positions) {
-  scratchPositions_.resize(static_cast<size_t>(3 * vertexCount_));
-  for (int v = 0; v < vertexCount_; ++v) {
-    for (int k = 0; k < 3; ++k) scratchPositions_[3 * v + k] = static_cast<float>(positions(v, k));
-  }
-  Positions normals = Positions::Zero(vertexCount_, 3);
-  for (Eigen::Index f = 0; f < triangles_.rows(); ++f) {
-    const Eigen::RowVector3d n = faceNormal(positions, f);
-    for (int k = 0; k < 3; ++k) normals.row(triangles_(f, k)) += n;
-  }
-  scratchNormals_.resize(scratchPositions_.size());
-  for (int v = 0; v < vertexCount_; ++v) {
-    const double length = normals.row(v).norm();
-    for (int k = 0; k < 3; ++k) {
-      scratchNormals_[3 * v + k] = length > 0 ? static_cast<float>(normals(v, k) / length) : 0.f;
-    }
-  }
+// One span from vertex `first` on: what lies between the vertices changed holds the values last uploaded. The split
+// vertices are gathered whole (no normals computed).
+void MeshRenderer::uploadVertices(int first, int count) {
+  const auto offset = static_cast<GLintptr>(3 * sizeof(float) * first);
+  const auto bytes = static_cast<GLsizeiptr>(3 * sizeof(float) * count);
   glBindBuffer(GL_ARRAY_BUFFER, positionBuffer_.id());
-  glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof(float) * scratchPositions_.size(), scratchPositions_.data());
+  glBufferSubData(GL_ARRAY_BUFFER, offset, bytes, scratchPositions_.data() + 3 * first);
   glBindBuffer(GL_ARRAY_BUFFER, normalBuffer_.id());
-  glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof(float) * scratchNormals_.size(), scratchNormals_.data());
+  glBufferSubData(GL_ARRAY_BUFFER, offset, bytes, normals_.values().data() + 3 * first);
   if (!appearance_.sharesMeshVertices()) copySplitVertices();
 }
 
@@ -236,8 +191,9 @@ void MeshRenderer::updateAllPositions(const Positions& positions) {
 void MeshRenderer::copySplitVertices() {
   const std::vector<int>& meshVertex = appearance_.meshVertex;
   scratchSurface_.resize(3 * meshVertex.size());
-  for (const auto& [source, buffer] : {std::pair{&scratchPositions_, &surfacePositionBuffer_},
-                                       std::pair{&scratchNormals_, &surfaceNormalBuffer_}}) {
+  using Gather = std::pair<const std::vector<float>*, const GlBuffer*>;
+  for (const auto& [source, buffer] :
+       {Gather{&scratchPositions_, &surfacePositionBuffer_}, Gather{&normals_.values(), &surfaceNormalBuffer_}}) {
     for (std::size_t d = 0; d < meshVertex.size(); ++d) {
       for (int k = 0; k < 3; ++k) scratchSurface_[3 * d + k] = (*source)[3 * meshVertex[d] + k];
     }

@@ -16,6 +16,7 @@
 #include "gl_objects.h"
 #include "gl_program.h"
 #include "surface_appearance.h"
+#include "vertex_normals.h"
 
 namespace arap::viewer {
 
@@ -60,11 +61,11 @@ class MeshRenderer {
   /// Recompiles every shader; on failure throws std::runtime_error and keeps the previous programs.
   void reloadShaders();
 
-  /// Re-uploads positions (#V by 3) and their area-weighted normals; nothing else changes. With `moving` (sorted
-  /// ids: the only vertices that moved since the last update, such as a region of interest's), only those positions
-  /// and the normals of their triangles' corners are recomputed, and one span from the lowest id changed to the
-  /// highest is uploaded. Cost: O(#V + #F) on the CPU plus two uploads of #V × 3 floats; with `moving`, O(moving ×
-  /// degree²) plus the span (after a first call that builds the vertices' triangle lists, O(#F)).
+  /// Re-uploads positions (#V by 3) and their area-weighted normals (VertexNormals); nothing else changes. With
+  /// `moving` (sorted ids: the only vertices that moved since the last update, such as a region of interest's), only
+  /// those positions and the normals of their triangles' corners are recomputed, and one span from the lowest id
+  /// changed to the highest is uploaded. Cost: O(#V + #F) on the CPU plus two uploads of #V × 3 floats; with
+  /// `moving`, O(moving × degree²) plus the span.
   void updatePositions(const Positions& positions, const std::vector<int>* moving = nullptr);
   /// Re-uploads the marker index lists (only when the selection changed).
   void updateMarkers(const MarkerSets& markers);
@@ -95,10 +96,8 @@ class MeshRenderer {
 
   void createSurface();
   void loadTextures();
-  void updateAllPositions(const Positions& positions);
+  void uploadVertices(int first, int count);
   void copySplitVertices();
-  // The unnormalised normal of triangle f on `positions` (its length is twice the area).
-  Eigen::RowVector3d faceNormal(const Positions& positions, Eigen::Index f) const;
 
   Programs programs_;
   int vertexCount_ = 0;
@@ -124,13 +123,9 @@ class MeshRenderer {
   std::array<GLsizei, 3> markerCounts_{0, 0, 0};
   GlVertexArray overlayVao_ = GlVertexArray::create();
   GlBuffer overlayBuffer_ = GlBuffer::create();
-  Triangles triangles_;
+  VertexNormals normals_;
   std::vector<float> scratchPositions_;
-  std::vector<float> scratchNormals_;
   std::vector<float> scratchSurface_;
-  std::vector<std::vector<int>> vertexFaces_;  // The triangles of each vertex, for partial updates (built on demand).
-  std::vector<char> affected_;                 // Scratch, all zero between updates ...
-  std::vector<int> cornersScratch_;            // ... and the vertices it marks during one.
 };
 
 }  // namespace arap::viewer
