@@ -407,17 +407,19 @@ TEST(MachineIdleCores, ReadsIdleAndIowaitOfEveryStateFromProcStat) {
   EXPECT_FALSE(parseProcStat(cut).has_value());
 }
 
+// The CPU time this thread has used, in seconds.
+double threadCpu() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 TEST(MachineIdleCores, TellsNothingTooSoonThenSeesThisThreadsCoreBusy) {
   if (!readMachine().ticks) GTEST_SKIP() << "/proc/stat cannot be read here.";
   MachineIdleCores machine;
   machine.mark();
   EXPECT_FALSE(machine.sinceMark().has_value());  // Within the kernel's ticks.
   // This thread busy for 300 ms: whatever else the machine runs, the core it ran on was not idle while it ran.
-  const auto threadCpu = [] {
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-  };
   const double cpuStart = threadCpu();
   const auto start = std::chrono::steady_clock::now();
   volatile double sink = 0;
@@ -438,22 +440,31 @@ TEST(MachineIdleCores, CountsThisProcesssOwnCpuTimeAsAvailable) {
   EXPECT_FALSE(machine.availableSinceMark().has_value());  // Never marked.
   machine.mark();
   EXPECT_FALSE(machine.availableSinceMark().has_value());  // Within the kernel's ticks.
-  // This thread busy for 200 ms: besides the idle cores, the process used about one core itself.
+  // This thread busy for 200 ms: besides the idle cores, the process used what this thread ran, about one core
+  // on a quiet machine, less on a loaded one.
+  const double cpuStart = threadCpu();
   const auto start = std::chrono::steady_clock::now();
   volatile double sink = 0;
   while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(200)) sink = sink + 1;
+  const double ran = (threadCpu() - cpuStart) /
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::optional<double> idle = machine.sinceMark();
   const std::optional<double> available = machine.availableSinceMark();
   ASSERT_TRUE(idle.has_value());
   ASSERT_TRUE(available.has_value());
-  // Its own share of a core: a loaded test machine may take some of it, never most.
-  EXPECT_GE(*available, std::min(*idle + 0.25, static_cast<double>(std::thread::hardware_concurrency())) - 0.05);
+  if (ran < 0.1) GTEST_SKIP() << "The machine gave this thread " << ran << " of a core: too little to tell.";
+  // The idle cores and at least this thread's share (the process's own time is counted from the kernel's ticks,
+  // the thread's from its clock: a few hundredths apart).
+  EXPECT_GE(*available, std::min(*idle + ran, static_cast<double>(std::thread::hardware_concurrency())) - 0.05)
+      << "this thread ran " << ran << " of the time";
   EXPECT_LE(*available, static_cast<double>(std::thread::hardware_concurrency()) + 1e-9);
 }
 
 TEST(TeamSize, TheSolversResultDoesNotDependOnTheThreadsItRanOn) {
-  // A bar large enough for every parallel loop and the parallel solve, factored for two threads; one solver then
-  // iterates on two threads (pinned: a busy machine would have the chooser pick one), the other on one.
+  // A bar large enough for every parallel loop and the parallel solve. One solver is factored for two threads and
+  // iterates on two (pinned: a busy machine would have the chooser pick one); the other is factored and iterates
+  // on one, as under OMP_NUM_THREADS=1, so that neither the factorization's nor the solves' split of the work may
+  // follow the threads.
   const MeshData bar = makeBox({1, 5, 1}, {24, 120, 24});
   Constraints constraints;
   HandleGroup top;
@@ -472,19 +483,21 @@ TEST(TeamSize, TheSolversResultDoesNotDependOnTheThreadsItRanOn) {
       options.energy = energy;
       options.tolerance = 0;
       options.maxIterations = 12;
-      const ThreadCount factoredOnTwo(2);
-      ArapSolver onTwo(bar.positions, bar.triangles, options), onOne(bar.positions, bar.triangles, options);
+      const ThreadCount onTwoThreads(2);
+      ArapSolver onTwo(bar.positions, bar.triangles, options);
       onTwo.setConstraints(constraints);
-      onOne.setConstraints(constraints);
       SolveReport two;
       {
         const PinnedTeamSize pinnedToTwo(2);
         two = onTwo.solve();
       }
+      std::optional<ArapSolver> onOne;
       SolveReport one;
       {
-        const ThreadCount solvedOnOne(1);
-        one = onOne.solve();
+        const ThreadCount onOneThread(1);
+        onOne.emplace(bar.positions, bar.triangles, options);
+        onOne->setConstraints(constraints);
+        one = onOne->solve();
       }
       ASSERT_EQ(two.perIteration.size(), one.perIteration.size());
       for (std::size_t k = 0; k < one.perIteration.size(); ++k) {
@@ -492,7 +505,7 @@ TEST(TeamSize, TheSolversResultDoesNotDependOnTheThreadsItRanOn) {
         EXPECT_EQ(one.perIteration[k].threads, 1);
         EXPECT_EQ(one.perIteration[k].energy, two.perIteration[k].energy) << "iteration " << k + 1;
       }
-      EXPECT_TRUE(onOne.positions() == onTwo.positions());
+      EXPECT_TRUE(onOne->positions() == onTwo.positions());
       EXPECT_EQ(omp_get_max_threads(), 2);  // The solve gave the caller's setting back.
     }
   }

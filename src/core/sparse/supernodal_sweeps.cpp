@@ -24,10 +24,6 @@
 #include <utility>
 #include <vector>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 #include "elapsed.h"
 #include "linear_backend.h"
 #include "parallel_threshold.h"
@@ -48,6 +44,12 @@ std::string orderingName(int ordering) {
 constexpr double kBalanceSlack = 0.05;
 // Splitting stops after this many supernodes have moved to the top, whatever the balance.
 constexpr std::size_t kMaxTopSupernodes = 64;
+// The parts of the tree that the factorization and the sweeps share among threads, whatever the team: a team of
+// fewer threads takes several parts each, one of more leaves the rest idle in these phases. Fixed, so that the
+// solution has the same bits on any number of threads and on any machine. More parts cost more than they gain on
+// the benchmark's two cores (a deeper top, done by one thread, and more top buffers to add): both phases are bound
+// by memory more than by cores.
+constexpr int kSweepParts = 2;
 
 // How far ahead of the column being swept the factor is prefetched, in values. The sweeps stream the factor
 // (≈90 MB at 200K vertices) in runs of a column's length, about 50 values. Down reads it forwards, which the
@@ -163,7 +165,7 @@ class CholmodBackend final : public LinearBackend {
     const std::vector<int> parents = supernodeParents(layout_);
     start = Clock::now();
     const SubtreeSplit split =
-        splitSubtrees(parents, factorWork(layout_), threadsFor(layout_.columns), kBalanceSlack, kMaxTopSupernodes);
+        splitSubtrees(parents, factorWork(layout_), partsFor(layout_.columns), kBalanceSlack, kMaxTopSupernodes);
     // Not value-initialized: each supernode's thread writes its block first (zeroing 124 MB took 85 ms at 200K).
     values_.reset(new double[static_cast<std::size_t>(layout_.px[layout_.supernodes])]);
     if (!factorSupernodes(layout_, A, static_cast<const int*>(factor_->Perm), split, values_.get())) return false;
@@ -222,14 +224,9 @@ class CholmodBackend final : public LinearBackend {
             values_.get() + packedOffset_[s]};
   }
 
-  // The threads the factorization and the solves are split for: OpenMP's, or one on a small system.
-  static int threadsFor(int n) {
-    int threads = 1;
-#ifdef _OPENMP
-    threads = omp_get_max_threads();
-#endif
-    return n < kParallelThreshold ? 1 : threads;
-  }
+  // The parts the factorization and the solves split the tree into: kSweepParts, or one on a small system. Never
+  // the thread count: the top's rows are summed part by part, so another split would give other bits.
+  static int partsFor(int n) { return n < kParallelThreshold ? 1 : kSweepParts; }
 
   // Rewrites the supernodes (nr by nc, column-major, the upper triangle of the diagonal block stored but never read:
   // about a sixth of the factor on a 3-D bar) in place, in the same order, to the trapezoids of Supernode, so that
@@ -259,7 +256,7 @@ class CholmodBackend final : public LinearBackend {
     for (int s = 0; s < layout_.supernodes; ++s) {
       work[s] = static_cast<double>(layout_.rowCount(s)) * layout_.columnCount(s);
     }
-    SubtreeSplit split = splitSubtrees(parents, work, threadsFor(layout_.columns), kBalanceSlack, kMaxTopSupernodes);
+    SubtreeSplit split = splitSubtrees(parents, work, partsFor(layout_.columns), kBalanceSlack, kMaxTopSupernodes);
     SolveSchedule schedule;
     schedule.threadSupernodes = std::move(split.parts);
     schedule.top = std::move(split.top);
