@@ -168,8 +168,10 @@ if(ARAP_BUILD_VIEWER)
     viewer/solver_worker_test.cpp
     viewer/surface_appearance_test.cpp
     viewer/vertex_selection_test.cpp
+    viewer/viewer_commands_test.cpp
   )
-  # The render library for the window's key codes only (render/key_codes.cpp needs no window); GLFW for its names.
+  # The render library for what of it needs no window: the key codes (GLFW for their names) and the commands'
+  # action table.
   target_link_libraries(arap_viewer_tests PRIVATE arap_viewer_logic arap_viewer glfw arap_pick GTest::gtest_main)
   target_compile_definitions(arap_viewer_tests PRIVATE ARAP_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders"
     ARAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

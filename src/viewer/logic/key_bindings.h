@@ -1,8 +1,10 @@
 #pragma once
-/// Every key and mouse binding of the viewer in one table: the key dispatch (render/viewer_input.cpp) looks
-/// commands up in it, and the help window and docs/viewer.md's key list are made from it. GL-free: the window maps
-/// its key codes to Key (render/key_codes.h).
+/// Every key and mouse binding of the viewer in one table: a key press is looked up in it (render/viewer_input.cpp)
+/// and the help window and docs/viewer.md's key list are made from it. GL-free: the window maps its key codes to Key
+/// (render/key_codes.h), and the viewer carries each Command out in one place (render/viewer_commands.cpp), whether
+/// a key or a panel button asked for it.
 
+#include <cstddef>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -15,7 +17,7 @@ enum class Key {
   K, PageUp, PageDown, F1, F5, Escape, Home, Keypad1, Keypad3, Keypad5, Keypad7, KeypadDecimal,
 };
 
-/// What a binding does; ViewerApp::carryOut (render/viewer_input.cpp) carries each out.
+/// What a binding does; ViewerApp::carryOut (render/viewer_commands.cpp) carries each out. Mouse stays last.
 enum class Command {
   PinMode, GrabMode, RegionMode, CameraMode, StepUp, StepLeft, StepDown, StepRight, RotateCcw, RotateCw, ShrinkBrush, GrowBrush,
   NewGroup, NextGroup, DoubleStep, HalveStep, Undo, Redo, Reset, Clear, SaveMesh, SaveScene, Screenshot,
@@ -23,6 +25,9 @@ enum class Command {
   ToggleOrthographic, ReloadShaders, ToggleHelp, Quit, GrowRegion, ShrinkRegion, RegionAroundHandles, WholeMeshRegion, Bake,
   Mouse,  ///< A mouse gesture, handled by the mouse callbacks; listed for the help only.
 };
+
+/// How many commands there are (Mouse included), for tables indexed by Command.
+inline constexpr std::size_t kCommandCount = static_cast<std::size_t>(Command::Mouse) + 1;
 
 /// How a binding treats Shift: it must be up, it must be down, or either, passed on to the command (Q E: 15°).
 enum class ShiftUse { Up, Down, Either };

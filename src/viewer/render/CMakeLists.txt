@@ -6,6 +6,7 @@ add_library(arap_viewer STATIC
   screenshot.cpp
   side_panel.cpp
   viewer_app.cpp
+  viewer_commands.cpp
   viewer_drawing.cpp
   viewer_events.cpp
   viewer_input.cpp

@@ -54,8 +54,9 @@ bool settingControl(const SolverSetting& setting, SolverOptions& options) {
   return setting.get(options) != current;
 }
 
-// The current group's motion in numbers, and a move or a turn typed in (Enter or the button applies it, undoably).
-void typedTransform(InteractionState& state, ViewSettings& view, const Eigen::Vector3d& towardsViewer) {
+// The current group's motion in numbers, and a move or a turn typed in (Enter or the button asks for it).
+void typedTransform(const InteractionState& state, ViewSettings& view, const Eigen::Vector3d& towardsViewer,
+                    PanelRequests& requests) {
   const int current = state.currentGroup();
   if (current < 0 || state.groups()[current].vertices.empty()) {
     ImGui::TextDisabled("no current group: grab vertices (2)");
@@ -70,7 +71,7 @@ void typedTransform(InteractionState& state, ViewSettings& view, const Eigen::Ve
                                   ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::SameLine();
   move |= ImGui::Button("move by");
-  if (move) state.translateCurrentGroup(Eigen::Vector3d(view.typedMove[0], view.typedMove[1], view.typedMove[2]));
+  if (move) requests.move = Eigen::Vector3d(view.typedMove[0], view.typedMove[1], view.typedMove[2]);
   ImGui::SetNextItemWidth(70.f);
   bool turn = ImGui::InputDouble("##degrees", &view.typedDegrees, 0, 0, "%.4g", ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::SameLine();
@@ -82,7 +83,7 @@ void typedTransform(InteractionState& state, ViewSettings& view, const Eigen::Ve
   turn |= ImGui::Button("turn");
   if (turn) {
     const Eigen::Vector3d axis = view.typedAxis < 3 ? Eigen::Vector3d::Unit(view.typedAxis) : towardsViewer;
-    state.rotateCurrentGroup(axis, view.typedDegrees);
+    requests.turn = TypedTurn{axis, view.typedDegrees};
   }
 }
 
@@ -124,11 +125,19 @@ bool pathField(const char* label, std::string& path, bool& focus) {
   focus = false;
   return ImGui::InputText(label, &path, ImGuiInputTextFlags_EnterReturnsTrue);
 }
+
+// Asks for `command` when `pressed`: a button, check box or radio button clicked this frame, doing what its key does.
+void askFor(Command command, bool pressed, PanelRequests& requests) {
+  if (pressed) requests.commands.push_back(command);
+}
+
+// A check box showing `on`; true when clicked. The viewer flips the setting when it carries the command out.
+bool toggleBox(const char* label, bool on) { return ImGui::Checkbox(label, &on); }
 }  // namespace
 
-PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, ViewSettings& view, SavePaths& paths,
-                           OpenPanel& open, const PanelStats& stats) {
-  PanelActions actions;
+PanelRequests drawSidePanel(const InteractionState& state, SolverOptions& options, ViewSettings& view,
+                            SavePaths& paths, OpenPanel& open, const PanelStats& stats) {
+  PanelRequests requests;
   const ImGuiIO& io = ImGui::GetIO();
   ImGui::SetNextWindowPos(ImVec2(0, 0));
   ImGui::SetNextWindowSize(ImVec2(kSidePanelWidth, io.DisplaySize.y));
@@ -142,15 +151,14 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
     ImGui::Separator();
   }
 
-  int mode = static_cast<int>(state.mode());
+  const Mode mode = state.mode();
   ImGui::TextUnformatted("Mode");
-  ImGui::RadioButton("camera (0)", &mode, static_cast<int>(Mode::Camera));
+  askFor(Command::CameraMode, ImGui::RadioButton("camera (0)", mode == Mode::Camera), requests);
   ImGui::SameLine();
-  ImGui::RadioButton("pin (1)", &mode, static_cast<int>(Mode::Pin));
+  askFor(Command::PinMode, ImGui::RadioButton("pin (1)", mode == Mode::Pin), requests);
   ImGui::SameLine();
-  ImGui::RadioButton("grab (2)", &mode, static_cast<int>(Mode::Grab));
-  ImGui::RadioButton("region (3)", &mode, static_cast<int>(Mode::Region));
-  state.setMode(static_cast<Mode>(mode));
+  askFor(Command::GrabMode, ImGui::RadioButton("grab (2)", mode == Mode::Grab), requests);
+  askFor(Command::RegionMode, ImGui::RadioButton("region (3)", mode == Mode::Region), requests);
 
   if (ImGui::CollapsingHeader("Selection and steps", ImGuiTreeNodeFlags_DefaultOpen)) {
     float radius = static_cast<float>(view.brushRadius);
@@ -158,16 +166,16 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
       view.brushRadius = std::max(0.f, radius);
     }
     double step = state.translationStep();
-    if (ImGui::InputDouble("move step", &step, 0, 0, "%.4g")) state.setTranslationStep(step);
+    if (ImGui::InputDouble("move step", &step, 0, 0, "%.4g")) requests.translationStep = step;
     double angle = state.rotationStepDegrees();
-    if (ImGui::InputDouble("turn step (deg)", &angle, 0, 0, "%.3g")) state.setRotationStepDegrees(angle);
+    if (ImGui::InputDouble("turn step (deg)", &angle, 0, 0, "%.3g")) requests.rotationStepDegrees = angle;
     ImGui::Text("groups: %d, current: %d", static_cast<int>(state.groups().size()), state.currentGroup() + 1);
     ImGui::SameLine();
-    ImGui::Checkbox("gizmo (T)", &view.gizmo);
-    if (ImGui::Button("new group (G)")) state.newGroup();
+    askFor(Command::ToggleGizmo, toggleBox("gizmo (T)", view.gizmo), requests);
+    askFor(Command::NewGroup, ImGui::Button("new group (G)"), requests);
     ImGui::SameLine();
-    if (ImGui::Button("next group (Tab)")) state.nextGroup();
-    typedTransform(state, view, stats.towardsViewer);
+    askFor(Command::NextGroup, ImGui::Button("next group (Tab)"), requests);
+    typedTransform(state, view, stats.towardsViewer, requests);
   }
 
   if (ImGui::CollapsingHeader("Region of interest")) {  // Closed at first: most edits need none.
@@ -176,18 +184,18 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
     } else {
       ImGui::TextUnformatted("region: the whole mesh");
     }
-    if (ImGui::Button("grow (PgUp)")) actions.regionRings = 1;
+    askFor(Command::GrowRegion, ImGui::Button("grow (PgUp)"), requests);
     ImGui::SameLine();
-    if (ImGui::Button("shrink (PgDn)")) actions.regionRings = -1;
-    actions.wholeMeshRegion = ImGui::Button("none (Ctrl+K)");
-    actions.regionAroundHandles = ImGui::Button("around the handles (K)");
+    askFor(Command::ShrinkRegion, ImGui::Button("shrink (PgDn)"), requests);
+    askFor(Command::WholeMeshRegion, ImGui::Button("none (Ctrl+K)"), requests);
+    askFor(Command::RegionAroundHandles, ImGui::Button("around the handles (K)"), requests);
     ImGui::SameLine();
     ImGui::SetNextItemWidth(80.f);
     if (ImGui::InputInt("rings", &view.regionRings)) view.regionRings = std::clamp(view.regionRings, 0, 1000);
   }
 
   if (ImGui::CollapsingHeader("Solver")) {  // Closed at first: the defaults suit most meshes.
-    for (const SolverSetting& setting : solverSettings()) actions.optionsChanged |= settingControl(setting, options);
+    for (const SolverSetting& setting : solverSettings()) requests.optionsChanged |= settingControl(setting, options);
   }
 
   if (ImGui::CollapsingHeader("Statistics", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -215,25 +223,25 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
 
   if (paths.focusMesh || paths.focusScene) ImGui::SetNextItemOpen(true);
   if (ImGui::CollapsingHeader("Actions", ImGuiTreeNodeFlags_DefaultOpen)) {
-    actions.undo = ImGui::Button("undo");
+    askFor(Command::Undo, ImGui::Button("undo"), requests);
     ImGui::SameLine();
-    actions.redo = ImGui::Button("redo");
+    askFor(Command::Redo, ImGui::Button("redo"), requests);
     ImGui::SameLine();
-    actions.reset = ImGui::Button("reset shape");
+    askFor(Command::Reset, ImGui::Button("reset shape"), requests);
     ImGui::SameLine();
-    actions.clear = ImGui::Button("clear");
+    askFor(Command::Clear, ImGui::Button("clear"), requests);
     ImGui::SameLine();
-    actions.bake = ImGui::Button("bake");
+    askFor(Command::Bake, ImGui::Button("bake"), requests);
     ImGui::TextUnformatted("Save to (Enter saves)");
-    actions.saveMesh = pathField("mesh file", paths.mesh, paths.focusMesh);
-    actions.saveScene = pathField("scene file", paths.scene, paths.focusScene);
-    actions.saveMesh |= ImGui::Button("save mesh");
+    const bool enterInMesh = pathField("mesh file", paths.mesh, paths.focusMesh);
+    const bool enterInScene = pathField("scene file", paths.scene, paths.focusScene);
+    askFor(Command::SaveMesh, ImGui::Button("save mesh") || enterInMesh, requests);
     ImGui::SameLine();
-    actions.saveScene |= ImGui::Button("save scene");
+    askFor(Command::SaveScene, ImGui::Button("save scene") || enterInScene, requests);
     ImGui::SameLine();
-    actions.screenshot = ImGui::Button("screenshot");
+    askFor(Command::Screenshot, ImGui::Button("screenshot"), requests);
     ImGui::SameLine();
-    if (ImGui::Button("help")) view.showHelp = !view.showHelp;
+    askFor(Command::ToggleHelp, ImGui::Button("help"), requests);
     if (stats.canTexture || stats.canColor) {
       // What the file holds, shown or not: the texture, its colours, or the plain material.
       int shading = static_cast<int>(view.shading);
@@ -257,7 +265,7 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
     bool go = ImGui::InputText("##open", &open.path, ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
     go |= ImGui::Button("open");
-    if (go && !open.path.empty()) actions.open = std::filesystem::path(open.path);
+    if (go && !open.path.empty()) requests.open = std::filesystem::path(open.path);
     ImGui::SameLine();
     if (ImGui::Button("browse")) {
       open.browsing = true;
@@ -270,32 +278,31 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
       ImGui::SetNextItemWidth(240.f);
       if (ImGui::BeginCombo("recent", open.recent.front().filename().string().c_str())) {
         for (const auto& file : open.recent) {
-          if (ImGui::Selectable(file.string().c_str())) actions.open = file;
+          if (ImGui::Selectable(file.string().c_str())) requests.open = file;
         }
         ImGui::EndCombo();
       }
     }
   }
-  if (const auto chosen = drawFileBrowser(open)) actions.open = *chosen;
+  if (const auto chosen = drawFileBrowser(open)) requests.open = *chosen;
 
   if (ImGui::CollapsingHeader("View")) {  // Closed at first: the numpad and X, V do the same.
     // The numpad's views (1, 3, 7; with Ctrl the opposite side), for keyboards without one.
-    constexpr std::pair<const char*, ViewPreset> kViews[] = {
-        {"front", ViewPreset::Front}, {"back", ViewPreset::Back}, {"left", ViewPreset::Left},
-        {"right", ViewPreset::Right}, {"top", ViewPreset::Top},   {"bottom", ViewPreset::Bottom}};
-    for (const auto& [label, preset] : kViews) {
-      if (preset != ViewPreset::Front) ImGui::SameLine();
-      if (ImGui::SmallButton(label)) actions.view = preset;
+    constexpr std::pair<const char*, Command> kViews[] = {
+        {"front", Command::ViewFront}, {"back", Command::ViewBack}, {"left", Command::ViewLeft},
+        {"right", Command::ViewRight}, {"top", Command::ViewTop},   {"bottom", Command::ViewBottom}};
+    for (const auto& [label, command] : kViews) {
+      if (command != Command::ViewFront) ImGui::SameLine();
+      askFor(command, ImGui::SmallButton(label), requests);
     }
-    actions.frame = ImGui::Button("frame (F)");
+    askFor(Command::Frame, ImGui::Button("frame (F)"), requests);
     ImGui::SameLine();
-    actions.frameSelection = ImGui::Button("selection (.)");
+    askFor(Command::FrameSelection, ImGui::Button("selection (.)"), requests);
     ImGui::SameLine();
-    bool orthographic = stats.orthographic;
-    actions.toggleOrthographic = ImGui::Checkbox("ortho (5)", &orthographic);
-    ImGui::Checkbox("wireframe (X)", &view.wireframe);
+    askFor(Command::ToggleOrthographic, toggleBox("ortho (5)", stats.orthographic), requests);
+    askFor(Command::ToggleWireframe, toggleBox("wireframe (X)", view.wireframe), requests);
     ImGui::SameLine();
-    ImGui::Checkbox("x-ray (V)", &view.xray);
+    askFor(Command::ToggleXray, toggleBox("x-ray (V)", view.xray), requests);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("See through the surface; selections reach hidden vertices.");
   }
 
@@ -314,7 +321,7 @@ PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, View
   }
   ImGui::PopItemWidth();
   ImGui::End();
-  return actions;
+  return requests;
 }
 
 CloseChoice drawUnsavedQuestion(bool open, const std::string& meshPath, const std::string& next) {

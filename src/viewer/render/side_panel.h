@@ -10,6 +10,7 @@
 #include "arap/solver_options.h"
 #include "camera.h"
 #include "interaction_state.h"
+#include "key_bindings.h"
 #include "mesh_files.h"
 #include "solver_worker.h"
 #include "surface_appearance.h"
@@ -70,32 +71,30 @@ struct PanelStats {
 /// The answer to "close with unsaved changes?".
 enum class CloseChoice { None, Save, Discard, Cancel };
 
-/// What the user asked for through the panel this frame.
-struct PanelActions {
-  bool saveMesh = false;        ///< Ctrl+S, or Enter in the mesh path field.
-  bool saveScene = false;       ///< Ctrl+Shift+S, or Enter in the scene path field.
-  bool screenshot = false;      ///< P.
-  bool undo = false;            ///< Ctrl+Z.
-  bool redo = false;            ///< Ctrl+Y.
-  bool reset = false;           ///< R.
-  bool clear = false;           ///< C.
-  bool bake = false;            ///< B.
-  bool frame = false;           ///< F.
-  bool frameSelection = false;  ///< Numpad '.'.
-  int regionRings = 0;          ///< Grow (> 0) or shrink (< 0) the region by this many rings (Page Up / Down).
-  bool regionAroundHandles = false;  ///< K.
-  bool wholeMeshRegion = false;      ///< Ctrl+K.
-  std::optional<ViewPreset> view;  ///< An axis view button.
-  bool toggleOrthographic = false;  ///< Numpad 5.
-  bool optionsChanged = false;  ///< The solver settings were edited.
+/// A turn typed into the panel.
+struct TypedTurn {
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< Unit axis in mesh coordinates (x, y, z or the view's).
+  double degrees = 0;                                ///< Counter-clockwise about `axis`.
+};
+
+/// What the user asked for through the panel this frame, carried out by the viewer once the panel is drawn: the
+/// commands of its buttons (each does what its key does) and the values typed in.
+struct PanelRequests {
+  std::vector<Command> commands;              ///< The buttons pressed, in the order the panel draws them.
+  std::optional<double> translationStep;      ///< A move step typed in (mesh units).
+  std::optional<double> rotationStepDegrees;  ///< A turn step typed in.
+  std::optional<Eigen::Vector3d> move;        ///< Move the current group by this (mesh units); one undo step.
+  std::optional<TypedTurn> turn;              ///< Turn the current group about its centroid; one undo step.
+  bool optionsChanged = false;                ///< The solver settings were edited (in place).
   CloseChoice closeChoice = CloseChoice::None;  ///< A button of the unsaved-changes question.
   std::optional<std::filesystem::path> open;    ///< A mesh to open (typed, browsed or recent).
 };
 
-/// Draws the side panel at the window's left edge; edits `state`, `options`, `view` and `paths` in place. Cost: a
-/// few hundred ImGui calls per frame.
-PanelActions drawSidePanel(InteractionState& state, SolverOptions& options, ViewSettings& view, SavePaths& paths,
-                           OpenPanel& open, const PanelStats& stats);
+/// Draws the side panel at the window's left edge and returns what was asked for. Shows `state` without changing
+/// it; edits the panel's own fields in place: `options`, `paths`, `open` and the brush, shading, ring count, typed
+/// fields and messages of `view`. Cost: a few hundred ImGui calls per frame.
+PanelRequests drawSidePanel(const InteractionState& state, SolverOptions& options, ViewSettings& view,
+                            SavePaths& paths, OpenPanel& open, const PanelStats& stats);
 
 /// While `open`, draws the modal question asked before closing (or opening another mesh, `next` says which: "close",
 /// "open spot.obj") with unsaved changes, naming `meshPath` (where Save writes); returns the button pressed. The

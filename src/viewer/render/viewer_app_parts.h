@@ -4,6 +4,7 @@
 //   viewer_window.cpp   the GLFW window, ImGui and the GPU set-up,
 //   viewer_events.cpp   the input queue: events handed to the viewer and to the panel, one state change a frame,
 //   viewer_input.cpp    keys (named by key_codes.cpp, looked up in key_bindings.cpp) and mouse gestures,
+//   viewer_commands.cpp what each command does, for a key and a panel button alike,
 //   viewer_saving.cpp   saving the mesh and the scene,
 //   viewer_drawing.cpp  drawing a frame: the panel, the mesh, the overlays, screenshots.
 // Internal to src/viewer.
@@ -146,13 +147,26 @@ class ViewerApp {
   void onKey(int key, int /*scancode*/, int action, int mods);
   void step(StepKey key, bool large);
   void scaleTranslationStep(double factor);
-
-  // What each command of the key table does; `shift` makes a step or a turn large.
-  void carryOut(Command command, bool shift);
   void onMouseButton(int button, int action, int mods);
   void finishGesture(const glm::dvec2& cursor);
   void onCursor(double x, double y);
   void onScroll(double /*dx*/, double dy);
+
+  // ---- commands (viewer_commands.cpp) ----
+
+  // What a command does to the viewer; `shift` makes a step or a turn large.
+  using CommandAction = void (*)(ViewerApp& app, bool shift);
+  struct CommandRow {
+    Command command;
+    CommandAction action;
+  };
+  // Every command's action, once, grouped by what they do; Mouse has none.
+  static const std::vector<CommandRow>& commandActions();
+  friend std::vector<Command> commandsWithActions();
+  // The one dispatch: a key's command (with its Shift) and each command the panel reports (without) come here.
+  void carryOut(Command command, bool shift);
+  // The panel's commands, then the values it reports (steps, a typed move or turn, settings, files to open).
+  void carryOutPanel(const PanelRequests& requests);
 
   // ---- actions ----
 
@@ -204,8 +218,7 @@ class ViewerApp {
   void drawGizmo(const glm::mat4& clipFromWorld);
   // While a gizmo drag goes on, its numbers beside the pointer.
   void drawGizmoNumbers();
-  PanelActions drawPanels();
-  void carryOutPanel(const PanelActions& actions);
+  PanelRequests drawPanels();
   void frame();
   void drawFatal();
 

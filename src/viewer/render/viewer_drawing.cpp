@@ -93,7 +93,7 @@ void ViewerApp::drawSelectionBox() {
                          removing_ ? glm::vec4(1.f, 0.4f, 0.4f, 1.f) : glm::vec4(0.9f, 0.9f, 1.f, 1.f));
 }
 
-PanelActions ViewerApp::drawPanels() {
+PanelRequests ViewerApp::drawPanels() {
   PanelStats stats;
   stats.vertices = static_cast<int>(session_.mesh.positions.rows());
   stats.faces = static_cast<int>(session_.mesh.triangles.rows());
@@ -109,33 +109,12 @@ PanelActions ViewerApp::drawPanels() {
   stats.logCount = logCount_;
   stats.error = error_;
   openPanel_.recent = recent_.files();
-  PanelActions actions = drawSidePanel(state_, options_, view_, savePaths_, openPanel_, stats);
+  PanelRequests requests = drawSidePanel(state_, options_, view_, savePaths_, openPanel_, stats);
   drawHelpWindow(view_);
   drawGizmoNumbers();
   const std::string next = pendingOpen_ ? "open " + pendingOpen_->filename().string() : std::string("close");
-  actions.closeChoice = drawUnsavedQuestion(unsavedQuestionOpen_, savePaths_.mesh, next);
-  return actions;
-}
-
-void ViewerApp::carryOutPanel(const PanelActions& actions) {
-  if (actions.undo) state_.undo();
-  if (actions.redo) state_.redo();
-  if (actions.reset) resetShape();
-  if (actions.clear) state_.clear();
-  if (actions.bake) bakeShape();
-  if (actions.frame) camera_.frame(currentBoxLo(), currentBoxHi());
-  if (actions.frameSelection) frameSelection();
-  if (actions.regionRings != 0) changeRegionByRings(actions.regionRings);
-  if (actions.regionAroundHandles) regionAroundHandles();
-  if (actions.wholeMeshRegion) removeRegion();
-  if (actions.view) camera_.setView(*actions.view);
-  if (actions.toggleOrthographic) camera_.setOrthographic(!camera_.orthographic());
-  if (actions.saveMesh) saveMesh();
-  if (actions.saveScene) saveScene();
-  if (actions.screenshot) screenshotRequested_ = true;
-  if (actions.optionsChanged) worker_->setOptions(options_);
-  if (actions.closeChoice != CloseChoice::None) answerUnsavedQuestion(actions.closeChoice);
-  if (actions.open) requestOpen(*actions.open);
+  requests.closeChoice = drawUnsavedQuestion(unsavedQuestionOpen_, savePaths_.mesh, next);
+  return requests;
 }
 
 void ViewerApp::frame() {
@@ -147,9 +126,9 @@ void ViewerApp::frame() {
   syncWithSolver();
 
   beginPanelFrame();
-  const PanelActions actions = drawPanels();
+  const PanelRequests requests = drawPanels();
   ImGui::Render();
-  carryOutPanel(actions);
+  carryOutPanel(requests);
 
   int width = 1, height = 1;
   glfwGetFramebufferSize(window_, &width, &height);

@@ -89,9 +89,9 @@ void ViewerApp::beginPanelFrame() {
 
 void ViewerApp::panelOnlyFrame() {
   beginPanelFrame();
-  const PanelActions actions = drawPanels();
+  const PanelRequests requests = drawPanels();
   ImGui::EndFrame();
-  carryOutPanel(actions);
+  carryOutPanel(requests);
 }
 
 }  // namespace arap::viewer
