@@ -165,14 +165,16 @@ if(ARAP_BUILD_VIEWER)
     viewer/mesh_files_test.cpp
     viewer/picker_test.cpp
     viewer/shader_library_test.cpp
+    viewer/side_panel_test.cpp
     viewer/solver_worker_test.cpp
     viewer/surface_appearance_test.cpp
     viewer/vertex_selection_test.cpp
     viewer/viewer_commands_test.cpp
   )
-  # The render library for what of it needs no window: the key codes (GLFW for their names) and the commands'
-  # action table.
-  target_link_libraries(arap_viewer_tests PRIVATE arap_viewer_logic arap_viewer glfw arap_pick GTest::gtest_main)
+  # The render library for what of it needs no window: the key codes (GLFW for their names), the side panel (ImGui
+  # lays it out and hit-tests without a GPU) and the commands' action table.
+  target_link_libraries(arap_viewer_tests
+    PRIVATE arap_viewer_logic arap_viewer glfw PkgConfig::IMGUI arap_pick GTest::gtest_main)
   target_compile_definitions(arap_viewer_tests PRIVATE ARAP_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders"
     ARAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     ARAP_README_PATH="${PROJECT_SOURCE_DIR}/docs/viewer.md")  # The key table.
