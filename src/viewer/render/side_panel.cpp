@@ -133,6 +133,185 @@ void askFor(Command command, bool pressed, PanelRequests& requests) {
 
 // A check box showing `on`; true when clicked. The viewer flips the setting when it carries the command out.
 bool toggleBox(const char* label, bool on) { return ImGui::Checkbox(label, &on); }
+
+void errorLine(const std::string& error) {
+  if (error.empty()) return;
+  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.f, 0.35f, 0.3f, 1.f));
+  ImGui::TextWrapped("%s", error.c_str());
+  ImGui::PopStyleColor();
+  ImGui::Separator();
+}
+
+void modeButtons(Mode mode, PanelRequests& requests) {
+  ImGui::TextUnformatted("Mode");
+  askFor(Command::CameraMode, ImGui::RadioButton("camera (0)", mode == Mode::Camera), requests);
+  ImGui::SameLine();
+  askFor(Command::PinMode, ImGui::RadioButton("pin (1)", mode == Mode::Pin), requests);
+  ImGui::SameLine();
+  askFor(Command::GrabMode, ImGui::RadioButton("grab (2)", mode == Mode::Grab), requests);
+  askFor(Command::RegionMode, ImGui::RadioButton("region (3)", mode == Mode::Region), requests);
+}
+
+// The brush, the step sizes, the handle groups and a typed move or turn of the current one.
+void selectionAndSteps(const InteractionState& state, ViewSettings& view, const PanelStats& stats,
+                       PanelRequests& requests) {
+  float radius = static_cast<float>(view.brushRadius);
+  if (ImGui::SliderFloat("brush radius", &radius, 0.f, static_cast<float>(0.25 * stats.diagonal), "%.4g")) {
+    view.brushRadius = std::max(0.f, radius);
+  }
+  double step = state.translationStep();
+  if (ImGui::InputDouble("move step", &step, 0, 0, "%.4g")) requests.translationStep = step;
+  double angle = state.rotationStepDegrees();
+  if (ImGui::InputDouble("turn step (deg)", &angle, 0, 0, "%.3g")) requests.rotationStepDegrees = angle;
+  ImGui::Text("groups: %d, current: %d", static_cast<int>(state.groups().size()), state.currentGroup() + 1);
+  ImGui::SameLine();
+  askFor(Command::ToggleGizmo, toggleBox("gizmo (T)", view.gizmo), requests);
+  askFor(Command::NewGroup, ImGui::Button("new group (G)"), requests);
+  ImGui::SameLine();
+  askFor(Command::NextGroup, ImGui::Button("next group (Tab)"), requests);
+  typedTransform(state, view, stats.towardsViewer, requests);
+}
+
+void regionOfInterest(const InteractionState& state, ViewSettings& view, PanelRequests& requests) {
+  if (state.region()) {
+    ImGui::Text("region: %d vertices (the rest holds still)", static_cast<int>(state.region()->size()));
+  } else {
+    ImGui::TextUnformatted("region: the whole mesh");
+  }
+  askFor(Command::GrowRegion, ImGui::Button("grow (PgUp)"), requests);
+  ImGui::SameLine();
+  askFor(Command::ShrinkRegion, ImGui::Button("shrink (PgDn)"), requests);
+  askFor(Command::WholeMeshRegion, ImGui::Button("none (Ctrl+K)"), requests);
+  askFor(Command::RegionAroundHandles, ImGui::Button("around the handles (K)"), requests);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(80.f);
+  if (ImGui::InputInt("rings", &view.regionRings)) view.regionRings = std::clamp(view.regionRings, 0, 1000);
+}
+
+void statistics(const InteractionState& state, const PanelStats& stats) {
+  const Constraints constraints = state.constraints();
+  int handleCount = 0;
+  for (const auto& group : constraints.handles) handleCount += static_cast<int>(group.vertices.size());
+  ImGui::Text("vertices %d, faces %d", stats.vertices, stats.faces);
+  ImGui::Text("stable %d, handles %d", static_cast<int>(constraints.stable.size()), handleCount);
+  ImGui::Text("solver: %s", stats.solver.stage.c_str());
+  // Two lines whatever the summary's length, so the fields below do not move under the pointer as it changes.
+  const float top = ImGui::GetCursorPosY();
+  ImGui::TextWrapped("%s", settlingSummary(stats.solver).c_str());
+  const float reserved = 2.f * ImGui::GetTextLineHeightWithSpacing();
+  if (ImGui::GetCursorPosY() - top < reserved) ImGui::Dummy(ImVec2(0.f, reserved - (ImGui::GetCursorPosY() - top)));
+  ImGui::Text("energy %.4g, %.3f ms/iteration", stats.solver.energy, stats.solver.msPerIteration);
+  ImGui::Text("factorizations %d (last %.1f ms)", stats.solver.factorizations, stats.solver.factorMs);
+  ImGui::Text("%.1f fps, last frame %.0f ms", stats.fps, stats.frameMs);
+  if (!stats.solver.error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.f, 0.35f, 0.3f, 1.f));
+    ImGui::TextWrapped("%s", stats.solver.error.c_str());
+    ImGui::PopStyleColor();
+  }
+  for (const auto& warning : stats.solver.warnings) ImGui::TextWrapped("%s", warning.c_str());
+}
+
+// Undo, redo, reset, clear, bake; where to save and the buttons that save; a screenshot; the help.
+void historyAndFiles(SavePaths& paths, PanelRequests& requests) {
+  askFor(Command::Undo, ImGui::Button("undo"), requests);
+  ImGui::SameLine();
+  askFor(Command::Redo, ImGui::Button("redo"), requests);
+  ImGui::SameLine();
+  askFor(Command::Reset, ImGui::Button("reset shape"), requests);
+  ImGui::SameLine();
+  askFor(Command::Clear, ImGui::Button("clear"), requests);
+  ImGui::SameLine();
+  askFor(Command::Bake, ImGui::Button("bake"), requests);
+  ImGui::TextUnformatted("Save to (Enter saves)");
+  const bool enterInMesh = pathField("mesh file", paths.mesh, paths.focusMesh);
+  const bool enterInScene = pathField("scene file", paths.scene, paths.focusScene);
+  askFor(Command::SaveMesh, ImGui::Button("save mesh") || enterInMesh, requests);
+  ImGui::SameLine();
+  askFor(Command::SaveScene, ImGui::Button("save scene") || enterInScene, requests);
+  ImGui::SameLine();
+  askFor(Command::Screenshot, ImGui::Button("screenshot"), requests);
+  ImGui::SameLine();
+  askFor(Command::ToggleHelp, ImGui::Button("help"), requests);
+}
+
+// What the file holds, shown or not: the texture, its colours, or the plain material.
+void surfaceChoice(ViewSettings& view, const PanelStats& stats) {
+  if (!stats.canTexture && !stats.canColor) return;
+  int shading = static_cast<int>(view.shading);
+  ImGui::TextUnformatted("surface:");
+  if (stats.canTexture) {
+    ImGui::SameLine();
+    ImGui::RadioButton("texture", &shading, static_cast<int>(SurfaceShading::Texture));
+  }
+  if (stats.canColor) {
+    ImGui::SameLine();
+    ImGui::RadioButton("colours", &shading, static_cast<int>(SurfaceShading::Colors));
+  }
+  ImGui::SameLine();
+  ImGui::RadioButton("plain", &shading, static_cast<int>(SurfaceShading::Plain));
+  view.shading = static_cast<SurfaceShading>(shading);
+}
+
+// A path typed in, the file browser, the recent meshes (also: drop a file on the window).
+void openAMesh(OpenPanel& open, PanelRequests& requests) {
+  ImGui::SetNextItemWidth(170.f);
+  bool go = ImGui::InputText("##open", &open.path, ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::SameLine();
+  go |= ImGui::Button("open");
+  if (go && !open.path.empty()) requests.open = std::filesystem::path(open.path);
+  ImGui::SameLine();
+  if (ImGui::Button("browse")) {
+    open.browsing = true;
+    // The folder of the path in the field (the current mesh's at first), or the field itself if it is a folder.
+    const std::filesystem::path typed(open.path);
+    std::error_code error;
+    open.listing = listFolder(std::filesystem::is_directory(typed, error) ? typed : typed.parent_path());
+  }
+  if (!open.recent.empty()) {
+    ImGui::SetNextItemWidth(240.f);
+    if (ImGui::BeginCombo("recent", open.recent.front().filename().string().c_str())) {
+      for (const auto& file : open.recent) {
+        if (ImGui::Selectable(file.string().c_str())) requests.open = file;
+      }
+      ImGui::EndCombo();
+    }
+  }
+}
+
+// The numpad's views (1, 3, 7; with Ctrl the opposite side) for keyboards without one, framing, and what is drawn.
+void viewButtons(const ViewSettings& view, const PanelStats& stats, PanelRequests& requests) {
+  constexpr std::pair<const char*, Command> kViews[] = {
+      {"front", Command::ViewFront}, {"back", Command::ViewBack}, {"left", Command::ViewLeft},
+      {"right", Command::ViewRight}, {"top", Command::ViewTop},   {"bottom", Command::ViewBottom}};
+  for (const auto& [label, command] : kViews) {
+    if (command != Command::ViewFront) ImGui::SameLine();
+    askFor(command, ImGui::SmallButton(label), requests);
+  }
+  askFor(Command::Frame, ImGui::Button("frame (F)"), requests);
+  ImGui::SameLine();
+  askFor(Command::FrameSelection, ImGui::Button("selection (.)"), requests);
+  ImGui::SameLine();
+  askFor(Command::ToggleOrthographic, toggleBox("ortho (5)", stats.orthographic), requests);
+  askFor(Command::ToggleWireframe, toggleBox("wireframe (X)", view.wireframe), requests);
+  ImGui::SameLine();
+  askFor(Command::ToggleXray, toggleBox("x-ray (V)", view.xray), requests);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("See through the surface; selections reach hidden vertices.");
+}
+
+// The rest of the panel's height (at least a few lines), scrolled to the newest message whenever one arrives; the
+// user can scroll back through the older ones.
+void messages(ViewSettings& view, const PanelStats& stats) {
+  const float lines = ImGui::GetTextLineHeightWithSpacing();
+  const float height = std::max(ImGui::GetContentRegionAvail().y, kMinMessageLines * lines);
+  ImGui::BeginChild("messages", ImVec2(0, height));
+  for (const auto& line : stats.log) ImGui::TextWrapped("%s", line.c_str());
+  if (stats.logCount != view.messagesSeen) {
+    ImGui::SetScrollHereY(1.0f);
+    view.messagesSeen = stats.logCount;
+  }
+  ImGui::EndChild();
+}
+
 }  // namespace
 
 PanelRequests drawSidePanel(const InteractionState& state, SolverOptions& options, ViewSettings& view,
@@ -144,181 +323,27 @@ PanelRequests drawSidePanel(const InteractionState& state, SolverOptions& option
   ImGui::Begin("ARAP", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   ImGui::PushItemWidth(-(ImGui::CalcTextSize(kLongestFieldLabel).x + ImGui::GetStyle().ItemInnerSpacing.x));
 
-  if (!stats.error.empty()) {
-    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.f, 0.35f, 0.3f, 1.f));
-    ImGui::TextWrapped("%s", stats.error.c_str());
-    ImGui::PopStyleColor();
-    ImGui::Separator();
-  }
-
-  const Mode mode = state.mode();
-  ImGui::TextUnformatted("Mode");
-  askFor(Command::CameraMode, ImGui::RadioButton("camera (0)", mode == Mode::Camera), requests);
-  ImGui::SameLine();
-  askFor(Command::PinMode, ImGui::RadioButton("pin (1)", mode == Mode::Pin), requests);
-  ImGui::SameLine();
-  askFor(Command::GrabMode, ImGui::RadioButton("grab (2)", mode == Mode::Grab), requests);
-  askFor(Command::RegionMode, ImGui::RadioButton("region (3)", mode == Mode::Region), requests);
-
+  errorLine(stats.error);
+  modeButtons(state.mode(), requests);
   if (ImGui::CollapsingHeader("Selection and steps", ImGuiTreeNodeFlags_DefaultOpen)) {
-    float radius = static_cast<float>(view.brushRadius);
-    if (ImGui::SliderFloat("brush radius", &radius, 0.f, static_cast<float>(0.25 * stats.diagonal), "%.4g")) {
-      view.brushRadius = std::max(0.f, radius);
-    }
-    double step = state.translationStep();
-    if (ImGui::InputDouble("move step", &step, 0, 0, "%.4g")) requests.translationStep = step;
-    double angle = state.rotationStepDegrees();
-    if (ImGui::InputDouble("turn step (deg)", &angle, 0, 0, "%.3g")) requests.rotationStepDegrees = angle;
-    ImGui::Text("groups: %d, current: %d", static_cast<int>(state.groups().size()), state.currentGroup() + 1);
-    ImGui::SameLine();
-    askFor(Command::ToggleGizmo, toggleBox("gizmo (T)", view.gizmo), requests);
-    askFor(Command::NewGroup, ImGui::Button("new group (G)"), requests);
-    ImGui::SameLine();
-    askFor(Command::NextGroup, ImGui::Button("next group (Tab)"), requests);
-    typedTransform(state, view, stats.towardsViewer, requests);
+    selectionAndSteps(state, view, stats, requests);
   }
-
-  if (ImGui::CollapsingHeader("Region of interest")) {  // Closed at first: most edits need none.
-    if (state.region()) {
-      ImGui::Text("region: %d vertices (the rest holds still)", static_cast<int>(state.region()->size()));
-    } else {
-      ImGui::TextUnformatted("region: the whole mesh");
-    }
-    askFor(Command::GrowRegion, ImGui::Button("grow (PgUp)"), requests);
-    ImGui::SameLine();
-    askFor(Command::ShrinkRegion, ImGui::Button("shrink (PgDn)"), requests);
-    askFor(Command::WholeMeshRegion, ImGui::Button("none (Ctrl+K)"), requests);
-    askFor(Command::RegionAroundHandles, ImGui::Button("around the handles (K)"), requests);
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(80.f);
-    if (ImGui::InputInt("rings", &view.regionRings)) view.regionRings = std::clamp(view.regionRings, 0, 1000);
-  }
-
-  if (ImGui::CollapsingHeader("Solver")) {  // Closed at first: the defaults suit most meshes.
+  // Closed at first: most edits need no region, and the solver's defaults suit most meshes.
+  if (ImGui::CollapsingHeader("Region of interest")) regionOfInterest(state, view, requests);
+  if (ImGui::CollapsingHeader("Solver")) {
     for (const SolverSetting& setting : solverSettings()) requests.optionsChanged |= settingControl(setting, options);
   }
-
-  if (ImGui::CollapsingHeader("Statistics", ImGuiTreeNodeFlags_DefaultOpen)) {
-    const Constraints constraints = state.constraints();
-    int handleCount = 0;
-    for (const auto& group : constraints.handles) handleCount += static_cast<int>(group.vertices.size());
-    ImGui::Text("vertices %d, faces %d", stats.vertices, stats.faces);
-    ImGui::Text("stable %d, handles %d", static_cast<int>(constraints.stable.size()), handleCount);
-    ImGui::Text("solver: %s", stats.solver.stage.c_str());
-    // Two lines whatever the summary's length, so the fields below do not move under the pointer as it changes.
-    const float top = ImGui::GetCursorPosY();
-    ImGui::TextWrapped("%s", settlingSummary(stats.solver).c_str());
-    const float reserved = 2.f * ImGui::GetTextLineHeightWithSpacing();
-    if (ImGui::GetCursorPosY() - top < reserved) ImGui::Dummy(ImVec2(0.f, reserved - (ImGui::GetCursorPosY() - top)));
-    ImGui::Text("energy %.4g, %.3f ms/iteration", stats.solver.energy, stats.solver.msPerIteration);
-    ImGui::Text("factorizations %d (last %.1f ms)", stats.solver.factorizations, stats.solver.factorMs);
-    ImGui::Text("%.1f fps, last frame %.0f ms", stats.fps, stats.frameMs);
-    if (!stats.solver.error.empty()) {
-      ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.f, 0.35f, 0.3f, 1.f));
-      ImGui::TextWrapped("%s", stats.solver.error.c_str());
-      ImGui::PopStyleColor();
-    }
-    for (const auto& warning : stats.solver.warnings) ImGui::TextWrapped("%s", warning.c_str());
-  }
-
+  if (ImGui::CollapsingHeader("Statistics", ImGuiTreeNodeFlags_DefaultOpen)) statistics(state, stats);
   if (paths.focusMesh || paths.focusScene) ImGui::SetNextItemOpen(true);
   if (ImGui::CollapsingHeader("Actions", ImGuiTreeNodeFlags_DefaultOpen)) {
-    askFor(Command::Undo, ImGui::Button("undo"), requests);
-    ImGui::SameLine();
-    askFor(Command::Redo, ImGui::Button("redo"), requests);
-    ImGui::SameLine();
-    askFor(Command::Reset, ImGui::Button("reset shape"), requests);
-    ImGui::SameLine();
-    askFor(Command::Clear, ImGui::Button("clear"), requests);
-    ImGui::SameLine();
-    askFor(Command::Bake, ImGui::Button("bake"), requests);
-    ImGui::TextUnformatted("Save to (Enter saves)");
-    const bool enterInMesh = pathField("mesh file", paths.mesh, paths.focusMesh);
-    const bool enterInScene = pathField("scene file", paths.scene, paths.focusScene);
-    askFor(Command::SaveMesh, ImGui::Button("save mesh") || enterInMesh, requests);
-    ImGui::SameLine();
-    askFor(Command::SaveScene, ImGui::Button("save scene") || enterInScene, requests);
-    ImGui::SameLine();
-    askFor(Command::Screenshot, ImGui::Button("screenshot"), requests);
-    ImGui::SameLine();
-    askFor(Command::ToggleHelp, ImGui::Button("help"), requests);
-    if (stats.canTexture || stats.canColor) {
-      // What the file holds, shown or not: the texture, its colours, or the plain material.
-      int shading = static_cast<int>(view.shading);
-      ImGui::TextUnformatted("surface:");
-      if (stats.canTexture) {
-        ImGui::SameLine();
-        ImGui::RadioButton("texture", &shading, static_cast<int>(SurfaceShading::Texture));
-      }
-      if (stats.canColor) {
-        ImGui::SameLine();
-        ImGui::RadioButton("colours", &shading, static_cast<int>(SurfaceShading::Colors));
-      }
-      ImGui::SameLine();
-      ImGui::RadioButton("plain", &shading, static_cast<int>(SurfaceShading::Plain));
-      view.shading = static_cast<SurfaceShading>(shading);
-    }
+    historyAndFiles(paths, requests);
+    surfaceChoice(view, stats);
   }
-
-  if (ImGui::CollapsingHeader("Open a mesh")) {  // Also: drop a file on the window.
-    ImGui::SetNextItemWidth(170.f);
-    bool go = ImGui::InputText("##open", &open.path, ImGuiInputTextFlags_EnterReturnsTrue);
-    ImGui::SameLine();
-    go |= ImGui::Button("open");
-    if (go && !open.path.empty()) requests.open = std::filesystem::path(open.path);
-    ImGui::SameLine();
-    if (ImGui::Button("browse")) {
-      open.browsing = true;
-      // The folder of the path in the field (the current mesh's at first), or the field itself if it is a folder.
-      const std::filesystem::path typed(open.path);
-      std::error_code error;
-      open.listing = listFolder(std::filesystem::is_directory(typed, error) ? typed : typed.parent_path());
-    }
-    if (!open.recent.empty()) {
-      ImGui::SetNextItemWidth(240.f);
-      if (ImGui::BeginCombo("recent", open.recent.front().filename().string().c_str())) {
-        for (const auto& file : open.recent) {
-          if (ImGui::Selectable(file.string().c_str())) requests.open = file;
-        }
-        ImGui::EndCombo();
-      }
-    }
-  }
+  if (ImGui::CollapsingHeader("Open a mesh")) openAMesh(open, requests);
   if (const auto chosen = drawFileBrowser(open)) requests.open = *chosen;
+  if (ImGui::CollapsingHeader("View")) viewButtons(view, stats, requests);  // Closed at first: the keys do the same.
+  if (ImGui::CollapsingHeader("Messages", ImGuiTreeNodeFlags_DefaultOpen)) messages(view, stats);
 
-  if (ImGui::CollapsingHeader("View")) {  // Closed at first: the numpad and X, V do the same.
-    // The numpad's views (1, 3, 7; with Ctrl the opposite side), for keyboards without one.
-    constexpr std::pair<const char*, Command> kViews[] = {
-        {"front", Command::ViewFront}, {"back", Command::ViewBack}, {"left", Command::ViewLeft},
-        {"right", Command::ViewRight}, {"top", Command::ViewTop},   {"bottom", Command::ViewBottom}};
-    for (const auto& [label, command] : kViews) {
-      if (command != Command::ViewFront) ImGui::SameLine();
-      askFor(command, ImGui::SmallButton(label), requests);
-    }
-    askFor(Command::Frame, ImGui::Button("frame (F)"), requests);
-    ImGui::SameLine();
-    askFor(Command::FrameSelection, ImGui::Button("selection (.)"), requests);
-    ImGui::SameLine();
-    askFor(Command::ToggleOrthographic, toggleBox("ortho (5)", stats.orthographic), requests);
-    askFor(Command::ToggleWireframe, toggleBox("wireframe (X)", view.wireframe), requests);
-    ImGui::SameLine();
-    askFor(Command::ToggleXray, toggleBox("x-ray (V)", view.xray), requests);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("See through the surface; selections reach hidden vertices.");
-  }
-
-  if (ImGui::CollapsingHeader("Messages", ImGuiTreeNodeFlags_DefaultOpen)) {
-    // The rest of the panel's height (at least a few lines), scrolled to the newest message whenever one arrives;
-    // the user can scroll back through the older ones.
-    const float lines = ImGui::GetTextLineHeightWithSpacing();
-    const float height = std::max(ImGui::GetContentRegionAvail().y, kMinMessageLines * lines);
-    ImGui::BeginChild("messages", ImVec2(0, height));
-    for (const auto& line : stats.log) ImGui::TextWrapped("%s", line.c_str());
-    if (stats.logCount != view.messagesSeen) {
-      ImGui::SetScrollHereY(1.0f);
-      view.messagesSeen = stats.logCount;
-    }
-    ImGui::EndChild();
-  }
   ImGui::PopItemWidth();
   ImGui::End();
   return requests;
