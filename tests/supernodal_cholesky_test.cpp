@@ -12,6 +12,7 @@
 #endif
 
 #include "arap/cotan_weights.h"
+#include "cholmod_setup.h"
 #include "supernodal_cholesky.h"
 #include "test_meshes.h"
 
@@ -42,17 +43,7 @@ class CholmodAnalysis {
     common_.print = 0;
     common_.error_handler = nullptr;
     common_.supernodal = CHOLMOD_SUPERNODAL;
-    view_.nrow = view_.ncol = static_cast<std::size_t>(A.rows());
-    view_.nzmax = static_cast<std::size_t>(A.nonZeros());
-    view_.p = A.outerIndexPtr();
-    view_.i = A.innerIndexPtr();
-    view_.x = A.valuePtr();
-    view_.stype = -1;
-    view_.itype = CHOLMOD_INT;
-    view_.xtype = CHOLMOD_REAL;
-    view_.dtype = CHOLMOD_DOUBLE;
-    view_.sorted = 1;
-    view_.packed = 1;
+    view_ = lowerTriangleView(A);
     symbolic_ = cholmod_analyze(&view_, &common_);
   }
   ~CholmodAnalysis() {

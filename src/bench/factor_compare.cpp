@@ -17,6 +17,7 @@
 #include "arap/atomic_file.h"
 #include "arap/cotan_weights.h"
 #include "bench_case.h"
+#include "cholmod_setup.h"
 #include "linear_backend.h"
 #include "median.h"
 
@@ -63,24 +64,8 @@ void setBlasThreads(int threads) {
 // numeric factorization on it, timed.
 class CholmodOwn {
  public:
-  explicit CholmodOwn(Eigen::SparseMatrix<double>& A) {
-    cholmod_start(&common_);
-    common_.print = 0;
-    common_.supernodal = CHOLMOD_SUPERNODAL;
-    common_.nmethods = 1;
-    common_.method[0].ordering = CHOLMOD_AMD;
-    common_.postorder = 1;
-    view_.nrow = view_.ncol = static_cast<std::size_t>(A.rows());
-    view_.nzmax = static_cast<std::size_t>(A.nonZeros());
-    view_.p = A.outerIndexPtr();
-    view_.i = A.innerIndexPtr();
-    view_.x = A.valuePtr();
-    view_.stype = -1;
-    view_.itype = CHOLMOD_INT;
-    view_.xtype = CHOLMOD_REAL;
-    view_.dtype = CHOLMOD_DOUBLE;
-    view_.sorted = 1;
-    view_.packed = 1;
+  explicit CholmodOwn(const Eigen::SparseMatrix<double>& A) : view_(lowerTriangleView(A)) {
+    startCholmodForBackend(common_);
     factor_ = cholmod_analyze(&view_, &common_);
     if (!factor_ || !factor_->is_super) throw std::runtime_error("CHOLMOD's analysis is not supernodal");
   }
@@ -109,7 +94,7 @@ class CholmodOwn {
 
 void runFactorCompare(const FactorCompareSettings& settings) {
   const BenchCase benchCase = loadBenchCase(settings.spec);
-  Eigen::SparseMatrix<double> A = freeBlock(benchCase);
+  const Eigen::SparseMatrix<double> A = freeBlock(benchCase);
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   int threadLimit = cores;
 #ifdef _OPENMP

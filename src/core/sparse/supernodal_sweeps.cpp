@@ -24,6 +24,7 @@
 #include <utility>
 #include <vector>
 
+#include "cholmod_setup.h"
 #include "elapsed.h"
 #include "linear_backend.h"
 #include "parallel_threshold.h"
@@ -114,17 +115,7 @@ class CholmodBackend final : public LinearBackend {
  public:
   CholmodBackend() {
     useOneBlasThread();
-    cholmod_start(&common_);
-    common_.print = 0;
-    common_.error_handler = nullptr;
-    common_.supernodal = CHOLMOD_SUPERNODAL;
-    // AMD alone. By default CHOLMOD also tries METIS when AMD's fill looks high, as it does on the long bars: at 1M
-    // vertices that analysis took 8.3 s against AMD's 0.8 s, for a factor 7% smaller (5.15e7 entries against
-    // 5.56e7), a numeric factorization no faster (4.6-4.9 s either way) and solves within this machine's noise
-    // (global step 140-203 ms per iteration with either). At 200K and on the shared meshes it chose AMD anyway.
-    common_.nmethods = 1;
-    common_.method[0].ordering = CHOLMOD_AMD;
-    common_.postorder = 1;
+    startCholmodForBackend(common_);
   }
   ~CholmodBackend() override {
     if (factor_) cholmod_free_factor(&factor_, &common_);
@@ -135,19 +126,7 @@ class CholmodBackend final : public LinearBackend {
 
   bool factor(const Eigen::SparseMatrix<double>& A) override {
     if (factor_) cholmod_free_factor(&factor_, &common_);
-    // A view of Eigen's compressed columns; CHOLMOD reads only the lower triangle (stype −1).
-    cholmod_sparse view{};
-    view.nrow = view.ncol = static_cast<std::size_t>(A.rows());
-    view.nzmax = static_cast<std::size_t>(A.nonZeros());
-    view.p = const_cast<int*>(A.outerIndexPtr());
-    view.i = const_cast<int*>(A.innerIndexPtr());
-    view.x = const_cast<double*>(A.valuePtr());
-    view.stype = -1;
-    view.itype = CHOLMOD_INT;
-    view.xtype = CHOLMOD_REAL;
-    view.dtype = CHOLMOD_DOUBLE;
-    view.sorted = 1;
-    view.packed = 1;
+    cholmod_sparse view = lowerTriangleView(A);
     phases_ = FactorPhases{};
     auto start = Clock::now();
     factor_ = cholmod_analyze(&view, &common_);
