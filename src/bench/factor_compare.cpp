@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -123,11 +124,13 @@ void runFactorCompare(const FactorCompareSettings& settings) {
   const double oursMs = median(ours);
   const double cholmodMs = std::min(median(cholmodOneBlas), median(cholmodAllBlas));
   const int bestBlas = median(cholmodOneBlas) <= median(cholmodAllBlas) ? 1 : cores;
+  const std::string openmp = threadLimit <= cores ? "OpenMP limited to " + std::to_string(threadLimit) + " threads"
+                                                  : "OpenMP unlimited";
   std::printf(
       "factor %-16s %8ld free  %.1e entries  numeric: ours %8.1f ms, cholmod_factorize %8.1f ms (BLAS on %d "
-      "thread%s; OpenMP limited to %d of %d cores): CHOLMOD/ours %.2f×\n",
+      "thread%s, %s, %d cores): CHOLMOD/ours %.2f×\n",
       benchCase.name.c_str(), static_cast<long>(A.rows()), entries, oursMs, cholmodMs, bestBlas,
-      bestBlas == 1 ? "" : "s", threadLimit, cores, cholmodMs / oursMs);
+      bestBlas == 1 ? "" : "s", openmp.c_str(), cores, cholmodMs / oursMs);
   if (!settings.jsonPath.empty()) {
     const nlohmann::json result = {{"case", benchCase.name},
                                    {"free_vertices", A.rows()},
