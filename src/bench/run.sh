@@ -289,6 +289,12 @@ for entry in "armadillo_15k_hand:$root/src/bench/scenes/armadillo_15k_hand.json:
   settle_cases+=("$entry")
 done
 if [[ $quick == 0 ]]; then
+  # The hard shapes: a flat sheet bent, a bar twisted 135°, the tops of two scans turned about their vertical axis.
+  for entry in "survey_plane:$meshes/survey_plane.sel:" "survey_bar:$meshes/survey_bar.sel:" \
+               "bunny_36k_twist:$root/src/bench/scenes/bunny_36k_twist.json:" \
+               "armadillo_43k_twist:$root/src/bench/scenes/armadillo_43k_twist.json:"; do
+    settle_cases+=("$entry")
+  done
   settle_cases+=("settle-bar-50k:bar:48:bar-50k" "settle-bar-200k:bar:96:bar-200k")
 else
   settle_cases+=("settle-bar-10k:bar:22:bar-10k")
@@ -321,6 +327,7 @@ for entry in "${settle_cases[@]}"; do
   cap=30000
   [[ $spec == bar:48 ]] && cap=3000
   [[ $spec == bar:96 ]] && cap=2000
+  [[ $folder == survey_plane || $folder == survey_bar || $folder == *_twist ]] && cap=3000
   "$bench" settle "$spec" --tolerance 5e-5 --plain-cap "$cap" --json "$out/settle.json" >&2 ||
     echo "   arap_bench settle failed on $folder" >&2
   settle_entries+=("$folder${libigl_folder:+:$libigl_folder}")
