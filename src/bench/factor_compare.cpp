@@ -1,8 +1,5 @@
 #include "factor_compare.h"
 
-#include <cholmod.h>
-#include <dlfcn.h>
-
 #include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -53,12 +50,6 @@ Eigen::SparseMatrix<double> freeBlock(const BenchCase& benchCase) {
   Eigen::SparseMatrix<double> A(free, free);
   A.setFromTriplets(entries.begin(), entries.end());
   return A;
-}
-
-// OpenBLAS's thread count, when the BLAS is OpenBLAS (found at run time, as the backend does).
-void setBlasThreads(int threads) {
-  using SetThreads = void (*)(int);
-  if (const auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(threads);
 }
 
 // CHOLMOD's supernodal analysis of `A` with the backend's settings (AMD alone, postordered), and its own
@@ -114,12 +105,12 @@ void runFactorCompare(const FactorCompareSettings& settings) {
   {
     CholmodOwn cholmod(A);
     for (int repeat = 0; repeat < settings.repeats; ++repeat) {
-      setBlasThreads(1);
+      setOpenBlasThreads(1);
       cholmodOneBlas.push_back(cholmod.factorMs());
-      setBlasThreads(cores);
+      setOpenBlasThreads(cores);
       cholmodAllBlas.push_back(cholmod.factorMs());
     }
-    setBlasThreads(1);
+    setOpenBlasThreads(1);
   }
   const double oursMs = median(ours);
   const double cholmodMs = std::min(median(cholmodOneBlas), median(cholmodAllBlas));

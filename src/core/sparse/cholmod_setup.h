@@ -3,6 +3,7 @@
 // with the benchmark, which times CHOLMOD's own factorization on the backend's analysis, and the tests.
 
 #include <cholmod.h>
+#include <dlfcn.h>
 
 #include <Eigen/Sparse>
 #include <cstddef>
@@ -39,6 +40,13 @@ inline cholmod_sparse lowerTriangleView(const Eigen::SparseMatrix<double>& A) {
   view.sorted = 1;
   view.packed = 1;
   return view;
+}
+
+/// Sets OpenBLAS's thread count when the BLAS linked is OpenBLAS (found at run time, so that any BLAS links);
+/// does nothing otherwise.
+inline void setOpenBlasThreads(int threads) {
+  using SetThreads = void (*)(int);
+  if (const auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(threads);
 }
 
 }  // namespace arap

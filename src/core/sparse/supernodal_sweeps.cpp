@@ -14,7 +14,6 @@
 // going up (Lᵀ x = y) the top is done first and the subtrees then only read it.
 
 #include <cholmod.h>
-#include <dlfcn.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -77,9 +76,7 @@ void prefetch(const double* begin, int count, std::ptrdiff_t ahead) {
 void useOneBlasThread() {
   static std::once_flag once;
   std::call_once(once, [] {
-    if (std::getenv("OPENBLAS_NUM_THREADS")) return;
-    using SetThreads = void (*)(int);
-    if (const auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(1);
+    if (!std::getenv("OPENBLAS_NUM_THREADS")) setOpenBlasThreads(1);
   });
 }
 

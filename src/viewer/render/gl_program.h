@@ -21,8 +21,6 @@ class GlProgram {
   /// attribute when the program reads one of vertex_attributes.h at another location than the renderer feeds it.
   GlProgram(const std::string& vertexFile, const std::string& fragmentFile);
 
-  /// True when a program has been linked.
-  bool valid() const { return static_cast<bool>(program_); }
   /// Binds the program.
   void use() const;
 
