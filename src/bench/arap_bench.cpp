@@ -24,6 +24,7 @@
 #include "bandwidth.h"
 #include "bench_case.h"
 #include "case_files.h"
+#include "measure.h"
 #include "median.h"
 #include "peak_memory.h"
 #include "file_io.h"
@@ -34,12 +35,9 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using arap::bench::Clock;
 using arap::bench::median;
-
-double millisecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
+using arap::bench::millisecondsSince;
 
 // The paper's iteration, as the peers run it: spokes cells, no acceleration, exactly `iterations` steps.
 arap::SolverOptions peerOptions(int iterations, const std::string& weights) {

@@ -1,4 +1,5 @@
 #include "bench_case.h"
+#include "measure.h"
 
 #include <algorithm>
 #include <chrono>
@@ -15,12 +16,6 @@
 
 namespace arap::bench {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double millisecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 // "10k", "202k", "1.0m": the vertex count in thousands (rounded down) or millions, as the issue writes it.
 std::string roundedCount(Eigen::Index count) {

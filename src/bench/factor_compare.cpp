@@ -15,18 +15,13 @@
 #include "arap/atomic_file.h"
 #include "arap/cotan_weights.h"
 #include "bench_case.h"
+#include "measure.h"
 #include "cholmod_setup.h"
 #include "linear_backend.h"
 #include "median.h"
 
 namespace arap::bench {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double millisecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 // The cotangent Laplacian's block of the vertices that are neither stable nor in a handle: the matrix the solver
 // factors, up to the order of its rows, which AMD makes its own.

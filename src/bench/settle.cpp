@@ -9,28 +9,11 @@
 #include "arap/errors.h"
 #include "arap/solver.h"
 #include "bench_case.h"
+#include "measure.h"
 #include "peak_memory.h"
 
 namespace arap::bench {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double millisecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-double largestDistance(const Positions& a, const Positions& b) {
-  return std::sqrt((a - b).rowwise().squaredNorm().maxCoeff());
-}
-
-// The peers' energy: spokes cells, cotangent weights with negatives kept.
-SolverOptions peerEnergy() {
-  SolverOptions options;
-  options.energy = Energy::Spokes;
-  options.weights = Weighting::Cotangent;
-  return options;
-}
 
 // The viewer's case: the shape settled, then the first handle group moved by one W key step (1% of the diagonal,
 // up along y), and the solve warm-started from the settled shape. Returns its iteration count (its own stopping
