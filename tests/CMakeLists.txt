@@ -146,6 +146,14 @@ add_test(NAME BenchmarkWritesItsResultsFiles
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/write_results_test.py ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/write_results)
 
+# Every way to settle that the benchmark measures reaches the settled shape on an easy case, in its own time.
+if(TARGET arap_bench)
+  add_test(NAME BenchmarkCandidatesSettleTheSmallBar COMMAND arap_bench candidates bar:12)
+  set_tests_properties(BenchmarkCandidatesSettleTheSmallBar PROPERTIES
+    PASS_REGULAR_EXPRESSION "[|] bar-3k [|] lbfgs [|] [0-9]+ [|] [0-9]+ [|] [0-9]+ [|] yes .*[|] coarse 0.1, 2 levels [|] [0-9]+ [|] [0-9]+ [|] [0-9]+ [|] yes "
+    FAIL_REGULAR_EXPRESSION "[*][*]no[*][*]")
+endif()
+
 # The core must know nothing of GL, windowing, Embree or ImGui.
 add_test(NAME CoreIncludesNoGuiHeaders
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/core_include_check.cmake)

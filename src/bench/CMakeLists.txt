@@ -12,8 +12,8 @@ target_include_directories(arap_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(arap_bench_support PUBLIC arap_core)
 arap_target_settings(arap_bench_support)
 
-add_executable(arap_bench arap_bench.cpp bandwidth.cpp file_io.cpp settle.cpp)
-target_link_libraries(arap_bench PRIVATE arap_bench_support OpenMeshCore CLI11::CLI11 nlohmann_json::nlohmann_json)
+add_executable(arap_bench arap_bench.cpp bandwidth.cpp file_io.cpp settle.cpp candidates.cpp coarse_mesh.cpp smooth_shape.cpp)
+target_link_libraries(arap_bench PRIVATE arap_bench_support OpenMeshCore OpenMeshTools CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(arap_bench PRIVATE OpenMP::OpenMP_CXX)  # The bandwidth probe reads on every core.
 endif()

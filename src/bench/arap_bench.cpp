@@ -31,6 +31,7 @@
 #ifdef ARAP_WITH_CHOLMOD
 #include "factor_compare.h"
 #endif
+#include "candidates.h"
 #include "settle.h"
 
 namespace {
@@ -285,6 +286,12 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   settleCommand->add_option("--json", settle.jsonPath, "Where to write every number");
 
+  arap::bench::CandidateSettings candidates;
+  CLI::App* candidatesCommand =
+      app.add_subcommand("candidates", "Measure the ways to settle a hard shape on one case.");
+  candidatesCommand->add_option("case", candidates.spec, "A case (see settle)")->required();
+  candidatesCommand->add_option("--tolerance", candidates.tolerance, "Our solver's tolerance");
+
   arap::bench::FileIoSettings io;
   CLI::App* ioCommand = app.add_subcommand(
       "io", "Time reading and writing the case's mesh as OFF, OBJ and binary PLY, ours against OpenMesh's.");
@@ -330,6 +337,7 @@ int main(int argc, char** argv) {
     if (*agreeCommand) runAgree(agree);
     if (*ioCommand) arap::bench::runFileIo(io);
     if (*settleCommand) arap::bench::runSettle(settle);
+    if (*candidatesCommand) arap::bench::runCandidates(candidates);
     if (*timeCommand) runTime(time);
     if (*exportCommand) runExport(exported);
   } catch (const CLI::ParseError& error) {

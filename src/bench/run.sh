@@ -344,6 +344,30 @@ echo "each settles again to 1e-4."
 echo
 python3 "$root/src/bench/settle_table.py" "$results" "${settle_entries[@]}"
 if [[ $quick == 0 ]]; then
+  # The ways to settle a hard shape, each on every case of the time-to-settle table.
+  echo
+  echo "== candidates, load average $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+  echo "Ways to settle: each candidate on each case, default settings (spokes-and-rims, cotangent), stopping rule at"
+  echo "5e-5, checked against the settled shape (our solver from nothing to 1e-8). lbfgs: the default. harmonic and"
+  echo "biharmonic first: the solve starts from the constrained vertices' displacement spread smoothly (cotangent"
+  echo "Laplacian, and its square with the lumped mass) instead of the rest shape. blended motion first: from each"
+  echo "handle's rigid motion applied in part, by the harmonic function that is 1 on the handle. coarse: the case"
+  echo "solved first on a quadric-decimated mesh (a quarter of the vertices, or two levels of a tenth), each fine"
+  echo "vertex then carried rigidly with its nearest kept vertex. Plain equivalents: the whole time, first shape and"
+  echo "decimation included, over one plain iteration's time on the same mesh. Settled: the final shape within 1e-4"
+  echo "of the diagonal of the settled one; one that reaches another minimum shows its distance and its energy's"
+  echo "difference. First within: the iteration (and plain equivalents) at which the shape first came within 1e-4."
+  echo
+  echo "| case | candidate | iterations | plain equivalents | time (ms) | settled | distance (diagonals) | energy / settled's − 1 | first within: iteration (plain eq.) | note |"
+  echo "|---|---|---:|---:|---:|---|---:|---:|---:|---|"
+  for entry in "${settle_cases[@]}"; do
+    rest=${entry#*:}
+    spec=${rest%:*}
+    [[ $spec == bar:96 || ( $spec != bar:* && ! -f $spec ) ]] && continue  # 200K: the decimation alone takes minutes.
+    "$bench" candidates "$spec" --tolerance 5e-5 || echo "   arap_bench candidates failed on ${entry%%:*}" >&2
+  done
+fi
+if [[ $quick == 0 ]]; then
   echo
   echo "Reading and writing the 1M-vertex bar (medians of $repeats): ours (readMesh with its validation; writeMesh of what"
   echo "it read, back to the same format, shortest round-trip digits) against OpenMesh 9.0's read_mesh and write_mesh"

@@ -38,7 +38,8 @@ How to read the tables:
 - The later tables: our solver phase by phase (the global step's floor is the factor read twice at the machine's
   measured memory bandwidth); a region of interest against the whole mesh; speed with a busy process beside the
   solver; the time to *settle* (to within 1e-4 of the diagonal of the final shape), ours with its default L-BFGS
-  against libigl's plain iteration; reading and writing files against OpenMesh; and the viewer dragging a handle.
+  against libigl's plain iteration; the ways to settle a hard shape faster, each measured on every case of that
+  table; reading and writing files against OpenMesh; and the viewer dragging a handle.
 """
 
 
