@@ -23,6 +23,7 @@
 #include "arap/solver.h"
 #include "bandwidth.h"
 #include "bench_case.h"
+#include "candidates.h"
 #include "case_files.h"
 #include "measure.h"
 #include "median.h"
@@ -31,7 +32,6 @@
 #ifdef ARAP_WITH_CHOLMOD
 #include "factor_compare.h"
 #endif
-#include "candidates.h"
 #include "settle.h"
 
 namespace {

@@ -1,5 +1,4 @@
 #include "bench_case.h"
-#include "measure.h"
 
 #include <algorithm>
 #include <chrono>
@@ -13,6 +12,7 @@
 #include "arap/primitive_meshes.h"
 #include "arap/scene.h"
 #include "arap/selection_io.h"
+#include "measure.h"
 
 namespace arap::bench {
 namespace {

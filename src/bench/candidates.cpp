@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "arap/errors.h"
@@ -56,15 +57,14 @@ Outcome multilevel(const BenchCase& c, const Positions& settled, double limit, d
   // Builds the hierarchy; solves coarsest first.
   auto start = Clock::now();
   std::vector<CoarseMesh> hierarchy;
-  const Positions* rest = &c.rest;
-  const Triangles* triangles = &c.triangles;
-  const Constraints* constraints = &c.constraints;
   for (int l = 0; l < levels; ++l) {
-    const int target = static_cast<int>(static_cast<double>(rest->rows()) * ratio);
-    hierarchy.push_back(decimate(*rest, *triangles, *constraints, target));
-    rest = &hierarchy.back().rest;
-    triangles = &hierarchy.back().triangles;
-    constraints = &hierarchy.back().constraints;
+    // Each level decimates the one above it; the first, the case's own mesh.
+    const Positions& rest = l == 0 ? c.rest : hierarchy.back().rest;
+    const Triangles& triangles = l == 0 ? c.triangles : hierarchy.back().triangles;
+    const Constraints& constraints = l == 0 ? c.constraints : hierarchy.back().constraints;
+    const int target = static_cast<int>(static_cast<double>(rest.rows()) * ratio);
+    CoarseMesh coarse = decimate(rest, triangles, constraints, target);
+    hierarchy.push_back(std::move(coarse));
   }
   const double decimateMs = millisecondsSince(start);
   start = Clock::now();
@@ -140,7 +140,9 @@ void runCandidates(const CandidateSettings& settings) {
   auto print = [&](const char* name, const Outcome& o) {
     const bool settledThere = o.distance <= settings.within;
     char first[64] = "never";
-    if (o.oracleIteration >= 0) std::snprintf(first, sizeof first, "%d (%.0f)", o.oracleIteration, o.oracleMs / plainMs);
+    if (o.oracleIteration >= 0) {
+      std::snprintf(first, sizeof first, "%d (%.0f)", o.oracleIteration, o.oracleMs / plainMs);
+    }
     std::printf("| %s | %s | %d | %.0f | %.0f | %s | %.1e | %+.1e | %s | %s |\n", benchCase.name.c_str(), name,
                 o.iterations, o.ms / plainMs, o.ms, settledThere ? "yes" : "**no**", o.distance,
                 o.energy / settledEnergy - 1, first, o.note.c_str());

@@ -12,11 +12,12 @@ namespace arap::bench {
 
 /// A decimated mesh that keeps a subset of the fine mesh's vertices where they were.
 struct CoarseMesh {
-  Positions rest;                ///< The kept vertices' rest positions.
-  Triangles triangles;           ///< In the coarse numbering.
-  std::vector<int> kept;         ///< Coarse vertex → fine vertex.
-  std::vector<int> nearest;      ///< Fine vertex → the coarse vertex nearest along the fine mesh's edges.
-  Constraints constraints;       ///< The fine constraints on the kept vertices; each handle turns about its fine centroid.
+  Positions rest;            ///< The kept vertices' rest positions.
+  Triangles triangles;       ///< In the coarse numbering.
+  std::vector<int> kept;     ///< Coarse vertex → fine vertex.
+  std::vector<int> nearest;  ///< Fine vertex → the coarse vertex nearest along the fine mesh's edges.
+  /// The fine constraints on the kept vertices; each handle turns about its fine centroid.
+  Constraints constraints;
 };
 
 /// Collapses edges of (rest, triangles) by quadric error until about `target` vertices remain, never merging a

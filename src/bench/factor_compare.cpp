@@ -15,9 +15,9 @@
 #include "arap/atomic_file.h"
 #include "arap/cotan_weights.h"
 #include "bench_case.h"
-#include "measure.h"
 #include "cholmod_setup.h"
 #include "linear_backend.h"
+#include "measure.h"
 #include "median.h"
 
 namespace arap::bench {

@@ -98,15 +98,16 @@ Positions blendedMotionFirstShape(const Positions& rest, const Triangles& triang
   for (Eigen::Index g = 0; g < groups; ++g) {
     const HandleGroup& group = constraints.handles[g];
     // The motion as a turn about the group's centroid and that centroid's displacement, whatever centre it names.
-    const Eigen::Vector3d pivot = group.motion.center ? *group.motion.center : startCentroid(group, rest);
     const Eigen::Vector3d center = startCentroid(group, rest);
+    const Eigen::Vector3d pivot = group.motion.center ? *group.motion.center : center;
     const Eigen::AngleAxisd turn = rotationOf(group.motion.linear);
     const Eigen::Vector3d shift = group.motion.linear * (center - pivot) + pivot + group.motion.translation - center;
     for (Eigen::Index v = 0; v < rest.rows(); ++v) {
       if (rowOf[v] >= 0) continue;
       const double s = share(v, g);
       const Eigen::Vector3d p = rest.row(v).transpose();
-      const Eigen::Vector3d moved = center + Eigen::AngleAxisd(s * turn.angle(), turn.axis()) * (p - center) + s * shift;
+      const Eigen::AngleAxisd partTurn(s * turn.angle(), turn.axis());
+      const Eigen::Vector3d moved = center + partTurn * (p - center) + s * shift;
       out.row(v) += (moved - p).transpose();
     }
   }
