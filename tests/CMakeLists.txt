@@ -24,6 +24,7 @@ add_executable(arap_core_tests
   constraints_test.cpp
   cotan_weights_test.cpp
   deform_report_test.cpp
+  elements_energy_test.cpp
   region_test.cpp
   rotations_test.cpp
   solver_test.cpp

@@ -478,6 +478,30 @@ TEST_F(ArapCli, OptionsOverrideTheSceneSolverSettings) {
   EXPECT_EQ(report["solver"]["acceleration"], "none");
 }
 
+// The elements energy keeps a flat mesh moved in its plane flat, and says that it leaves folds free once the mesh
+// leaves its plane.
+TEST_F(ArapCli, TheElementsEnergyWarnsOnlyWhenTheMeshLeavesItsPlane) {
+  const std::string grid = (fs::path(ARAP_DATA_DIR) / "grid.off").string();
+  const nlohmann::json demo = nlohmann::json::parse(readText(fs::path(ARAP_DATA_DIR) / "grid.json"));
+  nlohmann::json inPlane = demo;
+  inPlane["mesh"] = grid;
+  inPlane["handles"][0]["translate"] = {3.0, 1.0, 0.0};
+  inPlane["handles"][0]["rotate"] = {{"axis", {0.0, 0.0, 1.0}}, {"degrees", 30.0}};
+  write("in_plane.json", inPlane.dump());
+  const RunResult flat = run("deform --scene " + path("in_plane.json").string() + " --energy elements -o " +
+                             path("flat.off").string());
+  ASSERT_EQ(flat.exitCode, 0) << flat.err;
+  EXPECT_EQ(flat.err.find("elements energy"), std::string::npos) << flat.err;
+  const LoadedMesh result = readMesh(path("flat.off"));
+  EXPECT_LT(result.mesh.positions.col(2).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_GT((result.mesh.positions - readMesh(grid).mesh.positions).cwiseAbs().maxCoeff(), 1.0);
+
+  const RunResult lifted = run("deform --scene " + (fs::path(ARAP_DATA_DIR) / "grid.json").string() +
+                               " --energy elements -o " + path("lifted.off").string());
+  ASSERT_EQ(lifted.exitCode, 0) << lifted.err;
+  EXPECT_NE(lifted.err.find("The elements energy fits each triangle on its own"), std::string::npos) << lifted.err;
+}
+
 TEST_F(ArapCli, BendsThePapersBarWithEnergyNeverRisingAndHandlesLandingExactly) {
   ARAP_REQUIRE_SHARED_MESH(bar, "bar2.off");
   const Positions rest = readMesh(bar).mesh.positions;

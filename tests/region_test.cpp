@@ -84,7 +84,7 @@ TEST(Region, VerticesOutsideItStayBitForBitWhereTheyWere) {
 
 TEST(Region, IsTheSameProblemAsItsOutsideWrittenAsFixed) {
   for (const Acceleration acceleration : {Acceleration::None, Acceleration::Lbfgs}) {
-    for (const Energy energy : {Energy::Spokes, Energy::SpokesAndRims}) {
+    for (const Energy energy : {Energy::Spokes, Energy::SpokesAndRims, Energy::Elements}) {
       const BarProblem problem = topOfBar(6, 0.3);
       Constraints fixedOutside = problem.constraints;
       fixedOutside.region.reset();
@@ -173,7 +173,7 @@ TEST(SolveDomain, IsTheMovableVerticesCellsTheirTrianglesAndTheirRing) {
 // With the constrained vertices at a rigid motion of their rest positions (here: at rest, or all moved by one
 // motion), the cells the solver leaves out have zero energy, so its energy is the whole mesh's.
 TEST(Region, TheEnergyOfTheCellsLeftOutIsZeroWhenTheConstrainedVerticesMoveRigidly) {
-  for (const Energy energy : {Energy::Spokes, Energy::SpokesAndRims}) {
+  for (const Energy energy : {Energy::Spokes, Energy::SpokesAndRims, Energy::Elements}) {
     MeshData bar = makeBox({1, 5, 1}, {4, 20, 4});
     Constraints constraints;
     HandleGroup top;

@@ -163,7 +163,7 @@ TEST(ReadScene, RefusesEachBrokenFixtureNamingTheFileAndTheJsonPath) {
       {"string_tolerance.json", ": solver.tolerance: expected a number, found the string \"small\"."},
       {"unknown_backend.json", ": solver.backend: unknown backend \"qr\"; expected cholesky or lu."},
       {"unknown_weights.json", ": solver.weights: unknown weights \"mean-value\"; expected cotangent, clamped or"},
-      {"unknown_energy.json", ": solver.energy: unknown energy \"elastic\"; expected spokes-and-rims or spokes."},
+      {"unknown_energy.json", ": solver.energy: unknown energy \"elastic\"; expected spokes-and-rims, spokes or elements."},
       {"missing_degrees.json", ": handles[0].rotate: the rotation has no \"degrees\""},
       {"rotate_and_matrix.json", ": handles[0]: give either \"rotate\" or \"matrix\", not both."},
       {"matrix_two_rows.json", ": handles[0].matrix: expected 3 rows of 3 numbers"},

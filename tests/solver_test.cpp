@@ -91,7 +91,7 @@ TEST(ArapSolver, ConvergesToARigidMotionOfEveryHandleFromTheRestPose) {
 
 TEST(ArapSolver, EnergyNeverRisesAndConstrainedRowsLandExactly) {
   for (const auto& [name, mesh] : test::meshFamily()) {
-    for (const Energy energy : {Energy::Spokes, Energy::SpokesAndRims}) {
+    for (const Energy energy : {Energy::Spokes, Energy::SpokesAndRims, Energy::Elements}) {
       for (const Weighting weights : {Weighting::Cotangent, Weighting::Clamped, Weighting::Uniform}) {
         SolverOptions options;
         options.energy = energy;
@@ -122,7 +122,7 @@ TEST(ArapSolver, EnergyNeverRisesAndConstrainedRowsLandExactly) {
 
 TEST(ArapSolver, BackendsAgree) {
   for (const auto& [name, mesh] : test::meshFamily()) {
-    for (const Energy energy : {Energy::Spokes, Energy::SpokesAndRims}) {
+    for (const Energy energy : {Energy::Spokes, Energy::SpokesAndRims, Energy::Elements}) {
       Positions results[2];
       for (const Backend backend : {Backend::LU, Backend::Cholesky}) {
         SolverOptions options;
@@ -153,7 +153,8 @@ TEST(ArapSolver, BackendsAgreeOnAMeshLargeEnoughForTheParallelSolve) {
   EXPECT_LT((results[0] - results[1]).cwiseAbs().maxCoeff(), kSolverAgreement * scaleOf(bar));
 }
 
-// An independent, dense implementation of the paper's iteration, for comparison.
+// An independent, dense implementation of the paper's iteration, for comparison (for a flat mesh moved in its
+// plane, with the rotations fitted in the plane, as a two-dimensional ARAP fits them).
 class DenseReferenceArap {
  public:
   DenseReferenceArap(const MeshData& mesh, const Constraints& c) : mesh_(mesh) {
@@ -183,6 +184,7 @@ class DenseReferenceArap {
     factor_.compute(Lff);
     current_ = mesh.positions;
     for (const auto& [v, target] : fixed_) current_.row(v) = target;
+    inThePlaneZ_ = mesh.positions.col(2).cwiseAbs().maxCoeff() == 0 && current_.col(2).cwiseAbs().maxCoeff() == 0;
   }
 
   const Positions& iterate() {
@@ -194,10 +196,7 @@ class DenseReferenceArap {
       for (int j = 0; j < n; ++j) {
         if (W_(i, j) != 0) S += W_(i, j) * (p.row(i) - p.row(j)).transpose() * (current_.row(i) - current_.row(j));
       }
-      Eigen::JacobiSVD<Eigen::Matrix3d> svd(S, Eigen::ComputeFullU | Eigen::ComputeFullV);
-      Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-      D(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant();
-      R[i] = svd.matrixV() * D * svd.matrixU().transpose();
+      R[i] = test::closestRotation(S, inThePlaneZ_);
     }
     Eigen::MatrixXd b(free_.size(), 3);
     for (std::size_t a = 0; a < free_.size(); ++a) {
@@ -222,6 +221,7 @@ class DenseReferenceArap {
   std::vector<int> free_;
   Eigen::LDLT<Eigen::MatrixXd> factor_;
   Positions current_;
+  bool inThePlaneZ_ = false;  // A flat mesh moved in its plane: rotations are fitted in the plane.
 };
 
 TEST(ArapSolver, MatchesADenseReferenceIterationByIteration) {

@@ -136,7 +136,8 @@ class ArapSolver {
   double energy(const Positions& positions) const;
 
   /// The rotation R_i fitted to each vertex's cell for `positions` (#V by 3): the local step's, which turns the
-  /// vertex's rest edges onto the deformed ones, so that a normal n stored with the rest pose follows as R_i·n.
+  /// vertex's rest edges onto the deformed ones, so that a normal n stored with the rest pose follows as R_i·n
+  /// (for the elements energy, whose rotations are the triangles', the one fitted to the edges of its triangles).
   /// #V rotations in the caller's numbering. Cost: the whole mesh's weights and one local step, O(#F).
   std::vector<Eigen::Matrix3d> fittedRotations(const Positions& positions) const;
 

@@ -23,10 +23,11 @@ enum class Weighting {
   Uniform,    ///< w_ij = 1.
 };
 
-/// Which edges make up the rigid cell of a vertex.
+/// What the rigid cells are: a vertex's edges, fitted by its own rotation, or a triangle's.
 enum class Energy {
   Spokes,         ///< The edges incident to the vertex (Sorkine & Alexa 2007).
   SpokesAndRims,  ///< All edges of the triangles incident to the vertex (Chao et al. 2010).
+  Elements,       ///< Each triangle's three edges, one rotation per triangle (libigl's ARAP_ENERGY_TYPE_ELEMENTS).
 };
 
 /// How the local/global iteration is sped up.

@@ -211,6 +211,64 @@ def test_one_iteration_equals_libigls_weights_and_global_step_with_double_rotati
     assert np.abs(plain_iterations(V, F, bottom, top, shift, 1) - X).max() / diagonal < 1e-9
 
 
+def planar_sheet():
+    """A 17 by 9 grid of the plane z = 0, its squares split along alternating diagonals and its inner vertices
+    jittered in the plane; its left column fixed and its right column turned 40 degrees about its centre and
+    moved 0.8 along y. V, F (int64), left, right, the constrained ids b with their targets bc (libigl's form, in the plane),
+    and the right column's transform (ours)."""
+    columns, rows = 17, 9
+    x, y = np.meshgrid(np.linspace(0, 4, columns), np.linspace(0, 2, rows))
+    V = np.column_stack([x.ravel(), y.ravel(), np.zeros(x.size)])
+    inner = (x.ravel() > 0) & (x.ravel() < 4) & (y.ravel() > 0) & (y.ravel() < 2)
+    jitter = np.random.default_rng(7).uniform(-0.06, 0.06, (inner.sum(), 2))
+    V[inner, :2] += jitter
+    F = []
+    for r in range(rows - 1):
+        for c in range(columns - 1):
+            a, b, d, e = r * columns + c, r * columns + c + 1, (r + 1) * columns + c, (r + 1) * columns + c + 1
+            F += [[a, b, e], [a, e, d]] if (r + c) % 2 else [[a, b, d], [b, e, d]]
+    F = np.array(F, dtype=np.int64)
+    left = np.flatnonzero(V[:, 0] == 0)
+    right = np.flatnonzero(V[:, 0] == 4)
+    angle = np.radians(40)
+    turn = np.eye(4)
+    turn[:2, :2] = [[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]]
+    centre = V[right].mean(axis=0)
+    move = np.eye(4)
+    move[:3, 3] = centre + [0, 0.8, 0]
+    back = np.eye(4)
+    back[:3, 3] = -centre
+    transform = move @ turn @ back
+    b = np.concatenate([left, right]).astype(np.int64)
+    bc = np.vstack([V[left], (V[right] @ transform[:3, :3].T) + transform[:3, 3]])[:, :2]
+    return V, F, left, right, b, bc, transform
+
+
+@pytest.mark.parametrize("energy", ["elements", "spokes-and-rims"])
+def test_a_flat_mesh_moved_in_its_plane_is_libigls_two_dimensional_arap(energy):
+    # libigl's default in the plane is the elements energy. Its rotations there are fitted in the plane, in double
+    # precision: a triangle turned over in the plane stays turned over, as ours do for a flat mesh.
+    igl = pytest.importorskip("igl", reason="libigl's Python module (pip install libigl==2.6.3) is not installed")
+    V, F, left, right, b, bc, transform = planar_sheet()
+    data = igl.ARAPData()
+    data.energy = {"elements": igl.ARAP_ENERGY_TYPE_ELEMENTS,
+                   "spokes-and-rims": igl.ARAP_ENERGY_TYPE_SPOKES_AND_RIMS}[energy]
+    data.max_iter = 10
+    V2 = np.ascontiguousarray(V[:, :2])
+    igl.arap_precomputation(V2, F, 2, b, data)
+    initial = V2.copy()
+    initial[b] = bc
+    U = igl.arap_solve(np.ascontiguousarray(bc), data, initial)
+    solver = arap.Solver(V, F, energy=energy, acceleration="none", max_iterations=10, tolerance=0)
+    solver.set_constraints(fixed=left.tolist(), handles=[(right.tolist(), transform)])
+    solver.solve()
+    ours = solver.positions
+    diagonal = diagonal_of(V)
+    assert np.abs(ours[:, 2]).max() / diagonal < 1e-12  # in-plane constraints keep the sheet in its plane
+    assert np.abs(ours[:, :2] - V2).max() / diagonal > 0.05  # the sheet did bend
+    assert np.abs(ours[:, :2] - U).max() / diagonal < 1e-9
+
+
 def test_select_chooses_what_a_scene_selector_chooses():
     mesh, bottom, top = bar()
     V = mesh.positions

@@ -27,6 +27,7 @@ ARAP_VECTOR_CLONES double spokesBlock(const ArapSolver::Impl& impl, int first, i
   do {  // A part is never empty (and so the compiler sees S written before fitRotations reads it).
     S[k] = impl.spokesCovariance(first + k, rest, current);
   } while (++k < count);
+  impl.keepInPlane(S.data(), count);
   arap::fitRotations(S.data(), R.data() + first, count);
   double sum = 0;
   for (k = 0; k < count; ++k) sum += impl.spokesEnergy(first + k, rest, current, R[first + k]);
@@ -42,7 +43,30 @@ ARAP_VECTOR_CLONES double trianglesEnergy(const ArapSolver::Impl& impl, int firs
   return sum;
 }
 
+// The elements energy of the triangles [first, end), each under its own rotation R[f], summed in order.
+ARAP_VECTOR_CLONES double elementsEnergy(const ArapSolver::Impl& impl, int first, int end, const Triangles& T,
+                                         const PointRows& rest, const PointRows& current,
+                                         const std::vector<Eigen::Matrix3d>& R) {
+  double sum = 0;
+  for (int f = first; f < end; ++f) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = T(f, (k + 1) % 3);
+      const int b = T(f, (k + 2) % 3);
+      const Eigen::Vector3d e = (rest.row(a) - rest.row(b)).transpose();
+      const Eigen::Vector3d eDeformed = (current.row(a) - current.row(b)).transpose();
+      sum += impl.corner(f, k) * (eDeformed - R[f] * e).squaredNorm();
+    }
+  }
+  return sum;
+}
+
 }  // namespace
+
+void ArapSolver::Impl::keepInPlane(Eigen::Matrix3d* S, int count) const {
+  if (!fitInPlane) return;
+  const Eigen::Matrix3d normal = *fitInPlane * fitInPlane->transpose();
+  for (int k = 0; k < count; ++k) S[k] += S[k].norm() * normal;
+}
 
 Eigen::Matrix3d ArapSolver::Impl::spokesCovariance(int i, const PointRows& rest, const PointRows& current) const {
   Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
@@ -100,16 +124,31 @@ ARAP_VECTOR_CLONES double ArapSolver::Impl::localStep(Energy energy, const Trian
                                                       const PointRows& current, std::vector<Eigen::Matrix3d>& R,
                                                       std::vector<Eigen::Matrix3d>& triangleS,
                                                       std::vector<double>& partial) const {
-  R.resize(static_cast<std::size_t>(rest.rows()), Eigen::Matrix3d::Identity());
+  const auto faceCount = static_cast<int>(T.rows());
+  R.resize(static_cast<std::size_t>(energy == Energy::Elements ? faceCount : rest.rows()), Eigen::Matrix3d::Identity());
   if (energy == Energy::Spokes) {
     return fixedOrderSum(cellCount(), kRotationBlock, partial, [&](int, int first, int end) {
       return spokesBlock(*this, first, end, rest, current, R);
     });
   }
-  const auto faceCount = static_cast<int>(T.rows());
   triangleS.resize(static_cast<std::size_t>(faceCount));
 #pragma omp parallel for schedule(static) if (faceCount >= kParallelThreshold)
   for (int f = 0; f < faceCount; ++f) triangleS[f] = triangleCovariance(f, T, rest, current);
+  if (energy == Energy::Elements) {
+    const int blockCount = (faceCount + kRotationBlock - 1) / kRotationBlock;
+#pragma omp parallel for schedule(static) if (faceCount >= kParallelThreshold)
+    for (int block = 0; block < blockCount; ++block) {
+      const int first = block * kRotationBlock;
+      const int count = std::min(kRotationBlock, faceCount - first);
+      std::array<Eigen::Matrix3d, kRotationBlock> S;
+      std::copy(triangleS.begin() + first, triangleS.begin() + first + count, S.begin());
+      keepInPlane(S.data(), count);
+      arap::fitRotations(S.data(), R.data() + first, count);
+    }
+    return fixedOrderSum(faceCount, kEnergyChunk, partial, [&](int, int first, int end) {
+      return elementsEnergy(*this, first, end, T, rest, current, R);
+    });
+  }
   const int blockCount = (cellCount() + kRotationBlock - 1) / kRotationBlock;
 #pragma omp parallel for schedule(static) if (cellCount() >= kParallelThreshold)
   for (int block = 0; block < blockCount; ++block) {
@@ -121,6 +160,7 @@ ARAP_VECTOR_CLONES double ArapSolver::Impl::localStep(Energy energy, const Trian
       const int i = first + k;
       for (int p = faces.offsets[i]; p < faces.offsets[i + 1]; ++p) S[k] += triangleS[faces.items[p]];
     }
+    keepInPlane(S.data(), count);
     arap::fitRotations(S.data(), R.data() + first, count);
   }
   return fixedOrderSum(faceCount, kEnergyChunk, partial, [&](int, int first, int end) {

@@ -1,4 +1,5 @@
-// The right-hand side of the global step of ArapSolver::Impl, for the rotations of the latest local step.
+// The right-hand side of the global step of ArapSolver::Impl, for the rotations of the latest local step (one per
+// vertex, or for the elements energy one per triangle).
 
 #include "solver_impl.h"
 #include "vector_clones.h"
@@ -20,6 +21,18 @@ ARAP_VECTOR_CLONES void ArapSolver::Impl::formRightHandSide(Energy energy, const
         b.noalias() += (0.5 * neighbourWeights[k]) * rotations[j] * (rest.row(i) - rest.row(j)).transpose();
       }
       b.noalias() += rotations[i] * (0.5 * restLaplacian.row(i).transpose());
+    } else if (energy == Energy::Elements) {
+      // Each edge ij of a triangle f is fitted by the triangle's rotation: b_i = Σ_f Σ_j c^f_ij R_f (p_i − p_j).
+      for (int k = faces.offsets[i]; k < faces.offsets[i + 1]; ++k) {
+        const int f = faces.items[k];
+        int cornerOfI = 0;
+        while (T(f, cornerOfI) != i) ++cornerOfI;
+        for (int side = 1; side <= 2; ++side) {
+          const int j = T(f, (cornerOfI + side) % 3);
+          const int opposite = (cornerOfI + 3 - side) % 3;
+          b.noalias() += corner(f, opposite) * rotations[f] * (rest.row(i) - rest.row(j)).transpose();
+        }
+      }
     } else {
       // Each edge ij of a triangle (i, j, m) is fitted by all three of its vertices' rotations:
       // b_i = Σ_f Σ_j (c^f_ij / 3)(R_i + R_j + R_m)(p_i − p_j).

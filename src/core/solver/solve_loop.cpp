@@ -180,8 +180,9 @@ class SolveLoop {
         tolerance_(options.tolerance * impl.diagonal),
         lbfgs_(options.acceleration == Acceleration::Lbfgs),
         // L-BFGS works on the energy's gradient up to its constant factor, ∇ = Lff·x − b: each edge is fitted by two
-        // (spokes) or three (spokes-and-rims) rotations, so dE/dx = 4∇ or 6∇.
-        gradientScale_(options.energy == Energy::Spokes ? 4.0 : 6.0) {}
+        // (spokes) or three (spokes-and-rims) rotations, or once per triangle it lies in (elements), so dE/dx = 4∇,
+        // 6∇ or 2∇.
+        gradientScale_(options.energy == Energy::Spokes ? 4.0 : options.energy == Energy::Elements ? 2.0 : 6.0) {}
 
   SolveReport run(const IterationCallback& onIteration);
 

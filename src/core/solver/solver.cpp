@@ -1,5 +1,6 @@
 #include "arap/solver.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -114,7 +115,30 @@ void ArapSolver::Impl::computeWeights(const PointRows& rest, const Triangles& tr
   negativeEdges = 0;
   for (const double w : neighbourWeights) negativeEdges += w < 0 ? 1 : 0;
   negativeEdges /= 2;  // Each edge is listed by both its vertices.
+  // Flat: no vertex farther from the plane through the centroid normal to the least principal axis than 1e-9 of
+  // the diagonal.
+  flat = false;
+  if (rest.rows() == 0) return;
+  const Eigen::RowVector3d centroid = rest.colwise().mean();
+  const Eigen::MatrixX3d centred = rest.rowwise() - centroid;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> axes(centred.transpose() * centred);
+  const double diagonalOfRest = (rest.colwise().maxCoeff() - rest.colwise().minCoeff()).norm();
+  planePoint = centroid.transpose();
+  planeNormal = axes.eigenvectors().col(0);
+  flat = (centred * planeNormal).cwiseAbs().maxCoeff() <= 1e-9 * diagonalOfRest;
 }
+
+namespace {
+
+// Whether the domain is flat and every target (#constrained by 3) lies in its plane, to 1e-9 of its diagonal.
+bool movesInItsPlane(const ArapSolver::Impl& impl, const Positions& targets) {
+  if (!impl.flat) return false;
+  if (targets.rows() == 0) return true;
+  const Eigen::VectorXd offsets = (targets.rowwise() - impl.planePoint.transpose()) * impl.planeNormal;
+  return offsets.cwiseAbs().maxCoeff() <= 1e-9 * impl.diagonal;
+}
+
+}  // namespace
 
 ArapSolver::ArapSolver(Positions rest, Triangles triangles, SolverOptions options, ProgressCallback progress)
     : options_(options),
@@ -208,6 +232,14 @@ void ArapSolver::setConstraints(const Constraints& constraints, const std::strin
                        "the spokes energy such weights leave the ARAP energy unbounded below, so the shape may drift "
                        "even where no handle moves. The spokes-and-rims energy (the default) or clamped weights hold "
                        "it.");
+  }
+  impl.fitInPlane.reset();
+  if (movesInItsPlane(impl, targets)) impl.fitInPlane = impl.planeNormal;
+  if (options_.energy == Energy::Elements && !impl.fitInPlane) {
+    warnings.push_back("The elements energy fits each triangle on its own, so once a surface is out of its plane "
+                       "nothing resists a fold along an edge: the shape may crease, and it is not determined there. "
+                       "It is meant for flat meshes moved in their plane; spokes-and-rims (the default) keeps a "
+                       "curved surface smooth.");
   }
   warnings.insert(warnings.end(), impl.heldWarnings.begin(), impl.heldWarnings.end());
   impl.constrainedIds = std::move(constrained);
@@ -366,10 +398,11 @@ void ArapSolver::bake() { setRestPositions(positions_); }
 
 namespace {
 
-// One local step over the whole mesh (every vertex a cell) for `positions` (#V by 3): every vertex's rotation, in
-// the caller's numbering, into `rotations`, and the energy of every cell, returned. Cost: the whole mesh's weights.
+// One local step over the whole mesh (every vertex a cell) for `positions` (#V by 3): the energy of every cell,
+// returned, and, unless `rotations` is null, every vertex's rotation in the caller's numbering into it (for the
+// elements energy, the rotation that best fits the edges of the vertex's triangles). Cost: the whole mesh's weights.
 double wholeMeshLocalStep(const Positions& rest, const Triangles& triangles, const SolverOptions& options,
-                          const Positions& positions, std::vector<Eigen::Matrix3d>& rotations) {
+                          const Positions& positions, std::vector<Eigen::Matrix3d>* rotations) {
   ArapSolver::Impl whole;
   const auto vertexCount = static_cast<int>(rest.rows());
   SolveDomain domain;
@@ -382,16 +415,20 @@ double wholeMeshLocalStep(const Positions& rest, const Triangles& triangles, con
   std::vector<Eigen::Matrix3d> ours;
   const double energy = whole.localStep(options.energy, whole.orderedTriangles, whole.restRows,
                                         whole.inOurNumbering(positions), ours, whole.faceCovariance, whole.energyParts);
-  rotations.resize(ours.size());
-  for (std::size_t k = 0; k < ours.size(); ++k) rotations[whole.external[k]] = ours[k];
+  if (!rotations) return energy;
+  if (options.energy == Energy::Elements) {
+    whole.localStep(Energy::SpokesAndRims, whole.orderedTriangles, whole.restRows, whole.inOurNumbering(positions), ours,
+                    whole.faceCovariance, whole.energyParts);
+  }
+  rotations->resize(ours.size());
+  for (std::size_t k = 0; k < ours.size(); ++k) (*rotations)[whole.external[k]] = ours[k];
   return energy;
 }
 
 }  // namespace
 
 double ArapSolver::energy(const Positions& positions) const {
-  std::vector<Eigen::Matrix3d> rotations;
-  return wholeMeshLocalStep(rest_, triangles_, options_, positions, rotations);
+  return wholeMeshLocalStep(rest_, triangles_, options_, positions, nullptr);
 }
 
 std::vector<Eigen::Matrix3d> ArapSolver::fittedRotations(const Positions& positions) const {
@@ -400,7 +437,7 @@ std::vector<Eigen::Matrix3d> ArapSolver::fittedRotations(const Positions& positi
                                 std::to_string(positions.rows()) + " positions were given.");
   }
   std::vector<Eigen::Matrix3d> rotations;
-  wholeMeshLocalStep(rest_, triangles_, options_, positions, rotations);
+  wholeMeshLocalStep(rest_, triangles_, options_, positions, &rotations);
   return rotations;
 }
 

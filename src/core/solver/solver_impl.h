@@ -6,6 +6,7 @@
 
 #include <Eigen/Sparse>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,8 +46,15 @@ struct ArapSolver::Impl {
   Eigen::SparseMatrix<double> L;      // The domain's Laplacian of the corner weights.
   CompressedRows neighbours;          // Spokes: the neighbours j of each vertex i ...
   std::vector<double> neighbourWeights;  // ... and w_ij, aligned with neighbours.items.
-  CompressedRows faces;               // Spokes-and-rims: the triangles incident to each vertex.
+  CompressedRows faces;               // Spokes-and-rims, elements: the triangles incident to each vertex.
   long negativeEdges = 0;             // Edges whose weight w_ij is negative.
+  bool flat = false;                  // The rest vertices lie in one plane (to 1e-9 of their diagonal) ...
+  Eigen::Vector3d planePoint = Eigen::Vector3d::Zero();   // ... through this point ...
+  Eigen::Vector3d planeNormal = Eigen::Vector3d::UnitZ();  // ... normal to this.
+  // Set while the mesh is flat and every target lies in its plane: the local step then fits rotations in the plane
+  // only (about this normal), as a two-dimensional ARAP does, so that a triangle turned over in the plane is not
+  // "fitted" by a half turn out of it.
+  std::optional<Eigen::Vector3d> fitInPlane;
 
   // Topology.
   std::vector<int> component;  // Component id of each vertex of the domain (its triangles' graph).
@@ -117,16 +125,22 @@ struct ArapSolver::Impl {
                         const std::vector<Eigen::Matrix3d>& R) const;
 
   // The local step for the positions `current`: the rotation R_i that best fits each cell into `R` (one per vertex
-  // of the domain; the ring's are left as they are), and the ARAP energy of the cells of `current` under those
+  // of the domain, the ring's left as they are; for the elements energy one per triangle of T), and the ARAP energy of the cells of `current` under those
   // rotations, which is the energy of the shape (the minimum over rotations) but for the constant cells outside the
   // domain, returned. Spokes: in blocks, each gathering its covariances, fitting them at once (fitRotations is
   // faster per rotation on many) and summing its energy while the block's neighbours are still in cache.
   // Spokes-and-rims: per-triangle covariances, summed per vertex and fitted, then the energy per triangle.
+  // Elements: per-triangle covariances, each fitted, then the energy per triangle.
   // The energy is a fixedOrderSum (`energyParts` its scratch): the same bits for any number of threads. Compiled
   // for two instruction sets (ARAP_VECTOR_CLONES, on the definition).
   double localStep(Energy energy, const Triangles& T, const PointRows& rest, const PointRows& current,
                    std::vector<Eigen::Matrix3d>& R, std::vector<Eigen::Matrix3d>& triangleS,
                    std::vector<double>& energyParts) const;
+
+  // With fitInPlane set, makes each of the `count` covariances fit a rotation about that normal: adds ‖S‖·n nᵀ, which
+  // leaves tr(R S) unchanged for every such rotation and makes n the largest singular direction, so that the
+  // reflection is fixed in the plane.
+  void keepInPlane(Eigen::Matrix3d* S, int count) const;
 
   // b_i for the free vertices, minus the eliminated columns (rhsConstant), into `rhs`. Compiled for two
   // instruction sets (ARAP_VECTOR_CLONES, on the definition).

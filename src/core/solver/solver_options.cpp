@@ -28,7 +28,8 @@ std::string_view nameOf(Enum value, const Names<Enum, N>& names) {
 constexpr Names<Backend, 2> kBackendNames{{{Backend::Cholesky, "cholesky"}, {Backend::LU, "lu"}}};
 constexpr Names<Weighting, 3> kWeightingNames{
     {{Weighting::Cotangent, "cotangent"}, {Weighting::Clamped, "clamped"}, {Weighting::Uniform, "uniform"}}};
-constexpr Names<Energy, 2> kEnergyNames{{{Energy::SpokesAndRims, "spokes-and-rims"}, {Energy::Spokes, "spokes"}}};
+constexpr Names<Energy, 3> kEnergyNames{
+    {{Energy::SpokesAndRims, "spokes-and-rims"}, {Energy::Spokes, "spokes"}, {Energy::Elements, "elements"}}};
 constexpr Names<Acceleration, 2> kAccelerationNames{{{Acceleration::Lbfgs, "lbfgs"}, {Acceleration::None, "none"}}};
 
 // The shortest decimal text that reads back as exactly `value` ("0.0001", not "0.00010000000000000000479").
@@ -155,8 +156,9 @@ const std::vector<SolverSetting>& solverSettings() {
                     "lbfgs: L-BFGS on the ARAP energy, preconditioned by the factored Laplacian; none: the plain "
                     "local/global iteration, step for step as libigl and CGAL iterate."),
       choiceSetting("energy", &SolverOptions::energy, kEnergyNames,
-                    "The rigid cells: spokes-and-rims (every edge of a vertex's triangles, Chao et al. 2010), or "
-                    "spokes (the vertex's own edges, Sorkine & Alexa 2007)."),
+                    "The rigid cells: spokes-and-rims (every edge of a vertex's triangles, Chao et al. 2010), "
+                    "spokes (the vertex's own edges, Sorkine & Alexa 2007) or elements (each triangle, with a "
+                    "rotation of its own, as libigl's elements energy)."),
       choiceSetting("weights", &SolverOptions::weights, kWeightingNames,
                     "Edge weights: cotangent (½(cot α + cot β), negatives kept, as libigl), clamped (each "
                     "half-cotangent clamped at 0, as CGAL) or uniform (1)."),
