@@ -149,9 +149,14 @@ add_test(NAME BenchmarkWritesItsResultsFiles
 
 # Every way to settle that the benchmark measures reaches the settled shape on an easy case, in its own time.
 if(TARGET arap_bench)
+  # With CHOLMOD, the cost of a Newton factorization is measured too.
+  set(newton_row "")
+  if(ARAP_HAVE_CHOLMOD)
+    set(newton_row "[|] Newton: its factorization alone [|] — [|] [0-9]+ [|] [0-9]+ [|] .*")
+  endif()
   add_test(NAME BenchmarkCandidatesSettleTheSmallBar COMMAND arap_bench candidates bar:12)
   set_tests_properties(BenchmarkCandidatesSettleTheSmallBar PROPERTIES
-    PASS_REGULAR_EXPRESSION "[|] bar-3k [|] lbfgs [|] [0-9]+ [|] [0-9]+ [|] [0-9]+ [|] yes .*[|] coarse 0.1, 2 levels [|] [0-9]+ [|] [0-9]+ [|] [0-9]+ [|] yes "
+    PASS_REGULAR_EXPRESSION "[|] bar-3k [|] lbfgs [|] [0-9]+ [|] [0-9]+ [|] [0-9]+ [|] yes .*${newton_row}[|] coarse 0.1, 2 levels [|] [0-9]+ [|] [0-9]+ [|] [0-9]+ [|] yes "
     FAIL_REGULAR_EXPRESSION "[*][*]no[*][*]")
 endif()
 

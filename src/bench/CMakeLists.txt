@@ -12,14 +12,16 @@ target_include_directories(arap_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(arap_bench_support PUBLIC arap_core)
 arap_target_settings(arap_bench_support)
 
-add_executable(arap_bench arap_bench.cpp bandwidth.cpp file_io.cpp settle.cpp candidates.cpp coarse_mesh.cpp smooth_shape.cpp)
+add_executable(arap_bench arap_bench.cpp bandwidth.cpp file_io.cpp settle.cpp candidates.cpp coarse_mesh.cpp free_block.cpp
+                          smooth_shape.cpp)
 target_link_libraries(arap_bench PRIVATE arap_bench_support OpenMeshCore OpenMeshTools CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(arap_bench PRIVATE OpenMP::OpenMP_CXX)  # The bandwidth probe reads on every core.
 endif()
 if(ARAP_HAVE_CHOLMOD)
-  # `arap_bench factor`: our numeric factorization against cholmod_factorize, through the backend's own header.
-  target_sources(arap_bench PRIVATE factor_compare.cpp)
+  # `arap_bench factor`: our numeric factorization against cholmod_factorize, through the backend's own header;
+  # and what one factorization of the Hessian costs, for the candidates.
+  target_sources(arap_bench PRIVATE factor_compare.cpp hessian_factor.cpp)
   target_include_directories(arap_bench PRIVATE ${PROJECT_SOURCE_DIR}/src/core/sparse)
   target_include_directories(arap_bench SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
   target_compile_definitions(arap_bench PRIVATE ARAP_WITH_CHOLMOD)

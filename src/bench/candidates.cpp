@@ -13,6 +13,7 @@
 #include "arap/solver.h"
 #include "bench_case.h"
 #include "coarse_mesh.h"
+#include "hessian_factor.h"
 #include "measure.h"
 #include "median.h"
 #include "smooth_shape.h"
@@ -158,6 +159,18 @@ void runCandidates(const CandidateSettings& settings) {
     solver.setConstraints(benchCase.constraints, benchCase.name);
     print("lbfgs", runTracked(solver, settled, limit, diagonal, 0));
   }
+#ifdef ARAP_WITH_CHOLMOD
+  {
+    // Newton, projected or taken when L-BFGS stalls, factors the Hessian at least once: what that alone costs.
+    const HessianFactorCost newton = measureHessianFactor(benchCase, 3);
+    std::printf("| %s | Newton: its factorization alone | — | %.0f | %.0f | — | — | — | — | one numeric factorization "
+                "of the exact Hessian's pattern, %ld rows, %.1e factor entries, the least any Newton step costs; "
+                "each solve with it %.1f plain eq. |\n",
+                benchCase.name.c_str(), newton.numericMs / plainMs, newton.numericMs, newton.rows,
+                newton.factorEntries, newton.solveMs / plainMs);
+    std::fflush(stdout);
+  }
+#endif
   const auto smooth = [](int order) {
     return [order](const BenchCase& c) { return smoothFirstShape(c.rest, c.triangles, c.constraints, order); };
   };

@@ -13,39 +13,15 @@
 #endif
 
 #include "arap/atomic_file.h"
-#include "arap/cotan_weights.h"
 #include "bench_case.h"
 #include "cholmod_setup.h"
+#include "free_block.h"
 #include "linear_backend.h"
 #include "measure.h"
 #include "median.h"
 
 namespace arap::bench {
 namespace {
-
-// The cotangent Laplacian's block of the vertices that are neither stable nor in a handle: the matrix the solver
-// factors, up to the order of its rows, which AMD makes its own.
-Eigen::SparseMatrix<double> freeBlock(const BenchCase& benchCase) {
-  const auto n = static_cast<int>(benchCase.rest.rows());
-  std::vector<int> index(static_cast<std::size_t>(n), 0);
-  for (const int v : benchCase.constraints.stable) index[v] = -1;
-  for (const HandleGroup& group : benchCase.constraints.handles) {
-    for (const int v : group.vertices) index[v] = -1;
-  }
-  int free = 0;
-  for (int& i : index) i = i < 0 ? -1 : free++;
-  const Eigen::SparseMatrix<double> L = laplacian(
-      benchCase.triangles, cornerWeights(benchCase.rest, benchCase.triangles, Weighting::Cotangent), n);
-  std::vector<Eigen::Triplet<double>> entries;
-  for (int column = 0; column < L.outerSize(); ++column) {
-    for (Eigen::SparseMatrix<double>::InnerIterator it(L, column); it; ++it) {
-      if (index[it.row()] >= 0 && index[column] >= 0) entries.emplace_back(index[it.row()], index[column], it.value());
-    }
-  }
-  Eigen::SparseMatrix<double> A(free, free);
-  A.setFromTriplets(entries.begin(), entries.end());
-  return A;
-}
 
 // CHOLMOD's supernodal analysis of `A` with the backend's settings (AMD alone, postordered), and its own
 // numeric factorization on it, timed.
@@ -81,7 +57,7 @@ class CholmodOwn {
 
 void runFactorCompare(const FactorCompareSettings& settings) {
   const BenchCase benchCase = loadBenchCase(settings.spec);
-  const Eigen::SparseMatrix<double> A = freeBlock(benchCase);
+  const Eigen::SparseMatrix<double> A = freeLaplacianBlock(benchCase);
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   int threadLimit = cores;
 #ifdef _OPENMP

@@ -348,7 +348,10 @@ if [[ $quick == 0 ]]; then
   echo
   echo "== candidates, load average $(cut -d' ' -f1-3 /proc/loadavg)" >&2
   echo "Ways to settle: each candidate on each case, default settings (spokes-and-rims, cotangent), stopping rule at"
-  echo "5e-5, checked against the settled shape (our solver from nothing to 1e-8). lbfgs: the default. harmonic and"
+  echo "5e-5, checked against the settled shape (our solver from nothing to 1e-8). lbfgs: the default. Newton: not a"
+  echo "solve, but what any Newton step pays before it starts, one numeric factorization of a matrix with the exact"
+  echo "Hessian's pattern (its analysis left out), by the solver's Cholesky backend, and in its note one solve with"
+  echo "that factor. harmonic and"
   echo "biharmonic first: the solve starts from the constrained vertices' displacement spread smoothly (cotangent"
   echo "Laplacian, and its square with the lumped mass) instead of the rest shape. blended motion first: from each"
   echo "handle's rigid motion applied in part, by the harmonic function that is 1 on the handle. coarse: the case"
