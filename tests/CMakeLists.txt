@@ -27,6 +27,7 @@ add_executable(arap_core_tests
   elements_energy_test.cpp
   region_test.cpp
   rotations_test.cpp
+  smoothed_rotations_test.cpp
   solver_test.cpp
   team_size_test.cpp
 )
@@ -158,6 +159,18 @@ if(TARGET arap_bench)
   set_tests_properties(BenchmarkCandidatesSettleTheSmallBar PROPERTIES
     PASS_REGULAR_EXPRESSION "[|] bar-3k [|] lbfgs [|] [0-9]+ [|] [0-9]+ [|] [0-9]+ [|] yes .*${newton_row}[|] coarse 0.1, 2 levels [|] [0-9]+ [|] [0-9]+ [|] [0-9]+ [|] yes "
     FAIL_REGULAR_EXPRESSION "[*][*]no[*][*]")
+endif()
+
+# The smoothed-rotations energy is CGAL's SRE_ARAP, iterate for iterate (src/bench/peers/cgal_sre_check.cpp), on
+# CGAL's cactus and the other deformation-survey cases with CGAL's α; built with -DARAP_BUILD_CGAL_PEER=ON (CI's
+# .ci/cgal-check.sh), skipped without ../shared.
+if(TARGET arap_cgal_sre_check)
+  foreach(case bar cylinder plane cactus)
+    set(stem "${PROJECT_SOURCE_DIR}/../shared/data/meshes/survey_${case}")
+    add_test(NAME SmoothedRotationsMatchCgalSreArap_${case}
+             COMMAND arap_cgal_sre_check ${stem}.off ${stem}.sel ${stem}.def --iterations 30 --skip-missing)
+    set_tests_properties(SmoothedRotationsMatchCgalSreArap_${case} PROPERTIES SKIP_RETURN_CODE 77)
+  endforeach()
 endif()
 
 # The core must know nothing of GL, windowing, Embree or ImGui.

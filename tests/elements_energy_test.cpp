@@ -11,6 +11,7 @@
 #include "arap/cotan_weights.h"
 #include "arap/primitive_meshes.h"
 #include "arap/solver.h"
+#include "dense_global_step.h"
 #include "test_meshes.h"
 
 namespace arap {
@@ -28,62 +29,32 @@ SolverOptions elements(int iterations, Acceleration acceleration = Acceleration:
   return options;
 }
 
-// The lowest tenth of `p` along y stable, the highest tenth a handle turned by `degrees` about z and shifted.
-Constraints bottomAndTurnedTop(const Positions& p, double degrees, const Eigen::Vector3d& shift) {
-  const double lo = p.col(1).minCoeff(), hi = p.col(1).maxCoeff();
-  Constraints c;
-  HandleGroup top;
-  for (int v = 0; v < p.rows(); ++v) {
-    if (p(v, 1) <= lo + 0.1 * (hi - lo)) c.stable.push_back(v);
-    if (p(v, 1) >= hi - 0.1 * (hi - lo)) top.vertices.push_back(v);
-  }
-  top.motion.linear = HandleMotion::rotationAboutAxis({0, 0, 1}, degrees);
-  top.motion.translation = shift;
-  c.handles.push_back(top);
-  return c;
-}
-
 // The elements iteration written out densely, from its definition: R_f = the rotation closest to
 // S_f = Σ_k c_k e_k e'_kᵀ over the triangle's edges (Kabsch, reflection fixed; in the plane for a flat mesh moved
 // in its plane), then L x = b with
 // b_i = Σ_f Σ_j c^f_ij R_f (p_i − p_j) and the constrained rows eliminated.
 class DenseElementsReference {
  public:
-  DenseElementsReference(const MeshData& mesh, const Constraints& c) : mesh_(mesh) {
-    corner_ = cornerWeights(mesh.positions, mesh.triangles, Weighting::Cotangent);
-    const auto n = static_cast<int>(mesh.positions.rows());
-    Eigen::MatrixXd L = Eigen::MatrixXd(laplacian(mesh.triangles, corner_, n));
-    const Positions targets = c.targets(mesh.positions);
-    const auto ids = c.constrainedVertices();
-    for (std::size_t r = 0; r < ids.size(); ++r) fixed_[ids[r]] = targets.row(static_cast<Eigen::Index>(r));
-    for (int v = 0; v < n; ++v) {
-      if (!fixed_.count(v)) free_.push_back(v);
-    }
-    Eigen::MatrixXd Lff(free_.size(), free_.size());
-    coupling_ = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(free_.size()), 3);
-    for (std::size_t a = 0; a < free_.size(); ++a) {
-      for (std::size_t b = 0; b < free_.size(); ++b) Lff(a, b) = L(free_[a], free_[b]);
-      for (const auto& [v, target] : fixed_) coupling_.row(static_cast<Eigen::Index>(a)) += L(free_[a], v) * target;
-    }
-    factor_.compute(Lff);
-    current_ = mesh.positions;
-    for (const auto& [v, target] : fixed_) current_.row(v) = target;
-    inThePlaneZ_ = mesh.positions.col(2).cwiseAbs().maxCoeff() == 0 && current_.col(2).cwiseAbs().maxCoeff() == 0;
-  }
+  DenseElementsReference(const MeshData& mesh, const Constraints& c)
+      : mesh_(mesh),
+        corner_(cornerWeights(mesh.positions, mesh.triangles, Weighting::Cotangent)),
+        step_(Eigen::MatrixXd(laplacian(mesh.triangles, corner_, static_cast<int>(mesh.positions.rows()))), mesh, c),
+        current_(step_.start()) {}
 
   const Positions& iterate() {
     const Positions& p = mesh_.positions;
     const Triangles& T = mesh_.triangles;
-    Eigen::MatrixXd b = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(free_.size()), 3);
+    const std::vector<int>& free = step_.freeVertices();
+    Eigen::MatrixXd b = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(free.size()), 3);
     std::map<int, Eigen::Index> row;
-    for (std::size_t a = 0; a < free_.size(); ++a) row[free_[a]] = static_cast<Eigen::Index>(a);
+    for (std::size_t a = 0; a < free.size(); ++a) row[free[a]] = static_cast<Eigen::Index>(a);
     for (Eigen::Index f = 0; f < T.rows(); ++f) {
       Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
       for (int k = 0; k < 3; ++k) {
         const int i = T(f, (k + 1) % 3), j = T(f, (k + 2) % 3);
         S += corner_(f, k) * (p.row(i) - p.row(j)).transpose() * (current_.row(i) - current_.row(j));
       }
-      const Eigen::Matrix3d R = test::closestRotation(S, inThePlaneZ_);
+      const Eigen::Matrix3d R = test::closestRotation(S, step_.inThePlaneZ());
       for (int k = 0; k < 3; ++k) {
         const int i = T(f, (k + 1) % 3), j = T(f, (k + 2) % 3);
         const Eigen::RowVector3d edge = corner_(f, k) * (R * (p.row(i) - p.row(j)).transpose()).transpose();
@@ -91,26 +62,21 @@ class DenseElementsReference {
         if (row.count(j)) b.row(row[j]) -= edge;
       }
     }
-    const Eigen::MatrixXd x = factor_.solve(b - coupling_);
-    for (std::size_t a = 0; a < free_.size(); ++a) current_.row(free_[a]) = x.row(static_cast<Eigen::Index>(a));
+    step_.solve(b, current_);
     return current_;
   }
 
  private:
   const MeshData& mesh_;
   Eigen::MatrixX3d corner_;
-  std::map<int, Eigen::RowVector3d> fixed_;
-  std::vector<int> free_;
-  Eigen::MatrixXd coupling_;  // L_fc · targets.
-  Eigen::LDLT<Eigen::MatrixXd> factor_;
+  test::DenseGlobalStep step_;
   Positions current_;
-  bool inThePlaneZ_ = false;  // A flat mesh moved in its plane: rotations are fitted in the plane.
 };
 
 TEST(ElementsEnergy, MatchesADenseReferenceIterationByIteration) {
   for (const auto& [name, mesh] : test::meshFamily()) {
     const double scale = boundingBoxDiagonal(mesh.positions);
-    const Constraints c = bottomAndTurnedTop(mesh.positions, 70, Eigen::Vector3d(0.2, -0.1, 0) * scale);
+    const Constraints c = test::bottomAndTurnedTop(mesh.positions, 70, Eigen::Vector3d(0.2, -0.1, 0) * scale);
     DenseElementsReference reference(mesh, c);
     ArapSolver solver(mesh.positions, mesh.triangles, elements(8));
     solver.setConstraints(c);
@@ -131,20 +97,17 @@ TEST(ElementsEnergy, KeepsTheRestPoseAndARigidMotionWithZeroEnergy) {
     motion.translation = Eigen::Vector3d(1, -2, 0.5) * scale;
     const Positions moved = (mesh.positions * motion.linear.transpose()).rowwise() + motion.translation.transpose();
     for (const bool atRest : {true, false}) {
-      Constraints c = bottomAndTurnedTop(mesh.positions, 0, Eigen::Vector3d::Zero());
+      Constraints c = test::bottomAndTurnedTop(mesh.positions, 0, Eigen::Vector3d::Zero());
       if (!atRest) {
         c.handles[0].motion = motion;
         c.handles[0].vertices.insert(c.handles[0].vertices.end(), c.stable.begin(), c.stable.end());
         c.stable.clear();
       }
       const Positions& expected = atRest ? mesh.positions : moved;
-      ArapSolver solver(mesh.positions, mesh.triangles, elements(5, Acceleration::Lbfgs));
-      solver.setConstraints(c);
-      solver.setPositions(expected);
-      const SolveReport report = solver.solve();
-      EXPECT_LT((solver.positions() - expected).cwiseAbs().maxCoeff(), 1e-12 * scale) << name;
-      EXPECT_LT(report.perIteration.back().energy, 1e-20 * scale * scale) << name;
-      EXPECT_LT(solver.energy(expected), 1e-20 * scale * scale) << name;
+      const test::HeldShape held = test::solveFrom(mesh, c, elements(5, Acceleration::Lbfgs), expected);
+      EXPECT_LT(held.largestMove, 1e-12 * scale) << name;
+      EXPECT_LT(held.lastEnergy, 1e-20 * scale * scale) << name;
+      EXPECT_LT(held.energyOfShape, 1e-20 * scale * scale) << name;
     }
   }
 }
@@ -155,7 +118,7 @@ TEST(ElementsEnergy, ScaledMeshGivesTheScaledResult) {
   const MeshData box = makeGrid(2.0, 12);
   for (const Acceleration acceleration : {Acceleration::None, Acceleration::Lbfgs}) {
     Positions reference;
-    const Constraints unit = bottomAndTurnedTop(box.positions, 60, {0.5, -0.5, 0});
+    const Constraints unit = test::bottomAndTurnedTop(box.positions, 60, {0.5, -0.5, 0});
     deform(box.positions, box.triangles, unit, elements(20, acceleration), reference);
     for (const double scale : {1e-6, 1e6}) {
       Constraints scaled = unit;
@@ -171,7 +134,7 @@ TEST(ElementsEnergy, ScaledMeshGivesTheScaledResult) {
 // Both iterations settle on the same shape: L-BFGS minimizes the energy the plain iteration descends.
 TEST(ElementsEnergy, PlainAndAcceleratedSettleOnTheSameShape) {
   const MeshData bar = makeGrid(2.0, 16);
-  const Constraints c = bottomAndTurnedTop(bar.positions, 60, {1, 0, 0});
+  const Constraints c = test::bottomAndTurnedTop(bar.positions, 60, {1, 0, 0});
   Positions shapes[2];
   int iterations[2] = {0, 0};
   for (const Acceleration acceleration : {Acceleration::None, Acceleration::Lbfgs}) {
@@ -205,16 +168,16 @@ TEST(ElementsEnergy, WarnsOnACurvedSurfaceOnly) {
   const MeshData box = makeBox({1, 2, 1}, {2, 3, 2});
   const MeshData grid = makeGrid(2.0, 4);
   ArapSolver curved(box.positions, box.triangles, elements(1));
-  curved.setConstraints(bottomAndTurnedTop(box.positions, 10, Eigen::Vector3d::Zero()));
+  curved.setConstraints(test::bottomAndTurnedTop(box.positions, 10, Eigen::Vector3d::Zero()));
   ASSERT_EQ(curved.warnings().size(), 1u);
   EXPECT_NE(curved.warnings()[0].find("curved surface"), std::string::npos);
   ArapSolver flat(grid.positions, grid.triangles, elements(1));
-  flat.setConstraints(bottomAndTurnedTop(grid.positions, 10, Eigen::Vector3d::Zero()));
+  flat.setConstraints(test::bottomAndTurnedTop(grid.positions, 10, Eigen::Vector3d::Zero()));
   EXPECT_TRUE(flat.warnings().empty());
   SolverOptions rims = elements(1);
   rims.energy = Energy::SpokesAndRims;
   ArapSolver smooth(box.positions, box.triangles, rims);
-  smooth.setConstraints(bottomAndTurnedTop(box.positions, 10, Eigen::Vector3d::Zero()));
+  smooth.setConstraints(test::bottomAndTurnedTop(box.positions, 10, Eigen::Vector3d::Zero()));
   EXPECT_TRUE(smooth.warnings().empty());
 }
 

@@ -145,7 +145,9 @@ TEST(ReadScene, NamesTheKnightGroupsAsLibiglsTutorial405Does) {
 TEST(ReadScene, RefusesEachBrokenFixtureNamingTheFileAndTheJsonPath) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"unknown_key_rotate.json", ": handles[1].rotate: unknown key \"angle\"; expected axis, degrees, center."},
-      {"unknown_top_key.json", ": top level: unknown key \"handle\"; expected mesh, selection, fixed, fixed_positions, handles, region, baked, solver"},
+      {"unknown_top_key.json",
+       ": top level: unknown key \"handle\"; expected mesh, selection, fixed, fixed_positions, handles, region, baked, "
+       "solver"},
       {"unknown_solver_key.json", ": solver: unknown key \"iterations\"; expected max_iterations, tolerance,"},
       {"malformed.json", ": line 2, column 34: syntax error"},
       {"duplicate_key.json", ": handles[0]: the key \"translate\" is written twice"},
@@ -163,7 +165,9 @@ TEST(ReadScene, RefusesEachBrokenFixtureNamingTheFileAndTheJsonPath) {
       {"string_tolerance.json", ": solver.tolerance: expected a number, found the string \"small\"."},
       {"unknown_backend.json", ": solver.backend: unknown backend \"qr\"; expected cholesky or lu."},
       {"unknown_weights.json", ": solver.weights: unknown weights \"mean-value\"; expected cotangent, clamped or"},
-      {"unknown_energy.json", ": solver.energy: unknown energy \"elastic\"; expected spokes-and-rims, spokes or elements."},
+      {"unknown_energy.json",
+       ": solver.energy: unknown energy \"elastic\"; expected spokes-and-rims, spokes, elements or "
+       "smoothed-rotations."},
       {"missing_degrees.json", ": handles[0].rotate: the rotation has no \"degrees\""},
       {"rotate_and_matrix.json", ": handles[0]: give either \"rotate\" or \"matrix\", not both."},
       {"matrix_two_rows.json", ": handles[0].matrix: expected 3 rows of 3 numbers"},
@@ -183,7 +187,8 @@ TEST(ReadScene, RefusesEachBrokenFixtureNamingTheFileAndTheJsonPath) {
       {"fixed_positions_wrong_length.json", ": fixed_positions: expected an array of 2 points, one per \"fixed\""},
       {"fixed_positions_with_selection.json", ": fixed_positions: cannot be combined with a \"selection\""},
       {"start_positions_wrong_length.json",
-       ": handles[0].start_positions: expected an array of 2 points, one per vertex of the handle, found an array of 1"},
+       ": handles[0].start_positions: expected an array of 2 points, one per vertex of the handle, found an array of "
+       "1"},
   };
   for (const auto& [name, expected] : cases) {
     SCOPED_TRACE(name);

@@ -91,7 +91,7 @@ TEST(ArapSolver, ConvergesToARigidMotionOfEveryHandleFromTheRestPose) {
 
 TEST(ArapSolver, EnergyNeverRisesAndConstrainedRowsLandExactly) {
   for (const auto& [name, mesh] : test::meshFamily()) {
-    for (const Energy energy : {Energy::Spokes, Energy::SpokesAndRims, Energy::Elements}) {
+    for (const Energy energy : {Energy::Spokes, Energy::SpokesAndRims, Energy::Elements, Energy::SmoothedRotations}) {
       for (const Weighting weights : {Weighting::Cotangent, Weighting::Clamped, Weighting::Uniform}) {
         SolverOptions options;
         options.energy = energy;
@@ -122,7 +122,7 @@ TEST(ArapSolver, EnergyNeverRisesAndConstrainedRowsLandExactly) {
 
 TEST(ArapSolver, BackendsAgree) {
   for (const auto& [name, mesh] : test::meshFamily()) {
-    for (const Energy energy : {Energy::Spokes, Energy::SpokesAndRims, Energy::Elements}) {
+    for (const Energy energy : {Energy::Spokes, Energy::SpokesAndRims, Energy::Elements, Energy::SmoothedRotations}) {
       Positions results[2];
       for (const Backend backend : {Backend::LU, Backend::Cholesky}) {
         SolverOptions options;

@@ -476,7 +476,7 @@ TEST(TeamSize, TheSolversResultDoesNotDependOnTheThreadsItRanOn) {
   top.motion.translation = Eigen::Vector3d(1, 0, 0);
   constraints.handles.push_back(top);
   for (const Acceleration acceleration : {Acceleration::None, Acceleration::Lbfgs}) {
-    for (const Energy energy : {Energy::Spokes, Energy::SpokesAndRims, Energy::Elements}) {
+    for (const Energy energy : {Energy::Spokes, Energy::SpokesAndRims, Energy::Elements, Energy::SmoothedRotations}) {
       SCOPED_TRACE(static_cast<int>(acceleration) * 2 + static_cast<int>(energy));
       SolverOptions options;
       options.acceleration = acceleration;

@@ -6,7 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "arap/constraints.h"
 #include "arap/primitive_meshes.h"
+#include "arap/solver.h"
 
 namespace arap::test {
 
@@ -36,6 +38,39 @@ inline Eigen::Matrix3d closestRotation(const Eigen::Matrix3d& S, bool inThePlane
   Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
   D(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant();
   return svd.matrixV() * D * svd.matrixU().transpose();
+}
+
+/// The lowest tenth of `p` along y stable, the highest tenth a handle turned by `degrees` about z and shifted.
+inline Constraints bottomAndTurnedTop(const Positions& p, double degrees, const Eigen::Vector3d& shift) {
+  const double lo = p.col(1).minCoeff(), hi = p.col(1).maxCoeff();
+  Constraints c;
+  HandleGroup top;
+  for (int v = 0; v < p.rows(); ++v) {
+    if (p(v, 1) <= lo + 0.1 * (hi - lo)) c.stable.push_back(v);
+    if (p(v, 1) >= hi - 0.1 * (hi - lo)) top.vertices.push_back(v);
+  }
+  top.motion.linear = HandleMotion::rotationAboutAxis({0, 0, 1}, degrees);
+  top.motion.translation = shift;
+  c.handles.push_back(top);
+  return c;
+}
+
+/// A solve started at a shape the constraints should hold: how far it moved, its last iteration's energy and the
+/// energy of the shape itself.
+struct HeldShape {
+  double largestMove = 0;
+  double lastEnergy = 0;
+  double energyOfShape = 0;
+};
+
+/// Solves `mesh` under `c` and `options` from `shape` (#V by 3), which they should hold.
+inline HeldShape solveFrom(const MeshData& mesh, const Constraints& c, const SolverOptions& options,
+                           const Positions& shape) {
+  ArapSolver solver(mesh.positions, mesh.triangles, options);
+  solver.setConstraints(c);
+  solver.setPositions(shape);
+  const SolveReport report = solver.solve();
+  return {(solver.positions() - shape).cwiseAbs().maxCoeff(), report.perIteration.back().energy, solver.energy(shape)};
 }
 
 /// Closed, open, flat and curved meshes of a few hundred vertices.

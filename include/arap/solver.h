@@ -132,12 +132,14 @@ class ArapSolver {
   const Triangles& triangles() const { return triangles_; }
 
   /// The ARAP energy of `positions` (#V by 3) with the rotations fitted to them (the minimum over rotations), over
-  /// every cell of the mesh. Cost: the whole mesh's weights and one local step, O(#F).
+  /// every cell of the mesh. Cost: the whole mesh's weights and one local step, O(#F) (for the smoothed rotations,
+  /// which depend on one another, local steps until the energy stops falling, at most 200).
   double energy(const Positions& positions) const;
 
   /// The rotation R_i fitted to each vertex's cell for `positions` (#V by 3): the local step's, which turns the
   /// vertex's rest edges onto the deformed ones, so that a normal n stored with the rest pose follows as R_i·n
-  /// (for the elements energy, whose rotations are the triangles', the one fitted to the edges of its triangles).
+  /// (for the elements energy, whose rotations are the triangles', the one fitted to the edges of its triangles;
+  /// for the smoothed rotations, those energy() settles on).
   /// #V rotations in the caller's numbering. Cost: the whole mesh's weights and one local step, O(#F).
   std::vector<Eigen::Matrix3d> fittedRotations(const Positions& positions) const;
 

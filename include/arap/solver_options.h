@@ -28,6 +28,10 @@ enum class Energy {
   Spokes,         ///< The edges incident to the vertex (Sorkine & Alexa 2007).
   SpokesAndRims,  ///< All edges of the triangles incident to the vertex (Chao et al. 2010).
   Elements,       ///< Each triangle's three edges, one rotation per triangle (libigl's ARAP_ENERGY_TYPE_ELEMENTS).
+  /// The spokes, plus a term that pulls each vertex's rotation towards its neighbours' (Levi & Gotsman 2014,
+  /// "Smooth Rotation Enhanced As-Rigid-As-Possible Mesh Animation": CGAL's SRE_ARAP), weighted by
+  /// SolverOptions::rotationSmoothness.
+  SmoothedRotations,
 };
 
 /// How the local/global iteration is sped up.
@@ -47,6 +51,9 @@ struct SolverOptions {
   Energy energy = Energy::SpokesAndRims;           ///< Rigid cells.
   Weighting weights = Weighting::Cotangent;        ///< Edge weights.
   Backend backend = Backend::Cholesky;             ///< Factorization of the global step.
+  /// α of the smoothed-rotations energy, as CGAL's set_sre_arap_alpha means it: vertex i's rotation is pulled
+  /// towards each neighbour's with the weight α·A/deg_i (A the mesh's area, deg_i its valence). 0 is the spokes.
+  double rotationSmoothness = 0.02;
 };
 
 /// The lower-case name of a setting's value ("lu", "cholesky", "cotangent", "spokes-and-rims", "lbfgs", ...).

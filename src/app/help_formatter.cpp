@@ -83,6 +83,30 @@ std::string footerLine(const std::string& line, std::size_t width) {
   return head + wrapText(line.substr(textStart), width, textStart, columnsOf(head));
 }
 
+// A term starting at kTermIndent, broken after a '|' where it would pass `width` (a long list of choices), the rest
+// aligned under the first choice; `lastColumns` is where its last line ends.
+std::string wrappedTerm(const std::string& term, std::size_t width, std::size_t& lastColumns) {
+  const std::size_t space = term.find(' ');
+  const std::size_t indent = kTermIndent + (space == std::string::npos ? 0 : columnsOf(term.substr(0, space)) + 1);
+  std::string out;
+  std::size_t column = kTermIndent;
+  std::size_t from = 0;
+  while (from < term.size()) {
+    const std::size_t bar = term.find('|', from);
+    const std::size_t end = bar == std::string::npos ? term.size() : bar + 1;
+    const std::string piece = term.substr(from, end - from);
+    if (from > space && space != std::string::npos && column > indent && column + columnsOf(piece) > width) {
+      out += "\n" + std::string(indent, ' ');
+      column = indent;
+    }
+    out += piece;
+    column += columnsOf(piece);
+    from = end;
+  }
+  lastColumns = column;
+  return out;
+}
+
 }  // namespace
 
 std::size_t terminalColumns(int fd) {
@@ -151,8 +175,8 @@ std::string HelpFormatter::twoColumns(const std::vector<std::pair<std::string, s
   const std::size_t column = std::min(kTermIndent + longest + 2, std::max<std::size_t>(16, width_ * 3 / 8));
   std::string out;
   for (const auto& [term, text] : rows) {
-    out += std::string(kTermIndent, ' ') + term;
-    const std::size_t used = kTermIndent + columnsOf(term);
+    std::size_t used = 0;
+    out += std::string(kTermIndent, ' ') + wrappedTerm(term, width_, used);
     if (!text.empty()) {
       out += used + 2 <= column ? std::string(column - used, ' ') : "\n" + std::string(column, ' ');
       out += wrapText(text, width_, column, column);

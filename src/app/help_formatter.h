@@ -43,7 +43,7 @@ class HelpFormatter : public CLI::Formatter {
 
  private:
   // Rows (term, text) as two columns: terms from column 2, texts from one column shared by the rows; a term too
-  // long for it puts its text on the next line.
+  // long for it puts its text on the next line, and one too long for the line is broken after a '|'.
   std::string twoColumns(const std::vector<std::pair<std::string, std::string>>& rows) const;
 
   std::size_t width_;

@@ -42,4 +42,10 @@ if(ARAP_BUILD_CGAL_PEER)
   # Surface_mesh_deformation's default solver (SparseLU) and closest-rotation traits need Eigen enabled.
   target_compile_definitions(arap_bench_cgal PRIVATE CGAL_EIGEN3_ENABLED)
   arap_target_settings(arap_bench_cgal)
+
+  # The check of the smoothed-rotations energy against CGAL's SRE_ARAP (a test: tests/CMakeLists.txt runs it).
+  add_executable(arap_cgal_sre_check peers/cgal_sre_check.cpp)
+  target_link_libraries(arap_cgal_sre_check PRIVATE arap_bench_support CGAL::CGAL CLI11::CLI11)
+  target_compile_definitions(arap_cgal_sre_check PRIVATE CGAL_EIGEN3_ENABLED)
+  arap_target_settings(arap_cgal_sre_check)
 endif()

@@ -156,9 +156,11 @@ def read_mesh(path: Union[str, os.PathLike[str]]) -> Mesh:
     and the place."""
 
 def write_mesh(path: Union[str, os.PathLike[str]], mesh: Mesh, positions: Optional[npt.ArrayLike] = None,
-               overwrite: bool = False, *, energy: str = 'spokes-and-rims', weights: str = 'cotangent') -> None:
+               overwrite: bool = False, *, energy: str = 'spokes-and-rims', rotation_smoothness: float = 0.02,
+               weights: str = 'cotangent') -> None:
     """Writes `mesh` (with its vertices at `positions`, #V x 3, when given) as the extension says, atomically; its
-    stored normals turn by the rotations that `energy` and `weights` (as Solver takes them) fit to the motion. An
+    stored normals turn by the rotations that `energy`, `rotation_smoothness` and `weights` (as Solver takes them)
+    fit to the motion. An
     OBJ gets its own material library beside it, named after it, with any texture outside the output's folder
     copied beside it. Refuses to replace the file the mesh was read from unless overwrite=True; raises OutputError, and InputError for
     a setting it does not take."""
@@ -182,17 +184,18 @@ class Solver:
     """The ARAP solver of one mesh: factors once per constraint set, then iterates."""
     @overload
     def __init__(self, mesh: Mesh, *, max_iterations: int = 1000, tolerance: float = 0.0001,
-                 acceleration: str = 'lbfgs', energy: str = 'spokes-and-rims', weights: str = 'cotangent',
-                 backend: str = 'cholesky') -> None:
+                 acceleration: str = 'lbfgs', energy: str = 'spokes-and-rims', rotation_smoothness: float = 0.02,
+                 weights: str = 'cotangent', backend: str = 'cholesky') -> None:
         """The solver of `mesh` (read_mesh's): its reports name the file and its face count. max_iterations: the
         iteration cap of a solve; tolerance: converged within this fraction of the bounding-box diagonal of the
-        settled shape (0 runs exactly max_iterations); acceleration: 'lbfgs' or 'none'; energy: 'spokes-and-rims'
-        or 'spokes'; weights: 'cotangent', 'clamped' or 'uniform'; backend: 'cholesky' or 'lu'. Raises InputError
-        for a value a setting does not take."""
+        settled shape (0 runs exactly max_iterations); acceleration: 'lbfgs' or 'none'; energy: 'spokes-and-rims',
+        'spokes', 'elements' or 'smoothed-rotations'; rotation_smoothness: α of 'smoothed-rotations', as CGAL's;
+        weights: 'cotangent', 'clamped' or 'uniform'; backend: 'cholesky' or 'lu'. Raises InputError for a value a
+        setting does not take."""
     @overload
     def __init__(self, positions: npt.ArrayLike, triangles: npt.ArrayLike, *, max_iterations: int = 1000,
                  tolerance: float = 0.0001, acceleration: str = 'lbfgs', energy: str = 'spokes-and-rims',
-                 weights: str = 'cotangent', backend: str = 'cholesky') -> None:
+                 rotation_smoothness: float = 0.02, weights: str = 'cotangent', backend: str = 'cholesky') -> None:
         """The solver of the mesh with rest positions `positions` (#V x 3) and `triangles` (#F x 3 vertex ids);
         settings as for Solver(mesh). Its reports have no input file and no face count (None)."""
     @overload

@@ -44,12 +44,13 @@ SolverOptions optionsOf(const std::vector<std::pair<std::string_view, std::strin
   return options;
 }
 
-SolverOptions optionsOf(int maxIterations, double tolerance, const std::string& acceleration,
-                        const std::string& energy, const std::string& weights, const std::string& backend) {
+SolverOptions optionsOf(int maxIterations, double tolerance, const std::string& acceleration, const std::string& energy,
+                        double rotationSmoothness, const std::string& weights, const std::string& backend) {
   return optionsOf({{"max_iterations", settingText(maxIterations)},
                     {"tolerance", settingText(tolerance)},
                     {"acceleration", acceleration},
                     {"energy", energy},
+                    {"rotation_smoothness", settingText(rotationSmoothness)},
                     {"weights", weights},
                     {"backend", backend}});
 }
@@ -215,16 +216,18 @@ PYBIND11_MODULE(arap, m) {
   m.def(
       "write_mesh",
       [](const std::filesystem::path& path, const MeshDocument& mesh, std::optional<Positions> positions,
-         bool overwrite, const std::string& energy, const std::string& weights) {
-        const SolverOptions options = optionsOf({{"energy", energy}, {"weights", weights}});
+         bool overwrite, const std::string& energy, double rotationSmoothness, const std::string& weights) {
+        const SolverOptions options = optionsOf(
+            {{"energy", energy}, {"rotation_smoothness", settingText(rotationSmoothness)}, {"weights", weights}});
         const py::gil_scoped_release release;
         writeDocument(path, mesh, positions, options, overwrite);
       },
-      py::arg("path"), py::arg("mesh"), py::arg("positions") = py::none(), py::arg("overwrite") = false,
-      py::kw_only(), settingArgument("energy"), settingArgument("weights"),
+      py::arg("path"), py::arg("mesh"), py::arg("positions") = py::none(), py::arg("overwrite") = false, py::kw_only(),
+      settingArgument("energy"), settingArgument("rotation_smoothness"), settingArgument("weights"),
       "Writes `mesh` (with its vertices at `positions`, #V x 3, when given) as the extension says, atomically; "
       "written to the format it was read from, the file comes back whole with only the vertices moved. Its stored "
-      "normals turn by the rotations that `energy` and `weights` (as Solver takes them: give the solver's) fit to "
+      "normals turn by the rotations that `energy`, `rotation_smoothness` and `weights` (as Solver takes them: give "
+      "the solver's) fit to "
       "the motion. An OBJ gets its own material library beside it, named after it, and a texture that lies outside "
       "the output's folder is copied beside it, as for `arap deform`. Refuses to replace the file the mesh was read "
       "from unless overwrite=True; raises OutputError, and InputError for a setting it does not take.");
@@ -274,8 +277,10 @@ PYBIND11_MODULE(arap, m) {
 
   py::class_<Solver>(m, "Solver", "The ARAP solver of one mesh: factors once per constraint set, then iterates.")
       .def(py::init([](const MeshDocument& mesh, int maxIterations, double tolerance, const std::string& acceleration,
-                       const std::string& energy, const std::string& weights, const std::string& backend) {
-             const SolverOptions options = optionsOf(maxIterations, tolerance, acceleration, energy, weights, backend);
+                       const std::string& energy, double rotationSmoothness, const std::string& weights,
+                       const std::string& backend) {
+             const SolverOptions options =
+                 optionsOf(maxIterations, tolerance, acceleration, energy, rotationSmoothness, weights, backend);
              const py::gil_scoped_release release;
              Solver solver{ArapSolver(mesh.positions, mesh.triangles, options)};
              if (!mesh.source.empty()) solver.input = mesh.source.string();
@@ -283,23 +288,25 @@ PYBIND11_MODULE(arap, m) {
              return solver;
            }),
            py::arg("mesh"), py::kw_only(), settingArgument("max_iterations"), settingArgument("tolerance"),
-           settingArgument("acceleration"), settingArgument("energy"), settingArgument("weights"),
-           settingArgument("backend"),
+           settingArgument("acceleration"), settingArgument("energy"), settingArgument("rotation_smoothness"),
+           settingArgument("weights"), settingArgument("backend"),
            "The solver of `mesh` (read_mesh's): its reports name the file and its face count. The settings as "
            "`arap deform` names them: max_iterations (iteration cap of a solve), tolerance (converged within this "
            "fraction of the bounding-box diagonal of the settled shape; 0 runs exactly max_iterations), "
-           "acceleration ('lbfgs', 'none'), energy ('spokes-and-rims', 'spokes'), weights ('cotangent', 'clamped', "
-           "'uniform'), backend ('cholesky', 'lu'); raises InputError for a value a setting does not take.")
+           "acceleration ('lbfgs', 'none'), energy ('spokes-and-rims', 'spokes', 'elements', 'smoothed-rotations'), "
+           "rotation_smoothness (α of 'smoothed-rotations', as CGAL's), weights ('cotangent', 'clamped', 'uniform'), "
+           "backend ('cholesky', 'lu'); raises InputError for a value a setting does not take.")
       .def(py::init([](const Positions& positions, const Triangles& triangles, int maxIterations, double tolerance,
-                       const std::string& acceleration, const std::string& energy, const std::string& weights,
-                       const std::string& backend) {
-             const SolverOptions options = optionsOf(maxIterations, tolerance, acceleration, energy, weights, backend);
+                       const std::string& acceleration, const std::string& energy, double rotationSmoothness,
+                       const std::string& weights, const std::string& backend) {
+             const SolverOptions options =
+                 optionsOf(maxIterations, tolerance, acceleration, energy, rotationSmoothness, weights, backend);
              const py::gil_scoped_release release;
              return Solver{ArapSolver(positions, triangles, options)};
            }),
            py::arg("positions"), py::arg("triangles"), py::kw_only(), settingArgument("max_iterations"),
            settingArgument("tolerance"), settingArgument("acceleration"), settingArgument("energy"),
-           settingArgument("weights"), settingArgument("backend"),
+           settingArgument("rotation_smoothness"), settingArgument("weights"), settingArgument("backend"),
            "The solver of the mesh with rest positions `positions` (#V x 3) and `triangles` (#F x 3 vertex ids); "
            "settings as for Solver(mesh). Its reports have no input file and no face count (None).")
       .def(

@@ -40,7 +40,8 @@ def keyword_only(doc, function):
 
 def test_solver_lists_its_settings_keyword_only_with_the_tables_defaults():
     defaults = table_defaults()
-    assert list(defaults) == ["max_iterations", "tolerance", "acceleration", "energy", "weights", "backend"]
+    assert list(defaults) == ["max_iterations", "tolerance", "acceleration", "energy", "rotation_smoothness", "weights",
+                              "backend"]
     expected = list(defaults.items())
     # Solver(mesh, *, ...) and Solver(positions, triangles, *, ...)
     assert keyword_only(arap.Solver.__init__.__doc__, "__init__") == [expected, expected]
@@ -52,14 +53,14 @@ def test_solver_lists_its_settings_keyword_only_with_the_tables_defaults():
     solver = arap.Solver(mesh, max_iterations=7, tolerance=0, acceleration="none", energy="spokes",
                          weights="uniform", backend="lu")
     assert solver.settings == {"max_iterations": 7, "tolerance": 0.0, "acceleration": "none", "energy": "spokes",
-                               "weights": "uniform", "backend": "lu"}
+                               "rotation_smoothness": 0.02, "weights": "uniform", "backend": "lu"}
     with pytest.raises(arap.InputError, match="tolerance"):
         arap.Solver(mesh, tolerance=-1.0)
 
 
 def test_write_mesh_lists_the_settings_it_uses_with_the_tables_defaults():
     defaults = table_defaults()
-    expected = [(key, defaults[key]) for key in ("energy", "weights")]
+    expected = [(key, defaults[key]) for key in ("energy", "rotation_smoothness", "weights")]
     assert keyword_only(arap.write_mesh.__doc__, "write_mesh") == [expected]
 
 
@@ -147,7 +148,7 @@ def test_the_stubs_name_what_the_module_has_with_its_defaults():
         assert list(keywords.items()) == list(defaults.items())
     write = functions["write_mesh"].args
     assert {arg.arg: ast.literal_eval(value) for arg, value in zip(write.kwonlyargs, write.kw_defaults)} == {
-        "energy": defaults["energy"], "weights": defaults["weights"]}
+        key: defaults[key] for key in ("energy", "rotation_smoothness", "weights")}
 
 
 @pytest.mark.parametrize("transform, found", [

@@ -20,8 +20,6 @@
 // iterations. That result is compared with ours_clamped.txt (our solver with clamped weights). The plain run's
 // distance from ours is reported too, for information.
 
-#include <CGAL/Simple_cartesian.h>
-#include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_deformation.h>
 
 #include <CLI/CLI.hpp>
@@ -34,15 +32,15 @@
 #include "arap/atomic_file.h"
 #include "arap/errors.h"
 #include "case_files.h"
+#include "cgal_surface_mesh.h"
 #include "median.h"
 #include "peak_memory.h"
 
 namespace {
 
-using Kernel = CGAL::Simple_cartesian<double>;
-using Point = Kernel::Point_3;
-using SurfaceMesh = CGAL::Surface_mesh<Point>;
-using VertexIndex = SurfaceMesh::Vertex_index;
+using Point = arap::bench::CgalPoint;
+using SurfaceMesh = arap::bench::CgalSurfaceMesh;
+using VertexIndex = arap::bench::CgalVertex;
 using Deformation = CGAL::Surface_mesh_deformation<SurfaceMesh, CGAL::Default, CGAL::Default, CGAL::ORIGINAL_ARAP>;
 using Clock = std::chrono::steady_clock;
 using arap::bench::median;
@@ -52,24 +50,6 @@ constexpr double kAgreementTolerance = 1e-4;
 
 double millisecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-// CGAL's own OFF reader keeps the file's vertex order, so vertex i of the Surface_mesh is vertex i of the case.
-SurfaceMesh readSurfaceMesh(const std::filesystem::path& path) {
-  SurfaceMesh mesh;
-  if (!CGAL::IO::read_OFF(path.string(), mesh) || mesh.number_of_faces() == 0) {
-    throw arap::InputError(path.string() + ": CGAL could not read the mesh as a Surface_mesh.");
-  }
-  return mesh;
-}
-
-arap::Positions positionsOf(const SurfaceMesh& mesh) {
-  arap::Positions result(static_cast<Eigen::Index>(mesh.number_of_vertices()), 3);
-  for (const VertexIndex v : mesh.vertices()) {
-    const Point& p = mesh.point(v);
-    result.row(static_cast<Eigen::Index>(v.idx())) << p.x(), p.y(), p.z();
-  }
-  return result;
 }
 
 Point pointAt(const arap::Positions& positions, Eigen::Index row) {
@@ -89,9 +69,9 @@ void setControls(Deformation& deformation, const arap::bench::ConstraintTargets&
 // K iterations started in our convention (see the top of the file); returns the positions.
 arap::Positions deformInOurConvention(const std::filesystem::path& meshPath,
                                       const arap::bench::ConstraintTargets& constraints, int iterations) {
-  SurfaceMesh mesh = readSurfaceMesh(meshPath);
+  SurfaceMesh mesh = arap::bench::readCgalSurfaceMesh(meshPath);
   const auto vertexCount = static_cast<Eigen::Index>(mesh.number_of_vertices());
-  arap::Positions initial = positionsOf(mesh);
+  arap::Positions initial = arap::bench::positionsOf(mesh);
   std::vector<bool> nearConstraint(static_cast<std::size_t>(vertexCount), false);
   for (std::size_t r = 0; r < constraints.ids.size(); ++r) {
     initial.row(constraints.ids[r]) = constraints.targets.row(static_cast<Eigen::Index>(r));
@@ -120,7 +100,7 @@ arap::Positions deformInOurConvention(const std::filesystem::path& meshPath,
   deformation.deform(1, 0.0);
   setControls(deformation, constraints);
   deformation.deform(static_cast<unsigned int>(iterations), 0.0);
-  return positionsOf(mesh);
+  return arap::bench::positionsOf(mesh);
 }
 
 }  // namespace
@@ -161,7 +141,7 @@ int main(int argc, char** argv) {
     long vertexCount = 0, faceCount = 0;
     for (int repeat = 0; repeat < repeats; ++repeat) {
       auto start = Clock::now();
-      SurfaceMesh mesh = readSurfaceMesh(meshPath);
+      SurfaceMesh mesh = arap::bench::readCgalSurfaceMesh(meshPath);
       const double loadMs = millisecondsSince(start);
       vertexCount = static_cast<long>(mesh.number_of_vertices());
       faceCount = static_cast<long>(mesh.number_of_faces());
@@ -179,7 +159,7 @@ int main(int argc, char** argv) {
       start = Clock::now();
       deformation.deform(static_cast<unsigned int>(iterations), 0.0);
       const double solveMs = millisecondsSince(start);
-      if (repeat == 0) nativeDistance = arap::bench::maxRelativeDistance(positionsOf(mesh), reference);
+      if (repeat == 0) nativeDistance = arap::bench::maxRelativeDistance(arap::bench::positionsOf(mesh), reference);
 
       load.push_back(loadMs);
       weights.push_back(weightsMs);

@@ -60,7 +60,40 @@ ARAP_VECTOR_CLONES double elementsEnergy(const ArapSolver::Impl& impl, int first
   return sum;
 }
 
+// The smoothed-rotations energy of the cells [first, end): each cell's spokes under its rotation, and half its pull
+// towards each neighbouring cell's rotation, pull_i/2 · |R_i − R_j|² (the other half is the neighbour's).
+ARAP_VECTOR_CLONES double smoothedRotationsEnergy(const ArapSolver::Impl& impl, int first, int end,
+                                                  const PointRows& rest, const PointRows& current,
+                                                  const std::vector<Eigen::Matrix3d>& R) {
+  double sum = 0;
+  for (int i = first; i < end; ++i) {
+    sum += impl.spokesEnergy(i, rest, current, R[i]);
+    double apart = 0;
+    for (int k = impl.neighbours.offsets[i]; k < impl.neighbours.offsets[i + 1]; ++k) {
+      const int j = impl.neighbours.items[k];
+      if (j < impl.cellCount()) apart += (R[i] - R[j]).squaredNorm();
+    }
+    sum += 0.5 * impl.rotationPull[i] * apart;
+  }
+  return sum;
+}
+
 }  // namespace
+
+void ArapSolver::Impl::smoothRotations(const PointRows& rest, const PointRows& current,
+                                       std::vector<Eigen::Matrix3d>& R) const {
+  const int firstRing = cellCount();
+  for (const int v : cells) {
+    const int i = internal[v];
+    Eigen::Matrix3d S = spokesCovariance(i, rest, current);
+    for (int k = neighbours.offsets[i]; k < neighbours.offsets[i + 1]; ++k) {
+      const int j = neighbours.items[k];
+      if (j < firstRing) S.noalias() += rotationPull[i] * R[j].transpose();
+    }
+    keepInPlane(&S, 1);
+    R[i] = arap::fitRotation(S);
+  }
+}
 
 void ArapSolver::Impl::keepInPlane(Eigen::Matrix3d* S, int count) const {
   if (!fitInPlane) return;
@@ -126,6 +159,12 @@ ARAP_VECTOR_CLONES double ArapSolver::Impl::localStep(Energy energy, const Trian
                                                       std::vector<double>& partial) const {
   const auto faceCount = static_cast<int>(T.rows());
   R.resize(static_cast<std::size_t>(energy == Energy::Elements ? faceCount : rest.rows()), Eigen::Matrix3d::Identity());
+  if (energy == Energy::SmoothedRotations) {
+    smoothRotations(rest, current, R);
+    return fixedOrderSum(cellCount(), kRotationBlock, partial, [&](int, int first, int end) {
+      return smoothedRotationsEnergy(*this, first, end, rest, current, R);
+    });
+  }
   if (energy == Energy::Spokes) {
     return fixedOrderSum(cellCount(), kRotationBlock, partial, [&](int, int first, int end) {
       return spokesBlock(*this, first, end, rest, current, R);

@@ -13,7 +13,7 @@ ARAP_VECTOR_CLONES void ArapSolver::Impl::formRightHandSide(Energy energy, const
   for (int r = 0; r < freeCount; ++r) {
     const int i = freeVertices[r];
     Eigen::Vector3d b = Eigen::Vector3d::Zero();
-    if (energy == Energy::Spokes) {
+    if (energy == Energy::Spokes || energy == Energy::SmoothedRotations) {
       // b_i = Σ_j ½ w_ij (R_i + R_j)(p_i − p_j)   (Sorkine & Alexa 2007, eq. 8)
       //     = ½ R_i (L p)_i + Σ_j ½ w_ij R_j (p_i − p_j), with the rest Laplacian coordinates L p fixed.
       for (int k = neighbours.offsets[i]; k < neighbours.offsets[i + 1]; ++k) {

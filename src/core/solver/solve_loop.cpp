@@ -168,6 +168,20 @@ class IterationTeams {
   TeamClock clock_;
 };
 
+// dE/dx over Lff·x − b for `energy` (see SolveLoop's constructor).
+double gradientScaleOf(Energy energy) {
+  switch (energy) {
+    case Energy::Spokes:
+    case Energy::SmoothedRotations:
+      return 4.0;
+    case Energy::Elements:
+      return 2.0;
+    case Energy::SpokesAndRims:
+      break;
+  }
+  return 6.0;
+}
+
 // One solve: the iterate x (the free vertices, #free by 3, in the solver's numbering), its energy, and what the
 // acceleration and the settling estimate keep from step to step.
 class SolveLoop {
@@ -178,11 +192,12 @@ class SolveLoop {
         positions_(positions),
         freeCount_(static_cast<int>(impl.freeVertices.size())),
         tolerance_(options.tolerance * impl.diagonal),
-        lbfgs_(options.acceleration == Acceleration::Lbfgs),
+        // The smoothed rotations have no accelerated iteration yet (setConstraints warns).
+        lbfgs_(options.acceleration == Acceleration::Lbfgs && options.energy != Energy::SmoothedRotations),
         // L-BFGS works on the energy's gradient up to its constant factor, ∇ = Lff·x − b: each edge is fitted by two
-        // (spokes) or three (spokes-and-rims) rotations, or once per triangle it lies in (elements), so dE/dx = 4∇,
-        // 6∇ or 2∇.
-        gradientScale_(options.energy == Energy::Spokes ? 4.0 : options.energy == Energy::Elements ? 2.0 : 6.0) {}
+        // (spokes, and the smoothed rotations, whose pull does not depend on x) or three (spokes-and-rims) rotations,
+        // or once per triangle it lies in (elements), so dE/dx = 4∇, 6∇ or 2∇.
+        gradientScale_(gradientScaleOf(options.energy)) {}
 
   SolveReport run(const IterationCallback& onIteration);
 
@@ -239,6 +254,10 @@ class SolveLoop {
   double checkBelowStep_ = 0;
   double lastAcceleratedStep_ = 0;
   double previousStepSquared_ = 0;
+  // Plain steps measured. The first moves the free vertices from where the handles' jump left them, which is no
+  // step of the map near its fixed point: its ratio to the second says nothing of the contraction (the smoothed
+  // rotations' second step is a thousandth of the first, and the next ones barely shrink).
+  int plainSteps_ = 0;
 };
 
 void SolveLoop::placeFree(const Eigen::MatrixX3d& free) {
@@ -354,7 +373,8 @@ LbfgsHistory::StepSize SolveLoop::measureStep(IterationStats& stats) {
   stats.maxStep = size.largestMove;
   if (lbfgs_ && size.largestMove > kShortestAcceleratedStep * impl_.diagonal) {
     impl_.settling.observe(history_->rayleighRitzRate());
-  } else if (!lbfgs_ && previousStepSquared_ > 0 && size.largestMove > kShortestPlainStep * impl_.diagonal) {
+  } else if (!lbfgs_ && ++plainSteps_ > 2 && previousStepSquared_ > 0 &&
+             size.largestMove > kShortestPlainStep * impl_.diagonal) {
     impl_.settling.observe(std::sqrt(size.squaredNorm / previousStepSquared_));
   }
   previousStepSquared_ = size.squaredNorm;

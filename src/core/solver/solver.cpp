@@ -47,6 +47,21 @@ void checkOptions(const SolverOptions& options) {
     throw InputError("The tolerance must be a finite number that is not negative; found " +
                      std::to_string(options.tolerance) + ".");
   }
+  if (!(options.rotationSmoothness >= 0) || !std::isfinite(options.rotationSmoothness)) {
+    throw InputError("The rotation smoothness must be a finite number that is not negative; found " +
+                     std::to_string(options.rotationSmoothness) + ".");
+  }
+}
+
+// The area of the triangles of `triangles` over `positions`.
+double surfaceArea(const Positions& positions, const Triangles& triangles) {
+  double area = 0;
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f) {
+    const Eigen::RowVector3d a = positions.row(triangles(f, 1)) - positions.row(triangles(f, 0));
+    const Eigen::RowVector3d b = positions.row(triangles(f, 2)) - positions.row(triangles(f, 0));
+    area += 0.5 * a.cross(b).norm();
+  }
+  return area;
 }
 
 }  // namespace
@@ -91,6 +106,16 @@ void ArapSolver::Impl::buildDomain(const SolveDomain& domain, const Positions& r
   eliminated.clear();
   factorValid = false;
   domainValid = true;
+}
+
+void ArapSolver::Impl::setRotationPull(Energy energy, double smoothness) {
+  rotationPull.clear();
+  if (energy != Energy::SmoothedRotations) return;
+  rotationPull.resize(static_cast<std::size_t>(cellCount()));
+  for (int i = 0; i < cellCount(); ++i) {
+    const int valence = neighbours.offsets[i + 1] - neighbours.offsets[i];
+    rotationPull[i] = valence > 0 ? smoothness * meshArea / valence : 0.0;
+  }
 }
 
 void ArapSolver::Impl::computeWeights(const PointRows& rest, const Triangles& triangles, Weighting weighting) {
@@ -162,6 +187,7 @@ ArapSolver::ArapSolver(Positions rest, Triangles triangles, SolverOptions option
   impl_->mark.assign(static_cast<std::size_t>(vertexCount), 0);
   impl_->internal.assign(static_cast<std::size_t>(vertexCount), -1);
   impl_->diagonal = boundingBoxDiagonal(rest_);
+  impl_->meshArea = surfaceArea(rest_, triangles_);
 }
 
 ArapSolver::~ArapSolver() = default;
@@ -172,7 +198,11 @@ void ArapSolver::setOptions(const SolverOptions& options) {
   checkOptions(options);
   const bool weightsChanged = options.weights != options_.weights;
   const bool backendChanged = options.backend != options_.backend;
-  const bool mapChanged = weightsChanged || options.energy != options_.energy;
+  const bool mapChanged =
+      weightsChanged || options.energy != options_.energy || options.rotationSmoothness != options_.rotationSmoothness;
+  // The smoothed rotations are fitted on the whole region (see placeMovable), the other energies' on the movable part.
+  const bool domainChanged =
+      (options.energy == Energy::SmoothedRotations) != (options_.energy == Energy::SmoothedRotations);
   options_ = options;
   if (!impl_->domainValid) return;  // The weights come with the first constraints.
   if (weightsChanged) {
@@ -181,6 +211,11 @@ void ArapSolver::setOptions(const SolverOptions& options) {
     timings_.weightsMs = millisecondsSince(start);
   }
   if (weightsChanged || backendChanged) impl_->factorValid = false;
+  if (domainChanged) {
+    placeMovable(impl_->movable, impl_->pinned);
+    holdEliminated();
+  }
+  impl_->setRotationPull(options_.energy, options_.rotationSmoothness);
   if (mapChanged) {
     impl_->settling.clear();
     impl_->teams.reset(impl_->teams.maximum());
@@ -190,18 +225,28 @@ void ArapSolver::setOptions(const SolverOptions& options) {
 
 namespace {
 
-// The vertices of `constraints` that may move: the region's (every vertex's when it has none) that are not
-// constrained. `constrained` is sorted. Sorted, each once.
-std::vector<int> movableVertices(const Constraints& constraints, const std::vector<int>& constrained, int vertexCount) {
-  std::vector<int> candidates;
-  if (constraints.region) {
-    candidates = *constraints.region;
-    if (!std::is_sorted(candidates.begin(), candidates.end())) std::sort(candidates.begin(), candidates.end());
-    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
-  } else {
-    candidates.resize(static_cast<std::size_t>(vertexCount));
-    std::iota(candidates.begin(), candidates.end(), 0);
-  }
+// The region of `constraints`, sorted, each once (nullopt without one).
+std::optional<std::vector<int>> sortedRegion(const Constraints& constraints) {
+  if (!constraints.region) return std::nullopt;
+  std::vector<int> region = *constraints.region;
+  if (!std::is_sorted(region.begin(), region.end())) std::sort(region.begin(), region.end());
+  region.erase(std::unique(region.begin(), region.end()), region.end());
+  return region;
+}
+
+// The vertices of `region` (every vertex when there is none) in order.
+std::vector<int> regionVertices(const std::optional<std::vector<int>>& region, int vertexCount) {
+  if (region) return *region;
+  std::vector<int> all(static_cast<std::size_t>(vertexCount));
+  std::iota(all.begin(), all.end(), 0);
+  return all;
+}
+
+// The vertices that may move: those of `region` (sorted; every vertex's when there is none) that are not
+// `constrained` (sorted). Sorted, each once.
+std::vector<int> movableVertices(const std::optional<std::vector<int>>& region, const std::vector<int>& constrained,
+                                 int vertexCount) {
+  const std::vector<int> candidates = regionVertices(region, vertexCount);
   std::vector<int> movable;
   movable.reserve(candidates.size());
   std::set_difference(candidates.begin(), candidates.end(), constrained.begin(), constrained.end(),
@@ -217,10 +262,13 @@ void ArapSolver::setConstraints(const Constraints& constraints, const std::strin
   constraints.validate(vertexCount, source);
   std::vector<int> constrained = constraints.constrainedVertices();
   Positions targets = constraints.targets(rest_);
-  std::vector<int> movable = movableVertices(constraints, constrained, vertexCount);
+  std::optional<std::vector<int>> region = sortedRegion(constraints);
+  std::vector<int> movable = movableVertices(region, constrained, vertexCount);
   // A handle dragged changes the targets only: the domain, the eliminated set and the factor stay.
   const bool pinned = !constrained.empty() || constraints.region.has_value();
-  if (!impl.domainValid || !impl.factorValid || movable != impl.movable || pinned != impl.pinned) {
+  const bool regionChanged = options_.energy == Energy::SmoothedRotations && region != impl.region;
+  impl.region = std::move(region);
+  if (!impl.domainValid || !impl.factorValid || movable != impl.movable || pinned != impl.pinned || regionChanged) {
     placeMovable(movable, pinned);
     impl.movable = std::move(movable);
     impl.pinned = pinned;
@@ -241,6 +289,11 @@ void ArapSolver::setConstraints(const Constraints& constraints, const std::strin
                        "It is meant for flat meshes moved in their plane; spokes-and-rims (the default) keeps a "
                        "curved surface smooth.");
   }
+  if (options_.energy == Energy::SmoothedRotations && options_.acceleration != Acceleration::None) {
+    warnings.push_back(
+        "The smoothed-rotations energy has no accelerated iteration yet, so it runs the plain "
+        "local/global iteration, as CGAL's SRE_ARAP does; it may need many iterations to settle.");
+  }
   warnings.insert(warnings.end(), impl.heldWarnings.begin(), impl.heldWarnings.end());
   impl.constrainedIds = std::move(constrained);
   impl.constrainedTargets = std::move(targets);
@@ -252,13 +305,18 @@ void ArapSolver::placeMovable(const std::vector<int>& movable, bool pinned) {
   auto& impl = *impl_;
   impl.beforeSolve.mark();
   const int vertexCount = static_cast<int>(rest_.rows());
-  const SolveDomain domain = findSolveDomain(movable, triangles_, impl.meshFaces, impl.mark);
+  // The smoothed rotations couple every rotation to its neighbours', so they are fitted over the whole region (the
+  // mesh without one) and its ring, as CGAL's SRE_ARAP fits them, constrained vertices too.
+  const bool smoothed = options_.energy == Energy::SmoothedRotations;
+  const SolveDomain domain = findSolveDomain(smoothed ? regionVertices(impl.region, vertexCount) : movable, triangles_,
+                                             impl.meshFaces, impl.mark);
   if (!impl.domainValid || domain.cells != impl.cells) {
     if (progress_) {
       progress_("computing weights for " + std::to_string(domain.cells.size() + domain.ring.size()) + " vertices");
     }
     const auto start = Clock::now();
     impl.buildDomain(domain, rest_, triangles_, options_.weights);
+    impl.setRotationPull(options_.energy, options_.rotationSmoothness);
     timings_.weightsMs = millisecondsSince(start);
   }
   const auto domainSize = static_cast<int>(impl.external.size());
@@ -378,7 +436,11 @@ void ArapSolver::setPositions(const Positions& positions) {
   holdEliminated();
 }
 
-void ArapSolver::resetToRest() { setPositions(rest_); }
+void ArapSolver::resetToRest() {
+  setPositions(rest_);
+  // The rest pose's fitted rotations (what the smoothed rotations start their next sweep from).
+  std::fill(impl_->rotations.begin(), impl_->rotations.end(), Eigen::Matrix3d::Identity());
+}
 
 void ArapSolver::setRestPositions(Positions rest) {
   if (rest.rows() != rest_.rows() || rest.cols() != 3) {
@@ -389,6 +451,7 @@ void ArapSolver::setRestPositions(Positions rest) {
   if (!rest.allFinite()) throw InputError("The new rest pose has a vertex position that is not a finite number.");
   rest_ = std::move(rest);
   impl_->diagonal = boundingBoxDiagonal(rest_);
+  impl_->meshArea = surfaceArea(rest_, triangles_);
   impl_->domainValid = false;  // Its weights were the old rest pose's.
   impl_->factorValid = false;
   impl_->settling.clear();
@@ -398,9 +461,13 @@ void ArapSolver::bake() { setRestPositions(positions_); }
 
 namespace {
 
+// The most Gauss–Seidel sweeps wholeMeshLocalStep spends on the smoothed rotations of one shape.
+constexpr int kSmoothingSweeps = 200;
+
 // One local step over the whole mesh (every vertex a cell) for `positions` (#V by 3): the energy of every cell,
 // returned, and, unless `rotations` is null, every vertex's rotation in the caller's numbering into it (for the
-// elements energy, the rotation that best fits the edges of the vertex's triangles). Cost: the whole mesh's weights.
+// elements energy, the rotation that best fits the edges of the vertex's triangles; for the smoothed rotations,
+// sweeps until the energy stops falling). Cost: the whole mesh's weights.
 double wholeMeshLocalStep(const Positions& rest, const Triangles& triangles, const SolverOptions& options,
                           const Positions& positions, std::vector<Eigen::Matrix3d>* rotations) {
   ArapSolver::Impl whole;
@@ -412,9 +479,19 @@ double wholeMeshLocalStep(const Positions& rest, const Triangles& triangles, con
   std::iota(domain.triangles.begin(), domain.triangles.end(), 0);
   whole.internal.assign(static_cast<std::size_t>(vertexCount), -1);
   whole.buildDomain(domain, rest, triangles, options.weights);
+  whole.meshArea = surfaceArea(rest, triangles);
+  whole.setRotationPull(options.energy, options.rotationSmoothness);
   std::vector<Eigen::Matrix3d> ours;
-  const double energy = whole.localStep(options.energy, whole.orderedTriangles, whole.restRows,
-                                        whole.inOurNumbering(positions), ours, whole.faceCovariance, whole.energyParts);
+  const PointRows current = whole.inOurNumbering(positions);
+  double energy = whole.localStep(options.energy, whole.orderedTriangles, whole.restRows, current, ours,
+                                  whole.faceCovariance, whole.energyParts);
+  // The smoothed rotations depend on one another: sweep them (from the rest pose's) until the energy stops falling.
+  for (int sweep = 1; options.energy == Energy::SmoothedRotations && sweep < kSmoothingSweeps; ++sweep) {
+    const double previous = energy;
+    energy = whole.localStep(options.energy, whole.orderedTriangles, whole.restRows, current, ours,
+                             whole.faceCovariance, whole.energyParts);
+    if (!(energy < previous - 1e-12 * previous)) break;
+  }
   if (!rotations) return energy;
   if (options.energy == Energy::Elements) {
     whole.localStep(Energy::SpokesAndRims, whole.orderedTriangles, whole.restRows, whole.inOurNumbering(positions), ours,

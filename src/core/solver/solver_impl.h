@@ -27,6 +27,8 @@ struct ArapSolver::Impl {
   std::vector<char> mark;     // #V bytes of scratch for findSolveDomain, all zero between calls.
   std::vector<int> constrainedIds;  // The constrained vertices, sorted ...
   Positions constrainedTargets;     // ... and their targets, aligned.
+  std::optional<std::vector<int>> region;  // The latest constraints' region (sorted, each once), if they have one.
+  double meshArea = 0;              // The whole rest mesh's area (the smoothed rotations' pull is relative to it).
   std::vector<int> movable;         // The vertices that may move (caller's numbering, sorted), as last placed ...
   bool pinned = false;              // ... with something constrained or a region set ...
   std::vector<std::string> heldWarnings;  // ... and the components it holds for want of a pin, one sentence each.
@@ -48,6 +50,9 @@ struct ArapSolver::Impl {
   std::vector<double> neighbourWeights;  // ... and w_ij, aligned with neighbours.items.
   CompressedRows faces;               // Spokes-and-rims, elements: the triangles incident to each vertex.
   long negativeEdges = 0;             // Edges whose weight w_ij is negative.
+  // Smoothed rotations: the weight α·A/deg_i with which each cell's rotation is pulled towards each neighbouring
+  // cell's (A the mesh's area, deg_i the vertex's valence, every neighbour counted, as CGAL's SRE_ARAP).
+  std::vector<double> rotationPull;
   bool flat = false;                  // The rest vertices lie in one plane (to 1e-9 of their diagonal) ...
   Eigen::Vector3d planePoint = Eigen::Vector3d::Zero();   // ... through this point ...
   Eigen::Vector3d planeNormal = Eigen::Vector3d::UnitZ();  // ... normal to this.
@@ -125,17 +130,27 @@ struct ArapSolver::Impl {
                         const std::vector<Eigen::Matrix3d>& R) const;
 
   // The local step for the positions `current`: the rotation R_i that best fits each cell into `R` (one per vertex
-  // of the domain, the ring's left as they are; for the elements energy one per triangle of T), and the ARAP energy of the cells of `current` under those
-  // rotations, which is the energy of the shape (the minimum over rotations) but for the constant cells outside the
-  // domain, returned. Spokes: in blocks, each gathering its covariances, fitting them at once (fitRotations is
-  // faster per rotation on many) and summing its energy while the block's neighbours are still in cache.
-  // Spokes-and-rims: per-triangle covariances, summed per vertex and fitted, then the energy per triangle.
-  // Elements: per-triangle covariances, each fitted, then the energy per triangle.
+  // of the domain, the ring's left as they are; for the elements energy one per triangle of T), and the ARAP energy of
+  // the cells of `current` under those rotations, which is the energy of the shape (the minimum over rotations) but for
+  // the constant cells outside the domain, returned. Spokes: in blocks, each gathering its covariances, fitting them at
+  // once (fitRotations is faster per rotation on many) and summing its energy while the block's neighbours are still in
+  // cache. Spokes-and-rims: per-triangle covariances, summed per vertex and fitted, then the energy per triangle.
+  // Elements: per-triangle covariances, each fitted, then the energy per triangle. Smoothed rotations:
+  // smoothRotations, then the energy per cell.
   // The energy is a fixedOrderSum (`energyParts` its scratch): the same bits for any number of threads. Compiled
   // for two instruction sets (ARAP_VECTOR_CLONES, on the definition).
   double localStep(Energy energy, const Triangles& T, const PointRows& rest, const PointRows& current,
                    std::vector<Eigen::Matrix3d>& R, std::vector<Eigen::Matrix3d>& triangleS,
                    std::vector<double>& energyParts) const;
+
+  // The smoothed-rotations local step: one Gauss–Seidel sweep over the cells in the caller's vertex order (CGAL's
+  // order when its region of interest is the whole mesh), each rotation fitted to its spokes' covariance plus
+  // rotationPull_i · Σ_j R_jᵀ over the neighbouring cells j, with their latest rotations in R. Sequential, so the
+  // same for any number of threads.
+  void smoothRotations(const PointRows& rest, const PointRows& current, std::vector<Eigen::Matrix3d>& R) const;
+
+  // Sets rotationPull for α = `smoothness` (empty when `energy` has no such pull).
+  void setRotationPull(Energy energy, double smoothness);
 
   // With fitInPlane set, makes each of the `count` covariances fit a rotation about that normal: adds ‖S‖·n nᵀ, which
   // leaves tr(R S) unchanged for every such rotation and makes n the largest singular direction, so that the

@@ -28,8 +28,10 @@ std::string_view nameOf(Enum value, const Names<Enum, N>& names) {
 constexpr Names<Backend, 2> kBackendNames{{{Backend::Cholesky, "cholesky"}, {Backend::LU, "lu"}}};
 constexpr Names<Weighting, 3> kWeightingNames{
     {{Weighting::Cotangent, "cotangent"}, {Weighting::Clamped, "clamped"}, {Weighting::Uniform, "uniform"}}};
-constexpr Names<Energy, 3> kEnergyNames{
-    {{Energy::SpokesAndRims, "spokes-and-rims"}, {Energy::Spokes, "spokes"}, {Energy::Elements, "elements"}}};
+constexpr Names<Energy, 4> kEnergyNames{{{Energy::SpokesAndRims, "spokes-and-rims"},
+                                         {Energy::Spokes, "spokes"},
+                                         {Energy::Elements, "elements"},
+                                         {Energy::SmoothedRotations, "smoothed-rotations"}}};
 constexpr Names<Acceleration, 2> kAccelerationNames{{{Acceleration::Lbfgs, "lbfgs"}, {Acceleration::None, "none"}}};
 
 // The shortest decimal text that reads back as exactly `value` ("0.0001", not "0.00010000000000000000479").
@@ -157,8 +159,12 @@ const std::vector<SolverSetting>& solverSettings() {
                     "local/global iteration, step for step as libigl and CGAL iterate."),
       choiceSetting("energy", &SolverOptions::energy, kEnergyNames,
                     "The rigid cells: spokes-and-rims (every edge of a vertex's triangles, Chao et al. 2010), "
-                    "spokes (the vertex's own edges, Sorkine & Alexa 2007) or elements (each triangle, with a "
-                    "rotation of its own, as libigl's elements energy)."),
+                    "spokes (the vertex's own edges, Sorkine & Alexa 2007), elements (each triangle, with a "
+                    "rotation of its own, as libigl's elements energy) or smoothed-rotations (the spokes, with each "
+                    "rotation pulled towards its neighbours', as CGAL's SRE_ARAP)."),
+      numberSetting("rotation_smoothness", &SolverOptions::rotationSmoothness,
+                    "α of smoothed-rotations, as in CGAL: each rotation is pulled towards each neighbour's with "
+                    "weight α × the mesh's area / the vertex's valence; larger is smoother, 0 is the spokes."),
       choiceSetting("weights", &SolverOptions::weights, kWeightingNames,
                     "Edge weights: cotangent (½(cot α + cot β), negatives kept, as libigl), clamped (each "
                     "half-cotangent clamped at 0, as CGAL) or uniform (1)."),

@@ -19,7 +19,7 @@ namespace {
 
 constexpr float kMinMessageLines = 3.f;  // The messages' area is never shorter, even in a short window.
 // The longest label beside a field of the panel: every field leaves room for it, scroll bar or not.
-constexpr const char* kLongestFieldLabel = "turn step (deg)";
+constexpr const char* kLongestFieldLabel = "rotation_smoothness";
 
 // One control per solver setting, from the settings table: a combo for a choice, a number field otherwise (applied
 // on Enter, and only when the setting accepts the value). Returns true when a value changed.
