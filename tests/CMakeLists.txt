@@ -259,6 +259,9 @@ if(ARAP_BUILD_VIEWER)
   # B bakes the shape into the rest pose: edits chain, the scene replays them, undo takes them back.
   add_viewer_e2e_test(ViewerBakesAndUndoes view_bake_e2e viewer_bake 120)
 
+  # The smoothed-rotations energy chosen by a scene: the viewer deforms with it, and the saved scene keeps it.
+  add_viewer_e2e_test(ViewerDeformsWithSmoothedRotations view_smoothed_e2e viewer_smoothed 90)
+
   # Opening another mesh: dropped on the window (XDND), typed, browsed, and the recent list; asking about unsaved edits.
   add_viewer_e2e_test(ViewerOpensMeshes view_open_e2e viewer_open 120)
 
