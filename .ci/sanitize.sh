@@ -36,10 +36,14 @@ if [[ -n $driver ]]; then
   export ARAP_VIEWER_PRELOAD="$(gcc -print-file-name=libasan.so) $driver"
 fi
 
+# Two tests are left out: they settle every hard case of the shared meshes with both iterations, thousands of plain
+# iterations each, which under the sanitizers takes eight minutes of the stage; the same solver code runs here on the
+# demo scenes and the survey's cases, and those two run uninstrumented in the README's test command.
+slow='^SettlingOnSharedMeshes[.](TheAccelerationSettlesTheHardCasesInATenthOfThePlainIterations|AConvergedResultIsWithinTwiceItsToleranceOfTheSettledShape)$'
 status=0
 cmake --build "$build" -j2 || status=$?
 if ((status == 0)); then
-  ctest --test-dir "$build" --output-on-failure -j2 || status=$?
+  ctest --test-dir "$build" --output-on-failure -j2 -E "$slow" || status=$?
 fi
 
 shopt -s nullglob
