@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# CI: the whole test suite built with AddressSanitizer and UndefinedBehaviorSanitizer (-DARAP_SANITIZE=ON).
+# CI: the test suite (but for two slow settling tests, see below) built with AddressSanitizer and
+# UndefinedBehaviorSanitizer (-DARAP_SANITIZE=ON).
 # Usage: .ci/sanitize.sh [BUILD_DIR]   (default build-asan; reused when it exists, so a rerun only rebuilds what changed)
 # Exits non-zero when the build or a test fails, or when any process the tests start wrote a sanitizer report, even
 # one whose exit status no test looks at (the viewer the end-to-end test kills, an `arap` a CLI test expects to fail).
@@ -58,6 +59,6 @@ if ((${#found[@]} > 0)); then
 fi
 echo "sanitizer stage: ${SECONDS} s (configure, build, tests)."
 if ((status == 0)); then
-  echo "PASS: the whole test suite under AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer."
+  echo "PASS: the test suite (but for the two left out above) under AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer."
 fi
 exit "$status"
