@@ -95,7 +95,7 @@ std::string wrappedTerm(const std::string& term, std::size_t width, std::size_t&
     const std::size_t bar = term.find('|', from);
     const std::size_t end = bar == std::string::npos ? term.size() : bar + 1;
     const std::string piece = term.substr(from, end - from);
-    if (from > space && space != std::string::npos && column > indent && column + columnsOf(piece) > width) {
+    if (from > space && column > indent && column + columnsOf(piece) > width) {
       out += "\n" + std::string(indent, ' ');
       column = indent;
     }

@@ -160,10 +160,9 @@ def write_mesh(path: Union[str, os.PathLike[str]], mesh: Mesh, positions: Option
                weights: str = 'cotangent') -> None:
     """Writes `mesh` (with its vertices at `positions`, #V x 3, when given) as the extension says, atomically; its
     stored normals turn by the rotations that `energy`, `rotation_smoothness` and `weights` (as Solver takes them)
-    fit to the motion. An
-    OBJ gets its own material library beside it, named after it, with any texture outside the output's folder
-    copied beside it. Refuses to replace the file the mesh was read from unless overwrite=True; raises OutputError, and InputError for
-    a setting it does not take."""
+    fit to the motion. An OBJ gets its own material library beside it, named after it, with any texture outside the
+    output's folder copied beside it. Refuses to replace the file the mesh was read from unless overwrite=True;
+    raises OutputError, and InputError for a setting it does not take."""
 
 def read_scene(path: Union[str, os.PathLike[str]], mesh: Optional[Mesh] = None) -> Scene:
     """Reads a scene file (.json), as `arap deform --scene` does. With `mesh`, resolves the scene's vertex selectors

@@ -227,10 +227,10 @@ PYBIND11_MODULE(arap, m) {
       "Writes `mesh` (with its vertices at `positions`, #V x 3, when given) as the extension says, atomically; "
       "written to the format it was read from, the file comes back whole with only the vertices moved. Its stored "
       "normals turn by the rotations that `energy`, `rotation_smoothness` and `weights` (as Solver takes them: give "
-      "the solver's) fit to "
-      "the motion. An OBJ gets its own material library beside it, named after it, and a texture that lies outside "
-      "the output's folder is copied beside it, as for `arap deform`. Refuses to replace the file the mesh was read "
-      "from unless overwrite=True; raises OutputError, and InputError for a setting it does not take.");
+      "the solver's) fit to the motion. An OBJ gets its own material library beside it, named after it, and a "
+      "texture that lies outside the output's folder is copied beside it, as for `arap deform`. Refuses to replace "
+      "the file the mesh was read from unless overwrite=True; raises OutputError, and InputError for a setting it "
+      "does not take.");
   // Vertex selectors: read_scene resolves a scene's selectors against the mesh it is given; select resolves one.
   m.def(
       "read_scene",

@@ -65,13 +65,14 @@ ARAP_VECTOR_CLONES double elementsEnergy(const ArapSolver::Impl& impl, int first
 ARAP_VECTOR_CLONES double smoothedRotationsEnergy(const ArapSolver::Impl& impl, int first, int end,
                                                   const PointRows& rest, const PointRows& current,
                                                   const std::vector<Eigen::Matrix3d>& R) {
+  const int firstRing = impl.cellCount();
   double sum = 0;
   for (int i = first; i < end; ++i) {
     sum += impl.spokesEnergy(i, rest, current, R[i]);
     double apart = 0;
     for (int k = impl.neighbours.offsets[i]; k < impl.neighbours.offsets[i + 1]; ++k) {
       const int j = impl.neighbours.items[k];
-      if (j < impl.cellCount()) apart += (R[i] - R[j]).squaredNorm();
+      if (j < firstRing) apart += (R[i] - R[j]).squaredNorm();
     }
     sum += 0.5 * impl.rotationPull[i] * apart;
   }

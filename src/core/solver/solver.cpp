@@ -215,8 +215,8 @@ void ArapSolver::setOptions(const SolverOptions& options) {
     placeMovable(impl_->movable, impl_->pinned);
     holdEliminated();
   }
-  impl_->setRotationPull(options_.energy, options_.rotationSmoothness);
   if (mapChanged) {
+    impl_->setRotationPull(options_.energy, options_.rotationSmoothness);
     impl_->settling.clear();
     impl_->teams.reset(impl_->teams.maximum());
   }
@@ -494,8 +494,8 @@ double wholeMeshLocalStep(const Positions& rest, const Triangles& triangles, con
   }
   if (!rotations) return energy;
   if (options.energy == Energy::Elements) {
-    whole.localStep(Energy::SpokesAndRims, whole.orderedTriangles, whole.restRows, whole.inOurNumbering(positions), ours,
-                    whole.faceCovariance, whole.energyParts);
+    whole.localStep(Energy::SpokesAndRims, whole.orderedTriangles, whole.restRows, current, ours, whole.faceCovariance,
+                    whole.energyParts);
   }
   rotations->resize(ours.size());
   for (std::size_t k = 0; k < ours.size(); ++k) (*rotations)[whole.external[k]] = ours[k];
