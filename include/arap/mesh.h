@@ -1,5 +1,5 @@
 #pragma once
-/// The matrices a mesh is handed around as: positions and triangles.
+/// The matrices a mesh is handed around as: positions, triangles and tetrahedra.
 
 #include <Eigen/Core>
 
@@ -10,6 +10,9 @@ using Positions = Eigen::Matrix<double, Eigen::Dynamic, 3>;
 
 /// #F by 3 vertex indices, one row per triangle, counter-clockwise seen from outside.
 using Triangles = Eigen::Matrix<int, Eigen::Dynamic, 3>;
+
+/// #T by 4 vertex indices, one row per tetrahedron, positively oriented: (p1 − p0) × (p2 − p0) · (p3 − p0) > 0.
+using Tetrahedra = Eigen::Matrix<int, Eigen::Dynamic, 4>;
 
 /// Length of the diagonal of the axis-aligned bounding box of `positions` (0 for fewer than two distinct points).
 double boundingBoxDiagonal(const Positions& positions);
