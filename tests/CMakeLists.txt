@@ -30,6 +30,7 @@ add_executable(arap_core_tests
   smoothed_rotations_test.cpp
   solver_test.cpp
   team_size_test.cpp
+  volume_solver_test.cpp
 )
 target_link_libraries(arap_core_tests PRIVATE arap_core GTest::gtest_main)
 if(ARAP_HAVE_CHOLMOD)  # Our supernodal factorization against CHOLMOD's, on CHOLMOD's analysis.

@@ -134,7 +134,8 @@ TEST(SolveDomain, IsTheMovableVerticesCellsTheirTrianglesAndTheirRing) {
   const MeshData bar = makeBox({1, 5, 1}, {6, 30, 6});
   const Positions& p = bar.positions;
   const auto vertexCount = static_cast<int>(p.rows());
-  const CompressedRows vertexFaces = incidentFaces(bar.triangles, vertexCount);
+  const Elements elements = bar.triangles;
+  const CompressedRows vertexElements = incidentElements(elements, vertexCount);
   std::vector<char> mark(static_cast<std::size_t>(vertexCount), 0);
   for (const double share : {0.0, 0.02, 0.1, 0.3, 0.6, 1.0}) {
     std::vector<int> movable;
@@ -153,7 +154,7 @@ TEST(SolveDomain, IsTheMovableVerticesCellsTheirTrianglesAndTheirRing) {
     std::vector<char> isRing(static_cast<std::size_t>(vertexCount), 0);
     for (Eigen::Index f = 0; f < bar.triangles.rows(); ++f) {
       if (!isCell[bar.triangles(f, 0)] && !isCell[bar.triangles(f, 1)] && !isCell[bar.triangles(f, 2)]) continue;
-      expected.triangles.push_back(static_cast<int>(f));
+      expected.elements.push_back(static_cast<int>(f));
       for (int k = 0; k < 3; ++k) {
         if (!isCell[bar.triangles(f, k)]) isRing[bar.triangles(f, k)] = 1;
       }
@@ -162,9 +163,9 @@ TEST(SolveDomain, IsTheMovableVerticesCellsTheirTrianglesAndTheirRing) {
       if (isCell[v]) expected.cells.push_back(v);
       if (isRing[v]) expected.ring.push_back(v);
     }
-    const SolveDomain domain = findSolveDomain(movable, bar.triangles, vertexFaces, mark);
+    const SolveDomain domain = findSolveDomain(movable, elements, vertexElements, mark);
     EXPECT_EQ(domain.cells, expected.cells) << "share " << share;
-    EXPECT_EQ(domain.triangles, expected.triangles) << "share " << share;
+    EXPECT_EQ(domain.elements, expected.elements) << "share " << share;
     EXPECT_EQ(domain.ring, expected.ring) << "share " << share;
     EXPECT_EQ(std::count(mark.begin(), mark.end(), 0), vertexCount) << "share " << share << ": the marks are left set";
   }

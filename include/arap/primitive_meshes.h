@@ -1,6 +1,7 @@
 #pragma once
-/// Closed-form triangle meshes: the demo meshes in data/, test meshes and benchmark meshes of any size.
-/// Every mesh is manifold, consistently oriented with outward normals (counter-clockwise seen from outside).
+/// Closed-form triangle meshes and volumes: the demo meshes in data/, test meshes and benchmark meshes of any size.
+/// Every surface is manifold, consistently oriented with outward normals (counter-clockwise seen from outside);
+/// every volume's tetrahedra are positively oriented and meet face to face.
 
 #include "arap/mesh.h"
 
@@ -12,9 +13,20 @@ struct MeshData {
   Triangles triangles;  ///< #F by 3.
 };
 
+/// Vertex positions and tetrahedra of a generated volume.
+struct VolumeData {
+  Positions positions;    ///< #V by 3.
+  Tetrahedra tetrahedra;  ///< #T by 4.
+};
+
 /// The closed surface of the box [0, size.x] × [0, size.y] × [0, size.z] with `cells` segments along each axis
 /// (each ≥ 1); the bar of the ARAP paper is makeBox({30, 150, 30}, {4, 20, 4}).
 MeshData makeBox(const Eigen::Vector3d& size, const Eigen::Vector3i& cells);
+
+/// The solid box [0, size.x] × [0, size.y] × [0, size.z] with `cells` (each ≥ 1) cubes along each axis, each
+/// cube split into six tetrahedra around its diagonal from its lowest to its highest corner (Kuhn's subdivision,
+/// which meets face to face between cubes): (cells.x + 1)(cells.y + 1)(cells.z + 1) vertices.
+VolumeData makeTetrahedralBox(const Eigen::Vector3d& size, const Eigen::Vector3i& cells);
 
 /// A cylinder of `radius` along +y from y = 0 to `height`, `segments` (≥ 3) around and `rings` (≥ 1) along, closed
 /// by two caps of `capRings` (≥ 1) concentric rings each.

@@ -76,13 +76,19 @@ using IterationCallback = std::function<bool(int iteration, const IterationStats
 /// Called with a short description of each stage of long work ("computing weights", "factoring 12345 unknowns").
 using ProgressCallback = std::function<void(const std::string& stage)>;
 
-/// ARAP deformation of one triangle mesh.
+/// ARAP deformation of one triangle mesh, or of one tetrahedral mesh (a volume).
 class ArapSolver {
  public:
   /// Takes the mesh given by `rest` (#V by 3) and `triangles` (#F by 3 indices into `rest`). Throws InputError for
   /// an index out of range or a position that is not finite. Cost: O(#F) for the triangles around each vertex; the
   /// weights come with the constraints, for the part of the mesh they leave movable.
   ArapSolver(Positions rest, Triangles triangles, SolverOptions options = {}, ProgressCallback progress = {});
+
+  /// Takes the volume given by `rest` (#V by 3) and `tetrahedra` (#T by 4 indices into `rest`), as the surface
+  /// constructor does a surface: a cell is then a vertex's tetrahedra (spokes, spokes-and-rims) or one tetrahedron
+  /// (elements), with the volume's cotangent weights (tetrahedronEdgeWeights), as libigl's ARAP on tetrahedra.
+  /// Throws InputError, as above, and for the smoothed-rotations energy, which is a surface's.
+  ArapSolver(Positions rest, Tetrahedra tetrahedra, SolverOptions options = {}, ProgressCallback progress = {});
   ~ArapSolver();
   ArapSolver(ArapSolver&&) noexcept;
   ArapSolver& operator=(ArapSolver&&) noexcept;
@@ -127,9 +133,13 @@ class ArapSolver {
   /// with setConstraints. Cost: O(#V); the weights follow with the next setConstraints.
   void bake();
 
-  /// The rest positions (#V by 3) and triangles (#F by 3) the solver was built from.
+  /// The rest positions (#V by 3) and triangles (#F by 3; none for a volume) or tetrahedra (#T by 4; none for a
+  /// surface) the solver was built from.
   const Positions& restPositions() const { return rest_; }
   const Triangles& triangles() const { return triangles_; }
+  const Tetrahedra& tetrahedra() const { return tetrahedra_; }
+  /// Whether the solver deforms a volume (was built from tetrahedra).
+  bool isVolume() const { return tetrahedra_.rows() > 0; }
 
   /// The ARAP energy of `positions` (#V by 3) with the rotations fitted to them (the minimum over rotations), over
   /// every cell of the mesh. Cost: the whole mesh's weights and one local step, O(#F) (for the smoothed rotations,
@@ -161,6 +171,8 @@ class ArapSolver {
   struct Impl;
 
  private:
+  /// The constructors' common part: checks the options and positions, and indexes the elements.
+  void initialize();
   /// Splits the Laplacian for the current eliminated set and factors its free block.
   void refactor();
   /// Makes `movable` (sorted) the vertices that may move: the domain (its weights when it changed), the components
@@ -175,6 +187,7 @@ class ArapSolver {
   ProgressCallback progress_;
   Positions rest_;
   Triangles triangles_;
+  Tetrahedra tetrahedra_;
   Positions positions_;
   std::vector<std::string> warnings_;
   PrecomputeTimings timings_;

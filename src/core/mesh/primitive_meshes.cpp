@@ -1,5 +1,6 @@
 #include "arap/primitive_meshes.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -76,6 +77,46 @@ MeshData makeBox(const Eigen::Vector3d& size, const Eigen::Vector3i& cells) {
     }
   }
   return builder.finish();
+}
+
+VolumeData makeTetrahedralBox(const Eigen::Vector3d& size, const Eigen::Vector3i& cells) {
+  require((cells.array() >= 1).all(), "makeTetrahedralBox needs at least one cell along each axis.");
+  const Eigen::Vector3i points = cells.array() + 1;
+  const auto vertex = [&](int i, int j, int k) { return (k * points.y() + j) * points.x() + i; };
+  VolumeData volume;
+  volume.positions.resize(points.prod(), 3);
+  for (int k = 0; k < points.z(); ++k) {
+    for (int j = 0; j < points.y(); ++j) {
+      for (int i = 0; i < points.x(); ++i) {
+        volume.positions.row(vertex(i, j, k)) << size.x() * i / cells.x(), size.y() * j / cells.y(),
+            size.z() * k / cells.z();
+      }
+    }
+  }
+  // The six paths from the cube's lowest corner to its highest, one axis at a time: each is a tetrahedron.
+  static constexpr int kAxisOrders[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  volume.tetrahedra.resize(6 * cells.prod(), 4);
+  Eigen::Index t = 0;
+  for (int k = 0; k < cells.z(); ++k) {
+    for (int j = 0; j < cells.y(); ++j) {
+      for (int i = 0; i < cells.x(); ++i) {
+        for (const auto& order : kAxisOrders) {
+          Eigen::Vector3i at(i, j, k);
+          std::array<int, 4> corner;
+          corner[0] = vertex(at.x(), at.y(), at.z());
+          for (int step = 0; step < 3; ++step) {
+            ++at[order[step]];
+            corner[step + 1] = vertex(at.x(), at.y(), at.z());
+          }
+          // Half the orders of the axes give a path whose tetrahedron is turned over.
+          const auto p = [&](int c) { return Eigen::Vector3d(volume.positions.row(corner[c]).transpose()); };
+          if ((p(1) - p(0)).cross(p(2) - p(0)).dot(p(3) - p(0)) < 0) std::swap(corner[1], corner[2]);
+          volume.tetrahedra.row(t++) << corner[0], corner[1], corner[2], corner[3];
+        }
+      }
+    }
+  }
+  return volume;
 }
 
 MeshData makeCylinder(double radius, double height, int segments, int rings, int capRings) {

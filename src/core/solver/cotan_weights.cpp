@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 #include <unordered_map>
@@ -35,6 +36,35 @@ std::uint64_t edgeKey(int a, int b) {
   return (hi << 32) | lo;
 }
 
+// The six edge weights of tetrahedron p (edge e = kSimplexEdges[e]): the linear finite-element stiffness
+// w_ab = −(N_a · N_b) / (36 |V|), N_a the outward normal of the face opposite corner a scaled to twice its area
+// and V the volume; the same as (1/6) l_cd cot θ_cd for the opposite edge cd, whose cotangent is
+// −(N_a · N_b) / (6 |V| l_cd). When some |cot θ| would pass kMaxCotangent (a sliver, or a flat tetrahedron down to
+// zero volume), 6|V| is raised until none does: a common factor keeps the element's stiffness positive
+// semidefinite, as for triangles.
+Eigen::Matrix<double, 6, 1> stiffnessWeights(const std::array<Eigen::Vector3d, 4>& p) {
+  // Face k is opposite corner k; its corners in an order whose normal points away from corner k when the
+  // tetrahedron is positively oriented, and towards it otherwise: the products below do not depend on that.
+  static constexpr int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+  std::array<Eigen::Vector3d, 4> normal;
+  for (int k = 0; k < 4; ++k) {
+    normal[k] = (p[kFace[k][1]] - p[kFace[k][0]]).cross(p[kFace[k][2]] - p[kFace[k][0]]);
+  }
+  const double sixVolume = (p[1] - p[0]).cross(p[2] - p[0]).dot(p[3] - p[0]);
+  Eigen::Matrix<double, 6, 1> products;
+  double largestCotangentNumerator = 0;  // max |N_a · N_b| / l_cd over the edges.
+  for (int e = 0; e < 6; ++e) {
+    const int a = kSimplexEdges[e][0], b = kSimplexEdges[e][1];
+    const int c = kSimplexEdges[(e + 3) % 6][0], d = kSimplexEdges[(e + 3) % 6][1];
+    products(e) = -normal[a].dot(normal[b]);
+    const double opposite = (p[c] - p[d]).norm();
+    if (opposite > 0) largestCotangentNumerator = std::max(largestCotangentNumerator, std::abs(products(e)) / opposite);
+  }
+  if (!(largestCotangentNumerator > 0)) return Eigen::Matrix<double, 6, 1>::Zero();
+  const double denominator = std::max(std::abs(sixVolume), largestCotangentNumerator / kMaxCotangent);
+  return products / (6.0 * denominator);
+}
+
 }  // namespace
 
 Eigen::MatrixX3d cornerWeights(const Positions& positions, const Triangles& triangles, Weighting weighting) {
@@ -64,13 +94,48 @@ Eigen::MatrixX3d cornerWeights(const Positions& positions, const Triangles& tria
   return corner;
 }
 
+Eigen::MatrixXd tetrahedronEdgeWeights(const Positions& positions, const Tetrahedra& tetrahedra, Weighting weighting) {
+  const Eigen::Index count = tetrahedra.rows();
+  Eigen::MatrixXd weights(count, 6);
+  if (weighting == Weighting::Uniform) {
+    std::unordered_map<std::uint64_t, int> elementsPerEdge;
+    elementsPerEdge.reserve(static_cast<std::size_t>(count) * 7);
+    const auto key = [&](Eigen::Index t, int e) {
+      return edgeKey(tetrahedra(t, kSimplexEdges[e][0]), tetrahedra(t, kSimplexEdges[e][1]));
+    };
+    for (Eigen::Index t = 0; t < count; ++t) {
+      for (int e = 0; e < 6; ++e) ++elementsPerEdge[key(t, e)];
+    }
+    for (Eigen::Index t = 0; t < count; ++t) {
+      for (int e = 0; e < 6; ++e) weights(t, e) = 1.0 / elementsPerEdge.at(key(t, e));
+    }
+    return weights;
+  }
+  for (Eigen::Index t = 0; t < count; ++t) {
+    std::array<Eigen::Vector3d, 4> p;
+    for (int k = 0; k < 4; ++k) p[k] = positions.row(tetrahedra(t, k)).transpose();
+    Eigen::Matrix<double, 6, 1> w = stiffnessWeights(p);
+    if (weighting == Weighting::Clamped) w = w.cwiseMax(0.0);
+    weights.row(t) = w.transpose();
+  }
+  return weights;
+}
+
 Eigen::SparseMatrix<double> laplacian(const Triangles& triangles, const Eigen::MatrixX3d& corner, int vertexCount) {
+  return laplacian(Eigen::MatrixXi(triangles), Eigen::MatrixXd(corner), vertexCount);
+}
+
+Eigen::SparseMatrix<double> laplacian(const Eigen::MatrixXi& elements, const Eigen::MatrixXd& edgeWeights,
+                                      int vertexCount) {
   // Compressed columns built directly (setFromTriplets took 100 ms at 200K vertices): each column's entries are
   // bucketed in triangle order, then sorted by row (stably) and their duplicates summed in that order, the sums
   // setFromTriplets forms. The diagonal is summed apart, one entry per referenced vertex.
+  const auto edgeCount = static_cast<int>(edgeWeights.cols());
   const auto forEachEdge = [&](auto&& visit) {
-    for (Eigen::Index f = 0; f < triangles.rows(); ++f) {
-      for (int k = 0; k < 3; ++k) visit(triangles(f, (k + 1) % 3), triangles(f, (k + 2) % 3), corner(f, k));
+    for (Eigen::Index f = 0; f < elements.rows(); ++f) {
+      for (int e = 0; e < edgeCount; ++e) {
+        visit(elements(f, kSimplexEdges[e][0]), elements(f, kSimplexEdges[e][1]), edgeWeights(f, e));
+      }
     }
   };
   std::vector<int> start(static_cast<std::size_t>(vertexCount) + 1, 0);

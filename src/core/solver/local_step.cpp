@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 
+#include "arap/cotan_weights.h"
 #include "arap/rotations.h"
 #include "fixed_order_sum.h"
 #include "solver_impl.h"
@@ -14,7 +15,8 @@ namespace {
 // Vertices whose covariances the local step gathers, then fits at once.
 constexpr int kRotationBlock = 64;
 
-// Triangles whose energies one thread sums in order (spokes-and-rims): a part of the energy's fixedOrderSum.
+// Elements whose energies one thread sums in order (spokes-and-rims, elements): a part of the energy's
+// fixedOrderSum.
 constexpr int kEnergyChunk = 512;
 
 // One block of the spokes local step (see localStep), the cells [first, end): their rotations into R, their energy
@@ -34,30 +36,61 @@ ARAP_VECTOR_CLONES double spokesBlock(const ArapSolver::Impl& impl, int first, i
   return sum;
 }
 
-// The spokes-and-rims energy of the triangles [first, end), summed in order (a vector clone, as spokesBlock).
-ARAP_VECTOR_CLONES double trianglesEnergy(const ArapSolver::Impl& impl, int first, int end, const Triangles& T,
-                                          const PointRows& rest, const PointRows& current,
-                                          const std::vector<Eigen::Matrix3d>& R) {
+// The edges of a simplex of `Corners` corners (3 or 4).
+template <int Corners>
+constexpr int kEdgesOf = Corners == 3 ? 3 : 6;
+
+// The spokes-and-rims energy of the elements [first, end), summed in order. Inlined into the vector clones below,
+// one per kind of element (a template's own clones are not chosen alike by every build).
+template <int Corners>
+[[gnu::always_inline]] inline double cellsOfElementsEnergy(const ArapSolver::Impl& impl, int first, int end,
+                                                           const Elements& T, const PointRows& rest,
+                                                           const PointRows& current,
+                                                           const std::vector<Eigen::Matrix3d>& R) {
   double sum = 0;
-  for (int f = first; f < end; ++f) sum += impl.triangleEnergy(f, T, rest, current, R);
+  for (int f = first; f < end; ++f) sum += impl.elementEnergy<Corners>(f, T, rest, current, R);
   return sum;
 }
 
-// The elements energy of the triangles [first, end), each under its own rotation R[f], summed in order.
-ARAP_VECTOR_CLONES double elementsEnergy(const ArapSolver::Impl& impl, int first, int end, const Triangles& T,
-                                         const PointRows& rest, const PointRows& current,
-                                         const std::vector<Eigen::Matrix3d>& R) {
+// The elements energy of the elements [first, end), each under its own rotation R[f], summed in order (inlined as
+// cellsOfElementsEnergy).
+template <int Corners>
+[[gnu::always_inline]] inline double elementsEnergy(const ArapSolver::Impl& impl, int first, int end, const Elements& T,
+                                                    const PointRows& rest, const PointRows& current,
+                                                    const std::vector<Eigen::Matrix3d>& R) {
   double sum = 0;
   for (int f = first; f < end; ++f) {
-    for (int k = 0; k < 3; ++k) {
-      const int a = T(f, (k + 1) % 3);
-      const int b = T(f, (k + 2) % 3);
+    for (int k = 0; k < kEdgesOf<Corners>; ++k) {
+      const int a = T(f, kSimplexEdges[k][0]);
+      const int b = T(f, kSimplexEdges[k][1]);
       const Eigen::Vector3d e = (rest.row(a) - rest.row(b)).transpose();
       const Eigen::Vector3d eDeformed = (current.row(a) - current.row(b)).transpose();
-      sum += impl.corner(f, k) * (eDeformed - R[f] * e).squaredNorm();
+      sum += impl.edgeWeights(f, k) * (eDeformed - R[f] * e).squaredNorm();
     }
   }
   return sum;
+}
+
+// The two energies over triangles and over tetrahedra, each a vector clone (as spokesBlock).
+ARAP_VECTOR_CLONES double trianglesCellsEnergy(const ArapSolver::Impl& impl, int first, int end, const Elements& T,
+                                               const PointRows& rest, const PointRows& current,
+                                               const std::vector<Eigen::Matrix3d>& R) {
+  return cellsOfElementsEnergy<3>(impl, first, end, T, rest, current, R);
+}
+ARAP_VECTOR_CLONES double tetrahedraCellsEnergy(const ArapSolver::Impl& impl, int first, int end, const Elements& T,
+                                                const PointRows& rest, const PointRows& current,
+                                                const std::vector<Eigen::Matrix3d>& R) {
+  return cellsOfElementsEnergy<4>(impl, first, end, T, rest, current, R);
+}
+ARAP_VECTOR_CLONES double trianglesElementsEnergy(const ArapSolver::Impl& impl, int first, int end, const Elements& T,
+                                                  const PointRows& rest, const PointRows& current,
+                                                  const std::vector<Eigen::Matrix3d>& R) {
+  return elementsEnergy<3>(impl, first, end, T, rest, current, R);
+}
+ARAP_VECTOR_CLONES double tetrahedraElementsEnergy(const ArapSolver::Impl& impl, int first, int end, const Elements& T,
+                                                   const PointRows& rest, const PointRows& current,
+                                                   const std::vector<Eigen::Matrix3d>& R) {
+  return elementsEnergy<4>(impl, first, end, T, rest, current, R);
 }
 
 // The smoothed-rotations energy of the cells [first, end): each cell's spokes under its rotation, and half its pull
@@ -125,41 +158,48 @@ double ArapSolver::Impl::spokesEnergy(int i, const PointRows& rest, const PointR
   return energy;
 }
 
-Eigen::Matrix3d ArapSolver::Impl::triangleCovariance(Eigen::Index f, const Triangles& T, const PointRows& rest,
-                                                     const PointRows& current) const {
+template <int Corners>
+[[gnu::always_inline]] inline Eigen::Matrix3d ArapSolver::Impl::elementCovariance(Eigen::Index f, const Elements& T,
+                                                                                  const PointRows& rest,
+                                                                                  const PointRows& current) const {
   Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
-  for (int k = 0; k < 3; ++k) {
-    const int a = T(f, (k + 1) % 3);
-    const int b = T(f, (k + 2) % 3);
+  for (int k = 0; k < kEdgesOf<Corners>; ++k) {
+    const int a = T(f, kSimplexEdges[k][0]);
+    const int b = T(f, kSimplexEdges[k][1]);
     const Eigen::Vector3d e = (rest.row(a) - rest.row(b)).transpose();
     const Eigen::Vector3d eDeformed = (current.row(a) - current.row(b)).transpose();
-    S.noalias() += corner(f, k) * e * eDeformed.transpose();
+    S.noalias() += edgeWeights(f, k) * e * eDeformed.transpose();
   }
   return S;
 }
 
-double ArapSolver::Impl::triangleEnergy(Eigen::Index f, const Triangles& T, const PointRows& rest,
-                                        const PointRows& current, const std::vector<Eigen::Matrix3d>& R) const {
-  const int firstRing = cellCount();  // Read once: the loop below compares nine corners with it.
+template <int Corners>
+[[gnu::always_inline]] inline double ArapSolver::Impl::elementEnergy(Eigen::Index f, const Elements& T,
+                                                                     const PointRows& rest, const PointRows& current,
+                                                                     const std::vector<Eigen::Matrix3d>& R) const {
+  const int firstRing = cellCount();  // Read once: the loop below compares every corner with it for every edge.
   double energy = 0;
-  for (int k = 0; k < 3; ++k) {
-    const int a = T(f, (k + 1) % 3);
-    const int b = T(f, (k + 2) % 3);
+  for (int k = 0; k < kEdgesOf<Corners>; ++k) {
+    const int a = T(f, kSimplexEdges[k][0]);
+    const int b = T(f, kSimplexEdges[k][1]);
     const Eigen::Vector3d e = (rest.row(a) - rest.row(b)).transpose();
     const Eigen::Vector3d eDeformed = (current.row(a) - current.row(b)).transpose();
-    for (int m = 0; m < 3; ++m) {
-      if (T(f, m) < firstRing) energy += corner(f, k) * (eDeformed - R[T(f, m)] * e).squaredNorm();
+    for (int m = 0; m < Corners; ++m) {
+      if (T(f, m) < firstRing) energy += edgeWeights(f, k) * (eDeformed - R[T(f, m)] * e).squaredNorm();
     }
   }
   return energy;
 }
 
-ARAP_VECTOR_CLONES double ArapSolver::Impl::localStep(Energy energy, const Triangles& T, const PointRows& rest,
-                                                      const PointRows& current, std::vector<Eigen::Matrix3d>& R,
-                                                      std::vector<Eigen::Matrix3d>& triangleS,
-                                                      std::vector<double>& partial) const {
-  const auto faceCount = static_cast<int>(T.rows());
-  R.resize(static_cast<std::size_t>(energy == Energy::Elements ? faceCount : rest.rows()), Eigen::Matrix3d::Identity());
+template <int Corners>
+[[gnu::always_inline]] inline double ArapSolver::Impl::localStepOf(Energy energy, const Elements& T,
+                                                                   const PointRows& rest, const PointRows& current,
+                                                                   std::vector<Eigen::Matrix3d>& R,
+                                                                   std::vector<Eigen::Matrix3d>& elementS,
+                                                                   std::vector<double>& partial) const {
+  const auto elementCount = static_cast<int>(T.rows());
+  R.resize(static_cast<std::size_t>(energy == Energy::Elements ? elementCount : rest.rows()),
+           Eigen::Matrix3d::Identity());
   if (energy == Energy::SmoothedRotations) {
     smoothRotations(rest, current, R);
     return fixedOrderSum(cellCount(), kRotationBlock, partial, [&](int, int first, int end) {
@@ -171,22 +211,23 @@ ARAP_VECTOR_CLONES double ArapSolver::Impl::localStep(Energy energy, const Trian
       return spokesBlock(*this, first, end, rest, current, R);
     });
   }
-  triangleS.resize(static_cast<std::size_t>(faceCount));
-#pragma omp parallel for schedule(static) if (faceCount >= kParallelThreshold)
-  for (int f = 0; f < faceCount; ++f) triangleS[f] = triangleCovariance(f, T, rest, current);
+  elementS.resize(static_cast<std::size_t>(elementCount));
+#pragma omp parallel for schedule(static) if (elementCount >= kParallelThreshold)
+  for (int f = 0; f < elementCount; ++f) elementS[f] = elementCovariance<Corners>(f, T, rest, current);
   if (energy == Energy::Elements) {
-    const int blockCount = (faceCount + kRotationBlock - 1) / kRotationBlock;
-#pragma omp parallel for schedule(static) if (faceCount >= kParallelThreshold)
+    const int blockCount = (elementCount + kRotationBlock - 1) / kRotationBlock;
+#pragma omp parallel for schedule(static) if (elementCount >= kParallelThreshold)
     for (int block = 0; block < blockCount; ++block) {
       const int first = block * kRotationBlock;
-      const int count = std::min(kRotationBlock, faceCount - first);
+      const int count = std::min(kRotationBlock, elementCount - first);
       std::array<Eigen::Matrix3d, kRotationBlock> S;
-      std::copy(triangleS.begin() + first, triangleS.begin() + first + count, S.begin());
+      std::copy(elementS.begin() + first, elementS.begin() + first + count, S.begin());
       keepInPlane(S.data(), count);
       arap::fitRotations(S.data(), R.data() + first, count);
     }
-    return fixedOrderSum(faceCount, kEnergyChunk, partial, [&](int, int first, int end) {
-      return elementsEnergy(*this, first, end, T, rest, current, R);
+    return fixedOrderSum(elementCount, kEnergyChunk, partial, [&](int, int first, int end) {
+      return Corners == 3 ? trianglesElementsEnergy(*this, first, end, T, rest, current, R)
+                          : tetrahedraElementsEnergy(*this, first, end, T, rest, current, R);
     });
   }
   const int blockCount = (cellCount() + kRotationBlock - 1) / kRotationBlock;
@@ -198,14 +239,25 @@ ARAP_VECTOR_CLONES double ArapSolver::Impl::localStep(Energy energy, const Trian
     for (int k = 0; k < count; ++k) {
       S[k].setZero();
       const int i = first + k;
-      for (int p = faces.offsets[i]; p < faces.offsets[i + 1]; ++p) S[k] += triangleS[faces.items[p]];
+      for (int p = vertexElements.offsets[i]; p < vertexElements.offsets[i + 1]; ++p) {
+        S[k] += elementS[vertexElements.items[p]];
+      }
     }
     keepInPlane(S.data(), count);
     arap::fitRotations(S.data(), R.data() + first, count);
   }
-  return fixedOrderSum(faceCount, kEnergyChunk, partial, [&](int, int first, int end) {
-    return trianglesEnergy(*this, first, end, T, rest, current, R);
+  return fixedOrderSum(elementCount, kEnergyChunk, partial, [&](int, int first, int end) {
+    return Corners == 3 ? trianglesCellsEnergy(*this, first, end, T, rest, current, R)
+                        : tetrahedraCellsEnergy(*this, first, end, T, rest, current, R);
   });
+}
+
+ARAP_VECTOR_CLONES double ArapSolver::Impl::localStep(Energy energy, const Elements& T, const PointRows& rest,
+                                                      const PointRows& current, std::vector<Eigen::Matrix3d>& R,
+                                                      std::vector<Eigen::Matrix3d>& elementS,
+                                                      std::vector<double>& partial) const {
+  if (T.cols() == 4) return localStepOf<4>(energy, T, rest, current, R, elementS, partial);
+  return localStepOf<3>(energy, T, rest, current, R, elementS, partial);
 }
 
 }  // namespace arap

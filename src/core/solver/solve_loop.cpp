@@ -266,15 +266,15 @@ void SolveLoop::placeFree(const Eigen::MatrixX3d& free) {
 
 double SolveLoop::localStep(IterationStats& stats) {
   const auto start = Clock::now();
-  const double energy = impl_.localStep(options_.energy, impl_.orderedTriangles, impl_.restRows, impl_.currentRows,
-                                        impl_.rotations, impl_.faceCovariance, impl_.energyParts);
+  const double energy = impl_.localStep(options_.energy, impl_.orderedElements, impl_.restRows, impl_.currentRows,
+                                        impl_.rotations, impl_.elementCovariances, impl_.energyParts);
   stats.localMs += millisecondsSince(start);
   return energy;
 }
 
 void SolveLoop::rightHandSide(IterationStats& stats) {
   const auto start = Clock::now();
-  impl_.formRightHandSide(options_.energy, impl_.orderedTriangles, impl_.restRows);
+  impl_.formRightHandSide(options_.energy, impl_.orderedElements, impl_.restRows);
   stats.rhsMs += millisecondsSince(start);
 }
 

@@ -14,18 +14,18 @@
 namespace arap {
 namespace {
 
-// Connected components of the triangle graph; an unreferenced vertex is a component of its own.
-std::vector<int> connectedComponents(const Triangles& triangles, int vertexCount, int& componentCount) {
+// Connected components of the elements' graph; an unreferenced vertex is a component of its own.
+std::vector<int> connectedComponents(const Elements& elements, int vertexCount, int& componentCount) {
   std::vector<int> parent(static_cast<std::size_t>(vertexCount));
   std::iota(parent.begin(), parent.end(), 0);
   auto find = [&](int v) {
     while (parent[v] != v) v = parent[v] = parent[parent[v]];
     return v;
   };
-  for (Eigen::Index f = 0; f < triangles.rows(); ++f) {
-    for (int k = 1; k < 3; ++k) {
-      const int a = find(triangles(f, 0));
-      const int b = find(triangles(f, k));
+  for (Eigen::Index f = 0; f < elements.rows(); ++f) {
+    for (Eigen::Index k = 1; k < elements.cols(); ++k) {
+      const int a = find(elements(f, 0));
+      const int b = find(elements(f, k));
       if (a != b) parent[std::max(a, b)] = std::min(a, b);
     }
   }
@@ -53,9 +53,10 @@ void checkOptions(const SolverOptions& options) {
   }
 }
 
-// The area of the triangles of `triangles` over `positions`.
-double surfaceArea(const Positions& positions, const Triangles& triangles) {
+// The area of the triangles of `triangles` over `positions` (0 for tetrahedra, which have no such energy).
+double surfaceArea(const Positions& positions, const Elements& triangles) {
   double area = 0;
+  if (triangles.cols() != 3) return area;
   for (Eigen::Index f = 0; f < triangles.rows(); ++f) {
     const Eigen::RowVector3d a = positions.row(triangles(f, 1)) - positions.row(triangles(f, 0));
     const Eigen::RowVector3d b = positions.row(triangles(f, 2)) - positions.row(triangles(f, 0));
@@ -73,7 +74,7 @@ PointRows ArapSolver::Impl::inOurNumbering(const Positions& positions) const {
   return rows;
 }
 
-void ArapSolver::Impl::buildDomain(const SolveDomain& domain, const Positions& rest, const Triangles& triangles,
+void ArapSolver::Impl::buildDomain(const SolveDomain& domain, const Positions& rest, const Elements& elements,
                                    Weighting weighting) {
   for (const int v : external) internal[v] = -1;
   // Each part along its own Morton curve: the cells, then the ring.
@@ -87,19 +88,19 @@ void ArapSolver::Impl::buildDomain(const SolveDomain& domain, const Positions& r
   for (int k = 0; k < vertexCount; ++k) internal[external[k]] = k;
   cells = domain.cells;
   restRows = inOurNumbering(rest);
-  orderedTriangles.resize(static_cast<Eigen::Index>(domain.triangles.size()), 3);
-  for (std::size_t f = 0; f < domain.triangles.size(); ++f) {
-    for (int k = 0; k < 3; ++k) {
-      orderedTriangles(static_cast<Eigen::Index>(f), k) = internal[triangles(domain.triangles[f], k)];
+  orderedElements.resize(static_cast<Eigen::Index>(domain.elements.size()), elements.cols());
+  for (std::size_t f = 0; f < domain.elements.size(); ++f) {
+    for (Eigen::Index k = 0; k < elements.cols(); ++k) {
+      orderedElements(static_cast<Eigen::Index>(f), k) = internal[elements(domain.elements[f], k)];
     }
   }
-  computeWeights(restRows, orderedTriangles, weighting);
-  faces = incidentFaces(orderedTriangles, vertexCount);
+  computeWeights(restRows, orderedElements, weighting);
+  vertexElements = incidentElements(orderedElements, vertexCount);
   int componentCount = 0;
-  component = connectedComponents(orderedTriangles, vertexCount, componentCount);
+  component = connectedComponents(orderedElements, vertexCount, componentCount);
   componentHasFaces.assign(static_cast<std::size_t>(componentCount), false);
-  for (Eigen::Index f = 0; f < orderedTriangles.rows(); ++f) {
-    componentHasFaces[component[orderedTriangles(f, 0)]] = true;
+  for (Eigen::Index f = 0; f < orderedElements.rows(); ++f) {
+    componentHasFaces[component[orderedElements(f, 0)]] = true;
   }
   rotations.assign(static_cast<std::size_t>(vertexCount), Eigen::Matrix3d::Identity());
   freeIndex.assign(static_cast<std::size_t>(vertexCount), -1);
@@ -118,10 +119,11 @@ void ArapSolver::Impl::setRotationPull(Energy energy, double smoothness) {
   }
 }
 
-void ArapSolver::Impl::computeWeights(const PointRows& rest, const Triangles& triangles, Weighting weighting) {
+void ArapSolver::Impl::computeWeights(const PointRows& rest, const Elements& elements, Weighting weighting) {
   const int vertexCount = static_cast<int>(rest.rows());
-  corner = cornerWeights(Positions(rest), triangles, weighting);
-  L = laplacian(triangles, corner, vertexCount);
+  edgeWeights = elements.cols() == 4 ? tetrahedronEdgeWeights(Positions(rest), Tetrahedra(elements), weighting)
+                                     : Eigen::MatrixXd(cornerWeights(Positions(rest), Triangles(elements), weighting));
+  L = laplacian(elements, edgeWeights, vertexCount);
   neighbours.offsets.assign(static_cast<std::size_t>(vertexCount) + 1, 0);
   neighbours.items.clear();
   neighbourWeights.clear();
@@ -165,6 +167,32 @@ bool movesInItsPlane(const ArapSolver::Impl& impl, const Positions& targets) {
 
 }  // namespace
 
+namespace {
+
+// Throws InputError unless every corner of `elements` (named `what`, "Triangle") is a vertex of the `vertexCount`.
+void checkCorners(const Elements& elements, int vertexCount, const char* what) {
+  for (Eigen::Index f = 0; f < elements.rows(); ++f) {
+    for (Eigen::Index k = 0; k < elements.cols(); ++k) {
+      if (elements(f, k) < 0 || elements(f, k) >= vertexCount) {
+        throw InputError(std::string(what) + " " + std::to_string(f) + " refers to vertex " +
+                         std::to_string(elements(f, k)) + ", but the mesh has " + std::to_string(vertexCount) +
+                         " vertices.");
+      }
+    }
+  }
+}
+
+// Throws InputError when `options` ask a tetrahedral mesh for an energy only surfaces have.
+void checkVolumeEnergy(const SolverOptions& options, bool volume) {
+  if (volume && options.energy == Energy::SmoothedRotations) {
+    throw InputError(
+        "The smoothed-rotations energy is CGAL's, for surfaces; a tetrahedral mesh takes spokes, "
+        "spokes-and-rims or elements.");
+  }
+}
+
+}  // namespace
+
 ArapSolver::ArapSolver(Positions rest, Triangles triangles, SolverOptions options, ProgressCallback progress)
     : options_(options),
       progress_(std::move(progress)),
@@ -172,22 +200,33 @@ ArapSolver::ArapSolver(Positions rest, Triangles triangles, SolverOptions option
       triangles_(std::move(triangles)),
       positions_(rest_),
       impl_(std::make_unique<Impl>()) {
+  checkCorners(triangles_, static_cast<int>(rest_.rows()), "Triangle");
+  impl_->meshElements = triangles_;
+  initialize();
+}
+
+ArapSolver::ArapSolver(Positions rest, Tetrahedra tetrahedra, SolverOptions options, ProgressCallback progress)
+    : options_(options),
+      progress_(std::move(progress)),
+      rest_(std::move(rest)),
+      tetrahedra_(std::move(tetrahedra)),
+      positions_(rest_),
+      impl_(std::make_unique<Impl>()) {
+  checkCorners(tetrahedra_, static_cast<int>(rest_.rows()), "Tetrahedron");
+  impl_->meshElements = tetrahedra_;
+  initialize();
+}
+
+void ArapSolver::initialize() {
   checkOptions(options_);
-  const int vertexCount = static_cast<int>(rest_.rows());
-  for (Eigen::Index f = 0; f < triangles_.rows(); ++f) {
-    for (int k = 0; k < 3; ++k) {
-      if (triangles_(f, k) < 0 || triangles_(f, k) >= vertexCount) {
-        throw InputError("Triangle " + std::to_string(f) + " refers to vertex " + std::to_string(triangles_(f, k)) +
-                         ", but the mesh has " + std::to_string(vertexCount) + " vertices.");
-      }
-    }
-  }
+  checkVolumeEnergy(options_, isVolume());
   if (!rest_.allFinite()) throw InputError("The mesh has a vertex position that is not a finite number.");
-  impl_->meshFaces = incidentFaces(triangles_, vertexCount);
+  const int vertexCount = static_cast<int>(rest_.rows());
+  impl_->meshIncidence = incidentElements(impl_->meshElements, vertexCount);
   impl_->mark.assign(static_cast<std::size_t>(vertexCount), 0);
   impl_->internal.assign(static_cast<std::size_t>(vertexCount), -1);
   impl_->diagonal = boundingBoxDiagonal(rest_);
-  impl_->meshArea = surfaceArea(rest_, triangles_);
+  impl_->meshArea = surfaceArea(rest_, impl_->meshElements);
 }
 
 ArapSolver::~ArapSolver() = default;
@@ -196,6 +235,7 @@ ArapSolver& ArapSolver::operator=(ArapSolver&&) noexcept = default;
 
 void ArapSolver::setOptions(const SolverOptions& options) {
   checkOptions(options);
+  checkVolumeEnergy(options, isVolume());
   const bool weightsChanged = options.weights != options_.weights;
   const bool backendChanged = options.backend != options_.backend;
   const bool mapChanged =
@@ -207,7 +247,7 @@ void ArapSolver::setOptions(const SolverOptions& options) {
   if (!impl_->domainValid) return;  // The weights come with the first constraints.
   if (weightsChanged) {
     const auto start = Clock::now();
-    impl_->computeWeights(impl_->restRows, impl_->orderedTriangles, options_.weights);
+    impl_->computeWeights(impl_->restRows, impl_->orderedElements, options_.weights);
     timings_.weightsMs = millisecondsSince(start);
   }
   if (weightsChanged || backendChanged) impl_->factorValid = false;
@@ -308,14 +348,14 @@ void ArapSolver::placeMovable(const std::vector<int>& movable, bool pinned) {
   // The smoothed rotations couple every rotation to its neighbours', so they are fitted over the whole region (the
   // mesh without one) and its ring, as CGAL's SRE_ARAP fits them, constrained vertices too.
   const bool smoothed = options_.energy == Energy::SmoothedRotations;
-  const SolveDomain domain = findSolveDomain(smoothed ? regionVertices(impl.region, vertexCount) : movable, triangles_,
-                                             impl.meshFaces, impl.mark);
+  const SolveDomain domain = findSolveDomain(smoothed ? regionVertices(impl.region, vertexCount) : movable,
+                                             impl.meshElements, impl.meshIncidence, impl.mark);
   if (!impl.domainValid || domain.cells != impl.cells) {
     if (progress_) {
       progress_("computing weights for " + std::to_string(domain.cells.size() + domain.ring.size()) + " vertices");
     }
     const auto start = Clock::now();
-    impl.buildDomain(domain, rest_, triangles_, options_.weights);
+    impl.buildDomain(domain, rest_, impl.meshElements, options_.weights);
     impl.setRotationPull(options_.energy, options_.rotationSmoothness);
     timings_.weightsMs = millisecondsSince(start);
   }
@@ -451,7 +491,7 @@ void ArapSolver::setRestPositions(Positions rest) {
   if (!rest.allFinite()) throw InputError("The new rest pose has a vertex position that is not a finite number.");
   rest_ = std::move(rest);
   impl_->diagonal = boundingBoxDiagonal(rest_);
-  impl_->meshArea = surfaceArea(rest_, triangles_);
+  impl_->meshArea = surfaceArea(rest_, impl_->meshElements);
   impl_->domainValid = false;  // Its weights were the old rest pose's.
   impl_->factorValid = false;
   impl_->settling.clear();
@@ -468,34 +508,34 @@ constexpr int kSmoothingSweeps = 200;
 // returned, and, unless `rotations` is null, every vertex's rotation in the caller's numbering into it (for the
 // elements energy, the rotation that best fits the edges of the vertex's triangles; for the smoothed rotations,
 // sweeps until the energy stops falling). Cost: the whole mesh's weights.
-double wholeMeshLocalStep(const Positions& rest, const Triangles& triangles, const SolverOptions& options,
+double wholeMeshLocalStep(const Positions& rest, const Elements& elements, const SolverOptions& options,
                           const Positions& positions, std::vector<Eigen::Matrix3d>* rotations) {
   ArapSolver::Impl whole;
   const auto vertexCount = static_cast<int>(rest.rows());
   SolveDomain domain;
   domain.cells.resize(static_cast<std::size_t>(vertexCount));
   std::iota(domain.cells.begin(), domain.cells.end(), 0);
-  domain.triangles.resize(static_cast<std::size_t>(triangles.rows()));
-  std::iota(domain.triangles.begin(), domain.triangles.end(), 0);
+  domain.elements.resize(static_cast<std::size_t>(elements.rows()));
+  std::iota(domain.elements.begin(), domain.elements.end(), 0);
   whole.internal.assign(static_cast<std::size_t>(vertexCount), -1);
-  whole.buildDomain(domain, rest, triangles, options.weights);
-  whole.meshArea = surfaceArea(rest, triangles);
+  whole.buildDomain(domain, rest, elements, options.weights);
+  whole.meshArea = surfaceArea(rest, elements);
   whole.setRotationPull(options.energy, options.rotationSmoothness);
   std::vector<Eigen::Matrix3d> ours;
   const PointRows current = whole.inOurNumbering(positions);
-  double energy = whole.localStep(options.energy, whole.orderedTriangles, whole.restRows, current, ours,
-                                  whole.faceCovariance, whole.energyParts);
+  double energy = whole.localStep(options.energy, whole.orderedElements, whole.restRows, current, ours,
+                                  whole.elementCovariances, whole.energyParts);
   // The smoothed rotations depend on one another: sweep them (from the rest pose's) until the energy stops falling.
   for (int sweep = 1; options.energy == Energy::SmoothedRotations && sweep < kSmoothingSweeps; ++sweep) {
     const double previous = energy;
-    energy = whole.localStep(options.energy, whole.orderedTriangles, whole.restRows, current, ours,
-                             whole.faceCovariance, whole.energyParts);
+    energy = whole.localStep(options.energy, whole.orderedElements, whole.restRows, current, ours,
+                             whole.elementCovariances, whole.energyParts);
     if (!(energy < previous - 1e-12 * previous)) break;
   }
   if (!rotations) return energy;
   if (options.energy == Energy::Elements) {
-    whole.localStep(Energy::SpokesAndRims, whole.orderedTriangles, whole.restRows, current, ours, whole.faceCovariance,
-                    whole.energyParts);
+    whole.localStep(Energy::SpokesAndRims, whole.orderedElements, whole.restRows, current, ours,
+                    whole.elementCovariances, whole.energyParts);
   }
   rotations->resize(ours.size());
   for (std::size_t k = 0; k < ours.size(); ++k) (*rotations)[whole.external[k]] = ours[k];
@@ -505,7 +545,7 @@ double wholeMeshLocalStep(const Positions& rest, const Triangles& triangles, con
 }  // namespace
 
 double ArapSolver::energy(const Positions& positions) const {
-  return wholeMeshLocalStep(rest_, triangles_, options_, positions, nullptr);
+  return wholeMeshLocalStep(rest_, impl_->meshElements, options_, positions, nullptr);
 }
 
 std::vector<Eigen::Matrix3d> ArapSolver::fittedRotations(const Positions& positions) const {
@@ -514,7 +554,7 @@ std::vector<Eigen::Matrix3d> ArapSolver::fittedRotations(const Positions& positi
                                 std::to_string(positions.rows()) + " positions were given.");
   }
   std::vector<Eigen::Matrix3d> rotations;
-  wholeMeshLocalStep(rest_, triangles_, options_, positions, &rotations);
+  wholeMeshLocalStep(rest_, impl_->meshElements, options_, positions, &rotations);
   return rotations;
 }
 

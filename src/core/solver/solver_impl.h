@@ -23,7 +23,8 @@ namespace arap {
 
 struct ArapSolver::Impl {
   // The whole mesh, in the caller's numbering.
-  CompressedRows meshFaces;   // The triangles incident to each vertex.
+  Elements meshElements;         // Its triangles, or its tetrahedra (then the energies are the volume's).
+  CompressedRows meshIncidence;  // The elements incident to each vertex.
   std::vector<char> mark;     // #V bytes of scratch for findSolveDomain, all zero between calls.
   std::vector<int> constrainedIds;  // The constrained vertices, sorted ...
   Positions constrainedTargets;     // ... and their targets, aligned.
@@ -33,7 +34,7 @@ struct ArapSolver::Impl {
   bool pinned = false;              // ... with something constrained or a region set ...
   std::vector<std::string> heldWarnings;  // ... and the components it holds for want of a pin, one sentence each.
 
-  // The domain of the current movable set (solver_domain.h): the only vertices and triangles the solver works on.
+  // The domain of the current movable set (solver_domain.h): the only vertices and elements the solver works on.
   // Every array below is the domain's, in the solver's own numbering of its vertices: the cells first, then the
   // ring, each part along a Morton curve (spatialOrder), so that a vertex's neighbours are near it in memory. The
   // public interface keeps the caller's numbering, and so do the warnings.
@@ -41,14 +42,16 @@ struct ArapSolver::Impl {
   std::vector<int> cells;       // The domain's cells (caller's numbering, sorted): what identifies the domain.
   std::vector<int> external;    // Our vertex k is the caller's external[k].
   std::vector<int> internal;    // #V: the caller's vertex v is our internal[v], or −1 outside the domain.
-  Triangles orderedTriangles;   // The domain's triangles, in our numbering.
+  Elements orderedElements;     // The domain's elements, in our numbering.
 
   // Weights (recomputed when the weighting changes).
-  Eigen::MatrixX3d corner;            // The domain's triangles' corner weights (cornerWeights).
-  Eigen::SparseMatrix<double> L;      // The domain's Laplacian of the corner weights.
+  // The domain's elements' edge weights (#E by 3 for triangles, cornerWeights; by 6 for tetrahedra,
+  // tetrahedronEdgeWeights), edge e of an element being kSimplexEdges[e].
+  Eigen::MatrixXd edgeWeights;
+  Eigen::SparseMatrix<double> L;      // The domain's Laplacian of the edge weights.
   CompressedRows neighbours;          // Spokes: the neighbours j of each vertex i ...
   std::vector<double> neighbourWeights;  // ... and w_ij, aligned with neighbours.items.
-  CompressedRows faces;               // Spokes-and-rims, elements: the triangles incident to each vertex.
+  CompressedRows vertexElements;         // Spokes-and-rims, elements: the elements incident to each vertex.
   long negativeEdges = 0;             // Edges whose weight w_ij is negative.
   // Smoothed rotations: the weight α·A/deg_i with which each cell's rotation is pulled towards each neighbouring
   // cell's (A the mesh's area, deg_i the vertex's valence, every neighbour counted, as CGAL's SRE_ARAP).
@@ -62,7 +65,7 @@ struct ArapSolver::Impl {
   std::optional<Eigen::Vector3d> fitInPlane;
 
   // Topology.
-  std::vector<int> component;  // Component id of each vertex of the domain (its triangles' graph).
+  std::vector<int> component;  // Component id of each vertex of the domain (its elements' graph).
   std::vector<bool> componentHasFaces;
   double diagonal = 0;  // Rest bounding-box diagonal: the unit of the tolerance.
 
@@ -85,7 +88,7 @@ struct ArapSolver::Impl {
 
   // Per-iteration work buffers, allocated once per factorization.
   std::vector<Eigen::Matrix3d> rotations;       // Fitted rotations R_i, one per domain vertex.
-  std::vector<Eigen::Matrix3d> faceCovariance;  // Per domain triangle covariances (spokes-and-rims only).
+  std::vector<Eigen::Matrix3d> elementCovariances;  // Per domain element covariances (spokes-and-rims, elements).
   std::vector<double> energyParts;              // The local step's energy, part by part.
   Eigen::MatrixX3d rhs, solution;               // #free by 3.
 
@@ -107,13 +110,13 @@ struct ArapSolver::Impl {
   // `positions` (#V by 3, the caller's numbering): the domain's rows, in ours.
   PointRows inOurNumbering(const Positions& positions) const;
 
-  // Makes `domain` of the mesh (`rest`, `triangles`) the current one: numbering, weights of `weighting`, incident
-  // triangles, components. Drops the factorization. Cost O(size of the domain) (`internal` aside).
-  void buildDomain(const SolveDomain& domain, const Positions& rest, const Triangles& triangles, Weighting weighting);
+  // Makes `domain` of the mesh (`rest`, `elements`) the current one: numbering, weights of `weighting`, incident
+  // elements, components. Drops the factorization. Cost O(size of the domain) (`internal` aside).
+  void buildDomain(const SolveDomain& domain, const Positions& rest, const Elements& elements, Weighting weighting);
 
-  // The weights of `weighting` for the rest positions and triangles (our numbering), their Laplacian L, the spokes
+  // The weights of `weighting` for the rest positions and elements (our numbering), their Laplacian L, the spokes
   // lists, L·rest and the count of negative weights.
-  void computeWeights(const PointRows& rest, const Triangles& triangles, Weighting weighting);
+  void computeWeights(const PointRows& rest, const Elements& elements, Weighting weighting);
 
   // S_i = Σ_j w_ij e_ij e'_ijᵀ of vertex i for the positions `current`.
   Eigen::Matrix3d spokesCovariance(int i, const PointRows& rest, const PointRows& current) const;
@@ -121,27 +124,36 @@ struct ArapSolver::Impl {
   // Vertex i's share Σ_j w_ij |e'_ij − R e_ij|² of the spokes energy of `current` under its rotation R.
   double spokesEnergy(int i, const PointRows& rest, const PointRows& current, const Eigen::Matrix3d& R) const;
 
-  // Σ_k c_k e_k e'_kᵀ over the three edges of triangle f (edge k is opposite corner k).
-  Eigen::Matrix3d triangleCovariance(Eigen::Index f, const Triangles& T, const PointRows& rest,
-                                     const PointRows& current) const;
+  // Σ_k c_k e_k e'_kᵀ over the edges of element f of T, a simplex of `Corners` corners (edge k is
+  // kSimplexEdges[k]).
+  template <int Corners>
+  Eigen::Matrix3d elementCovariance(Eigen::Index f, const Elements& T, const PointRows& rest,
+                                    const PointRows& current) const;
 
-  // Triangle f's share Σ_k c_k Σ_m |e'_k − R_m e_k|² (m its corners among the cells) of the spokes-and-rims energy.
-  double triangleEnergy(Eigen::Index f, const Triangles& T, const PointRows& rest, const PointRows& current,
-                        const std::vector<Eigen::Matrix3d>& R) const;
+  // Element f's share Σ_k c_k Σ_m |e'_k − R_m e_k|² (m its corners among the cells) of the spokes-and-rims energy.
+  template <int Corners>
+  double elementEnergy(Eigen::Index f, const Elements& T, const PointRows& rest, const PointRows& current,
+                       const std::vector<Eigen::Matrix3d>& R) const;
 
   // The local step for the positions `current`: the rotation R_i that best fits each cell into `R` (one per vertex
-  // of the domain, the ring's left as they are; for the elements energy one per triangle of T), and the ARAP energy of
+  // of the domain, the ring's left as they are; for the elements energy one per element of T), and the ARAP energy of
   // the cells of `current` under those rotations, which is the energy of the shape (the minimum over rotations) but for
   // the constant cells outside the domain, returned. Spokes: in blocks, each gathering its covariances, fitting them at
   // once (fitRotations is faster per rotation on many) and summing its energy while the block's neighbours are still in
-  // cache. Spokes-and-rims: per-triangle covariances, summed per vertex and fitted, then the energy per triangle.
-  // Elements: per-triangle covariances, each fitted, then the energy per triangle. Smoothed rotations:
+  // cache. Spokes-and-rims: per-element covariances, summed per vertex and fitted, then the energy per element.
+  // Elements: per-element covariances, each fitted, then the energy per element. Smoothed rotations:
   // smoothRotations, then the energy per cell.
   // The energy is a fixedOrderSum (`energyParts` its scratch): the same bits for any number of threads. Compiled
   // for two instruction sets (ARAP_VECTOR_CLONES, on the definition).
-  double localStep(Energy energy, const Triangles& T, const PointRows& rest, const PointRows& current,
-                   std::vector<Eigen::Matrix3d>& R, std::vector<Eigen::Matrix3d>& triangleS,
+  double localStep(Energy energy, const Elements& T, const PointRows& rest, const PointRows& current,
+                   std::vector<Eigen::Matrix3d>& R, std::vector<Eigen::Matrix3d>& elementS,
                    std::vector<double>& energyParts) const;
+
+  // localStep for simplices of `Corners` corners (3 or 4).
+  template <int Corners>
+  double localStepOf(Energy energy, const Elements& T, const PointRows& rest, const PointRows& current,
+                     std::vector<Eigen::Matrix3d>& R, std::vector<Eigen::Matrix3d>& elementS,
+                     std::vector<double>& energyParts) const;
 
   // The smoothed-rotations local step: one Gauss–Seidel sweep over the cells in the caller's vertex order (CGAL's
   // order when its region of interest is the whole mesh), each rotation fitted to its spokes' covariance plus
@@ -159,7 +171,11 @@ struct ArapSolver::Impl {
 
   // b_i for the free vertices, minus the eliminated columns (rhsConstant), into `rhs`. Compiled for two
   // instruction sets (ARAP_VECTOR_CLONES, on the definition).
-  void formRightHandSide(Energy energy, const Triangles& T, const PointRows& rest);
+  void formRightHandSide(Energy energy, const Elements& T, const PointRows& rest);
+
+  // formRightHandSide for simplices of `Corners` corners (3 or 4).
+  template <int Corners>
+  void formRightHandSideOf(Energy energy, const Elements& T, const PointRows& rest);
 };
 
 }  // namespace arap
