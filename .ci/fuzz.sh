@@ -3,16 +3,18 @@
 # Exits non-zero on any finding (crash, sanitizer report, exception other than InputError/OutputError, time-out,
 # huge allocation, leak) and prints the reproducer's path and how to replay it.
 #
-# Environment: FUZZ_SECONDS (per target, default 60), FUZZ_BUILD (build folder, default build-fuzz),
-# FUZZ_TARGETS (space-separated subset, default all).
+# Environment: FUZZ_SECONDS (per target; default an equal share of FUZZ_TOTAL_SECONDS, 420, at most 60 each: 42 s
+# for all ten), FUZZ_BUILD (build folder, default build-fuzz), FUZZ_TARGETS (space-separated subset, default all).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-seconds=${FUZZ_SECONDS:-60}
 build=${FUZZ_BUILD:-build-fuzz}
 mkdir -p "$build"
 build=$(cd "$build" && pwd)
-targets=(${FUZZ_TARGETS:-off_fuzzer obj_fuzzer ply_fuzzer stl_fuzzer scene_fuzzer survey_fuzzer dmat_fuzzer})
+targets=(${FUZZ_TARGETS:-off_fuzzer obj_fuzzer ply_fuzzer stl_fuzzer medit_fuzzer gmsh_fuzzer tetgen_fuzzer scene_fuzzer
+                         survey_fuzzer dmat_fuzzer})
+share=$((${FUZZ_TOTAL_SECONDS:-420} / ${#targets[@]}))
+seconds=${FUZZ_SECONDS:-$((share < 60 ? share : 60))}
 start=$(date +%s)
 
 # Debian 12's clang is 14; libFuzzer's runtime is in libclang-rt-14-dev. The readers need Eigen, OpenMesh and

@@ -16,6 +16,7 @@ add_executable(arap_core_tests
   mesh_io_write_test.cpp
   mesh_io_materials_test.cpp
   mesh_round_trip_test.cpp
+  volume_io_test.cpp
   # inputs found by the fuzz targets (tests/fuzz)
   fuzz_regression_test.cpp
   # solver

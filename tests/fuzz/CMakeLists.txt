@@ -33,12 +33,15 @@ endforeach()
 
 set(ARAP_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
-# The readers and what they call: mesh files (OFF, OBJ, and OpenMesh for PLY/STL, which readMesh links), the scene,
-# the .sel/.def/.dmat files, the vertex selectors and the constraints they build (a cube to resolve them on).
+# The readers and what they call: mesh files (OFF, OBJ, and OpenMesh for PLY/STL, which readMesh links), volume
+# mesh files (MEDIT, gmsh, TetGen), the scene, the .sel/.def/.dmat files, the vertex selectors and the constraints
+# they build (a cube to resolve them on).
 # Instrumented for coverage (fuzzer-no-link).
 add_library(arap_fuzz_core STATIC
   ${ARAP_ROOT}/src/core/io/file_layout.cpp
+  ${ARAP_ROOT}/src/core/io/gmsh_reader.cpp
   ${ARAP_ROOT}/src/core/io/material_library.cpp
+  ${ARAP_ROOT}/src/core/io/medit_reader.cpp
   ${ARAP_ROOT}/src/core/io/mesh_io.cpp
   ${ARAP_ROOT}/src/core/io/obj_material_files.cpp
   ${ARAP_ROOT}/src/core/io/obj_reader.cpp
@@ -47,16 +50,23 @@ add_library(arap_fuzz_core STATIC
   ${ARAP_ROOT}/src/core/io/off_writer.cpp
   ${ARAP_ROOT}/src/core/io/openmesh_precheck.cpp
   ${ARAP_ROOT}/src/core/io/openmesh_reader.cpp
+  ${ARAP_ROOT}/src/core/io/output_path.cpp
   ${ARAP_ROOT}/src/core/io/ply_reader.cpp
   ${ARAP_ROOT}/src/core/io/ply_writer.cpp
   ${ARAP_ROOT}/src/core/io/stl_writer.cpp
+  ${ARAP_ROOT}/src/core/io/tetgen_reader.cpp
   ${ARAP_ROOT}/src/core/io/texture_placement.cpp
+  ${ARAP_ROOT}/src/core/io/volume_builder.cpp
+  ${ARAP_ROOT}/src/core/io/volume_io.cpp
+  ${ARAP_ROOT}/src/core/io/volume_writers.cpp
   ${ARAP_ROOT}/src/core/mesh/atomic_file.cpp
+  ${ARAP_ROOT}/src/core/mesh/boundary_triangles.cpp
   ${ARAP_ROOT}/src/core/mesh/mesh.cpp
   ${ARAP_ROOT}/src/core/mesh/mesh_builder.cpp
   ${ARAP_ROOT}/src/core/mesh/mesh_document.cpp
   ${ARAP_ROOT}/src/core/mesh/primitive_meshes.cpp
   ${ARAP_ROOT}/src/core/mesh/text_file.cpp
+  ${ARAP_ROOT}/src/core/mesh/volume_document.cpp
   ${ARAP_ROOT}/src/core/scene/scene.cpp
   ${ARAP_ROOT}/src/core/scene/selection_io.cpp
   ${ARAP_ROOT}/src/core/scene/vertex_selector.cpp
@@ -88,6 +98,13 @@ arap_add_fuzzer(ply_fuzzer mesh_fuzzer.cpp)
 target_compile_definitions(ply_fuzzer PRIVATE ARAP_FUZZ_EXTENSION=".ply")
 arap_add_fuzzer(stl_fuzzer mesh_fuzzer.cpp)
 target_compile_definitions(stl_fuzzer PRIVATE ARAP_FUZZ_EXTENSION=".stl")
+arap_add_fuzzer(medit_fuzzer volume_fuzzer.cpp)
+target_compile_definitions(medit_fuzzer PRIVATE ARAP_FUZZ_EXTENSION=".mesh")
+arap_add_fuzzer(gmsh_fuzzer volume_fuzzer.cpp)
+target_compile_definitions(gmsh_fuzzer PRIVATE ARAP_FUZZ_EXTENSION=".msh")
+# TetGen: the input is NODE \0 ELE [\0 FACE] (volume_fuzzer.cpp).
+arap_add_fuzzer(tetgen_fuzzer volume_fuzzer.cpp)
+target_compile_definitions(tetgen_fuzzer PRIVATE ARAP_FUZZ_EXTENSION=".node")
 arap_add_fuzzer(scene_fuzzer scene_fuzzer.cpp)
 arap_add_fuzzer(survey_fuzzer survey_fuzzer.cpp)
 arap_add_fuzzer(dmat_fuzzer dmat_fuzzer.cpp)

@@ -10,6 +10,7 @@
 
 #include "arap/atomic_file.h"
 #include "arap/errors.h"
+#include "output_path.h"
 #include "mesh_builder.h"
 #include "mesh_writers.h"
 #include "obj_material_files.h"
@@ -26,17 +27,6 @@
 
 namespace arap {
 namespace {
-
-std::string lowercaseExtension(const std::filesystem::path& path) {
-  std::string extension = path.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
-}
-
-[[noreturn]] void refuseToWrite(const std::filesystem::path& path, const std::string& why) {
-  throw OutputError("Could not write " + path.string() + ": " + why + "; no file was changed.");
-}
 
 /// A file that could not be read back is worse than no file: check the document before writing anything.
 void checkWritable(const std::filesystem::path& path, const MeshDocument& document) {
@@ -155,12 +145,7 @@ LoadedMesh readMesh(const std::filesystem::path& path) {
 
 void checkMeshOutputPath(const std::filesystem::path& path) {
   outputFormatFor(path);
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) refuseToWrite(path, "it is a directory");
-  const auto folder = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
-  if (!std::filesystem::is_directory(folder, error)) {
-    refuseToWrite(path, "the folder " + folder.string() + " does not exist");
-  }
+  checkOutputFolder(path);
 }
 
 std::vector<std::string> writeMesh(const std::filesystem::path& path, const MeshDocument& document) {
