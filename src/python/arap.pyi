@@ -195,8 +195,9 @@ class Solver:
     def __init__(self, positions: npt.ArrayLike, triangles: npt.ArrayLike, *, max_iterations: int = 1000,
                  tolerance: float = 0.0001, acceleration: str = 'lbfgs', energy: str = 'spokes-and-rims',
                  rotation_smoothness: float = 0.02, weights: str = 'cotangent', backend: str = 'cholesky') -> None:
-        """The solver of the mesh with rest positions `positions` (#V x 3) and `triangles` (#F x 3 vertex ids);
-        settings as for Solver(mesh). Its reports have no input file and no face count (None)."""
+        """The solver of the mesh with rest positions `positions` (#V x 3) and `triangles` (#F x 3 vertex ids), or
+        of the volume with tetrahedra (#T x 4 vertex ids, positively oriented) in their place; settings as for
+        Solver(mesh). Its reports have no input file and no face count (None)."""
     @overload
     def set_constraints(self, fixed: Sequence[int] = ..., handles: Sequence[Tuple[Sequence[int], npt.ArrayLike]] = ...,
                         region: Optional[Sequence[int]] = None) -> None:
@@ -221,7 +222,10 @@ class Solver:
         """The rest pose (#V x 3 float64, a copy): the mesh's positions, or the shape the latest bake() kept."""
     @property
     def triangles(self) -> npt.NDArray[np.int32]:
-        """The triangles (#F x 3 vertex ids)."""
+        """The triangles (#F x 3 vertex ids; none for a volume)."""
+    @property
+    def tetrahedra(self) -> npt.NDArray[np.int32]:
+        """The tetrahedra (#T x 4 vertex ids; none for a surface)."""
     @property
     def settings(self) -> dict[str, Union[int, float, str]]:
         """Every setting as Solver takes them: {'max_iterations': 1000, 'tolerance': 0.0001, ...}."""

@@ -296,19 +296,27 @@ PYBIND11_MODULE(arap, m) {
            "acceleration ('lbfgs', 'none'), energy ('spokes-and-rims', 'spokes', 'elements', 'smoothed-rotations'), "
            "rotation_smoothness (α of 'smoothed-rotations', as CGAL's), weights ('cotangent', 'clamped', 'uniform'), "
            "backend ('cholesky', 'lu'); raises InputError for a value a setting does not take.")
-      .def(py::init([](const Positions& positions, const Triangles& triangles, int maxIterations, double tolerance,
+      .def(py::init([](const Positions& positions, const Eigen::MatrixXi& elements, int maxIterations, double tolerance,
                        const std::string& acceleration, const std::string& energy, double rotationSmoothness,
                        const std::string& weights, const std::string& backend) {
              const SolverOptions options =
                  optionsOf(maxIterations, tolerance, acceleration, energy, rotationSmoothness, weights, backend);
+             if (elements.cols() != 3 && elements.cols() != 4) {
+               throw InputError(
+                   "The mesh's elements must be triangles (#F x 3 vertex ids) or tetrahedra (#T x 4); "
+                   "found " +
+                   std::to_string(elements.cols()) + " columns.");
+             }
              const py::gil_scoped_release release;
-             return Solver{ArapSolver(positions, triangles, options)};
+             if (elements.cols() == 4) return Solver{ArapSolver(positions, Tetrahedra(elements), options)};
+             return Solver{ArapSolver(positions, Triangles(elements), options)};
            }),
            py::arg("positions"), py::arg("triangles"), py::kw_only(), settingArgument("max_iterations"),
            settingArgument("tolerance"), settingArgument("acceleration"), settingArgument("energy"),
            settingArgument("rotation_smoothness"), settingArgument("weights"), settingArgument("backend"),
-           "The solver of the mesh with rest positions `positions` (#V x 3) and `triangles` (#F x 3 vertex ids); "
-           "settings as for Solver(mesh). Its reports have no input file and no face count (None).")
+           "The solver of the mesh with rest positions `positions` (#V x 3) and `triangles` (#F x 3 vertex ids), or "
+           "of the volume with tetrahedra (#T x 4 vertex ids, positively oriented) in their place; settings as for "
+           "Solver(mesh). Its reports have no input file and no face count (None).")
       .def(
           "set_constraints",
           [](Solver& solver, const std::vector<int>& fixed, const std::vector<PyHandle>& handles,
@@ -357,7 +365,11 @@ PYBIND11_MODULE(arap, m) {
           "rest_positions", [](const Solver& s) { return s.arap.restPositions(); },
           "The rest pose (#V x 3 float64, a copy): the mesh's positions, or the shape the latest bake() kept.")
       .def_property_readonly(
-          "triangles", [](const Solver& s) { return s.arap.triangles(); }, "The triangles (#F x 3 vertex ids).")
+          "triangles", [](const Solver& s) { return s.arap.triangles(); },
+          "The triangles (#F x 3 vertex ids; none for a volume).")
+      .def_property_readonly(
+          "tetrahedra", [](const Solver& s) { return s.arap.tetrahedra(); },
+          "The tetrahedra (#T x 4 vertex ids; none for a surface).")
       .def_property_readonly(
           "settings", [](const Solver& s) { return settingsOf(s.arap.options()); },
           "Every setting as Solver takes them: {'max_iterations': 1000, 'tolerance': 0.0001, ...}.")

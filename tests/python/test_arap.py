@@ -3,6 +3,7 @@ for bit, the library's sentences as exceptions, the GIL released while solving. 
 built module and ARAP_EXECUTABLE, ARAP_DATA_DIR set (tests/CMakeLists.txt)."""
 
 import filecmp
+import itertools
 import json
 import os
 import subprocess
@@ -290,6 +291,113 @@ def test_a_flat_mesh_moved_in_its_plane_is_libigls_two_dimensional_arap(energy):
     assert np.abs(ours[:, 2]).max() / diagonal < 1e-12  # in-plane constraints keep the sheet in its plane
     assert np.abs(ours[:, :2] - V2).max() / diagonal > 0.05  # the sheet did bend
     assert np.abs(ours[:, :2] - U).max() / diagonal < 1e-9
+
+
+def solid_bar():
+    """A solid bar of 2 x 6 x 2 unit cubes, each split into six tetrahedra around its diagonal (Kuhn's subdivision),
+    its inner vertices jittered; its bottom fixed and its top moved 1.5 along x. V, T (int64, positively oriented),
+    bottom, top, the constrained ids b with their targets bc (libigl's form), and the top's transform (ours)."""
+    counts = (2, 6, 2)
+    grid = np.stack(np.meshgrid(*[np.arange(c + 1) for c in counts], indexing="ij"), -1).reshape(-1, 3)
+    V = grid.astype(float)
+    index = lambda at: (at[0] * (counts[1] + 1) + at[1]) * (counts[2] + 1) + at[2]
+    T = []
+    for cube in itertools.product(*[range(c) for c in counts]):
+        for order in itertools.permutations(range(3)):
+            at = list(cube)
+            corners = [index(at)]
+            for axis in order:
+                at[axis] += 1
+                corners.append(index(at))
+            T.append(corners)
+    T = np.array(T, dtype=np.int64)
+    inner = (grid > 0).all(axis=1) & (grid < counts).all(axis=1)
+    V[inner] += np.random.default_rng(3).uniform(-0.15, 0.15, (inner.sum(), 3))
+    volume = np.einsum("ij,ij->i", np.cross(V[T[:, 1]] - V[T[:, 0]], V[T[:, 2]] - V[T[:, 0]]), V[T[:, 3]] - V[T[:, 0]])
+    T[volume < 0] = T[volume < 0][:, [0, 2, 1, 3]]
+    bottom = np.flatnonzero(grid[:, 1] == 0)
+    top = np.flatnonzero(grid[:, 1] == counts[1])
+    b = np.concatenate([bottom, top]).astype(np.int64)
+    bc = V[b].copy()
+    bc[len(bottom):, 0] += 1.5
+    shift = np.eye(4)
+    shift[0, 3] = 1.5
+    return V, T, bottom, top, b, bc, shift
+
+
+def libigl_volume_iterations(igl, V, T, energy, b, bc, iterations):
+    """`iterations` of libigl's ARAP on the tetrahedra T with rotations fitted in double precision: libigl's
+    cotangent entries (its tetrahedra's edges [1 2; 2 0; 0 1; 3 0; 3 1; 3 2]) and its fit_rotations, for the
+    elements energy (a rotation per tetrahedron) or the spokes (per vertex), then the exact global step."""
+    import scipy.sparse.linalg
+
+    edges = np.array([[1, 2], [2, 0], [0, 1], [3, 0], [3, 1], [3, 2]])
+    C = igl.cotmatrix_entries(V, T)
+    source, dest = T[:, edges[:, 0]], T[:, edges[:, 1]]
+    rest = V[source] - V[dest]  # #T by 6 by 3
+    n = V.shape[0]
+    A = (-igl.cotmatrix(V, T)).tocsr()
+    free = np.ones(n, bool)
+    free[b] = False
+    factor = scipy.sparse.linalg.splu(A[free][:, free].tocsc())
+    coupling = A[free][:, ~free]
+
+    def fit(S):  # libigl stacks S as (3 k) by 3, row r * k + m holding row r of S_m, and returns 3 by (3 k)
+        k = S.shape[0]
+        stacked = np.ascontiguousarray(S.transpose(1, 0, 2).reshape(-1, 3))
+        return igl.fit_rotations(stacked, False).reshape(3, k, 3).transpose(1, 0, 2)
+
+    U = V.copy()
+    U[b] = bc
+    for _ in range(iterations):
+        S = np.einsum("te,tei,tej->teij", C, rest, U[source] - U[dest])
+        rhs = np.zeros((n, 3))
+        if energy == "elements":
+            R = fit(S.sum(axis=1))
+            fitted = np.einsum("te,tij,tej->tei", C, R, rest)
+        else:
+            R = fit(spoke_covariances(S, source, dest, n))
+            fitted = 0.5 * np.einsum("te,teij,tej->tei", C, R[source] + R[dest], rest)
+        np.add.at(rhs, source, fitted)
+        np.add.at(rhs, dest, -fitted)
+        U = U.copy()
+        U[free] = factor.solve(rhs[free] - coupling @ U[~free])
+    return U
+
+
+def spoke_covariances(S, source, dest, n):
+    """Each vertex's S_i = sum_j w_ij e_ij e'_ij^T from the edges' terms S (#T by 6 by 3 by 3), both ends alike."""
+    total = np.zeros((n, 3, 3))
+    np.add.at(total, source, S)
+    np.add.at(total, dest, S)
+    return total
+
+
+@pytest.mark.parametrize("energy", ["elements", "spokes"])
+def test_a_tetrahedral_mesh_is_libigls_volume_arap(energy):
+    # libigl's ARAP on tetrahedra (its default there is the elements energy; spokes-and-rims it leaves out for
+    # tetrahedra). arap_solve fits rotations in single precision (1e-4 of the diagonal); with libigl's weights
+    # and its double-precision fit, the iteration is ours to 1e-9 after the same iterations.
+    igl = pytest.importorskip("igl", reason="libigl's Python module (pip install libigl==2.6.3) is not installed")
+    pytest.importorskip("scipy", reason="scipy is not installed")
+    V, T, bottom, top, b, bc, shift = solid_bar()
+    iterations = 10
+    solver = arap.Solver(V, T, energy=energy, acceleration="none", max_iterations=iterations, tolerance=0)
+    solver.set_constraints(fixed=bottom.tolist(), handles=[(top.tolist(), shift)])
+    solver.solve()
+    ours = solver.positions
+    diagonal = diagonal_of(V)
+    assert np.abs(ours - V).max() / diagonal > 0.1  # the bar did bend
+    double = libigl_volume_iterations(igl, V, T, energy, b, bc, iterations)
+    assert np.abs(ours - double).max() / diagonal < 1e-9
+    data = igl.ARAPData()
+    data.energy = {"elements": igl.ARAP_ENERGY_TYPE_ELEMENTS, "spokes": igl.ARAP_ENERGY_TYPE_SPOKES}[energy]
+    data.max_iter = iterations
+    igl.arap_precomputation(V, T, 3, b, data)
+    initial = V.copy()
+    initial[b] = bc
+    U = igl.arap_solve(bc, data, initial)
+    assert np.abs(ours - U).max() / diagonal < 1e-4
 
 
 def test_select_chooses_what_a_scene_selector_chooses():
