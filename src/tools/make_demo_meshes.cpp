@@ -12,6 +12,7 @@
 #include "arap/mesh_io.h"
 #include "arap/primitive_meshes.h"
 #include "arap/scene.h"
+#include "arap/volume_mesh.h"
 
 namespace {
 
@@ -20,10 +21,12 @@ using arap::HandleGroup;
 using arap::HandleMotion;
 using arap::MeshData;
 
-// A demo: a mesh, and constraints chosen by position (stable where `isStable`, one handle group where `isHandle`).
+// A demo: a mesh (a volume when it has tetrahedra, its triangles then empty), and constraints chosen by position
+// (stable where `isStable`, one handle group where `isHandle`).
 struct Demo {
   std::string name;
   MeshData mesh;
+  arap::Tetrahedra tetrahedra;
   std::function<bool(const Eigen::Vector3d&)> isStable;
   std::function<bool(const Eigen::Vector3d&)> isHandle;
   HandleMotion motion;
@@ -52,16 +55,20 @@ HandleMotion motion(const Eigen::Vector3d& axis, double degrees, const Eigen::Ve
 std::vector<Demo> demos() {
   std::vector<Demo> list;
   // The bar of the ARAP paper (bar2.off): 30 × 150 × 30 units, 20 rings; bottom pinned, top bent sideways.
-  list.push_back({"bar", arap::makeBox({30, 150, 30}, {4, 20, 4}), [](const auto& p) { return p.y() < 8; },
+  list.push_back({"bar", arap::makeBox({30, 150, 30}, {4, 20, 4}), {}, [](const auto& p) { return p.y() < 8; },
+                  [](const auto& p) { return p.y() > 142; }, motion({0, 0, 1}, 60, {75, -60, 0})});
+  // The same bar as a solid of tetrahedra (a MEDIT .mesh), bent alike.
+  const arap::VolumeData solid = arap::makeTetrahedralBox({30, 150, 30}, {4, 20, 4});
+  list.push_back({"bar_volume", {solid.positions, {}}, solid.tetrahedra, [](const auto& p) { return p.y() < 8; },
                   [](const auto& p) { return p.y() > 142; }, motion({0, 0, 1}, 60, {75, -60, 0})});
   // A capped cylinder bent by a quarter turn.
-  list.push_back({"cylinder", arap::makeCylinder(10, 80, 24, 32, 3), [](const auto& p) { return p.y() < 1e-9; },
+  list.push_back({"cylinder", arap::makeCylinder(10, 80, 24, 32, 3), {}, [](const auto& p) { return p.y() < 1e-9; },
                   [](const auto& p) { return p.y() > 80 - 1e-9; }, motion({0, 0, 1}, 90, {40, -40, 0})});
   // A flat square with one side pinned and the opposite side lifted.
-  list.push_back({"grid", arap::makeGrid(10, 30), [](const auto& p) { return p.y() < 0.5; },
+  list.push_back({"grid", arap::makeGrid(10, 30), {}, [](const auto& p) { return p.y() < 0.5; },
                   [](const auto& p) { return p.y() > 9.5; }, motion({1, 0, 0}, 45, {0, -2, 4})});
   // A sphere stretched and twisted from its poles.
-  list.push_back({"sphere", arap::makeIcosphere(4), [](const auto& p) { return p.y() < -0.85; },
+  list.push_back({"sphere", arap::makeIcosphere(4), {}, [](const auto& p) { return p.y() < -0.85; },
                   [](const auto& p) { return p.y() > 0.85; }, motion({0, 1, 0}, 45, {0, 0.8, 0})});
   return list;
 }
@@ -70,14 +77,15 @@ std::vector<Demo> demos() {
 // bottom cap fixed and the top cap turned 45° about y and shifted 1.5 along x.
 Demo benchmarkBar(int cells) {
   const double margin = 5e-9;  // Cap vertices lie exactly on y = 0 and y = 5.
-  return {"bar_" + std::to_string(cells), arap::makeBox({1, 5, 1}, {cells, 5 * cells, cells}),
+  return {"bar_" + std::to_string(cells), arap::makeBox({1, 5, 1}, {cells, 5 * cells, cells}), {},
           [margin](const auto& p) { return p.y() <= margin; }, [margin](const auto& p) { return p.y() >= 5 - margin; },
           motion({0, 1, 0}, 45, {1.5, 0, 0})};
 }
 
 constexpr const char* kUsage =
     "usage: arap_make_demo_meshes [--bar CELLS] OUTPUT_FOLDER\n"
-    "Writes bar, cylinder, grid and sphere as .off meshes with a .json scene each; with --bar, the benchmark's\n"
+    "Writes bar, cylinder, grid and sphere as .off meshes and bar_volume as a .mesh volume, with a .json scene\n"
+    "each; with --bar, the benchmark's\n"
     "bar of CELLS x 5 CELLS x CELLS cells (bar_CELLS.off and bar_CELLS.json) instead.\n";
 
 }  // namespace
@@ -103,14 +111,23 @@ int main(int argc, char** argv) {
   try {
     std::filesystem::create_directories(folder);
     for (const Demo& demo : barCells > 0 ? std::vector<Demo>{benchmarkBar(barCells)} : demos()) {
-      const auto meshPath = folder / (demo.name + ".off");
-      arap::writeMesh(meshPath, demo.mesh.positions, demo.mesh.triangles);
+      const bool volume = demo.tetrahedra.rows() > 0;
+      const auto meshPath = folder / (demo.name + (volume ? ".mesh" : ".off"));
+      if (volume) {
+        arap::VolumeDocument document;
+        document.positions = demo.mesh.positions;
+        document.tetrahedra = demo.tetrahedra;
+        arap::writeVolumeMesh(meshPath, document);
+      } else {
+        arap::writeMesh(meshPath, demo.mesh.positions, demo.mesh.triangles);
+      }
       arap::Scene scene;
       scene.mesh = meshPath;
       scene.constraints = constraintsOf(demo);
       arap::writeScene(folder / (demo.name + ".json"), scene);
       std::cout << meshPath.string() << ": " << demo.mesh.positions.rows() << " vertices, "
-                << demo.mesh.triangles.rows() << " triangles, " << scene.constraints.stable.size() << " stable, "
+                << (volume ? demo.tetrahedra.rows() : demo.mesh.triangles.rows())
+                << (volume ? " tetrahedra, " : " triangles, ") << scene.constraints.stable.size() << " stable, "
                 << scene.constraints.handles[0].vertices.size() << " handle vertices\n";
     }
   } catch (const std::exception& error) {
