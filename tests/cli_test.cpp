@@ -16,6 +16,7 @@
 #include "arap/mesh_io.h"
 #include "arap/scene.h"
 #include "arap/solver.h"
+#include "arap/volume_mesh.h"
 #include "cli_support.h"
 #include "test_support.h"
 
@@ -101,6 +102,58 @@ TEST_F(ArapCli, DeformsTheDemoBarAndWritesTheResultAndReport) {
   EXPECT_TRUE(report["converged"].is_boolean());
 }
 
+// A volume of tetrahedra is deformed as a surface is: its scene's constraints held exactly, the result written in
+// the input's format, and converted to another volume format on request.
+TEST_F(ArapCli, DeformsAVolumeAndWritesItAsAVolume) {
+  const fs::path volume = fs::path(ARAP_DATA_DIR) / "bar_volume.mesh";
+  const fs::path scenePath = fs::path(ARAP_DATA_DIR) / "bar_volume.json";
+  const RunResult result = run("deform " + volume.string() + " --scene " + scenePath.string() + " -o " +
+                               path("bent.mesh").string() + " --report " + path("report.json").string());
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_NE(result.err.find("Loaded 525 vertices and 1920 tetrahedra"), std::string::npos) << result.err;
+  const LoadedVolume rest = readVolumeMesh(volume);
+  const LoadedVolume bent = readVolumeMesh(path("bent.mesh"));
+  ASSERT_EQ(bent.mesh.tetrahedra, rest.mesh.tetrahedra);
+  const Scene scene = readScene(scenePath);
+  const Positions targets = scene.constraints.targets(rest.mesh.positions);
+  const auto ids = scene.constraints.constrainedVertices();
+  for (std::size_t r = 0; r < ids.size(); ++r) {
+    EXPECT_EQ(bent.mesh.positions.row(ids[r]), targets.row(static_cast<Eigen::Index>(r))) << "vertex " << ids[r];
+  }
+  EXPECT_GT((bent.mesh.positions - rest.mesh.positions).cwiseAbs().maxCoeff(), 50);
+  const auto report = nlohmann::json::parse(readText(path("report.json")));
+  EXPECT_EQ(report["tetrahedra"], 1920);
+  EXPECT_EQ(report["triangles"], 0);
+  EXPECT_TRUE(report["faces"].is_null());
+  EXPECT_TRUE(report["converged"].get<bool>());
+
+  const RunResult converted =
+      run("deform " + volume.string() + " --scene " + scenePath.string() + " -q -o " + path("bent.msh").string());
+  ASSERT_EQ(converted.exitCode, 0) << converted.err;
+  EXPECT_EQ(readVolumeMesh(path("bent.msh")).mesh.positions, bent.mesh.positions);
+}
+
+TEST_F(ArapCli, RefusesToWriteAVolumeAsASurfaceAndASurfaceAsAVolume) {
+  const fs::path volume = fs::path(ARAP_DATA_DIR) / "bar_volume.mesh";
+  const fs::path scenePath = fs::path(ARAP_DATA_DIR) / "bar_volume.json";
+  const RunResult asSurface =
+      run("deform " + volume.string() + " --scene " + scenePath.string() + " -o " + path("bent.off").string());
+  EXPECT_EQ(asSurface.exitCode, 2);
+  EXPECT_NE(asSurface.err.find("bent.off: the extension '.off' is not a volume mesh format; a volume is written with "
+                               "its tetrahedra"),
+            std::string::npos)
+      << asSurface.err;
+  EXPECT_EQ(asSurface.err.find("Loading"), std::string::npos) << "refused after loading: " << asSurface.err;
+  const RunResult asVolume =
+      run("deform " + kDemoBar.string() + " --scene " + kDemoBarScene.string() + " -o " + path("bent.mesh").string());
+  EXPECT_EQ(asVolume.exitCode, 2);
+  EXPECT_NE(asVolume.err.find("bent.mesh: the extension '.mesh' is a volume mesh format; a surface is written as"),
+            std::string::npos)
+      << asVolume.err;
+  EXPECT_FALSE(fs::exists(path("bent.off")));
+  EXPECT_FALSE(fs::exists(path("bent.mesh")));
+}
+
 TEST_F(ArapCli, ReportNamesTheMeshTheSceneNamesAndKeepsItsKeysInOrder) {
   // No INPUT: the scene names the mesh, and the report names the file read.
   const RunResult result = run("deform --scene " + kDemoBarScene.string() + " -o " + path("out.off").string() +
@@ -110,10 +163,29 @@ TEST_F(ArapCli, ReportNamesTheMeshTheSceneNamesAndKeepsItsKeysInOrder) {
   EXPECT_EQ(report["input"], readScene(kDemoBarScene).mesh->string());
   EXPECT_EQ(report["output"], path("out.off").string());
   // The keys scripts read, in the order the report has always written them.
-  const std::vector<std::string> keys = {
-      "input", "output", "vertices", "faces", "triangles", "iterations", "converged", "diagonal", "settled_distance",
-      "energy", "max_step", "settled_distances", "contraction", "plain_step", "threads", "timings_ms",
-      "iteration_timings_ms", "solver", "warnings", "free_vertices", "region_vertices", "domain_vertices"};
+  const std::vector<std::string> keys = {"input",
+                                         "output",
+                                         "vertices",
+                                         "faces",
+                                         "triangles",
+                                         "tetrahedra",
+                                         "iterations",
+                                         "converged",
+                                         "diagonal",
+                                         "settled_distance",
+                                         "energy",
+                                         "max_step",
+                                         "settled_distances",
+                                         "contraction",
+                                         "plain_step",
+                                         "threads",
+                                         "timings_ms",
+                                         "iteration_timings_ms",
+                                         "solver",
+                                         "warnings",
+                                         "free_vertices",
+                                         "region_vertices",
+                                         "domain_vertices"};
   std::vector<std::string> found;
   for (const auto& item : report.items()) found.push_back(item.key());
   EXPECT_EQ(found, keys);

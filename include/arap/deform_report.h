@@ -30,7 +30,8 @@ struct DeformReport {
   std::optional<std::string> output;  ///< "output": the mesh file written, or null.
   int vertices = 0;                   ///< "vertices": of the mesh.
   std::optional<int> faces;           ///< "faces": polygons of the mesh file, or null.
-  int triangles = 0;                  ///< "triangles": of the mesh the solver works on.
+  int triangles = 0;                  ///< "triangles": of the mesh the solver works on (0 for a volume).
+  int tetrahedra = 0;                 ///< "tetrahedra": of the volume the solver works on (0 for a surface).
   int iterations = 0;                 ///< "iterations": run by the solve.
   bool converged = false;             ///< "converged": within tolerance of the settled shape.
   double diagonal = 0;                ///< "diagonal": of the rest pose's bounding box, in the mesh's units.

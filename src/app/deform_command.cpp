@@ -14,8 +14,8 @@
 
 #include "arap/atomic_file.h"
 #include "arap/deform_report.h"
+#include "arap/deformable_mesh.h"
 #include "arap/errors.h"
-#include "arap/mesh_io.h"
 #include "arap/scene.h"
 #include "arap/selection_io.h"
 #include "arap/solver.h"
@@ -101,27 +101,23 @@ int runDeform(const DeformArguments& args) {
   }
   const fs::path output = args.output;
   refuseToOverwriteInput(output, input, args.force);
-  checkMeshOutputPath(output);  // Before any long work.
+  DeformableMesh::checkOutputPath(output, isVolumeMeshPath(input));  // Before any long work.
 
   say("Loading " + input.string() + " ...");
   const auto loadStart = Clock::now();
-  LoadedMesh loaded = readMesh(input);
+  std::vector<std::string> readerWarnings, readerNotices;
+  const DeformableMesh mesh = DeformableMesh::read(input, readerWarnings, readerNotices);
   const double loadMs = millisecondsSince(loadStart);
-  for (const auto& line : loaded.warnings) warn(line);
-  for (const auto& line : loaded.notices) say(line);
-  const MeshDocument& mesh = loaded.mesh;
-  const int vertexCount = mesh.vertexCount();
-  const std::string triangles = mesh.triangleCount() == mesh.faceCount()
-                                    ? " triangles"
-                                    : " faces (" + std::to_string(mesh.triangleCount()) + " triangles)";
-  say("Loaded " + std::to_string(vertexCount) + " vertices and " + std::to_string(mesh.faceCount()) + triangles +
-      " in " + formatDuration(loadMs) + ".");
+  for (const auto& line : readerWarnings) warn(line);
+  for (const auto& line : readerNotices) say(line);
+  const auto vertexCount = static_cast<int>(mesh.positions().rows());
+  say("Loaded " + mesh.describe() + " in " + formatDuration(loadMs) + ".");
 
   Constraints constraints;
   std::string constraintSource;
   SolverOptions options;
   if (scene) {
-    for (const std::string& line : scene->resolveSelectors(mesh.positions, mesh.triangles)) say(line);
+    for (const std::string& line : scene->resolveSelectors(mesh.positions(), mesh.triangles())) say(line);
     scene->validate(vertexCount, args.scene);
     constraints = scene->constraints;
     constraintSource = args.scene;
@@ -134,7 +130,7 @@ int runDeform(const DeformArguments& args) {
 
   ProgressCallback progress;
   if (!args.quiet) progress = [](const std::string& stage) { std::cerr << "arap: " << stage << " ...\n"; };
-  ArapSolver solver(mesh.positions, mesh.triangles, options, progress);
+  ArapSolver solver = mesh.makeSolver(mesh.positions(), options, progress);
   if (scene && !scene->baked.empty()) {
     const auto bakeStart = Clock::now();
     bakeStages(solver, scene->baked, args.scene);
@@ -190,7 +186,7 @@ int runDeform(const DeformArguments& args) {
          "); raise --max-iterations to go on.");
   }
 
-  for (const auto& line : writeMesh(output, deformedDocument(mesh, solver.positions(), options))) warn(line);
+  for (const auto& line : mesh.write(output, solver.positions(), options)) warn(line);
   say("Wrote " + output.string() + ".");
   if (!args.report.empty()) {
     DeformReportInputs known;
@@ -217,9 +213,13 @@ Command addDeformCommand(CLI::App& app) {
                                    {1, "usage error"},
                                    {2, "bad input or output: a file that cannot be read or written"},
                                    {3, "numerical failure"}}));
-  command->add_option("MESH", args->input, "Mesh to deform (.off, .obj, .ply, .stl); optional with a scene that "
-                                           "names its mesh.");
-  command->add_option("-o,--output", args->output, "Where to write the deformed mesh (.off, .obj, .ply or .stl; in the input's format it is the input file with the vertices moved).")
+  command->add_option("MESH", args->input,
+                      "Mesh to deform: a surface (.off, .obj, .ply, .stl) or a volume of tetrahedra (.mesh, .msh, "
+                      ".node/.ele); optional with a scene that names its mesh.");
+  command
+      ->add_option("-o,--output", args->output,
+                   "Where to write the deformed mesh (.off, .obj, .ply or .stl; a volume as .mesh, .msh or .node; in "
+                   "the input's format it is the input file with the vertices moved).")
       ->required()
       ->type_name("FILE");
   auto* scene = command->add_option("--scene", args->scene, "Scene file (JSON) with the constraints and settings.")

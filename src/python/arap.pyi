@@ -82,7 +82,10 @@ class Report:
         """Polygons of the mesh file (Solver(mesh)), or None (Solver(positions, triangles))."""
     @property
     def triangles(self) -> int:
-        """Triangles the solver works on."""
+        """Triangles the solver works on (0 for a volume)."""
+    @property
+    def tetrahedra(self) -> int:
+        """Tetrahedra the solver works on (0 for a surface)."""
     @property
     def iterations(self) -> int:
         """Iterations this solve ran."""

@@ -72,7 +72,8 @@ void bindReport(py::module_& module) {
       .def_readonly("vertices", &DeformReport::vertices, "Vertices of the mesh.")
       .def_readonly("faces", &DeformReport::faces,
                     "Polygons of the mesh file (Solver(mesh)), or None (Solver(positions, triangles)).")
-      .def_readonly("triangles", &DeformReport::triangles, "Triangles the solver works on.")
+      .def_readonly("triangles", &DeformReport::triangles, "Triangles the solver works on (0 for a volume).")
+      .def_readonly("tetrahedra", &DeformReport::tetrahedra, "Tetrahedra the solver works on (0 for a surface).")
       .def_readonly("iterations", &DeformReport::iterations, "Iterations this solve ran.")
       .def_readonly("converged", &DeformReport::converged,
                     "True when the solve settled within the tolerance (a fraction of the diagonal).")
@@ -114,8 +115,7 @@ void bindReport(py::module_& module) {
       .def_readonly("domain_vertices", &DeformReport::domainVertices,
                     "Vertices the solve worked on (the free ones' cells and their neighbours).")
       .def(
-          "to_dict",
-          [](const DeformReport& r) { return py::module_::import("json").attr("loads")(toJson(r, -1)); },
+          "to_dict", [](const DeformReport& r) { return py::module_::import("json").attr("loads")(toJson(r, -1)); },
           "The report as the JSON object `arap deform --report` writes, key for key (times under 'timings_ms' and "
           "'iteration_timings_ms', settings under 'solver'): a new dict of plain Python values each call.")
       .def("__repr__", &describe);

@@ -107,7 +107,7 @@ def test_the_comparison_sees_a_value_that_differs():
 # Every attribute of Report and where to_dict() has its value.
 ATTRIBUTES = {
     "input": ("input",), "output": ("output",), "vertices": ("vertices",), "faces": ("faces",),
-    "triangles": ("triangles",), "iterations": ("iterations",), "converged": ("converged",),
+    "triangles": ("triangles",), "tetrahedra": ("tetrahedra",), "iterations": ("iterations",), "converged": ("converged",),
     "diagonal": ("diagonal",), "settled_distance": ("settled_distance",), "energy": ("energy",),
     "max_step": ("max_step",), "settled_distances": ("settled_distances",), "contraction": ("contraction",),
     "plain_step": ("plain_step",), "threads": ("threads",), "load_ms": ("timings_ms", "load"),

@@ -30,6 +30,7 @@ DeformReport deformReport(const ArapSolver& solver, const SolveReport& solve, De
   report.vertices = static_cast<int>(solver.restPositions().rows());
   report.faces = inputs.faces;
   report.triangles = static_cast<int>(solver.triangles().rows());
+  report.tetrahedra = static_cast<int>(solver.tetrahedra().rows());
   report.iterations = solve.iterations;
   report.converged = solve.converged;
   // The rest pose's diagonal: the one the solver's tolerance is a fraction of.
@@ -66,6 +67,7 @@ std::string toJson(const DeformReport& report, int indent) {
   json["vertices"] = report.vertices;
   json["faces"] = orNull(report.faces);
   json["triangles"] = report.triangles;
+  json["tetrahedra"] = report.tetrahedra;
   json["iterations"] = report.iterations;
   json["converged"] = report.converged;
   json["diagonal"] = report.diagonal;
