@@ -185,6 +185,7 @@ if(ARAP_BUILD_VIEWER)
   add_executable(arap_viewer_tests
     viewer/camera_test.cpp
     viewer/click_pick_test.cpp
+    viewer/deformable_mesh_test.cpp
     viewer/gizmo_test.cpp
     viewer/handle_drag_test.cpp
     viewer/input_queue_test.cpp
@@ -263,6 +264,9 @@ if(ARAP_BUILD_VIEWER)
 
   # The smoothed-rotations energy chosen by a scene: the viewer deforms with it, and the saved scene keeps it.
   add_viewer_e2e_test(ViewerDeformsWithSmoothedRotations view_smoothed_e2e viewer_smoothed 90)
+
+  # A volume of tetrahedra: its boundary drawn, the bar bent by its scene and D, saved as the MEDIT file it was.
+  add_viewer_e2e_test(ViewerDeformsAVolume view_volume_e2e viewer_volume 120)
 
   # Opening another mesh: dropped on the window (XDND), typed, browsed, and the recent list; asking about unsaved edits.
   add_viewer_e2e_test(ViewerOpensMeshes view_open_e2e viewer_open 120)

@@ -31,19 +31,19 @@ int runView(const ViewArguments& args) {
   session.overwriteInput = args.force;
   session.printStats = args.stats;
   refuseToOverwriteInput(session.meshOutput, session.input, args.force);  // Throws OutputError before any work.
-  checkMeshOutputPath(session.meshOutput);
+  session.mesh.checkOutputPath(session.meshOutput);
 
   if (!args.scene.empty()) {
     Scene scene = readScene(args.scene);
-    for (const std::string& line : scene.resolveSelectors(session.mesh.positions, session.mesh.triangles)) {
+    for (const std::string& line : scene.resolveSelectors(session.mesh.positions(), session.mesh.triangles())) {
       session.messages.push_back(line);  // What each selector chose, in the panel.
     }
-    scene.validate(static_cast<int>(session.mesh.positions.rows()), args.scene);
+    scene.validate(static_cast<int>(session.mesh.positions().rows()), args.scene);
     session.constraints = scene.constraints;
     scene.solver.applyTo(session.options);
     if (!scene.baked.empty()) {
       std::cerr << "arap: Replaying the scene's " << scene.baked.size() << " earlier edits ...\n";
-      ArapSolver replay(session.mesh.positions, session.mesh.triangles, session.options);
+      ArapSolver replay = session.mesh.makeSolver(session.mesh.positions(), session.options);
       session.bakedRests = bakeStages(replay, scene.baked, args.scene);
       session.bakedEdits = scene.baked;
     }
@@ -68,10 +68,17 @@ Command addViewCommand(CLI::App& app) {
                                    {2, "bad input or output: a file that cannot be read or written"},
                                    {3, "numerical failure (replaying the scene's earlier edits)"},
                                    {4, "the viewer cannot run here: no display, no OpenGL 3.3, unusable shaders"}}));
-  command->add_option("MESH", args->input, "The mesh to deform (.off, .obj, .ply, .stl).")->required();
-  command->add_option("-o,--output", args->output,
-                      "Where Ctrl+S saves the deformed mesh (.off, .obj, .ply, .stl; default <mesh stem>_deformed beside "
-                      "the mesh, in its format; never the mesh itself unless --force).")
+  command
+      ->add_option("MESH", args->input,
+                   "The mesh to deform: a surface (.off, .obj, .ply, .stl) or a volume of tetrahedra (.mesh, .msh, "
+                   ".node, .ele).")
+      ->required();
+  command
+      ->add_option(
+          "-o,--output", args->output,
+          "Where Ctrl+S saves the deformed mesh (.off, .obj, .ply, .stl; for a volume .mesh, .msh, .node, .ele; "
+          "default <mesh stem>_deformed beside the mesh, in its format; never the mesh itself unless "
+          "--force).")
       ->type_name("FILE");
   command->add_option("--scene", args->scene,
                       "A scene JSON to start from (Ctrl+Shift+S saves the session to <mesh stem>_scene.json "

@@ -71,6 +71,10 @@ TEST_F(MeshFilesTest, RecentFilesAreNewestFirstOnceEachAndKeptBetweenSessions) {
 TEST(MeshFiles, KnowsTheFormatsItCanOpen) {
   EXPECT_TRUE(isMeshFile("x/y.Off"));
   EXPECT_TRUE(isMeshFile("spot.obj"));
+  EXPECT_TRUE(isMeshFile("bar_volume.mesh"));
+  EXPECT_TRUE(isMeshFile("bar.MSH"));
+  EXPECT_TRUE(isMeshFile("bar.node"));
+  EXPECT_TRUE(isMeshFile("bar.ele"));
   EXPECT_FALSE(isMeshFile("spot.mtl"));
   EXPECT_FALSE(isMeshFile("off"));
 }

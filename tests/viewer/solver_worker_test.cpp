@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "arap/primitive_meshes.h"
+#include "arap/volume_mesh.h"
 
 namespace arap::viewer {
 namespace {
@@ -176,6 +177,40 @@ TEST(SettlingSummary, SaysHowFarFromSettledOnlyOnceTheSolverEstimatesIt) {
   status.iterations = 143;
   status.settledDistance = 2e-5;
   EXPECT_EQ(settlingSummary(status), "settled to 2.0e-05 of the diagonal in 143 iterations");
+}
+
+TEST(SolverWorker, SolvesAVolumeOnItsTetrahedraAndKeepsItsSettingsWhenRefused) {
+  const VolumeDocument bar = readVolumeMesh(std::string(ARAP_TEST_DATA_DIR) + "/../../data/bar_volume.mesh").mesh;
+  SolverWorker worker(bar.positions, bar.tetrahedra, SolverOptions{});
+  SolverOptions smoothed;
+  smoothed.energy = Energy::SmoothedRotations;
+  worker.setOptions(smoothed);
+  ASSERT_TRUE(waitUntilIdle(worker));
+  const auto refusal = worker.takeOptionsRefusal();
+  ASSERT_TRUE(refusal.has_value());
+  EXPECT_NE(refusal->first.find("smoothed-rotations"), std::string::npos) << refusal->first;
+  EXPECT_EQ(refusal->second.energy, SolverOptions{}.energy);
+  EXPECT_FALSE(worker.takeOptionsRefusal().has_value());  // Said once.
+  EXPECT_TRUE(worker.status().error.empty()) << worker.status().error;
+
+  // Still solving, on the tetrahedra: the bottom held, the top moved, and the interior follows.
+  Constraints constraints;
+  HandleGroup top;
+  for (int v = 0; v < bar.vertexCount(); ++v) {
+    if (bar.positions(v, 1) <= 0.0) constraints.stable.push_back(v);
+    if (bar.positions(v, 1) >= 150.0) top.vertices.push_back(v);
+  }
+  top.motion.translation = Eigen::Vector3d(30, 0, 0);
+  constraints.handles.push_back(top);
+  worker.submit(constraints);
+  ASSERT_TRUE(waitUntilIdle(worker));
+  Positions positions;
+  std::uint64_t version = 0;
+  ASSERT_TRUE(worker.takePositions(positions, version));
+  EXPECT_TRUE(worker.status().error.empty()) << worker.status().error;
+  for (const int v : top.vertices) EXPECT_NEAR(positions(v, 0), bar.positions(v, 0) + 30, kTargetTolerance);
+  const int middle = 2 + 5 * 10 + 105 * 2;  // Inside: x 15, y 75, z 15.
+  EXPECT_GT(positions(middle, 0) - bar.positions(middle, 0), 5.0);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "arap/atomic_file.h"
+#include "arap/volume_mesh.h"
 
 namespace arap::viewer {
 
@@ -17,7 +18,8 @@ bool isMeshFile(const fs::path& path) {
   std::string extension = path.extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension == ".off" || extension == ".obj" || extension == ".ply" || extension == ".stl";
+  return extension == ".off" || extension == ".obj" || extension == ".ply" || extension == ".stl" ||
+         isVolumeMeshPath(path);
 }
 
 RecentFiles::RecentFiles(fs::path store) : store_(std::move(store)) {

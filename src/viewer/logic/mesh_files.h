@@ -8,7 +8,8 @@
 
 namespace arap::viewer {
 
-/// True for a name the viewer can open: .off, .obj, .ply or .stl, in any case.
+/// True for a name the viewer can open, in any case: a surface (.off, .obj, .ply, .stl) or a volume of tetrahedra
+/// (.mesh, .msh, .node, .ele).
 bool isMeshFile(const std::filesystem::path& path);
 
 /// The recently opened meshes, newest first, at most kLimit, kept in a text file (one absolute path a line).

@@ -8,7 +8,9 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <variant>
 
+#include "arap/errors.h"
 #include "arap/solver.h"
 
 namespace arap::viewer {
@@ -19,13 +21,13 @@ constexpr double kMinPublishMs = 1000.0 / 60;
 constexpr double kPublishShare = 8;
 }  // namespace
 
-SolverWorker::SolverWorker(Positions rest, Triangles triangles, SolverOptions options) {
+SolverWorker::SolverWorker(Positions rest, MeshElements elements, SolverOptions options) {
   diagonal_ = boundingBoxDiagonal(rest);
   if (!(diagonal_ > 0)) diagonal_ = 1;
   published_ = rest;
   publishedVersion_ = 1;
   status_.busy = true;
-  thread_ = std::thread(&SolverWorker::run, this, std::move(rest), std::move(triangles), options);
+  thread_ = std::thread(&SolverWorker::run, this, std::move(rest), std::move(elements), options);
 }
 
 SolverWorker::~SolverWorker() {
@@ -92,6 +94,11 @@ bool SolverWorker::takePositions(Positions& positions, std::uint64_t& version) {
   return true;
 }
 
+std::optional<std::pair<std::string, SolverOptions>> SolverWorker::takeOptionsRefusal() {
+  std::lock_guard<std::mutex> lock(resultMutex_);
+  return std::exchange(refusal_, std::nullopt);
+}
+
 SolverStatus SolverWorker::status() const {
   std::lock_guard<std::mutex> lock(resultMutex_);
   return status_;
@@ -116,18 +123,20 @@ void SolverWorker::setStage(const std::string& stage, bool busy) {
   status_.busy = busy;
 }
 
-void SolverWorker::run(Positions rest, Triangles triangles, SolverOptions options) {
-  serve(std::move(rest), std::move(triangles), options);
+void SolverWorker::run(Positions rest, MeshElements elements, SolverOptions options) {
+  serve(std::move(rest), std::move(elements), options);
   std::lock_guard<std::mutex> lock(requestMutex_);
   finished_ = true;
   wake_.notify_all();
 }
 
-void SolverWorker::serve(Positions rest, Triangles triangles, SolverOptions options) {
+void SolverWorker::serve(Positions rest, MeshElements elements, SolverOptions options) {
   std::unique_ptr<ArapSolver> solver;
   try {
-    solver = std::make_unique<ArapSolver>(std::move(rest), std::move(triangles), options,
-                                          [this](const std::string& stage) { setStage(stage, true); });
+    const ProgressCallback progress = [this](const std::string& stage) { setStage(stage, true); };
+    solver = std::visit(
+        [&](auto& cells) { return std::make_unique<ArapSolver>(std::move(rest), std::move(cells), options, progress); },
+        elements);
   } catch (const std::exception& error) {
     std::lock_guard<std::mutex> lock(resultMutex_);
     status_.error = std::string("The solver could not be set up: ") + error.what();
@@ -156,7 +165,14 @@ void SolverWorker::serve(Positions rest, Triangles triangles, SolverOptions opti
     const std::uint64_t serial = requestSerial_.load();
 
     try {
-      if (request.options) solver->setOptions(*request.options);
+      if (request.options) {
+        try {
+          solver->setOptions(*request.options);
+        } catch (const InputError& error) {  // Refused settings change nothing; the rest of the request goes on.
+          std::lock_guard<std::mutex> lock(resultMutex_);
+          refusal_.emplace(error.what(), solver->options());
+        }
+      }
       if (request.rest) {
         solver->setRestPositions(std::move(*request.rest));
         solver->setPositions(*request.shape);

@@ -13,9 +13,11 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "arap/constraints.h"
+#include "arap/deformable_mesh.h"
 #include "arap/mesh.h"
 #include "arap/solver_options.h"
 
@@ -42,8 +44,9 @@ struct SolverStatus {
 /// Runs an ArapSolver on its own thread.
 class SolverWorker {
  public:
-  /// Starts the thread, which builds the solver over `rest` (#V by 3) and `triangles` (#F by 3).
-  SolverWorker(Positions rest, Triangles triangles, SolverOptions options);
+  /// Starts the thread, which builds the solver over `rest` (#V by 3) and `elements`: a surface's triangles (#F by
+  /// 3) or a volume's tetrahedra (#T by 4).
+  SolverWorker(Positions rest, MeshElements elements, SolverOptions options);
   /// Stops the thread (see stop) and joins it, however long a factorization in progress takes.
   ~SolverWorker();
   SolverWorker(const SolverWorker&) = delete;
@@ -57,8 +60,12 @@ class SolverWorker {
   /// As submit(), on the rest pose `rest` (#V by 3; the viewer bakes a shape, or undoes a bake), starting from
   /// `shape` (#V by 3). The weights are recomputed. Cost: two copies.
   void submitRebased(const Constraints& constraints, Positions rest, Positions shape);
-  /// Queues new solver settings (applied before the next solve, which then runs).
+  /// Queues new solver settings (applied before the next solve, which then runs). Settings the solver refuses (the
+  /// smoothed-rotations energy on a volume) leave its previous ones in effect, and takeOptionsRefusal() says so.
   void setOptions(const SolverOptions& options);
+  /// The solver's sentence refusing the latest settings it was given, and the settings it kept, once: empty when
+  /// none was refused since the last call. Never blocks for longer than a short copy.
+  std::optional<std::pair<std::string, SolverOptions>> takeOptionsRefusal();
   /// Queues a return to the rest pose (constraints kept; the shape is re-solved from rest).
   void resetToRest();
 
@@ -87,8 +94,8 @@ class SolverWorker {
     std::optional<Positions> rest, shape;  // A new rest pose, and where to start from on it.
     bool reset = false;
   };
-  void run(Positions rest, Triangles triangles, SolverOptions options);
-  void serve(Positions rest, Triangles triangles, SolverOptions options);
+  void run(Positions rest, MeshElements elements, SolverOptions options);
+  void serve(Positions rest, MeshElements elements, SolverOptions options);
   void publish(const Positions& positions);
   void setStage(const std::string& stage, bool busy);
 
@@ -108,6 +115,7 @@ class SolverWorker {
   std::atomic<std::uint64_t> iterationsDone_{0};
   Positions spare_;  // The solver thread's only.
   SolverStatus status_;
+  std::optional<std::pair<std::string, SolverOptions>> refusal_;  // takeOptionsRefusal()'s.
 
   double diagonal_ = 1;  // Of the rest pose: the unit of settledDistance.
   std::thread thread_;

@@ -192,7 +192,7 @@ void statistics(const InteractionState& state, const PanelStats& stats) {
   const Constraints constraints = state.constraints();
   int handleCount = 0;
   for (const auto& group : constraints.handles) handleCount += static_cast<int>(group.vertices.size());
-  ImGui::Text("vertices %d, faces %d", stats.vertices, stats.faces);
+  ImGui::Text("%s", stats.meshSummary.c_str());
   ImGui::Text("stable %d, handles %d", static_cast<int>(constraints.stable.size()), handleCount);
   ImGui::Text("solver: %s", stats.solver.stage.c_str());
   // Two lines whatever the summary's length, so the fields below do not move under the pointer as it changes.

@@ -52,8 +52,7 @@ struct OpenPanel {
 
 /// Read-only figures shown by the panel.
 struct PanelStats {
-  int vertices = 0;             ///< #V.
-  int faces = 0;                ///< #F.
+  std::string meshSummary;      ///< "vertices 338, faces 672", or "vertices 525, tetrahedra 1920" for a volume.
   bool canTexture = false;      ///< A material's texture was read: the panel offers texture shading.
   bool canColor = false;        ///< The file has colours: the panel offers colour shading.
   bool orthographic = false;    ///< The camera is orthographic.

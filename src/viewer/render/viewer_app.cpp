@@ -19,7 +19,7 @@
 namespace arap::viewer {
 
 ViewerApp::ViewerApp(ViewerSession session)
-    : session_(std::move(session)), state_(session_.mesh.positions), options_(session_.options) {}
+    : session_(std::move(session)), state_(session_.mesh.positions()), options_(session_.options) {}
 
 ViewerApp::~ViewerApp() {
   worker_.reset();
@@ -234,6 +234,10 @@ void ViewerApp::sendConstraints(bool fromRest) {
 
 void ViewerApp::syncWithSolver() {
   sendConstraints();
+  if (auto refusal = worker_->takeOptionsRefusal()) {  // The panel goes back to the settings the solver kept.
+    options_ = refusal->second;
+    reportError("Kept the previous solver settings: " + refusal->first);
+  }
   if (worker_->takePositions(positions_, positionsVersion_)) {
     // While a solve runs in a region, only the region and the handles move: the renderer updates them alone. Its
     // last shape is drawn whole (a reset or a new rest pose moves every vertex).

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "arap/constraints.h"
-#include "arap/mesh_document.h"
+#include "arap/deformable_mesh.h"
 #include "arap/solver_options.h"
 
 namespace arap::viewer {
@@ -22,7 +22,7 @@ class ViewerError : public std::runtime_error {
 /// Everything a viewer session starts from.
 struct ViewerSession {
   std::filesystem::path input;          ///< The mesh file (for the window title and refusing to overwrite it).
-  MeshDocument mesh;                    ///< The mesh as read: rest positions, triangles, what the file holds.
+  DeformableMesh mesh;                  ///< The mesh as read: a surface, or a volume (drawn by its boundary).
   std::filesystem::path meshOutput;     ///< Where Ctrl+S writes the deformed mesh.
   std::filesystem::path sceneOutput;    ///< Where Ctrl+Shift+S writes the scene.
   bool overwriteInput = false;          ///< --force: a save may replace the input file.
@@ -34,8 +34,9 @@ struct ViewerSession {
   bool printStats = false;              ///< --stats: print solver iterations/s and frames/s every second of work.
 };
 
-/// The session for the mesh file `input`, as `arap view INPUT` starts it: the mesh read whole (its warnings and
-/// notices as messages), Ctrl+S writing `<stem>_deformed` in its own format beside it and Ctrl+Shift+S
+/// The session for the mesh file `input`, as `arap view INPUT` starts it: the mesh read whole, a surface or (when
+/// isVolumeMeshPath) a volume of tetrahedra (its warnings and notices as messages), Ctrl+S writing `<stem>_deformed` in
+/// its own format beside it and Ctrl+Shift+S
 /// `<stem>_scene.json`, no constraints, default solver settings. Throws InputError naming the file and the problem.
 ViewerSession sessionFor(const std::filesystem::path& input);
 

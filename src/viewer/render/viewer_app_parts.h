@@ -232,7 +232,9 @@ class ViewerApp {
   SavePaths savePaths_;
   Positions positions_;  // The shape on screen (#V by 3), as last published by the solver thread.
   std::uint64_t positionsVersion_ = 1;  // The solver thread's version of positions_ (its publishedVersion()).
-  VertexAdjacency adjacency_;
+  VertexAdjacency adjacency_;           // Of the drawn triangles: a brush spreads over what is seen.
+  VertexAdjacency ringAdjacency_;       // Of every edge (a volume's interior too): a region grows and shrinks by these.
+  std::vector<bool> drawnVertices_;     // #V: used by a drawn triangle (a volume's interior vertices are not).
   double diagonal_ = 1;
   GLFWwindow* window_ = nullptr;
   bool imguiReady_ = false;

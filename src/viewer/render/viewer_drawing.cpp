@@ -95,8 +95,7 @@ void ViewerApp::drawSelectionBox() {
 
 PanelRequests ViewerApp::drawPanels() {
   PanelStats stats;
-  stats.vertices = static_cast<int>(session_.mesh.positions.rows());
-  stats.faces = static_cast<int>(session_.mesh.triangles.rows());
+  stats.meshSummary = session_.mesh.statistics();
   stats.canTexture = renderer_ && renderer_->hasTexture();
   stats.canColor = canColor_;
   stats.orthographic = camera_.orthographic();

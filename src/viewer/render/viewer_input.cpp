@@ -164,7 +164,7 @@ void ViewerApp::finishGesture(const glm::dvec2& cursor) {
     const PixelBox box{pressCursor_, cursor};
     if (glm::length(cursor - pressCursor_) >= kClickPixels) {
       const VisibilityTest visible = visibility();
-      const auto isVisible = [&](int v) { return visible(positions_.row(v).transpose()); };
+      const auto isVisible = [&](int v) { return drawnVertices_[v] && visible(positions_.row(v).transpose()); };
       applySelection(boxSelect(positions_, camera_, box, isVisible), removing_);
     }
   }
@@ -242,7 +242,8 @@ void ViewerApp::changeRegionByRings(int rings) {
     log("No region to grow or shrink: paint one in region mode (3), or K for the rings around the handles.");
     return;
   }
-  state_.setRegion(rings > 0 ? grownByRings(*region, adjacency_, rings) : shrunkByRings(*region, adjacency_, -rings));
+  state_.setRegion(rings > 0 ? grownByRings(*region, ringAdjacency_, rings)
+                             : shrunkByRings(*region, ringAdjacency_, -rings));
   log("Region: " + std::to_string(state_.region()->size()) + " vertices.");
 }
 
@@ -252,7 +253,7 @@ void ViewerApp::regionAroundHandles() {
     log("No handles to put a region around: grab vertices first (2).");
     return;
   }
-  state_.setRegion(grownByRings(handles, adjacency_, view_.regionRings));
+  state_.setRegion(grownByRings(handles, ringAdjacency_, view_.regionRings));
   log("Region: the handles and " + std::to_string(view_.regionRings) + " rings around them, " +
       std::to_string(state_.region()->size()) + " vertices (Ctrl+K: no region).");
 }

@@ -1,13 +1,11 @@
-// Saving from the viewer: the deformed mesh, the whole input file with its vertices (and normals) moved, and the
-// scene. A failed save changes nothing on disk or on screen.
+// Saving from the viewer: the deformed mesh, the whole input file (a surface or a volume) with its vertices (and
+// normals) moved, and the scene. A failed save changes nothing on disk or on screen.
 
 #include <filesystem>
 
 #include "arap/atomic_file.h"
 #include "arap/errors.h"
-#include "arap/mesh_io.h"
 #include "arap/scene.h"
-#include "arap/solver.h"
 #include "viewer_app_parts.h"
 
 namespace arap::viewer {
@@ -16,7 +14,7 @@ bool ViewerApp::saveMesh() {
   try {
     const std::filesystem::path path = requireSavePath(savePaths_.mesh, "mesh");
     refuseToOverwriteInput(path, session_.input, session_.overwriteInput);
-    const std::vector<std::string> dropped = writeMesh(path, deformedDocument(session_.mesh, positions_, options_));
+    const std::vector<std::string> dropped = session_.mesh.write(path, positions_, options_);
     error_.clear();
     report("saved the deformed mesh to " + path.string());
     for (const std::string& line : dropped) log(line);

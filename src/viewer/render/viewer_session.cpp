@@ -2,7 +2,6 @@
 
 #include <utility>
 
-#include "arap/mesh_io.h"
 #include "viewer_app.h"
 
 namespace arap::viewer {
@@ -10,13 +9,10 @@ namespace arap::viewer {
 ViewerSession sessionFor(const std::filesystem::path& input) {
   ViewerSession session;
   session.input = input;
-  LoadedMesh loaded = readMesh(input);
-  session.mesh = std::move(loaded.mesh);
-  session.messages = std::move(loaded.warnings);
-  session.messages.insert(session.messages.end(), loaded.notices.begin(), loaded.notices.end());
+  session.mesh = DeformableMesh::read(input, session.messages, session.messages);
   // The input's own format, so that the saved file is the input with the vertices moved.
   const auto beside = [&](const std::string& suffix) { return input.parent_path() / (input.stem().string() + suffix); };
-  session.meshOutput = beside(std::string("_deformed") + extensionOf(session.mesh.format));
+  session.meshOutput = beside("_deformed" + session.mesh.outputExtension());
   session.sceneOutput = beside("_scene.json");
   return session;
 }

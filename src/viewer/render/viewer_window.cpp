@@ -73,7 +73,9 @@ void ViewerApp::openWindow() {
         return;
       }
     }
-    app->log("Nothing to open among the files dropped: the viewer opens .off, .obj, .ply and .stl meshes.");
+    app->log(
+        "Nothing to open among the files dropped: the viewer opens .off, .obj, .ply and .stl surfaces and .mesh, "
+        ".msh, .node and .ele volumes.");
   });
   // Hovering and focus go to ImGui's backend at once (they carry no order that matters).
   glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int entered) {
@@ -116,14 +118,20 @@ void ViewerApp::setUpGraphics() {
 }
 
 void ViewerApp::showMesh() {
-  const MeshDocument& mesh = session_.mesh;
-  state_ = InteractionState(mesh.positions);
+  const DeformableMesh& mesh = session_.mesh;
+  state_ = InteractionState(mesh.positions());
   savePaths_ = SavePaths{session_.meshOutput.string(), session_.sceneOutput.string()};
   openPanel_.path = session_.input.string();  // The browser starts in its folder.
-  positions_ = mesh.positions;
+  positions_ = mesh.positions();
   positionsVersion_ = 1;
-  adjacency_ = VertexAdjacency::fromTriangles(mesh.triangles, static_cast<int>(mesh.positions.rows()));
-  diagonal_ = boundingBoxDiagonal(mesh.positions);
+  const int vertexCount = static_cast<int>(mesh.positions().rows());
+  adjacency_ = VertexAdjacency::fromTriangles(mesh.triangles(), vertexCount);
+  ringAdjacency_ = mesh.isVolume() ? VertexAdjacency::fromTriangles(mesh.edgeTriangles(), vertexCount) : adjacency_;
+  drawnVertices_.assign(vertexCount, !mesh.isVolume());  // A surface's loose vertices stay selectable, as before.
+  for (Eigen::Index f = 0; f < mesh.triangles().rows(); ++f) {
+    for (int c = 0; c < 3; ++c) drawnVertices_[mesh.triangles()(f, c)] = true;
+  }
+  diagonal_ = boundingBoxDiagonal(mesh.positions());
   if (!(diagonal_ > 0)) diagonal_ = 1;
   gesture_ = Gesture::None;
   drag_.reset();
@@ -134,23 +142,22 @@ void ViewerApp::showMesh() {
   glfwSetWindowTitle(window_, title.c_str());
 
   updateViewport();
-  const Eigen::RowVector3d lo = mesh.positions.colwise().minCoeff();
-  const Eigen::RowVector3d hi = mesh.positions.colwise().maxCoeff();
+  const Eigen::RowVector3d lo = mesh.positions().colwise().minCoeff();
+  const Eigen::RowVector3d hi = mesh.positions().colwise().maxCoeff();
   camera_.resetOrientation();
   camera_.frame(glm::dvec3(lo.x(), lo.y(), lo.z()), glm::dvec3(hi.x(), hi.y(), hi.z()));
 
-  picker_ = std::make_unique<pick::Picker>(mesh.positions, mesh.triangles);
+  picker_ = std::make_unique<pick::Picker>(mesh.positions(), mesh.triangles());
   pickerFitted_.markSeen(positionsVersion_);
   partlyDrawn_ = false;
   renderer_.reset();  // Its GPU buffers go before the next mesh's are made.
   drawnMarkers_.forget();  // The next renderer shows no markers and no region yet.
   drawnRegion_.forget();
   try {
-    SurfaceAppearance appearance = SurfaceAppearance::of(mesh);
+    SurfaceAppearance appearance = SurfaceAppearance::of(mesh.surface());
     view_.shading = appearance.defaultShading();
     canColor_ = appearance.hasColors;
-    renderer_ = std::make_unique<MeshRenderer>(mesh.triangles, static_cast<int>(mesh.positions.rows()),
-                                               std::move(appearance));
+    renderer_ = std::make_unique<MeshRenderer>(mesh.triangles(), vertexCount, std::move(appearance));
     renderer_->updatePositions(positions_);
     for (const std::string& problem : renderer_->textureProblems()) log(problem);
     if (view_.shading == SurfaceShading::Texture && !renderer_->hasTexture()) {
@@ -174,7 +181,12 @@ void ViewerApp::showMesh() {
     pickerFitted_.forget();  // It was built on the mesh as read.
     log("Replayed the scene's " + std::to_string(session_.bakedEdits.size()) + " baked edits.");
   }
-  worker_ = std::make_unique<SolverWorker>(state_.rest(), mesh.triangles, options_);
+  if (mesh.isVolume() && options_.energy == Energy::SmoothedRotations) {
+    // Carried over from a surface (or asked by the scene): the solver would refuse it for tetrahedra.
+    options_.energy = SolverOptions{}.energy;
+    log("The smoothed-rotations energy is for surfaces: this volume is solved with spokes-and-rims.");
+  }
+  worker_ = std::make_unique<SolverWorker>(state_.rest(), mesh.elements(), options_);
   // The solver thread starts on the rest pose, with no constraints.
   solverHasRest_.markSeen(state_.restRevision());
   if (session_.constraints.empty()) {
