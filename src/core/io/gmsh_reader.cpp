@@ -384,8 +384,10 @@ class GmshParser {
     const int nodes = nodesOf(type);
     if (nodes == 0) {
       const char* name = elementTypeName(type);
+      // "an 8-node hexahedron", "an 18-node second-order prism", "a 6-node prism".
+      const std::string article = name && (name[0] == '8' || std::string(name).rfind("18", 0) == 0) ? "an " : "a ";
       fail(line.number, "element " + std::to_string(tag) + " is " +
-                            (name ? "a " + std::string(name) : "of the element type") + " (type " +
+                            (name ? article + std::string(name) : "of the element type") + " (type " +
                             std::to_string(type) + "), which arap cannot deform; only 4-node tetrahedra (type 4) " +
                             "are read, with points, lines and triangles beside them.");
     }
