@@ -7,7 +7,7 @@
 //   arap_bench settle CASE [--within W] [--tolerance T] [--plain-cap N] [--json FILE]
 //   arap_bench agree CASE_A CASE_B [--iterations K] [--json FILE]
 //
-// CASE is bar:CELLS, a scene file, a survey .sel or a mesh path (bench_case.h).
+// CASE is bar:CELLS, solid:CELLS (a volume of tetrahedra), a scene file, a survey .sel or a mesh path (bench_case.h).
 
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -21,14 +21,15 @@
 #include "arap/errors.h"
 #include "arap/mesh_io.h"
 #include "arap/solver.h"
+#include "arap/volume_mesh.h"
 #include "bandwidth.h"
 #include "bench_case.h"
 #include "candidates.h"
 #include "case_files.h"
+#include "file_io.h"
 #include "measure.h"
 #include "median.h"
 #include "peak_memory.h"
-#include "file_io.h"
 #ifdef ARAP_WITH_CHOLMOD
 #include "factor_compare.h"
 #endif
@@ -49,6 +50,16 @@ arap::SolverOptions peerOptions(int iterations, const std::string& weights) {
   options.energy = arap::Energy::Spokes;
   arap::applySolverSetting(options, "weights", weights);
   return options;
+}
+
+// What arap::deform does for a surface, for the case's surface or volume alike.
+arap::SolveReport deformCase(const arap::bench::BenchCase& benchCase, const arap::SolverOptions& options,
+                             arap::Positions& result) {
+  arap::ArapSolver solver = arap::bench::solverOf(benchCase, options);
+  solver.setConstraints(benchCase.constraints, benchCase.name);
+  arap::SolveReport report = solver.solve();
+  result = solver.positions();
+  return report;
 }
 
 double mean(const std::vector<double>& values) {
@@ -75,7 +86,7 @@ void runTime(const TimeSettings& settings) {
   std::string ordering;
   double factorEntries = 0;
   std::string name, source;
-  long vertices = 0, faces = 0, freeVertices = 0, domainVertices = 0;
+  long vertices = 0, faces = 0, tetrahedra = 0, freeVertices = 0, domainVertices = 0;
   double finalEnergy = 0;
   for (int repeat = 0; repeat < settings.repeats; ++repeat) {
     arap::bench::BenchCase benchCase = arap::bench::loadBenchCase(settings.spec);
@@ -83,9 +94,10 @@ void runTime(const TimeSettings& settings) {
     source = benchCase.source;
     vertices = static_cast<long>(benchCase.rest.rows());
     faces = static_cast<long>(benchCase.triangles.rows());
+    tetrahedra = static_cast<long>(benchCase.tetrahedra.rows());
 
     auto start = Clock::now();
-    arap::ArapSolver solver(std::move(benchCase.rest), std::move(benchCase.triangles), options);
+    arap::ArapSolver solver = arap::bench::moveIntoSolver(benchCase, options);
     const double constructorMs = millisecondsSince(start);
     start = Clock::now();
     solver.setConstraints(benchCase.constraints, benchCase.name);
@@ -147,6 +159,7 @@ void runTime(const TimeSettings& settings) {
                                  {"source", source},
                                  {"vertices", vertices},
                                  {"faces", faces},
+                                 {"tetrahedra", tetrahedra},
                                  {"free_vertices", freeVertices},
                                  {"domain_vertices", domainVertices},
                                  {"iterations", settings.iterations},
@@ -190,12 +203,26 @@ struct ExportSettings {
   int iterations = 10;
 };
 
-// The case for the peers, and our results after exactly `iterations` iterations with each peer's weights.
+// The case for the peers, and our results after exactly `iterations` iterations with each peer's weights: a surface
+// as mesh.off with both weights (libigl's and CGAL's), a volume as mesh.mesh with libigl's only (CGAL deforms
+// surfaces only).
 void runExport(const ExportSettings& settings) {
   const std::filesystem::path directory(settings.directory);
   std::filesystem::create_directories(directory);
   const arap::bench::BenchCase benchCase = arap::bench::loadBenchCase(settings.spec);
-  arap::writeMesh(directory / "mesh.off", benchCase.rest, benchCase.triangles);
+  // One mesh file per folder: a stale one of the other kind would tell the peers the wrong case.
+  const char* meshFile = benchCase.isVolume() ? "mesh.mesh" : "mesh.off";
+  std::filesystem::remove(directory / (benchCase.isVolume() ? "mesh.off" : "mesh.mesh"));
+  if (benchCase.isVolume()) std::filesystem::remove(directory / "ours_clamped.txt");
+  if (benchCase.isVolume()) {
+    arap::VolumeDocument volume;
+    volume.format = arap::VolumeFormat::Medit;
+    volume.positions = benchCase.rest;
+    volume.tetrahedra = benchCase.tetrahedra;
+    arap::writeVolumeMesh(directory / meshFile, volume);
+  } else {
+    arap::writeMesh(directory / meshFile, benchCase.rest, benchCase.triangles);
+  }
   benchCase.constraints.validate(static_cast<int>(benchCase.rest.rows()), benchCase.name);
   arap::bench::ConstraintTargets targets{benchCase.constraints.constrainedVertices(),
                                          benchCase.constraints.targets(benchCase.rest)};
@@ -203,19 +230,21 @@ void runExport(const ExportSettings& settings) {
 
   nlohmann::json description = {{"case", benchCase.name},
                                 {"source", benchCase.source},
+                                {"mesh", meshFile},
                                 {"vertices", benchCase.rest.rows()},
                                 {"faces", benchCase.triangles.rows()},
+                                {"tetrahedra", benchCase.tetrahedra.rows()},
                                 {"constrained", targets.ids.size()},
                                 {"iterations", settings.iterations},
                                 {"diagonal", arap::boundingBoxDiagonal(benchCase.rest)}};
-  for (const char* weights : {"cotangent", "clamped"}) {
+  std::vector<std::string> weightings = {"cotangent"};
+  if (!benchCase.isVolume()) weightings.emplace_back("clamped");
+  for (const std::string& weights : weightings) {
     const arap::SolverOptions options = peerOptions(settings.iterations, weights);
     arap::Positions result;
-    const arap::SolveReport report =
-        arap::deform(benchCase.rest, benchCase.triangles, benchCase.constraints, options, result);
-    arap::bench::writePositions(directory / ("ours_" + std::string(weights) + ".txt"), result);
-    description["energy_" + std::string(weights)] =
-        report.perIteration.empty() ? 0.0 : report.perIteration.back().energy;
+    const arap::SolveReport report = deformCase(benchCase, options, result);
+    arap::bench::writePositions(directory / ("ours_" + weights + ".txt"), result);
+    description["energy_" + weights] = report.perIteration.empty() ? 0.0 : report.perIteration.back().energy;
   }
   arap::writeFileAtomically(directory / "case.json", [&](std::ostream& out) { out << description.dump(1) << '\n'; });
   std::printf("exported %s (%ld vertices, %zu constrained) to %s\n", benchCase.name.c_str(),
@@ -236,7 +265,7 @@ void runAgree(const AgreeSettings& settings) {
   double diagonal = 0;
   for (int k = 0; k < 2; ++k) {
     const arap::bench::BenchCase benchCase = arap::bench::loadBenchCase(k == 0 ? settings.first : settings.second);
-    arap::deform(benchCase.rest, benchCase.triangles, benchCase.constraints, options, results[k]);
+    deformCase(benchCase, options, results[k]);
     names[k] = benchCase.name;
     diagonal = arap::boundingBoxDiagonal(benchCase.rest);
   }
@@ -262,7 +291,7 @@ int main(int argc, char** argv) {
 
   TimeSettings time;
   CLI::App* timeCommand = app.add_subcommand("time", "Time load, precompute and iterations of our solver.");
-  timeCommand->add_option("case", time.spec, "bar:CELLS or a mesh file")->required();
+  timeCommand->add_option("case", time.spec, "bar:CELLS, solid:CELLS or a mesh file")->required();
   timeCommand->add_option("-k,--iterations", time.iterations, "Iterations per repeat")->check(CLI::PositiveNumber);
   timeCommand->add_option("-r,--repeats", time.repeats, "Repeats (medians are reported)")->check(CLI::PositiveNumber);
   timeCommand->add_option("--weights", time.weights, "cotangent, clamped or uniform");
@@ -270,7 +299,7 @@ int main(int argc, char** argv) {
 
   ExportSettings exported;
   CLI::App* exportCommand = app.add_subcommand("export", "Write the case and our reference results for the peers.");
-  exportCommand->add_option("case", exported.spec, "bar:CELLS or a mesh file")->required();
+  exportCommand->add_option("case", exported.spec, "bar:CELLS, solid:CELLS or a mesh file")->required();
   exportCommand->add_option("--dir", exported.directory, "Folder to write into")->required();
   exportCommand->add_option("-k,--iterations", exported.iterations, "Iterations of the reference results")
       ->check(CLI::PositiveNumber);

@@ -27,32 +27,84 @@ std::string roundedCount(Eigen::Index count) {
   return std::to_string(static_cast<long>(count / 1000)) + "k";
 }
 
-BenchCase makeBarCase(const std::string& spec, int cells) {
+// The bar of the surface and solid cases: [0,1] × [0,5] × [0,1].
+const Eigen::Vector3d kBarSize(1, 5, 1);
+
+// The bar's cells along x, y and z for `cells` across: cubes of side 1 / cells.
+Eigen::Vector3i barCells(const std::string& spec, int cells) {
   if (cells < 1)
     throw InputError("Bench case '" + spec + "': the bar needs at least 1 cell; found " + std::to_string(cells) + ".");
+  return {cells, 5 * cells, cells};
+}
+
+// "makeBox({1, 5, 1}, {22, 110, 22})": how the case's mesh was made.
+std::string callText(const char* function, const Eigen::Vector3i& cells) {
+  return std::string(function) + "({1, 5, 1}, {" + std::to_string(cells.x()) + ", " + std::to_string(cells.y()) + ", " +
+         std::to_string(cells.z()) + "})";
+}
+
+// The bar's constraints, for its surface and its volume alike: the bottom cap (y = 0) fixed, the top cap (y = 5)
+// turned 45° about the bar's axis and shifted by 1.5 along x.
+Constraints barConstraints(const Positions& rest) {
+  // Cap vertices lie exactly on the planes y = 0 and y = 5 (lattice points), so a tiny margin suffices.
+  const double margin = 1e-9 * kBarSize.y();
+  Constraints constraints;
+  HandleGroup top;
+  for (Eigen::Index v = 0; v < rest.rows(); ++v) {
+    const double y = rest(v, 1);
+    if (y <= margin) constraints.stable.push_back(static_cast<int>(v));
+    if (y >= kBarSize.y() - margin) top.vertices.push_back(static_cast<int>(v));
+  }
+  top.motion.linear = HandleMotion::rotationAboutAxis(Eigen::Vector3d::UnitY(), 45.0);
+  top.motion.translation = Eigen::Vector3d(1.5, 0, 0);
+  constraints.handles.push_back(std::move(top));
+  return constraints;
+}
+
+BenchCase makeBarCase(const std::string& spec, int cells) {
+  const Eigen::Vector3i lattice = barCells(spec, cells);
   BenchCase result;
   const auto start = Clock::now();
-  const Eigen::Vector3d size(1, 5, 1);
-  MeshData mesh = makeBox(size, Eigen::Vector3i(cells, 5 * cells, cells));
+  MeshData mesh = makeBox(kBarSize, lattice);
   result.loadMs = millisecondsSince(start);
   result.rest = std::move(mesh.positions);
   result.triangles = std::move(mesh.triangles);
   result.name = "bar-" + roundedCount(result.rest.rows());
-  result.source = "makeBox({1, 5, 1}, {" + std::to_string(cells) + ", " + std::to_string(5 * cells) + ", " +
-                  std::to_string(cells) + "})";
-
-  // Cap vertices lie exactly on the planes y = 0 and y = 5 (lattice points), so a tiny margin suffices.
-  const double margin = 1e-9 * size.y();
-  HandleGroup top;
-  for (Eigen::Index v = 0; v < result.rest.rows(); ++v) {
-    const double y = result.rest(v, 1);
-    if (y <= margin) result.constraints.stable.push_back(static_cast<int>(v));
-    if (y >= size.y() - margin) top.vertices.push_back(static_cast<int>(v));
-  }
-  top.motion.linear = HandleMotion::rotationAboutAxis(Eigen::Vector3d::UnitY(), 45.0);
-  top.motion.translation = Eigen::Vector3d(1.5, 0, 0);
-  result.constraints.handles.push_back(std::move(top));
+  result.source = callText("makeBox", lattice);
+  result.constraints = barConstraints(result.rest);
   return result;
+}
+
+// The bar as a solid of tetrahedra, named after its tetrahedron count (the vertices are far fewer: 19,456 for
+// 101,250 tetrahedra).
+BenchCase makeSolidBarCase(const std::string& spec, int cells) {
+  const Eigen::Vector3i lattice = barCells(spec, cells);
+  BenchCase result;
+  const auto start = Clock::now();
+  VolumeData volume = makeTetrahedralBox(kBarSize, lattice);
+  result.loadMs = millisecondsSince(start);
+  result.rest = std::move(volume.positions);
+  result.tetrahedra = std::move(volume.tetrahedra);
+  result.name = "solid-" + roundedCount(result.tetrahedra.rows());
+  result.source = callText("makeTetrahedralBox", lattice);
+  result.constraints = barConstraints(result.rest);
+  return result;
+}
+
+// The whole number `count`, the CELLS of `spec`, which should read as `spelling` ("bar:CELLS") says.
+int cellsOf(const std::string& spec, const std::string& count, const char* spelling) {
+  std::size_t used = 0;
+  int cells = 0;
+  try {
+    cells = std::stoi(count, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != count.size()) {
+    throw InputError("Bench case '" + spec + "': expected " + spelling + " with CELLS a whole number, found '" + count +
+                     "'.");
+  }
+  return cells;
 }
 
 // The bar of makeBarCase with only its top 5 % free to move, spelled as a region of interest (`region`) or with
@@ -159,23 +211,36 @@ BenchCase loadBenchCase(const std::string& spec) {
       spelling = count.substr(colon + 1);
       count.resize(colon);
     }
-    std::size_t used = 0;
-    int cells = 0;
-    try {
-      cells = std::stoi(count, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != count.size()) {
-      throw InputError("Bench case '" + spec + "': expected bar:CELLS with CELLS a whole number, found '" + count +
-                       "'.");
-    }
+    const int cells = cellsOf(spec, count, "bar:CELLS");
     return spelling.empty() ? makeBarCase(spec, cells) : makeTopOfBarCase(spec, cells, spelling);
+  }
+  const std::string solidPrefix = "solid:";
+  if (spec.compare(0, solidPrefix.size(), solidPrefix) == 0) {
+    return makeSolidBarCase(spec, cellsOf(spec, spec.substr(solidPrefix.size()), "solid:CELLS"));
   }
   const std::string extension = std::filesystem::path(spec).extension().string();
   if (extension == ".json") return loadSceneCase(spec);
   if (extension == ".sel") return loadSurveyCase(spec);
   return loadMeshCase(spec);
+}
+
+ArapSolver solverOf(const BenchCase& benchCase, SolverOptions options) {
+  if (benchCase.isVolume()) return ArapSolver(benchCase.rest, benchCase.tetrahedra, std::move(options));
+  return ArapSolver(benchCase.rest, benchCase.triangles, std::move(options));
+}
+
+ArapSolver moveIntoSolver(BenchCase& benchCase, SolverOptions options) {
+  if (benchCase.isVolume()) {
+    return ArapSolver(std::move(benchCase.rest), std::move(benchCase.tetrahedra), std::move(options));
+  }
+  return ArapSolver(std::move(benchCase.rest), std::move(benchCase.triangles), std::move(options));
+}
+
+void requireSurface(const BenchCase& benchCase, const std::string& command, const std::string& what) {
+  if (!benchCase.isVolume()) return;
+  throw InputError("arap_bench " + command + ": bench case '" + benchCase.name + "' is a volume of " +
+                   std::to_string(benchCase.tetrahedra.rows()) + " tetrahedra, but " + command + " " + what +
+                   "; give it a surface case (bar:CELLS, a scene, a survey selection or a mesh file).");
 }
 
 }  // namespace arap::bench

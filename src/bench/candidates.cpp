@@ -115,6 +115,7 @@ Outcome fromFirstShape(const BenchCase& c, const Positions& settled, double limi
 
 void runCandidates(const CandidateSettings& settings) {
   const BenchCase benchCase = loadBenchCase(settings.spec);
+  requireSurface(benchCase, "candidates", "decimates and smooths a surface");
   const double diagonal = boundingBoxDiagonal(benchCase.rest);
   SolverOptions referenceOptions;  // The defaults: spokes-and-rims, cotangent weights.
   referenceOptions.tolerance = 1e-8;

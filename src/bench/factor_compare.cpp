@@ -57,6 +57,7 @@ class CholmodOwn {
 
 void runFactorCompare(const FactorCompareSettings& settings) {
   const BenchCase benchCase = loadBenchCase(settings.spec);
+  requireSurface(benchCase, "factor", "factors a surface's Laplacian");
   const Eigen::SparseMatrix<double> A = freeLaplacianBlock(benchCase);
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   int threadLimit = cores;

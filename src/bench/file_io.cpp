@@ -52,6 +52,7 @@ PolyMesh openMeshOf(const BenchCase& benchCase) {
 
 void runFileIo(const FileIoSettings& settings) {
   const BenchCase benchCase = loadBenchCase(settings.spec);
+  requireSurface(benchCase, "io", "times surface files (OFF, OBJ, PLY)");
   std::filesystem::create_directories(settings.directory);
   const PolyMesh source = openMeshOf(benchCase);
   nlohmann::ordered_json json;

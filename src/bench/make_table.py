@@ -105,10 +105,21 @@ def megabytes(result):
     return "–" if result is None else f"{result['peak_mb']:.0f}"
 
 
-def peer_cells(peer, ours):
-    """Precompute, per iteration, peak MB, and the two ratios peer/ours; a peer that disagrees is flagged."""
+def is_volume(ours):
+    """Whether the case is a volume of tetrahedra (`arap_bench time` gives their count; 0 or none for a surface)."""
+    return ours.get("tetrahedra", 0) > 0
+
+
+def label(ours):
+    """The case's name in the tables; a volume says so."""
+    return ours["case"] + (" (tets)" if is_volume(ours) else "")
+
+
+def peer_cells(peer, ours, surfaces_only=False):
+    """Precompute, per iteration, peak MB, and the two ratios peer/ours; a peer that disagrees is flagged. A peer that
+    deforms surfaces only has nothing to run on a volume: not applicable, not a failure."""
     if peer is None:
-        return ["not run"] + ["–"] * 4
+        return ["n/a (surfaces only)" if surfaces_only and is_volume(ours) else "not run"] + ["–"] * 4
     agrees = peer["agreement"]["agrees"]
     flag = "" if agrees else " ⚠"
     m = peer["median_ms"]
@@ -150,6 +161,7 @@ def main():
         with open(args.bandwidth) as stream:
             bandwidth = json.load(stream)["best_gb_per_s"]
     notes = []
+    volumes = []
     flagged = False
     for case in args.cases:
         folder = os.path.join(args.results, case)
@@ -164,10 +176,15 @@ def main():
         per_iteration = (f"{duration(m['iteration'])}{spread(ours, 'iteration')} "
                          f"({m['local']:.1f}+{m['rhs']:.1f}+{m['global']:.1f})")
         agreement = "; ".join(t for t in (agreement_text("libigl", libigl), agreement_text("CGAL", cgal)) if t)
-        summary.append(row([ours["case"], f"{ours['vertices']:,}", duration(m["load"]),
+        summary.append(row([label(ours), f"{ours['vertices']:,}", duration(m["load"]),
                             duration(m["precompute"]) + spread(ours, "precompute"),
-                            per_iteration, megabytes(ours)] + peer_cells(libigl, ours) + peer_cells(cgal, ours)
-                           + [agreement or "–"]))
+                            per_iteration, megabytes(ours)] + peer_cells(libigl, ours)
+                           + peer_cells(cgal, ours, surfaces_only=True) + [agreement or "–"]))
+        if is_volume(ours):
+            volumes.append(f"{label(ours)}: a volume, {ours['tetrahedra']:,} tetrahedra on {ours['vertices']:,} "
+                           f"vertices ({ours['source']}); the spokes energy over each vertex's edges in its "
+                           "tetrahedra, with the volume's cotangent weights, ours and libigl's alike. CGAL's "
+                           "Surface_mesh_deformation deforms surfaces only (n/a).")
         factor = duration(m["factor"])
         if "numeric" in m:
             factor += f" ({duration(m['analyze'])} + {duration(m['numeric'])} + {duration(m['factor_setup'])})"
@@ -177,7 +194,7 @@ def main():
         if comparison is not None:
             comparisons[ours["case"]] = comparison
             cholmod = f"{duration(comparison['cholmod_ms'])} ({comparison['ratio']:.2f}×)"
-        phases.append(row([ours["case"], f"{ours['vertices']:,}", f"{ours['free_vertices']:,}", duration(m["load"]),
+        phases.append(row([label(ours), f"{ours['vertices']:,}", f"{ours['free_vertices']:,}", duration(m["load"]),
                            duration(m["weights"]), factor, entries, cholmod, duration(m["precompute"]),
                            duration(m["local"]), duration(m["rhs"]), duration(m["global"]),
                            floor(ours.get("factor_entries"), bandwidth), duration(m["other"]),
@@ -189,6 +206,9 @@ def main():
 
     print("\n".join(summary))
     print()
+    if volumes:
+        print("\n".join(volumes))
+        print()
     floor_note = (f"; 'global floor' = the factor's entries read twice (down and up) at {bandwidth:.1f} GB/s, this "
                   "machine's best read bandwidth on every core (`arap_bench bandwidth`)") if bandwidth else ""
     print("Our solver, phase by phase (medians; per iter = solve() wall time / K, 'other' = per iter minus "

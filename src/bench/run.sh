@@ -93,6 +93,9 @@ if [[ $quick == 0 ]]; then
       echo "== skipping $mesh: $meshes/$mesh does not exist (the shared meshes folder is not beside the checkout)"
     fi
   done
+  # A volume: the bar as a solid of 101,250 tetrahedra, constrained as the bars are (libigl only: CGAL's
+  # Surface_mesh_deformation deforms surfaces).
+  cases+=("solid-100k:solid:15:1")
 fi
 
 results="$build/bench-results"
@@ -165,7 +168,7 @@ for entry in "${cases[@]}"; do
     if [[ $peers == 1 ]]; then
       "$venv/bin/python" "$root/src/bench/peers/libigl_arap.py" "$out" --iterations "$iterations" \
         --repeats 1 --json "$out/libigl.$round.json" || echo "   the libigl peer failed on $folder (exit $?)"
-      if [[ $with_cgal == 1 ]]; then
+      if [[ $with_cgal == 1 && -f $out/mesh.off ]]; then  # Not on a volume (mesh.mesh): CGAL's are surfaces.
         "$cgal" "$out" --iterations "$iterations" --repeats 1 --json "$out/cgal.$round.json" ||
           echo "   the CGAL peer failed on $folder (exit $?)"
       fi
@@ -181,7 +184,7 @@ for entry in "${cases[@]}"; do
       --json "$out/factor.capped.json" | sed 's/^/   /' || echo "   the capped comparison failed on $folder (exit $?)"
   fi
   if [[ $peers == 1 ]]; then
-    rm -f "$out/mesh.off" "$out"/ours_*.txt "$out/constraints.txt"  # Large, and rewritten on every run.
+    rm -f "$out"/mesh.{off,mesh} "$out"/ours_*.txt "$out/constraints.txt"  # Large, and rewritten on every run.
   fi
 done
 
@@ -395,10 +398,10 @@ echo "Total benchmark time: $(( $(date +%s) - started )) s. Raw numbers: build-b
 exec 1>&3 3>&-
 wait "$tee_pid"
 if [[ $write == 1 ]]; then
-  # The headline: the 200K bar and the shared real meshes, ours against libigl.
+  # The headline: the 200K bar and the shared real meshes, ours against libigl (surfaces; the volume is in the table).
   headline=()
   for folder in "${folders[@]}"; do
-    [[ $folder == bar-200k || $folder != bar-* ]] && headline+=("$folder")
+    [[ $folder == bar-200k || ($folder != bar-* && $folder != solid-*) ]] && headline+=("$folder")
   done
   python3 "$root/src/bench/write_results.py" "$report" "$results" "${headline[@]}" --root "$root" \
     --date "$run_date" --commit "$commit" --machine "$machine" --command "$command" --repeats "$repeats" \

@@ -20,7 +20,7 @@ namespace {
 // rule), or -1 when it did not settle within `cap`.
 int iterationsAfterOneStep(const BenchCase& benchCase, SolverOptions options, int cap) {
   options.maxIterations = cap;
-  ArapSolver solver(benchCase.rest, benchCase.triangles, options);
+  ArapSolver solver = solverOf(benchCase, options);
   solver.setConstraints(benchCase.constraints, benchCase.name);
   if (!solver.solve().converged) return -1;
   Constraints moved = benchCase.constraints;
@@ -40,7 +40,7 @@ void runSettle(const SettleSettings& settings) {
   SolverOptions referenceOptions = peerEnergy();
   referenceOptions.tolerance = settings.referenceTolerance;
   referenceOptions.maxIterations = 20000;
-  ArapSolver reference(benchCase.rest, benchCase.triangles, referenceOptions);
+  ArapSolver reference = solverOf(benchCase, referenceOptions);
   reference.setConstraints(benchCase.constraints, benchCase.name);
   const SolveReport referenceReport = reference.solve();
   if (!referenceReport.converged) {
@@ -54,7 +54,7 @@ void runSettle(const SettleSettings& settings) {
   SolverOptions ours = peerEnergy();
   ours.tolerance = settings.tolerance;
   auto start = Clock::now();
-  ArapSolver solver(benchCase.rest, benchCase.triangles, ours);
+  ArapSolver solver = solverOf(benchCase, ours);
   solver.setConstraints(benchCase.constraints, benchCase.name);
   const double precomputeMs = millisecondsSince(start);
   const SolveReport report = solver.solve();
@@ -67,7 +67,7 @@ void runSettle(const SettleSettings& settings) {
   plainOptions.acceleration = Acceleration::None;
   plainOptions.tolerance = 0;
   plainOptions.maxIterations = settings.plainCap;
-  ArapSolver plain(benchCase.rest, benchCase.triangles, plainOptions);
+  ArapSolver plain = solverOf(benchCase, plainOptions);
   plain.setConstraints(benchCase.constraints, benchCase.name);
   const double limit = settings.within * diagonal;
   int plainIterations = 0;

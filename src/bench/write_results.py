@@ -22,8 +22,9 @@ process of its own, and checks that their results agree with ours before it time
 How to read the tables:
 
 - **Cases.** Closed 1 × 1 × 5 bars of 10K to 1M vertices, their bottom cap fixed and their top cap turned by 45°
-  and shifted; and real meshes (from the shared test meshes beside the checkout, when they are there) with their
-  lowest 10% fixed and their highest 10% moved. Every tool runs the same plain local/global iteration (spokes
+  and shifted; real meshes (from the shared test meshes beside the checkout, when they are there) with their
+  lowest 10% fixed and their highest 10% moved; and one volume, "(tets)", the bar as a solid of 101,250
+  tetrahedra constrained as the bars are (against libigl only: CGAL's deformation is for surfaces, n/a). Every tool runs the same plain local/global iteration (spokes
   energy, cotangent weights, `--acceleration none`), so one iteration is the same work for all of them.
 - **Precompute** is what a new set of constraints costs: the weights, the ordering and the factorization.
   **Per iteration** is one local step (the rotations), one right-hand side and one global step (two triangular

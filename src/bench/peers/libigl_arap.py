@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """The libigl peer of the benchmark: libigl 2.6.3's arap_precomputation / arap_solve (PyPI package `libigl`) on a
 case written by `arap_bench export` (mesh.off, constraints.txt), with the spokes energy and a fixed iteration count.
+A volume case (mesh.mesh, MEDIT) is read with igl.readMESH and solved on its tetrahedra: libigl's ARAP takes #T by 4
+elements as it takes #F by 3, a vertex's cell then being its tetrahedra's edges, with the volume's cotangent weights.
 
 Times load, precompute (cotangent weights, covariance scatter and right-hand-side matrices, min_quad_with_fixed's
 SimplicialLLT factorization) and the solve (per iteration = solve time / K), repeats R times and reports medians and
@@ -76,12 +78,17 @@ def main():
     b = constraints[:, 0].astype(np.int32)
     bc = np.ascontiguousarray(constraints[:, 1:4])
     reference = read_rows(os.path.join(args.case_dir, "ours_cotangent.txt"))
+    volume_path = os.path.join(args.case_dir, "mesh.mesh")
+    volume = os.path.exists(volume_path)
 
     raw = []
     agreement = None
     for repeat in range(args.repeats):
         start = time.perf_counter()
-        V, F = igl.read_triangle_mesh(os.path.join(args.case_dir, "mesh.off"))
+        if volume:
+            V, F, _ = igl.readMESH(volume_path)  # F: the tetrahedra (#T by 4); the file's boundary faces unused
+        else:
+            V, F = igl.read_triangle_mesh(os.path.join(args.case_dir, "mesh.off"))
         V = np.ascontiguousarray(V, dtype=np.float64)
         F = np.ascontiguousarray(F, dtype=np.int64)
         load_ms = 1e3 * (time.perf_counter() - start)
@@ -114,7 +121,8 @@ def main():
         "iteration": statistics.median(r["solve_ms"] / args.iterations for r in raw),
     }
     result = {"tool": "libigl", "version": "2.6.3 (PyPI)", "case": case["case"], "vertices": int(V.shape[0]),
-              "faces": int(F.shape[0]), "iterations": args.iterations, "repeats": args.repeats,
+              "faces": 0 if volume else int(F.shape[0]), "tetrahedra": int(F.shape[0]) if volume else 0,
+              "iterations": args.iterations, "repeats": args.repeats,
               "weights": "cotangent", "peak_mb": peak_megabytes(), "median_ms": median, "agreement": agreement,
               "raw": raw}
     print(f"libigl {case['case']:<14} {V.shape[0]:8d} vertices  load {median['load']:9.1f} ms  precompute "
