@@ -10,6 +10,7 @@ packages=(
   libglfw3-dev libglm-dev libembree-dev libimgui-dev libepoxy-dev libstb-dev
   python3-dev pybind11-dev python3-numpy python3-pytest python3-venv
   xvfb xauth xdotool imagemagick tesseract-ocr libgl1-mesa-dri libglx-mesa0
+  tetgen
   "$@"
 )
 

@@ -26,6 +26,7 @@ add_executable(arap_core_tests
   cotan_weights_test.cpp
   deform_report_test.cpp
   elements_energy_test.cpp
+  fill_volume_test.cpp
   region_test.cpp
   rotations_test.cpp
   smoothed_rotations_test.cpp

@@ -133,6 +133,44 @@ TEST_F(ArapCli, DeformsAVolumeAndWritesItAsAVolume) {
   EXPECT_EQ(readVolumeMesh(path("bent.msh")).mesh.positions, bent.mesh.positions);
 }
 
+// --fill deforms a closed surface as a solid (TetGen fills it) and writes the surface back: same vertices, its
+// constraints held, the report counting the tetrahedra.
+TEST_F(ArapCli, FillsAClosedSurfaceAndWritesTheSurfaceBack) {
+  const RunResult result = run("deform " + kDemoBar.string() + " --scene " + kDemoBarScene.string() + " --fill -o " +
+                               path("solid.off").string() + " --report " + path("report.json").string());
+  if (result.exitCode == 2 && result.err.find("could not be run") != std::string::npos) {
+    GTEST_SKIP() << "TetGen's tetgen program is not installed (sudo apt-get install tetgen).";
+  }
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_NE(result.err.find("Filled: 354 vertices and 704 faces, filled with "), std::string::npos) << result.err;
+  const LoadedMesh rest = readMesh(kDemoBar);
+  const LoadedMesh solid = readMesh(path("solid.off"));
+  ASSERT_EQ(solid.mesh.vertexCount(), rest.mesh.vertexCount());
+  ASSERT_EQ(solid.mesh.triangles, rest.mesh.triangles);
+  const Scene scene = readScene(kDemoBarScene);
+  const Positions targets = scene.constraints.targets(rest.mesh.positions);
+  const auto ids = scene.constraints.constrainedVertices();
+  for (std::size_t r = 0; r < ids.size(); ++r) {
+    EXPECT_EQ(solid.mesh.positions.row(ids[r]), targets.row(static_cast<Eigen::Index>(r))) << "vertex " << ids[r];
+  }
+  const auto report = nlohmann::json::parse(readText(path("report.json")));
+  EXPECT_GT(report["tetrahedra"].get<int>(), 0);
+  EXPECT_GT(report["vertices"].get<int>(), rest.mesh.vertexCount());  // The inside's vertices are solved for too.
+  EXPECT_EQ(report["faces"], rest.mesh.faceCount());
+  // Not the surface's own result: the inside resists.
+  const RunResult shell = run("deform " + kDemoBar.string() + " --scene " + kDemoBarScene.string() + " -q -o " +
+                              path("shell.off").string());
+  ASSERT_EQ(shell.exitCode, 0) << shell.err;
+  EXPECT_GT((readMesh(path("shell.off")).mesh.positions - solid.mesh.positions).cwiseAbs().maxCoeff(), 0.1);
+
+  const fs::path volume = fs::path(ARAP_DATA_DIR) / "bar_volume.mesh";
+  const RunResult twice =
+      run("deform " + volume.string() + " --scene " + (fs::path(ARAP_DATA_DIR) / "bar_volume.json").string() +
+          " --fill -o " + path("twice.mesh").string());
+  EXPECT_EQ(twice.exitCode, 1);
+  EXPECT_NE(twice.err.find("is a volume already; leave --fill out"), std::string::npos) << twice.err;
+}
+
 TEST_F(ArapCli, RefusesToWriteAVolumeAsASurfaceAndASurfaceAsAVolume) {
   const fs::path volume = fs::path(ARAP_DATA_DIR) / "bar_volume.mesh";
   const fs::path scenePath = fs::path(ARAP_DATA_DIR) / "bar_volume.json";

@@ -10,6 +10,7 @@
 #include <variant>
 #include <vector>
 
+#include "arap/fill_volume.h"
 #include "arap/mesh.h"
 #include "arap/mesh_document.h"
 #include "arap/solver.h"
@@ -30,6 +31,9 @@ class DeformableMesh {
   explicit DeformableMesh(MeshDocument surface);
   /// A volume mesh as read (readVolumeMesh) or built: its boundary (boundaryTriangles) is what is drawn.
   explicit DeformableMesh(VolumeDocument volume);
+  /// A closed surface deformed as a solid: solved on `fill` (fillWithTetrahedra of the surface), drawn as the
+  /// surface, and written back as the surface's document with its vertices moved.
+  DeformableMesh(MeshDocument surface, FilledSurface fill);
 
   /// Reads `path` with readVolumeMesh when isVolumeMeshPath(path), else with readMesh; the reader's warnings and
   /// notices are appended to `warnings` and `notices` (which may be the same list). Throws InputError naming the
@@ -37,7 +41,10 @@ class DeformableMesh {
   static DeformableMesh read(const std::filesystem::path& path, std::vector<std::string>& warnings,
                              std::vector<std::string>& notices);
 
+  /// Whether the solver works on tetrahedra: a volume, or a filled surface.
   bool isVolume() const { return volume_.has_value(); }
+  /// Whether it is a closed surface filled with tetrahedra (then it is read and written as the surface).
+  bool isFilled() const { return filledSurface_.has_value(); }
   /// The rest positions as read (#V by 3; a volume's interior vertices included).
   const Positions& positions() const { return surface_.positions; }
   /// What is drawn and picked (#F by 3, indices into positions()): a surface's triangles, a volume's boundary.
@@ -67,7 +74,7 @@ class DeformableMesh {
   std::string outputExtension() const;
   /// Throws OutputError when write() could not write `path` whatever the shape (a surface's formats for a surface,
   /// a volume's for a volume, a folder in the way).
-  void checkOutputPath(const std::filesystem::path& path) const { checkOutputPath(path, isVolume()); }
+  void checkOutputPath(const std::filesystem::path& path) const { checkOutputPath(path, isVolume() && !isFilled()); }
   /// The same check before the mesh is read: for a volume when `volume`, else for a surface.
   static void checkOutputPath(const std::filesystem::path& path, bool volume);
   /// Writes the mesh at `deformed` (#V by 3) to `path`, atomically: a surface as its document with the vertices
@@ -80,6 +87,7 @@ class DeformableMesh {
  private:
   MeshDocument surface_;  // For a volume: its positions and boundary triangles only.
   std::optional<VolumeDocument> volume_;
+  std::optional<MeshDocument> filledSurface_;  // A filled surface's own document (its first vertices).
 };
 
 }  // namespace arap

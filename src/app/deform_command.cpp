@@ -40,6 +40,7 @@ struct DeformArguments {
   SolverOverrides settings;  // Solver settings given on the command line.
   bool quiet = false;
   bool force = false;
+  bool fill = false;  // Deform a closed surface as a solid, filled with tetrahedra.
 };
 
 double millisecondsSince(Clock::time_point start) {
@@ -103,15 +104,27 @@ int runDeform(const DeformArguments& args) {
   refuseToOverwriteInput(output, input, args.force);
   DeformableMesh::checkOutputPath(output, isVolumeMeshPath(input));  // Before any long work.
 
+  if (args.fill && isVolumeMeshPath(input)) {
+    throw UsageError("arap: deform: --fill fills a closed surface with tetrahedra, but " + input.string() +
+                     " is a volume already; leave --fill out.");
+  }
   say("Loading " + input.string() + " ...");
   const auto loadStart = Clock::now();
   std::vector<std::string> readerWarnings, readerNotices;
-  const DeformableMesh mesh = DeformableMesh::read(input, readerWarnings, readerNotices);
+  DeformableMesh mesh = DeformableMesh::read(input, readerWarnings, readerNotices);
   const double loadMs = millisecondsSince(loadStart);
   for (const auto& line : readerWarnings) warn(line);
   for (const auto& line : readerNotices) say(line);
-  const auto vertexCount = static_cast<int>(mesh.positions().rows());
   say("Loaded " + mesh.describe() + " in " + formatDuration(loadMs) + ".");
+  const auto fileVertexCount = static_cast<int>(mesh.positions().rows());  // A .sel has one status each.
+  if (args.fill) {
+    say("Filling the surface with tetrahedra (tetgen) ...");
+    FilledSurface fill = fillWithTetrahedra(mesh.positions(), mesh.triangles(), input.string());
+    const double fillMs = fill.fillMs;
+    mesh = DeformableMesh(mesh.surface(), std::move(fill));
+    say("Filled: " + mesh.describe() + ", in " + formatDuration(fillMs) + ".");
+  }
+  const auto vertexCount = static_cast<int>(mesh.positions().rows());  // With the filled surface's inside.
 
   Constraints constraints;
   std::string constraintSource;
@@ -123,7 +136,7 @@ int runDeform(const DeformArguments& args) {
     constraintSource = args.scene;
     scene->solver.applyTo(options);
   } else {
-    constraints = readSurveyConstraints(args.sel, args.def, vertexCount);
+    constraints = readSurveyConstraints(args.sel, args.def, fileVertexCount);
     constraintSource = args.sel;
   }
   args.settings.applyTo(options);
@@ -237,6 +250,9 @@ Command addDeformCommand(CLI::App& app) {
       ->type_name("FILE");
   command->add_flag("-q,--quiet", args->quiet, "Print nothing but warnings and errors.");
   command->add_flag("-f,--force", args->force, "Allow the output to replace the input file.");
+  command->add_flag("--fill", args->fill,
+                    "Deform a closed surface as a solid: fill it with tetrahedra (TetGen's tetgen program, Debian's "
+                    "tetgen package), solve on them, and write the surface back with its vertices moved.");
   command->callback([command, scene, sel] {
     if (scene->count() == 0 && sel->count() == 0) {
       throw CLI::RequiredError("no constraints given: use --scene FILE, or --sel FILE with --def FILE",

@@ -3,6 +3,7 @@
 # writers of MEDIT, gmsh and TetGen files. OpenMesh stays private to this part.
 add_library(arap_io OBJECT
   file_layout.cpp
+  fill_volume.cpp
   gmsh_reader.cpp
   material_library.cpp
   medit_reader.cpp

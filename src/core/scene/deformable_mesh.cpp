@@ -14,6 +14,14 @@ DeformableMesh::DeformableMesh(VolumeDocument volume)
     // interior vertices are simply not drawn.
     : surface_(fromTriangles(volume.positions, boundaryTriangles(volume.tetrahedra))), volume_(std::move(volume)) {}
 
+DeformableMesh::DeformableMesh(MeshDocument surface, FilledSurface fill)
+    : surface_(fromTriangles(fill.positions, surface.triangles)),
+      volume_(VolumeDocument{}),
+      filledSurface_(std::move(surface)) {
+  volume_->positions = std::move(fill.positions);
+  volume_->tetrahedra = std::move(fill.tetrahedra);
+}
+
 DeformableMesh DeformableMesh::read(const std::filesystem::path& path, std::vector<std::string>& warnings,
                                     std::vector<std::string>& notices) {
   const auto keep = [](std::vector<std::string>& into, const std::vector<std::string>& lines) {
@@ -55,11 +63,21 @@ ArapSolver DeformableMesh::makeSolver(Positions rest, const SolverOptions& optio
 
 std::string DeformableMesh::statistics() const {
   const std::string vertices = "vertices " + std::to_string(positions().rows());
+  if (filledSurface_) {
+    return vertices + ", faces " + std::to_string(surface_.triangles.rows()) + ", tetrahedra " +
+           std::to_string(volume_->tetrahedronCount());
+  }
   if (volume_) return vertices + ", tetrahedra " + std::to_string(volume_->tetrahedronCount());
   return vertices + ", faces " + std::to_string(surface_.triangles.rows());
 }
 
 std::string DeformableMesh::describe() const {
+  if (filledSurface_) {
+    const MeshDocument& surface = *filledSurface_;
+    return std::to_string(surface.vertexCount()) + " vertices and " + std::to_string(surface.faceCount()) +
+           " faces, filled with " + std::to_string(volume_->tetrahedronCount()) + " tetrahedra (" +
+           std::to_string(positions().rows() - surface.vertexCount()) + " vertices inside)";
+  }
   const std::string vertices = std::to_string(positions().rows()) + " vertices and ";
   if (volume_) return vertices + std::to_string(volume_->tetrahedronCount()) + " tetrahedra";
   const int faces = surface_.faceCount(), triangles = surface_.triangleCount();
@@ -68,11 +86,13 @@ std::string DeformableMesh::describe() const {
 }
 
 std::optional<int> DeformableMesh::faceCount() const {
+  if (filledSurface_) return filledSurface_->faceCount();
   if (volume_) return std::nullopt;
   return surface_.faceCount();
 }
 
 std::string DeformableMesh::outputExtension() const {
+  if (filledSurface_) return std::string(extensionOf(filledSurface_->format));
   return volume_ ? volumeFormatExtension(volume_->format) : std::string(extensionOf(surface_.format));
 }
 
@@ -97,6 +117,9 @@ void DeformableMesh::checkOutputPath(const std::filesystem::path& path, bool vol
 std::vector<std::string> DeformableMesh::write(const std::filesystem::path& path, const Positions& deformed,
                                                const SolverOptions& options) const {
   checkOutputPath(path);
+  if (filledSurface_) {
+    return writeMesh(path, deformedDocument(*filledSurface_, deformed.topRows(filledSurface_->vertexCount()), options));
+  }
   if (volume_) return writeVolumeMesh(path, volume_->withPositions(deformed));
   return writeMesh(path, deformedDocument(surface_, deformed, options));
 }
