@@ -192,6 +192,7 @@ if(ARAP_BUILD_VIEWER)
     viewer/input_queue_test.cpp
     viewer/interaction_state_test.cpp
     viewer/key_bindings_test.cpp
+    viewer/mesh_plane_test.cpp
     viewer/key_codes_test.cpp
     viewer/mesh_files_test.cpp
     viewer/picker_test.cpp
@@ -256,6 +257,9 @@ if(ARAP_BUILD_VIEWER)
 
   # The gizmo's arrow and ring, and the typed move (its field found with OCR).
   add_viewer_e2e_test(ViewerGizmoAndTypedMoves view_gizmo_e2e viewer_gizmo 60)
+
+  # 2D mode on data/grid.off: face-on, panning instead of orbiting, W A S D and Q E kept exactly in the plane.
+  add_viewer_e2e_test(ViewerEditsAFlatMeshInItsPlane view_planar_e2e viewer_planar 90)
 
   # A region painted in region mode, drawn dimmed outside; a handle dragged inside it moves nothing outside.
   add_viewer_e2e_test(ViewerEditsInsideARegion view_region_e2e viewer_region 90)

@@ -148,5 +148,18 @@ TEST(Camera, OrthographicRaysAreParallelAndHitWhatIsProjectedUnderThem) {
   expectNear(camera.viewpointOf({1, 2, 3}), camera.eye(), kTolerance);
 }
 
+TEST(Camera, LookFromFacesThePlaneWithTheGivenUp) {
+  Camera camera = framedCamera();
+  const glm::dvec3 normal = glm::normalize(glm::dvec3(1, 2, 2)), up = glm::normalize(glm::dvec3(-2, 1, 0));
+  camera.lookFrom(normal, up);
+  expectNear(camera.forward(), -normal, kTolerance);
+  expectNear(camera.up(), up, kTolerance);
+  expectNear(camera.right(), glm::cross(up, normal), kTolerance);
+  // The front view, asked for this way, is the first view.
+  camera.lookFrom({0, 0, 1}, {0, 1, 0});
+  expectNear(camera.forward(), {0, 0, -1}, kTolerance);
+  expectNear(camera.right(), {1, 0, 0}, kTolerance);
+}
+
 }  // namespace
 }  // namespace arap::viewer

@@ -83,5 +83,40 @@ TEST_F(GizmoTest, ARingDragTurnsByTheAngleSweptCounterClockwise) {
   EXPECT_TRUE(drag.total().translation.isZero());
 }
 
+TEST_F(GizmoTest, InAPlaneShowsOnlyThePartsThatMoveInIt) {
+  placement.planeNormal = Eigen::Vector3d::UnitZ();  // 2D mode on a mesh in z = const.
+  using K = GizmoPart::Kind;
+  for (int axis = 0; axis < 3; ++axis) {
+    EXPECT_EQ(placement.shows({K::Arrow, axis}), axis != 2);
+    EXPECT_EQ(placement.shows({K::Plane, axis}), axis == 2);
+    EXPECT_EQ(placement.shows({K::Ring, axis}), axis == 2);
+  }
+  for (const GizmoSegment& segment : gizmoSegments(camera, placement, std::nullopt)) {
+    EXPECT_EQ(segment.a.z(), placement.center.z());  // Every line drawn lies in the plane.
+    EXPECT_EQ(segment.b.z(), placement.center.z());
+  }
+  // Where the x ring and the z arrow would be, nothing is hit; the z ring and the xy square still are.
+  const Eigen::Vector3d c = placement.center;
+  const auto hit = [&](const Eigen::Vector3d& p) { return hitGizmo(camera, placement, pixelOf(p)); };
+  EXPECT_EQ(*hit(c + 0.35 * arm() * Eigen::Vector3d(1, 1, 0)), (GizmoPart{K::Plane, 2}));
+  EXPECT_EQ(*hit(c + 0.8 * arm() * Eigen::Vector3d(1, 1, 0).normalized()), (GizmoPart{K::Ring, 2}));
+  camera.setView(ViewPreset::Right);  // From +x the x ring is a circle and the z arrow points left.
+  EXPECT_FALSE(hit(c + 0.8 * arm() * Eigen::Vector3d(0, 1, 1).normalized()));
+  EXPECT_FALSE(hit(c + 0.9 * arm() * Eigen::Vector3d::UnitZ()));
+}
+
+TEST_F(GizmoTest, InATiltedPlaneShowsOnlyTheAxesThatLieInIt) {
+  placement.planeNormal = Eigen::Vector3d(0, 1, 1).normalized();  // Holds the x axis and no other.
+  using K = GizmoPart::Kind;
+  EXPECT_TRUE(placement.shows({K::Arrow, 0}));
+  for (int axis = 0; axis < 3; ++axis) {
+    if (axis != 0) {
+      EXPECT_FALSE(placement.shows({K::Arrow, axis}));
+    }
+    EXPECT_FALSE(placement.shows({K::Plane, axis}));
+    EXPECT_FALSE(placement.shows({K::Ring, axis}));
+  }
+}
+
 }  // namespace
 }  // namespace arap::viewer

@@ -21,6 +21,7 @@ add_library(arap_viewer_logic STATIC
   input_queue.cpp
   interaction_state.cpp
   key_bindings.cpp
+  mesh_plane.cpp
   mesh_files.cpp
   revision.cpp
   shader_library.cpp

@@ -51,6 +51,12 @@ void Camera::setView(ViewPreset preset) {
   }
 }
 
+void Camera::lookFrom(const glm::dvec3& towardsViewer, const glm::dvec3& up) {
+  // The camera-to-world rotation has the camera's x, y and z (towards the viewer) as columns.
+  const glm::dmat3 frame(glm::cross(up, towardsViewer), up, towardsViewer);
+  orientation_ = glm::normalize(glm::quat_cast(frame));
+}
+
 void Camera::orbit(double dx, double dy) {
   const glm::dquat yaw = glm::angleAxis(-dx * kRadiansPerPixel, glm::dvec3(0, 1, 0));
   const glm::dquat pitch = glm::angleAxis(-dy * kRadiansPerPixel, glm::dvec3(1, 0, 0));

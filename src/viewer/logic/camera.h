@@ -43,6 +43,9 @@ class Camera {
   void resetOrientation();
   /// Looks from one of the six axis directions at the same target and distance.
   void setView(ViewPreset preset);
+  /// Looks at the target from the side `towardsViewer` points to (the viewing direction is its opposite), with
+  /// `up` up on screen; both are unit and orthogonal, in mesh coordinates. For the 2D view of a flat mesh.
+  void lookFrom(const glm::dvec3& towardsViewer, const glm::dvec3& up);
 
   /// Orthographic: parallel rays, showing at the target's distance what the perspective view shows there (so
   /// toggling keeps the framing at the target). Default perspective.

@@ -16,6 +16,7 @@ constexpr double kRingRadius = 0.8;                    // Of the arm.
 constexpr int kRingSegments = 48;
 constexpr double kHeadLength = 0.18, kHeadWidth = 0.07;  // Arrow heads, of the arm.
 constexpr double kParallel = 1e-3;                       // |cos| below which a ray is taken as parallel to a plane.
+constexpr double kInPlane = 1e-9;  // |cos| of an axis and a plane's normal below which the axis lies in the plane.
 
 glm::dvec3 toGlm(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 Eigen::Vector3d toEigen(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
@@ -60,6 +61,12 @@ bool insideConvex(const glm::dvec2& p, const std::vector<glm::dvec2>& polygon) {
 
 }  // namespace
 
+bool GizmoPlacement::shows(const GizmoPart& part) const {
+  if (!planeNormal) return true;
+  const double along = std::abs(planeNormal->dot(unit(part.axis)));
+  return part.kind == GizmoPart::Kind::Arrow ? along <= kInPlane : along >= 1.0 - kInPlane;
+}
+
 double GizmoPlacement::armLength(const Camera& camera) const {
   return armPixels * camera.worldPerPixelAt(toGlm(center));
 }
@@ -73,19 +80,24 @@ std::vector<GizmoSegment> gizmoSegments(const Camera& camera, const GizmoPlaceme
   const auto lit = [&](GizmoPart::Kind kind, int axis) { return highlight && *highlight == GizmoPart{kind, axis}; };
   for (int axis = 0; axis < 3; ++axis) {
     const Eigen::Vector3d a = unit(axis);
-    const bool arrowLit = lit(GizmoPart::Kind::Arrow, axis);
-    const Eigen::Vector3d tip = c + arm * a;
-    segments.push_back({c, tip, axis, arrowLit});
-    // The head: two barbs in the plane facing the viewer as much as the axis allows.
-    Eigen::Vector3d side = a.cross(towardsViewer);
-    if (side.norm() < 1e-6) side = unit((axis + 1) % 3);
-    side.normalize();
-    const Eigen::Vector3d base = tip - kHeadLength * arm * a;
-    segments.push_back({tip, base + kHeadWidth * arm * side, axis, arrowLit});
-    segments.push_back({tip, base - kHeadWidth * arm * side, axis, arrowLit});
-    const auto square = planeSquare(c, axis, arm);
-    const bool planeLit = lit(GizmoPart::Kind::Plane, axis);
-    for (size_t i = 0; i < square.size(); ++i) segments.push_back({square[i], square[(i + 1) % 4], axis, planeLit});
+    if (placement.shows({GizmoPart::Kind::Arrow, axis})) {
+      const bool arrowLit = lit(GizmoPart::Kind::Arrow, axis);
+      const Eigen::Vector3d tip = c + arm * a;
+      segments.push_back({c, tip, axis, arrowLit});
+      // The head: two barbs in the plane facing the viewer as much as the axis allows.
+      Eigen::Vector3d side = a.cross(towardsViewer);
+      if (side.norm() < 1e-6) side = unit((axis + 1) % 3);
+      side.normalize();
+      const Eigen::Vector3d base = tip - kHeadLength * arm * a;
+      segments.push_back({tip, base + kHeadWidth * arm * side, axis, arrowLit});
+      segments.push_back({tip, base - kHeadWidth * arm * side, axis, arrowLit});
+    }
+    if (placement.shows({GizmoPart::Kind::Plane, axis})) {
+      const auto square = planeSquare(c, axis, arm);
+      const bool planeLit = lit(GizmoPart::Kind::Plane, axis);
+      for (size_t i = 0; i < square.size(); ++i) segments.push_back({square[i], square[(i + 1) % 4], axis, planeLit});
+    }
+    if (!placement.shows({GizmoPart::Kind::Ring, axis})) continue;
     const bool ringLit = lit(GizmoPart::Kind::Ring, axis);
     for (int i = 0; i < kRingSegments; ++i) {
       const double t0 = 2 * M_PI * i / kRingSegments, t1 = 2 * M_PI * (i + 1) / kRingSegments;
@@ -100,12 +112,14 @@ std::optional<GizmoPart> hitGizmo(const Camera& camera, const GizmoPlacement& pl
   const double arm = placement.armLength(camera);
   const Eigen::Vector3d& c = placement.center;
   for (int axis = 0; axis < 3; ++axis) {
+    if (!placement.shows({GizmoPart::Kind::Plane, axis})) continue;
     std::vector<glm::dvec2> square;
     for (const auto& corner : planeSquare(c, axis, arm)) square.push_back(pixelOf(camera, corner));
     if (insideConvex(pixel, square)) return GizmoPart{GizmoPart::Kind::Plane, axis};
   }
   const glm::dvec2 center = pixelOf(camera, c);
   for (int axis = 0; axis < 3; ++axis) {
+    if (!placement.shows({GizmoPart::Kind::Arrow, axis})) continue;
     if (distanceToSegment(pixel, center, pixelOf(camera, c + arm * unit(axis))) <= kHitPixels &&
         glm::length(pixel - center) > kHitPixels) {
       return GizmoPart{GizmoPart::Kind::Arrow, axis};
@@ -114,6 +128,7 @@ std::optional<GizmoPart> hitGizmo(const Camera& camera, const GizmoPlacement& pl
   std::optional<GizmoPart> nearest;
   double best = kHitPixels;
   for (int axis = 0; axis < 3; ++axis) {
+    if (!placement.shows({GizmoPart::Kind::Ring, axis})) continue;
     for (int i = 0; i < kRingSegments; ++i) {
       const double t0 = 2 * M_PI * i / kRingSegments, t1 = 2 * M_PI * (i + 1) / kRingSegments;
       const double d = distanceToSegment(pixel, pixelOf(camera, ringPoint(c, axis, kRingRadius * arm, t0)),

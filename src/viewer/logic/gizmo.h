@@ -23,6 +23,13 @@ struct GizmoPart {
 struct GizmoPlacement {
   Eigen::Vector3d center = Eigen::Vector3d::Zero();  ///< Mesh coordinates.
   double armPixels = 90;                             ///< Length of an arrow on screen.
+  /// In 2D mode, the unit normal of the mesh's plane: only the parts whose motion stays in the plane are drawn and
+  /// hit (arrows along an axis in the plane; the square and the ring of an axis along the normal). For a plane that
+  /// is not axis-aligned that may be a single arrow, or nothing. Nothing: every part (3D).
+  std::optional<Eigen::Vector3d> planeNormal;
+
+  /// Whether `part` is drawn and can be grabbed.
+  bool shows(const GizmoPart& part) const;
 
   /// The arm length in mesh units, as seen by `camera`.
   double armLength(const Camera& camera) const;

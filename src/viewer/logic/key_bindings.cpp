@@ -56,6 +56,8 @@ const std::vector<KeyBinding>& keyBindings() {
       {"numpad 7 / Ctrl+numpad 7", "top / bottom view", C::ViewTop, {{K::Keypad7}}},
       {"", "", C::ViewBottom, {{K::Keypad7, true}}},
       {"numpad 5", "orthographic / perspective", C::ToggleOrthographic, {{K::Keypad5}}},
+      {"Y", "2D mode, for a flat mesh (on when it opens): face its plane, pan instead of orbiting, move and turn in it",
+       C::TogglePlanar, {{K::Y}}},
       {"F5", "reload shaders from ARAP_SHADER_DIR", C::ReloadShaders, {{K::F5}}},
       {"H / F1", "show / hide this key list", C::ToggleHelp, {{K::H}, {K::F1}}},
       {"Ctrl+Q", "quit (with unsaved changes: Save / Discard / Cancel first, as the close button)", C::Quit,

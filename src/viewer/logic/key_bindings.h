@@ -22,7 +22,7 @@ enum class Command {
   PinMode, GrabMode, RegionMode, CameraMode, StepUp, StepLeft, StepDown, StepRight, RotateCcw, RotateCw, ShrinkBrush, GrowBrush,
   NewGroup, NextGroup, DoubleStep, HalveStep, Undo, Redo, Reset, Clear, SaveMesh, SaveScene, Screenshot,
   ToggleWireframe, ToggleXray, ToggleGizmo, Frame, FrameSelection, ViewFront, ViewBack, ViewRight, ViewLeft, ViewTop, ViewBottom,
-  ToggleOrthographic, ReloadShaders, ToggleHelp, Quit, GrowRegion, ShrinkRegion, RegionAroundHandles, WholeMeshRegion, Bake,
+  ToggleOrthographic, TogglePlanar, ReloadShaders, ToggleHelp, Quit, GrowRegion, ShrinkRegion, RegionAroundHandles, WholeMeshRegion, Bake,
   Mouse,  ///< A mouse gesture, handled by the mouse callbacks; listed for the help only.
 };
 

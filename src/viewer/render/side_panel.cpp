@@ -292,6 +292,10 @@ void viewButtons(const ViewSettings& view, const PanelStats& stats, PanelRequest
   askFor(Command::FrameSelection, ImGui::Button("selection (.)"), requests);
   ImGui::SameLine();
   askFor(Command::ToggleOrthographic, toggleBox("ortho (5)", stats.orthographic), requests);
+  if (stats.flat) {
+    askFor(Command::TogglePlanar, toggleBox("2D (in the plane)", stats.planar), requests);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Y: face the mesh's plane; pan, move and turn in it.");
+  }
   askFor(Command::ToggleWireframe, toggleBox("wireframe (X)", view.wireframe), requests);
   ImGui::SameLine();
   askFor(Command::ToggleXray, toggleBox("x-ray (V)", view.xray), requests);

@@ -56,6 +56,8 @@ struct PanelStats {
   bool canTexture = false;      ///< A material's texture was read: the panel offers texture shading.
   bool canColor = false;        ///< The file has colours: the panel offers colour shading.
   bool orthographic = false;    ///< The camera is orthographic.
+  bool flat = false;            ///< The mesh lies in one plane: the panel offers 2D mode.
+  bool planar = false;          ///< 2D mode is on.
   Eigen::Vector3d towardsViewer = Eigen::Vector3d::UnitZ();  ///< The "view" axis of a typed turn.
   double diagonal = 1;          ///< Bounding-box diagonal of the rest pose (scales the brush slider).
   double fps = 0;               ///< Frames drawn per second over the latest half second that drew any (frames

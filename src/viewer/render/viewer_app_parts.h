@@ -28,6 +28,7 @@
 #include "input_queue.h"
 #include "interaction_state.h"
 #include "key_bindings.h"
+#include "mesh_plane.h"
 #include "mesh_renderer.h"
 #include "revision.h"
 #include "side_panel.h"
@@ -142,6 +143,13 @@ class ViewerApp {
   std::optional<GizmoPart> gizmoAt(const glm::dvec2& pixel) const;
   void dragGizmo(const glm::dvec2& cursor);
   ScreenFrame screenFrame() const;
+  // 2D mode on a flat mesh (plane_): on, the camera faces the plane, orthographic, framed on the shape; off, it
+  // turns perspective and orbits again. Refused, with a message, for a mesh that is not flat.
+  void setPlanar(bool on);
+  // Shows an axis view, leaving 2D mode.
+  void leavePlanarFor(ViewPreset preset);
+  // A drag's motion (mesh units), kept in the plane in 2D mode.
+  Eigen::Vector3d keptInPlane(const Eigen::Vector3d& motion) const;
 
   // ---- input ----
 
@@ -236,6 +244,8 @@ class ViewerApp {
   VertexAdjacency ringAdjacency_;       // Of every edge (a volume's interior too): a region grows and shrinks by these.
   std::vector<bool> drawnVertices_;     // #V: used by a drawn triangle (a volume's interior vertices are not).
   double diagonal_ = 1;
+  std::optional<MeshPlane> plane_;  // The plane of the mesh as opened, when it is flat.
+  bool planar_ = false;             // 2D mode: on by default for a flat mesh.
   GLFWwindow* window_ = nullptr;
   bool imguiReady_ = false;
   Camera camera_;

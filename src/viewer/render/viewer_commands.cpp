@@ -81,13 +81,20 @@ const std::vector<ViewerApp::CommandRow>& ViewerApp::commandActions() {
       {C::ToggleHelp, [](App& app, bool) { app.view_.showHelp = !app.view_.showHelp; }},
       {C::Frame, [](App& app, bool) { app.camera_.frame(app.currentBoxLo(), app.currentBoxHi()); }},
       {C::FrameSelection, [](App& app, bool) { app.frameSelection(); }},
-      {C::ViewFront, [](App& app, bool) { app.camera_.setView(ViewPreset::Front); }},
-      {C::ViewBack, [](App& app, bool) { app.camera_.setView(ViewPreset::Back); }},
-      {C::ViewRight, [](App& app, bool) { app.camera_.setView(ViewPreset::Right); }},
-      {C::ViewLeft, [](App& app, bool) { app.camera_.setView(ViewPreset::Left); }},
-      {C::ViewTop, [](App& app, bool) { app.camera_.setView(ViewPreset::Top); }},
-      {C::ViewBottom, [](App& app, bool) { app.camera_.setView(ViewPreset::Bottom); }},
-      {C::ToggleOrthographic, [](App& app, bool) { app.camera_.setOrthographic(!app.camera_.orthographic()); }},
+      // An axis view or the orthographic toggle leaves 2D mode (a flat mesh can be looked at in 3D too): the view
+      // asked for is shown, orbiting comes back, and the projection stays as 2D mode left it (orthographic).
+      {C::ViewFront, [](App& app, bool) { app.leavePlanarFor(ViewPreset::Front); }},
+      {C::ViewBack, [](App& app, bool) { app.leavePlanarFor(ViewPreset::Back); }},
+      {C::ViewRight, [](App& app, bool) { app.leavePlanarFor(ViewPreset::Right); }},
+      {C::ViewLeft, [](App& app, bool) { app.leavePlanarFor(ViewPreset::Left); }},
+      {C::ViewTop, [](App& app, bool) { app.leavePlanarFor(ViewPreset::Top); }},
+      {C::ViewBottom, [](App& app, bool) { app.leavePlanarFor(ViewPreset::Bottom); }},
+      {C::ToggleOrthographic,
+       [](App& app, bool) {
+         app.planar_ = false;
+         app.camera_.setOrthographic(!app.camera_.orthographic());
+       }},
+      {C::TogglePlanar, [](App& app, bool) { app.setPlanar(!app.planar_); }},
   };
   return rows;
 }

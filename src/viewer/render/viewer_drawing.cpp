@@ -99,7 +99,9 @@ PanelRequests ViewerApp::drawPanels() {
   stats.canTexture = renderer_ && renderer_->hasTexture();
   stats.canColor = canColor_;
   stats.orthographic = camera_.orthographic();
-  stats.towardsViewer = toEigen(-camera_.forward());
+  stats.towardsViewer = planar_ ? plane_->normal : toEigen(-camera_.forward());
+  stats.flat = plane_.has_value();
+  stats.planar = planar_;
   stats.diagonal = diagonal_;
   stats.fps = fps_;
   stats.frameMs = frameMs_;

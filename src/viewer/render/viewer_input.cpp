@@ -59,7 +59,11 @@ std::optional<GizmoPlacement> ViewerApp::gizmoPlacement() const {
   if (!view_.gizmo || state_.mode() != Mode::Grab || current < 0 || state_.groups()[current].vertices.empty()) {
     return std::nullopt;
   }
-  return GizmoPlacement{state_.currentCentroid(current), kGizmoArmPixels};
+  GizmoPlacement placement;
+  placement.center = state_.currentCentroid(current);
+  placement.armPixels = kGizmoArmPixels;
+  if (planar_) placement.planeNormal = plane_->normal;  // Only the parts that move in the plane.
+  return placement;
 }
 
 std::optional<GizmoPart> ViewerApp::gizmoAt(const glm::dvec2& pixel) const {
@@ -69,12 +73,39 @@ std::optional<GizmoPart> ViewerApp::gizmoAt(const glm::dvec2& pixel) const {
 
 void ViewerApp::dragGizmo(const glm::dvec2& cursor) {
   const GizmoMotion motion = gizmoDrag_->moveTo(camera_, cursor);
-  if (!motion.translation.isZero(0.0)) state_.translateCurrentGroup(motion.translation);
+  if (!motion.translation.isZero(0.0)) state_.translateCurrentGroup(keptInPlane(motion.translation));
   if (motion.degrees != 0) state_.rotateCurrentGroup(motion.axis, motion.degrees);
 }
 
 ScreenFrame ViewerApp::screenFrame() const {
+  // In 2D mode the plane's own frame, which the view shows as screen right, up and out: the camera's axes carry
+  // rounding that would lift a step out of the plane.
+  if (planar_) return {plane_->right, plane_->up, plane_->normal};
   return {toEigen(camera_.right()), toEigen(camera_.up()), toEigen(-camera_.forward())};
+}
+
+Eigen::Vector3d ViewerApp::keptInPlane(const Eigen::Vector3d& motion) const {
+  return planar_ ? plane_->inPlane(motion) : motion;
+}
+
+void ViewerApp::setPlanar(bool on) {
+  if (on && !plane_) {
+    log("2D mode is for a mesh that lies in one plane; this one does not.");
+    return;
+  }
+  planar_ = on;
+  if (on) {
+    camera_.lookFrom(toGlm(plane_->normal), toGlm(plane_->up));
+    camera_.setOrthographic(true);
+    camera_.frame(currentBoxLo(), currentBoxHi());
+  } else {
+    camera_.setOrthographic(false);
+  }
+}
+
+void ViewerApp::leavePlanarFor(ViewPreset preset) {
+  planar_ = false;
+  camera_.setView(preset);
 }
 
 void ViewerApp::onKey(int key, int /*scancode*/, int action, int mods) {
@@ -125,11 +156,11 @@ void ViewerApp::onMouseButton(int button, int action, int mods) {
   if (button == GLFW_MOUSE_BUTTON_MIDDLE || (button == GLFW_MOUSE_BUTTON_RIGHT && shift)) {
     gesture_ = Gesture::Pan;
   } else if (button == GLFW_MOUSE_BUTTON_RIGHT) {
-    gesture_ = Gesture::Orbit;
+    gesture_ = planar_ ? Gesture::Pan : Gesture::Orbit;  // 2D mode does not orbit.
   } else if (button == GLFW_MOUSE_BUTTON_LEFT) {
     const auto part = shift || ctrl ? std::nullopt : gizmoAt(cursor);
     if (state_.mode() == Mode::Camera) {
-      gesture_ = Gesture::Orbit;
+      gesture_ = planar_ ? Gesture::Pan : Gesture::Orbit;
     } else if (part) {
       state_.beginDrag(state_.currentGroup());  // The whole drag is one undo step.
       gizmoDrag_.emplace(camera_, *gizmoPlacement(), *part, cursor);
@@ -149,7 +180,7 @@ void ViewerApp::onMouseButton(int button, int action, int mods) {
     } else if (pickAt(cursor)) {
       gesture_ = Gesture::Click;  // On the surface, but its nearest vertex there is hidden: nothing to select.
     } else {
-      gesture_ = Gesture::Orbit;  // Left-drag on empty space orbits in every mode.
+      gesture_ = planar_ ? Gesture::Pan : Gesture::Orbit;  // Left-drag on empty space orbits (2D: pans) in every mode.
     }
   }
 }
@@ -185,7 +216,7 @@ void ViewerApp::onCursor(double x, double y) {
       camera_.pan(delta.x, delta.y);
       break;
     case Gesture::Drag:
-      state_.translateCurrentGroup(drag_->moveTo(camera_, cursor));
+      state_.translateCurrentGroup(keptInPlane(drag_->moveTo(camera_, cursor)));
       break;
     case Gesture::Gizmo:
       dragGizmo(cursor);

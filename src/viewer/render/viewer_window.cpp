@@ -146,6 +146,11 @@ void ViewerApp::showMesh() {
   const Eigen::RowVector3d hi = mesh.positions().colwise().maxCoeff();
   camera_.resetOrientation();
   camera_.frame(glm::dvec3(lo.x(), lo.y(), lo.z()), glm::dvec3(hi.x(), hi.y(), hi.z()));
+  // A flat mesh opens in 2D mode; a mesh opened after one in 2D mode gets back the perspective 2D mode took.
+  if (planar_) camera_.setOrthographic(false);
+  plane_ = fitMeshPlane(mesh.positions());
+  planar_ = false;
+  if (plane_) setPlanar(true);
 
   picker_ = std::make_unique<pick::Picker>(mesh.positions(), mesh.triangles());
   pickerFitted_.markSeen(positionsVersion_);
