@@ -50,6 +50,15 @@ class ArapCli : public ::testing::Test {
   fs::path folder_;
 };
 
+// Every vertex `constraints` constrain is at its target (of the `rest` pose) in `after`, bit for bit.
+void expectConstraintsHeld(const Constraints& constraints, const Positions& rest, const Positions& after) {
+  const Positions targets = constraints.targets(rest);
+  const auto ids = constraints.constrainedVertices();
+  for (std::size_t r = 0; r < ids.size(); ++r) {
+    EXPECT_EQ(after.row(ids[r]), targets.row(static_cast<Eigen::Index>(r))) << "constrained vertex " << ids[r];
+  }
+}
+
 const fs::path kDemoBar = fs::path(ARAP_DATA_DIR) / "bar.off";
 const fs::path kDemoBarScene = fs::path(ARAP_DATA_DIR) / "bar.json";
 
@@ -81,11 +90,7 @@ TEST_F(ArapCli, DeformsTheDemoBarAndWritesTheResultAndReport) {
   const Positions before = rest.mesh.positions;
   const Positions after = deformed.mesh.positions;
   for (const int v : scene.constraints.stable) EXPECT_EQ(after.row(v), before.row(v)) << "stable vertex " << v;
-  const Positions targets = scene.constraints.targets(before);
-  const auto ids = scene.constraints.constrainedVertices();
-  for (std::size_t r = 0; r < ids.size(); ++r) {
-    EXPECT_EQ(after.row(ids[r]), targets.row(static_cast<Eigen::Index>(r))) << "constrained vertex " << ids[r];
-  }
+  expectConstraintsHeld(scene.constraints, before, after);
   EXPECT_TRUE(after.allFinite());
 
   const auto report = nlohmann::json::parse(readText(path("report.json")));
@@ -115,11 +120,7 @@ TEST_F(ArapCli, DeformsAVolumeAndWritesItAsAVolume) {
   const LoadedVolume bent = readVolumeMesh(path("bent.mesh"));
   ASSERT_EQ(bent.mesh.tetrahedra, rest.mesh.tetrahedra);
   const Scene scene = readScene(scenePath);
-  const Positions targets = scene.constraints.targets(rest.mesh.positions);
-  const auto ids = scene.constraints.constrainedVertices();
-  for (std::size_t r = 0; r < ids.size(); ++r) {
-    EXPECT_EQ(bent.mesh.positions.row(ids[r]), targets.row(static_cast<Eigen::Index>(r))) << "vertex " << ids[r];
-  }
+  expectConstraintsHeld(scene.constraints, rest.mesh.positions, bent.mesh.positions);
   EXPECT_GT((bent.mesh.positions - rest.mesh.positions).cwiseAbs().maxCoeff(), 50);
   const auto report = nlohmann::json::parse(readText(path("report.json")));
   EXPECT_EQ(report["tetrahedra"], 1920);
@@ -148,11 +149,7 @@ TEST_F(ArapCli, FillsAClosedSurfaceAndWritesTheSurfaceBack) {
   ASSERT_EQ(solid.mesh.vertexCount(), rest.mesh.vertexCount());
   ASSERT_EQ(solid.mesh.triangles, rest.mesh.triangles);
   const Scene scene = readScene(kDemoBarScene);
-  const Positions targets = scene.constraints.targets(rest.mesh.positions);
-  const auto ids = scene.constraints.constrainedVertices();
-  for (std::size_t r = 0; r < ids.size(); ++r) {
-    EXPECT_EQ(solid.mesh.positions.row(ids[r]), targets.row(static_cast<Eigen::Index>(r))) << "vertex " << ids[r];
-  }
+  expectConstraintsHeld(scene.constraints, rest.mesh.positions, solid.mesh.positions);
   const auto report = nlohmann::json::parse(readText(path("report.json")));
   EXPECT_GT(report["tetrahedra"].get<int>(), 0);
   EXPECT_GT(report["vertices"].get<int>(), rest.mesh.vertexCount());  // The inside's vertices are solved for too.

@@ -14,6 +14,10 @@ using Triangles = Eigen::Matrix<int, Eigen::Dynamic, 3>;
 /// #T by 4 vertex indices, one row per tetrahedron, positively oriented: (p1 − p0) × (p2 − p0) · (p3 − p0) > 0.
 using Tetrahedra = Eigen::Matrix<int, Eigen::Dynamic, 4>;
 
+/// The face opposite corner k of a tetrahedron by its corners, counter-clockwise seen from outside (its normal points
+/// away from corner k) when the tetrahedron is positively oriented.
+inline constexpr int kTetrahedronFaces[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+
 /// Length of the diagonal of the axis-aligned bounding box of `positions` (0 for fewer than two distinct points).
 double boundingBoxDiagonal(const Positions& positions);
 

@@ -25,16 +25,24 @@ bool waitUntilIdle(const SolverWorker& worker) {
   return true;
 }
 
+// A bar standing along y (`positions`), its lowest vertices pinned and its highest moved by `shift` along x.
+Constraints bentBar(const Positions& positions, double shift) {
+  const double bottom = positions.col(1).minCoeff(), height = positions.col(1).maxCoeff();
+  Constraints constraints;
+  HandleGroup top;
+  for (int v = 0; v < positions.rows(); ++v) {
+    if (positions(v, 1) <= bottom) constraints.stable.push_back(v);
+    if (positions(v, 1) >= height) top.vertices.push_back(v);
+  }
+  top.motion.translation = Eigen::Vector3d(shift, 0, 0);
+  constraints.handles.push_back(top);
+  return constraints;
+}
+
 TEST(SolverWorker, PublishesTheSolvedShapeOfTheNewestConstraints) {
   const MeshData bar = makeBox({1, 4, 1}, {2, 8, 2});
   SolverWorker worker(bar.positions, bar.triangles, SolverOptions{});
-  Constraints constraints;
-  HandleGroup top;
-  for (int v = 0; v < bar.positions.rows(); ++v) {
-    if (bar.positions(v, 1) <= 0.0) constraints.stable.push_back(v);
-    if (bar.positions(v, 1) >= 4.0) top.vertices.push_back(v);
-  }
-  constraints.handles.push_back(top);
+  Constraints constraints = bentBar(bar.positions, 0);
   // Several submissions in a row: only the last one matters.
   for (int i = 1; i <= 5; ++i) {
     constraints.handles[0].motion.translation = Eigen::Vector3d(0.2 * i, 0, 0);
@@ -50,7 +58,7 @@ TEST(SolverWorker, PublishesTheSolvedShapeOfTheNewestConstraints) {
   for (const int v : constraints.stable) {
     EXPECT_LT((positions.row(v) - bar.positions.row(v)).norm(), kTargetTolerance);
   }
-  for (const int v : top.vertices) {
+  for (const int v : constraints.handles[0].vertices) {
     EXPECT_NEAR(positions(v, 0), bar.positions(v, 0) + 1.0, kTargetTolerance);
   }
   const SolverStatus status = worker.status();
@@ -77,14 +85,7 @@ TEST(SolverWorker, ASubmissionFromRestStartsTheSolveAtTheRestPose) {
   SolverOptions options;
   options.maxIterations = 1;  // One iteration: from a bent start it could not get back to rest.
   SolverWorker worker(bar.positions, bar.triangles, options);
-  Constraints constraints;
-  HandleGroup top;
-  for (int v = 0; v < bar.positions.rows(); ++v) {
-    if (bar.positions(v, 1) <= 0.0) constraints.stable.push_back(v);
-    if (bar.positions(v, 1) >= 4.0) top.vertices.push_back(v);
-  }
-  top.motion.translation = Eigen::Vector3d(2, 0, 0);
-  constraints.handles.push_back(top);
+  Constraints constraints = bentBar(bar.positions, 2);
   worker.submit(constraints);
   ASSERT_TRUE(waitUntilIdle(worker));
   Positions positions;
@@ -99,29 +100,16 @@ TEST(SolverWorker, ASubmissionFromRestStartsTheSolveAtTheRestPose) {
   EXPECT_LT((positions - bar.positions).rowwise().norm().maxCoeff(), kTargetTolerance);
 }
 
-// The bar of the first test, bottom pinned and top moved by `shift` along x.
-Constraints bentBar(const MeshData& bar, double shift) {
-  Constraints constraints;
-  HandleGroup top;
-  for (int v = 0; v < bar.positions.rows(); ++v) {
-    if (bar.positions(v, 1) <= 0.0) constraints.stable.push_back(v);
-    if (bar.positions(v, 1) >= 4.0) top.vertices.push_back(v);
-  }
-  top.motion.translation = Eigen::Vector3d(shift, 0, 0);
-  constraints.handles.push_back(top);
-  return constraints;
-}
-
 TEST(SolverWorker, CountsEveryIterationOfEverySolve) {
   const MeshData bar = makeBox({1, 4, 1}, {2, 8, 2});
   SolverOptions options;
   options.maxIterations = 3;
   options.tolerance = 0;  // Exactly the cap.
   SolverWorker worker(bar.positions, bar.triangles, options);
-  worker.submit(bentBar(bar, 1.0));
+  worker.submit(bentBar(bar.positions, 1.0));
   ASSERT_TRUE(waitUntilIdle(worker));
   EXPECT_EQ(worker.iterationsDone(), 3u);
-  worker.submit(bentBar(bar, 2.0));
+  worker.submit(bentBar(bar.positions, 2.0));
   ASSERT_TRUE(waitUntilIdle(worker));
   EXPECT_EQ(worker.iterationsDone(), 6u);
 }
@@ -132,7 +120,7 @@ TEST(SolverWorker, StopEndsALongSolveAfterItsCurrentIteration) {
   options.maxIterations = 1000000;
   options.tolerance = 0;  // Would iterate for minutes.
   SolverWorker worker(bar.positions, bar.triangles, options);
-  worker.submit(bentBar(bar, 2.0));
+  worker.submit(bentBar(bar.positions, 2.0));
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (worker.iterationsDone() == 0 && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -150,7 +138,7 @@ TEST(SolverWorker, StopWithoutPatienceReturnsAtOnceWhileTheSolverIsSetUp) {
   // closing meanwhile must not wait for them (and the destructor then joins the thread, checked by the sanitizers).
   const MeshData bar = makeBox({1, 5, 1}, {48, 240, 48});
   SolverWorker worker(bar.positions, bar.triangles, SolverOptions{});
-  worker.submit(bentBar(bar, 1.0));
+  worker.submit(bentBar(bar.positions, 1.0));
   const auto start = std::chrono::steady_clock::now();
   worker.stop(std::chrono::milliseconds(0));
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(100));
@@ -194,21 +182,15 @@ TEST(SolverWorker, SolvesAVolumeOnItsTetrahedraAndKeepsItsSettingsWhenRefused) {
   EXPECT_TRUE(worker.status().error.empty()) << worker.status().error;
 
   // Still solving, on the tetrahedra: the bottom held, the top moved, and the interior follows.
-  Constraints constraints;
-  HandleGroup top;
-  for (int v = 0; v < bar.vertexCount(); ++v) {
-    if (bar.positions(v, 1) <= 0.0) constraints.stable.push_back(v);
-    if (bar.positions(v, 1) >= 150.0) top.vertices.push_back(v);
-  }
-  top.motion.translation = Eigen::Vector3d(30, 0, 0);
-  constraints.handles.push_back(top);
+  const Constraints constraints = bentBar(bar.positions, 30);
   worker.submit(constraints);
   ASSERT_TRUE(waitUntilIdle(worker));
   Positions positions;
   std::uint64_t version = 0;
   ASSERT_TRUE(worker.takePositions(positions, version));
   EXPECT_TRUE(worker.status().error.empty()) << worker.status().error;
-  for (const int v : top.vertices) EXPECT_NEAR(positions(v, 0), bar.positions(v, 0) + 30, kTargetTolerance);
+  for (const int v : constraints.handles[0].vertices)
+    EXPECT_NEAR(positions(v, 0), bar.positions(v, 0) + 30, kTargetTolerance);
   const int middle = 2 + 5 * 10 + 105 * 2;  // Inside: x 15, y 75, z 15.
   EXPECT_GT(positions(middle, 0) - bar.positions(middle, 0), 5.0);
 }

@@ -15,9 +15,6 @@ namespace {
 /// sliver that a mesher keeps rarely less than 1e-6.
 constexpr double kZeroVolumeRelative = 1e-12;
 
-/// The face opposite corner k of a positively oriented tetrahedron, counter-clockwise seen from outside.
-constexpr int kFaces[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
-
 class Places {
  public:
   explicit Places(const VolumeSoup& soup) : soup_(soup) {}
@@ -128,7 +125,7 @@ void checkFaces(const VolumeSoup& soup, const Places& places, const Tetrahedra& 
   std::vector<Use> uses;
   uses.reserve(4 * soup.tetrahedra.size());
   for (std::size_t t = 0; t < soup.tetrahedra.size(); ++t) {
-    for (const auto& corners : kFaces) {
+    for (const auto& corners : kTetrahedronFaces) {
       std::array<int, 3> face;
       for (int k = 0; k < 3; ++k) face[k] = tetrahedra(static_cast<Eigen::Index>(t), corners[k]);
       const bool even = evenOrder(face);

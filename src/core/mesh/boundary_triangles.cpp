@@ -8,9 +8,6 @@
 namespace arap {
 
 Triangles boundaryTriangles(const Tetrahedra& tetrahedra) {
-  // The face opposite corner k of a positively oriented tetrahedron (a, b, c, d), counter-clockwise seen from
-  // outside: its normal points away from corner k.
-  static constexpr int kFaces[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
   struct Face {
     std::array<int, 3> key;  // The corners' vertices, sorted.
     int index;               // 4 * tetrahedron + face.
@@ -21,7 +18,7 @@ Triangles boundaryTriangles(const Tetrahedra& tetrahedra) {
   for (std::size_t t = 0; t < count; ++t) {
     for (int f = 0; f < 4; ++f) {
       std::array<int, 3> key;
-      for (int k = 0; k < 3; ++k) key[k] = tetrahedra(static_cast<Eigen::Index>(t), kFaces[f][k]);
+      for (int k = 0; k < 3; ++k) key[k] = tetrahedra(static_cast<Eigen::Index>(t), kTetrahedronFaces[f][k]);
       std::sort(key.begin(), key.end());
       faces.push_back({key, static_cast<int>(4 * t) + f});
     }
@@ -39,7 +36,7 @@ Triangles boundaryTriangles(const Tetrahedra& tetrahedra) {
   Triangles boundary(static_cast<Eigen::Index>(single.size()), 3);
   for (std::size_t k = 0; k < single.size(); ++k) {
     const int t = single[k] / 4, f = single[k] % 4;
-    for (int c = 0; c < 3; ++c) boundary(static_cast<Eigen::Index>(k), c) = tetrahedra(t, kFaces[f][c]);
+    for (int c = 0; c < 3; ++c) boundary(static_cast<Eigen::Index>(k), c) = tetrahedra(t, kTetrahedronFaces[f][c]);
   }
   return boundary;
 }

@@ -49,8 +49,8 @@ Triangles DeformableMesh::edgeTriangles() const {
   const Tetrahedra& tetrahedra = volume_->tetrahedra;
   Triangles faces(4 * tetrahedra.rows(), 3);
   for (Eigen::Index t = 0; t < tetrahedra.rows(); ++t) {
-    for (int k = 0; k < 4; ++k) {  // The face opposite corner k (orientation does not matter for edges).
-      for (int c = 0; c < 3; ++c) faces(4 * t + k, c) = tetrahedra(t, (k + 1 + c) % 4);
+    for (int k = 0; k < 4; ++k) {
+      for (int c = 0; c < 3; ++c) faces(4 * t + k, c) = tetrahedra(t, kTetrahedronFaces[k][c]);
     }
   }
   return faces;

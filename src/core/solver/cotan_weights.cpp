@@ -43,12 +43,12 @@ std::uint64_t edgeKey(int a, int b) {
 // zero volume), 6|V| is raised until none does: a common factor keeps the element's stiffness positive
 // semidefinite, as for triangles.
 Eigen::Matrix<double, 6, 1> stiffnessWeights(const std::array<Eigen::Vector3d, 4>& p) {
-  // Face k is opposite corner k; its corners in an order whose normal points away from corner k when the
-  // tetrahedron is positively oriented, and towards it otherwise: the products below do not depend on that.
-  static constexpr int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+  // Face k's normal points away from corner k when the tetrahedron is positively oriented, and towards it
+  // otherwise: the products below do not depend on that.
   std::array<Eigen::Vector3d, 4> normal;
   for (int k = 0; k < 4; ++k) {
-    normal[k] = (p[kFace[k][1]] - p[kFace[k][0]]).cross(p[kFace[k][2]] - p[kFace[k][0]]);
+    const int* face = kTetrahedronFaces[k];
+    normal[k] = (p[face[1]] - p[face[0]]).cross(p[face[2]] - p[face[0]]);
   }
   const double sixVolume = (p[1] - p[0]).cross(p[2] - p[0]).dot(p[3] - p[0]);
   Eigen::Matrix<double, 6, 1> products;
@@ -65,25 +65,32 @@ Eigen::Matrix<double, 6, 1> stiffnessWeights(const std::array<Eigen::Vector3d, 4
   return products / (6.0 * denominator);
 }
 
+// Uniform weights of the first `Edges` edges (kSimplexEdges) of each of `simplices`: each edge's total is 1,
+// whether it belongs to one simplex or to many.
+template <int Edges, class Simplices>
+Eigen::Matrix<double, Eigen::Dynamic, Edges> uniformEdgeWeights(const Simplices& simplices) {
+  const Eigen::Index count = simplices.rows();
+  const auto key = [&](Eigen::Index f, int e) {
+    return edgeKey(simplices(f, kSimplexEdges[e][0]), simplices(f, kSimplexEdges[e][1]));
+  };
+  std::unordered_map<std::uint64_t, int> simplicesPerEdge;
+  simplicesPerEdge.reserve(static_cast<std::size_t>(count) * (Edges + 1) / 2);
+  for (Eigen::Index f = 0; f < count; ++f) {
+    for (int e = 0; e < Edges; ++e) ++simplicesPerEdge[key(f, e)];
+  }
+  Eigen::Matrix<double, Eigen::Dynamic, Edges> weights(count, Edges);
+  for (Eigen::Index f = 0; f < count; ++f) {
+    for (int e = 0; e < Edges; ++e) weights(f, e) = 1.0 / simplicesPerEdge.at(key(f, e));
+  }
+  return weights;
+}
+
 }  // namespace
 
 Eigen::MatrixX3d cornerWeights(const Positions& positions, const Triangles& triangles, Weighting weighting) {
   const Eigen::Index faceCount = triangles.rows();
+  if (weighting == Weighting::Uniform) return uniformEdgeWeights<3>(triangles);
   Eigen::MatrixX3d corner(faceCount, 3);
-  if (weighting == Weighting::Uniform) {
-    // Each edge's total must be 1 whether it borders one triangle or two.
-    std::unordered_map<std::uint64_t, int> facesPerEdge;
-    facesPerEdge.reserve(static_cast<std::size_t>(faceCount) * 2);
-    for (Eigen::Index f = 0; f < faceCount; ++f) {
-      for (int k = 0; k < 3; ++k) ++facesPerEdge[edgeKey(triangles(f, (k + 1) % 3), triangles(f, (k + 2) % 3))];
-    }
-    for (Eigen::Index f = 0; f < faceCount; ++f) {
-      for (int k = 0; k < 3; ++k) {
-        corner(f, k) = 1.0 / facesPerEdge.at(edgeKey(triangles(f, (k + 1) % 3), triangles(f, (k + 2) % 3)));
-      }
-    }
-    return corner;
-  }
   for (Eigen::Index f = 0; f < faceCount; ++f) {
     Eigen::Vector3d half =
         halfCotangents(positions.row(triangles(f, 0)).transpose(), positions.row(triangles(f, 1)).transpose(),
@@ -96,21 +103,8 @@ Eigen::MatrixX3d cornerWeights(const Positions& positions, const Triangles& tria
 
 Eigen::MatrixXd tetrahedronEdgeWeights(const Positions& positions, const Tetrahedra& tetrahedra, Weighting weighting) {
   const Eigen::Index count = tetrahedra.rows();
+  if (weighting == Weighting::Uniform) return uniformEdgeWeights<6>(tetrahedra);
   Eigen::MatrixXd weights(count, 6);
-  if (weighting == Weighting::Uniform) {
-    std::unordered_map<std::uint64_t, int> elementsPerEdge;
-    elementsPerEdge.reserve(static_cast<std::size_t>(count) * 7);
-    const auto key = [&](Eigen::Index t, int e) {
-      return edgeKey(tetrahedra(t, kSimplexEdges[e][0]), tetrahedra(t, kSimplexEdges[e][1]));
-    };
-    for (Eigen::Index t = 0; t < count; ++t) {
-      for (int e = 0; e < 6; ++e) ++elementsPerEdge[key(t, e)];
-    }
-    for (Eigen::Index t = 0; t < count; ++t) {
-      for (int e = 0; e < 6; ++e) weights(t, e) = 1.0 / elementsPerEdge.at(key(t, e));
-    }
-    return weights;
-  }
   for (Eigen::Index t = 0; t < count; ++t) {
     std::array<Eigen::Vector3d, 4> p;
     for (int k = 0; k < 4; ++k) p[k] = positions.row(tetrahedra(t, k)).transpose();
