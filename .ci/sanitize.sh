@@ -9,11 +9,12 @@ cd "$(dirname "$0")/.."
 build=$(realpath -m "${1:-build-asan}")
 
 # RelWithDebInfo's flags with asserts kept (no -DNDEBUG): -O1 keeps Eigen fast enough and the stacks readable, and
-# Eigen's own index checks then run too. The benchmark is no test, so it is not built; nor is the Python module,
+# Eigen's own index checks then run too. -g1 (line tables only) still gives every report's frames their file and
+# line, and compiles about a third faster than -g, which matters: the build is most of this stage. The benchmark is no test, so it is not built; nor is the Python module,
 # which an uninstrumented python3 cannot load with the sanitizers' runtime.
 cmake -S . -B "$build" -G Ninja -DARAP_SANITIZE=ON -DARAP_BUILD_BENCH=OFF -DARAP_BUILD_PYTHON=OFF \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g"
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1"
 
 # Every AddressSanitizer and LeakSanitizer report goes to $reports/report.<pid> (not to stderr, where a test that
 # captures stderr would hide it), is printed below, and fails the run. GCC's UBSan ignores log_path when it runs with
