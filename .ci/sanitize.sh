@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# CI: the test suite (but for two slow settling tests, see below) built with AddressSanitizer and
+# CI: the test suite (but for three slow settling tests, see below) built with AddressSanitizer and
 # UndefinedBehaviorSanitizer (-DARAP_SANITIZE=ON).
 # Usage: .ci/sanitize.sh [BUILD_DIR]   (default build-asan; reused when it exists, so a rerun only rebuilds what changed)
 # Exits non-zero when the build or a test fails, or when any process the tests start wrote a sanitizer report, even
@@ -38,10 +38,10 @@ if [[ -n $driver ]]; then
   export ARAP_VIEWER_PRELOAD="$(gcc -print-file-name=libasan.so) $driver"
 fi
 
-# Two tests are left out: they settle every hard case of the shared meshes with both iterations, thousands of plain
-# iterations each, which under the sanitizers takes eight minutes of the stage; the same solver code runs here on the
-# demo scenes and the survey's cases, and those two run uninstrumented in the README's test command.
-slow='^SettlingOnSharedMeshes[.](TheAccelerationSettlesTheHardCasesInATenthOfThePlainIterations|AConvergedResultIsWithinTwiceItsToleranceOfTheSettledShape)$'
+# Three tests are left out: they settle hard cases of the shared meshes with the plain iteration too, thousands of
+# iterations each, which under the sanitizers takes ten minutes of the stage; the same solver code runs here on the
+# demo scenes and the survey's cases, and those three run uninstrumented in the README's test command.
+slow='^SettlingOnSharedMeshes[.](TheAccelerationSettlesTheHardCasesInATenthOfThePlainIterations|AConvergedResultIsWithinTwiceItsToleranceOfTheSettledShape|TheSmoothedRotationsSettleWhereThePlainIterationSettles)$'
 status=0
 cmake --build "$build" -j2 || status=$?
 if ((status == 0)); then
@@ -60,6 +60,6 @@ if ((${#found[@]} > 0)); then
 fi
 echo "sanitizer stage: ${SECONDS} s (configure, build, tests)."
 if ((status == 0)); then
-  echo "PASS: the test suite (but for the two left out above) under AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer."
+  echo "PASS: the test suite (but for the three left out above) under AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer."
 fi
 exit "$status"

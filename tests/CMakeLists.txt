@@ -20,6 +20,7 @@ add_executable(arap_core_tests
   # inputs found by the fuzz targets (tests/fuzz)
   fuzz_regression_test.cpp
   # solver
+  anderson_test.cpp
   bake_test.cpp
   hard_numerics_test.cpp
   constraints_test.cpp

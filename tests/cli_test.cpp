@@ -622,6 +622,30 @@ TEST_F(ArapCli, TheElementsEnergyWarnsOnlyWhenTheMeshLeavesItsPlane) {
   EXPECT_NE(lifted.err.find("The elements energy fits each triangle on its own"), std::string::npos) << lifted.err;
 }
 
+// The survey's cactus with the smoothed rotations, as CGAL's example bends it: the plain iteration stops at the cap
+// of 1,000 far from settled (and says so); the default acceleration settles it well within the cap, silently.
+TEST_F(ArapCli, SettlesTheSmoothedRotationsOnTheSurveysCactusWithTheDefaults) {
+  ARAP_REQUIRE_SHARED_MESH(cactus, "survey_cactus.off");
+  const std::string base = cactus.substr(0, cactus.size() - 4);
+  const std::string problem =
+      "deform " + cactus + " --sel " + base + ".sel --def " + base + ".def --energy smoothed-rotations";
+  const RunResult accelerated =
+      run(problem + " -o " + path("accelerated.off").string() + " --report " + path("accelerated.json").string());
+  ASSERT_EQ(accelerated.exitCode, 0) << accelerated.err;
+  EXPECT_EQ(accelerated.err.find("warning"), std::string::npos) << accelerated.err;
+  EXPECT_NE(accelerated.err.find("Settled to"), std::string::npos) << accelerated.err;
+  const auto report = nlohmann::json::parse(readText(path("accelerated.json")));
+  EXPECT_TRUE(report["converged"].get<bool>());
+  EXPECT_LT(report["iterations"].get<int>(), 500);
+  int mixed = 0;
+  for (const auto& plain : report["plain_step"]) mixed += plain.get<bool>() ? 0 : 1;
+  EXPECT_GT(mixed, report["iterations"].get<int>() / 2);
+
+  const RunResult plain = run(problem + " --acceleration none -o " + path("plain.off").string());
+  ASSERT_EQ(plain.exitCode, 0) << plain.err;
+  EXPECT_NE(plain.err.find("stopped at the cap of 1000 iterations"), std::string::npos) << plain.err;
+}
+
 TEST_F(ArapCli, BendsThePapersBarWithEnergyNeverRisingAndHandlesLandingExactly) {
   ARAP_REQUIRE_SHARED_MESH(bar, "bar2.off");
   const Positions rest = readMesh(bar).mesh.positions;

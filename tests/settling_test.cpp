@@ -88,9 +88,9 @@ TEST(SettlingOnDemoScenes, TheAccelerationFindsThePlainIterationsShape) {
     const LoadedMesh loaded = readMesh(*scene.mesh);
     const Positions rest = loaded.mesh.positions;
     for (const Energy energy : {Energy::SpokesAndRims, Energy::Spokes}) {
-      Positions shapes[2];
-      double energies[2];
-      for (const Acceleration acceleration : {Acceleration::None, Acceleration::Lbfgs}) {
+      Positions shapes[3];
+      double energies[3];
+      for (const Acceleration acceleration : {Acceleration::None, Acceleration::Lbfgs, Acceleration::Anderson}) {
         SolverOptions options;
         options.energy = energy;
         options.acceleration = acceleration;
@@ -99,14 +99,18 @@ TEST(SettlingOnDemoScenes, TheAccelerationFindsThePlainIterationsShape) {
         ArapSolver solver(rest, loaded.mesh.triangles, options);
         solver.setConstraints(scene.constraints);
         const SolveReport report = solver.solve();
-        const int k = acceleration == Acceleration::None ? 0 : 1;
+        const int k = static_cast<int>(acceleration);
         ASSERT_TRUE(report.converged) << name << " " << toString(acceleration);
         shapes[k] = solver.positions();
         energies[k] = report.perIteration.back().energy;
       }
-      const std::string what = std::string(name) + " with " + std::string(toString(energy));
-      EXPECT_NEAR(energies[1], energies[0], 1e-9 * std::abs(energies[0])) << what;
-      EXPECT_LE(largestDistance(shapes[1], shapes[0]), 1e-5 * boundingBoxDiagonal(rest)) << what;
+      for (const Acceleration acceleration : {Acceleration::Lbfgs, Acceleration::Anderson}) {
+        const int k = static_cast<int>(acceleration);
+        const std::string what =
+            std::string(name) + " with " + std::string(toString(energy)) + ", " + std::string(toString(acceleration));
+        EXPECT_NEAR(energies[k], energies[0], 1e-9 * std::abs(energies[0])) << what;
+        EXPECT_LE(largestDistance(shapes[k], shapes[0]), 1e-5 * boundingBoxDiagonal(rest)) << what;
+      }
     }
   }
 }
@@ -244,6 +248,52 @@ TEST(SettlingOnSharedMeshes, AConvergedResultIsWithinTwiceItsToleranceOfTheSettl
       }
     }
   }
+}
+
+// The smoothed rotations' acceleration (Anderson's) on the survey's cylinder bend, where the plain iteration takes
+// thousands of steps: a converged result is within twice its tolerance of the plain iteration's settled shape, and
+// reached in a tenth of the plain iteration's steps to the same tolerance. (At 1e-4 the contraction rate seen so far
+// is still low, 0.9946 against the 0.9988 it reaches, for the plain iteration too: its result is 1.3 tolerances
+// away, the accelerated one 2.2.)
+TEST(SettlingOnSharedMeshes, TheSmoothedRotationsSettleWhereThePlainIterationSettles) {
+  const auto cylinder = test::sharedMeshPath("survey_cylinder.off");
+  if (!cylinder) GTEST_SKIP() << "../shared/data/meshes is absent; skipping this test.";
+  const std::string base = cylinder->substr(0, cylinder->size() - 4);
+  const LoadedMesh loaded = readMesh(*cylinder);
+  const Problem problem{
+      "survey_cylinder", loaded.mesh.positions, loaded.mesh.triangles,
+      readSurveyConstraints(base + ".sel", base + ".def", static_cast<int>(loaded.mesh.positions.rows()))};
+  const double diagonal = boundingBoxDiagonal(problem.rest);
+  SolverOptions plain;
+  plain.energy = Energy::SmoothedRotations;
+  plain.acceleration = Acceleration::None;
+  plain.tolerance = 1e-7;
+  plain.maxIterations = 20000;
+  ArapSolver settled(problem.rest, problem.triangles, plain);
+  settled.setConstraints(problem.constraints);
+  const SolveReport plainReport = settled.solve();
+  ASSERT_TRUE(plainReport.converged);
+  for (const double tolerance : {1e-5, 1e-6}) {
+    SolverOptions options;
+    options.energy = Energy::SmoothedRotations;
+    options.tolerance = tolerance;
+    ArapSolver solver(problem.rest, problem.triangles, options);
+    solver.setConstraints(problem.constraints);
+    const SolveReport report = solver.solve();
+    const std::string what = "at " + std::to_string(tolerance);
+    ASSERT_TRUE(report.converged) << what;
+    EXPECT_LE(largestDistance(solver.positions(), settled.positions()), kConvergedWithin * tolerance * diagonal)
+        << what;
+  }
+  SolverOptions accelerated = plain;
+  accelerated.acceleration = Acceleration::Lbfgs;
+  ArapSolver solver(problem.rest, problem.triangles, accelerated);
+  solver.setConstraints(problem.constraints);
+  const SolveReport report = solver.solve();
+  ASSERT_TRUE(report.converged);
+  RecordProperty("plain", plainReport.iterations);
+  RecordProperty("accelerated", report.iterations);
+  EXPECT_LE(report.iterations * 10, plainReport.iterations);
 }
 
 }  // namespace

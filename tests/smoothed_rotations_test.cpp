@@ -290,7 +290,8 @@ TEST(SmoothedRotations, ASmallHandleTurnedFarCreasesTheSurfaceWithoutThePull) {
   c.handles.push_back(handle);
   double fold[2] = {0, 0};
   for (const bool pulled : {false, true}) {
-    SolverOptions options = pulled ? smoothed(20000) : SolverOptions{};
+    SolverOptions options = SolverOptions{};
+    if (pulled) options.energy = Energy::SmoothedRotations;
     options.tolerance = 1e-6;
     ArapSolver solver(sphere.positions, sphere.triangles, options);
     solver.setConstraints(c);
@@ -301,19 +302,40 @@ TEST(SmoothedRotations, ASmallHandleTurnedFarCreasesTheSurfaceWithoutThePull) {
   EXPECT_LT(fold[1], 5.0) << "smoothed rotations";
 }
 
-TEST(SmoothedRotations, SaysThatItRunsThePlainIteration) {
-  const MeshData box = makeBox({1, 2, 1}, {2, 3, 2});
-  SolverOptions options = smoothed(1);
-  options.acceleration = Acceleration::Lbfgs;
-  ArapSolver accelerated(box.positions, box.triangles, options);
-  accelerated.setConstraints(test::bottomAndTurnedTop(box.positions, 10, Eigen::Vector3d::Zero()));
-  ASSERT_EQ(accelerated.warnings().size(), 1u);
-  EXPECT_NE(accelerated.warnings()[0].find("plain local/global iteration"), std::string::npos);
-  const SolveReport report = accelerated.solve();
-  EXPECT_TRUE(report.perIteration[0].plainStep);
-  ArapSolver plain(box.positions, box.triangles, smoothed(1));
-  plain.setConstraints(test::bottomAndTurnedTop(box.positions, 10, Eigen::Vector3d::Zero()));
-  EXPECT_TRUE(plain.warnings().empty());
+// The default acceleration (Anderson's, for this energy) settles where the plain iteration settles, in a fraction
+// of its iterations, and says nothing about it.
+TEST(SmoothedRotations, TheAccelerationSettlesOnThePlainIterationsShape) {
+  const MeshData bar = makeBox({1, 5, 1}, {4, 20, 4});
+  const Constraints c = test::bottomAndTurnedTop(bar.positions, 60, {0.5, 0, 0});
+  const double diagonal = boundingBoxDiagonal(bar.positions);
+  SolverOptions plainOptions = smoothed(100000);
+  plainOptions.tolerance = 1e-9;
+  ArapSolver plain(bar.positions, bar.triangles, plainOptions);
+  plain.setConstraints(c);
+  const SolveReport settled = plain.solve();
+  ASSERT_TRUE(settled.converged);
+  plainOptions.tolerance = 1e-6;
+  ArapSolver plainToTolerance(bar.positions, bar.triangles, plainOptions);
+  plainToTolerance.setConstraints(c);
+  const int plainIterations = plainToTolerance.solve().iterations;
+  for (const Acceleration acceleration : {Acceleration::Lbfgs, Acceleration::Anderson}) {
+    for (const double tolerance : {1e-4, 1e-6}) {
+      SCOPED_TRACE(std::string(toString(acceleration)) + " at " + std::to_string(tolerance));
+      SolverOptions options = smoothed(100000);
+      options.acceleration = acceleration;
+      options.tolerance = tolerance;
+      ArapSolver accelerated(bar.positions, bar.triangles, options);
+      accelerated.setConstraints(c);
+      EXPECT_TRUE(accelerated.warnings().empty());
+      const SolveReport report = accelerated.solve();
+      ASSERT_TRUE(report.converged);
+      EXPECT_LE(test::largestDistance(accelerated.positions(), plain.positions()), 2 * tolerance * diagonal);
+      const auto mixed = std::count_if(report.perIteration.begin(), report.perIteration.end(),
+                                       [](const IterationStats& stats) { return !stats.plainStep; });
+      EXPECT_GT(mixed, report.iterations / 2);
+      if (tolerance == 1e-6) EXPECT_LE(report.iterations * 5, plainIterations) << plainIterations;
+    }
+  }
 }
 
 // With a region, CGAL's region of interest, the rotations are those of the region and its neighbours, and nothing

@@ -12,6 +12,7 @@
 #include <functional>
 #include <optional>
 #include <sstream>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -475,9 +476,11 @@ TEST(TeamSize, TheSolversResultDoesNotDependOnTheThreadsItRanOn) {
   top.motion.linear = HandleMotion::rotationAboutAxis({0, 0, 1}, 45);
   top.motion.translation = Eigen::Vector3d(1, 0, 0);
   constraints.handles.push_back(top);
-  for (const Acceleration acceleration : {Acceleration::None, Acceleration::Lbfgs}) {
+  for (const Acceleration acceleration : {Acceleration::None, Acceleration::Lbfgs, Acceleration::Anderson}) {
     for (const Energy energy : {Energy::Spokes, Energy::SpokesAndRims, Energy::Elements, Energy::SmoothedRotations}) {
-      SCOPED_TRACE(static_cast<int>(acceleration) * 2 + static_cast<int>(energy));
+      // The smoothed rotations' lbfgs runs Anderson's mixing; here it runs once more, on an energy L-BFGS accelerates.
+      if (acceleration == Acceleration::Anderson && energy != Energy::SpokesAndRims) continue;
+      SCOPED_TRACE(std::string(toString(acceleration)) + " " + std::string(toString(energy)));
       SolverOptions options;
       options.acceleration = acceleration;
       options.energy = energy;

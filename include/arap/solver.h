@@ -27,7 +27,8 @@ struct IterationStats {
   double settledDistance = 0;
   double contraction = 0;  ///< Estimated contraction rate of the plain local/global map near the settled shape.
   bool plainStep = true;  ///< This iteration took the plain local/global step (not an accelerated one).
-  int backtracks = 0;     ///< Times the accelerated step was halved because the energy did not fall enough.
+  /// Times the accelerated step was halved because the energy did not fall enough (L-BFGS), or refused (Anderson).
+  int backtracks = 0;
   double localMs = 0;   ///< Time gathering the covariances (with the energy) and fitting rotations.
   double rhsMs = 0;     ///< Time forming the right-hand side.
   double globalMs = 0;  ///< Time back-substituting.

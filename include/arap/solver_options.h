@@ -36,8 +36,13 @@ enum class Energy {
 
 /// How the local/global iteration is sped up.
 enum class Acceleration {
-  None,   ///< The plain iteration: every step is one local and one global step (the paper's, libigl's, CGAL's).
-  Lbfgs,  ///< L-BFGS on the ARAP energy with the factored Laplacian as its initial inverse Hessian.
+  None,  ///< The plain iteration: every step is one local and one global step (the paper's, libigl's, CGAL's).
+  /// L-BFGS on the ARAP energy with the factored Laplacian as its initial inverse Hessian; for the smoothed
+  /// rotations, whose rotations are the iteration's state rather than a function of the shape, Anderson.
+  Lbfgs,
+  /// Anderson acceleration of the map from one iteration's rotations to the next's (Peng et al. 2018), each step
+  /// kept only when it does not raise the energy.
+  Anderson,
 };
 
 /// Parameters of the local/global iteration. The defaults hold the rest pose on every mesh (spokes-and-rims cells

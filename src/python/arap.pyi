@@ -197,10 +197,10 @@ class Solver:
                  weights: str = 'cotangent', backend: str = 'cholesky') -> None:
         """The solver of `mesh` (read_mesh's): its reports name the file and its face count. max_iterations: the
         iteration cap of a solve; tolerance: converged within this fraction of the bounding-box diagonal of the
-        settled shape (0 runs exactly max_iterations); acceleration: 'lbfgs' or 'none'; energy: 'spokes-and-rims',
-        'spokes', 'elements' or 'smoothed-rotations'; rotation_smoothness: α of 'smoothed-rotations', as CGAL's;
-        weights: 'cotangent', 'clamped' or 'uniform'; backend: 'cholesky' or 'lu'. Raises InputError for a value a
-        setting does not take."""
+        settled shape (0 runs exactly max_iterations); acceleration: 'lbfgs', 'anderson' or 'none'; energy:
+        'spokes-and-rims', 'spokes', 'elements' or 'smoothed-rotations'; rotation_smoothness: α of
+        'smoothed-rotations', as CGAL's; weights: 'cotangent', 'clamped' or 'uniform'; backend: 'cholesky' or 'lu'.
+        Raises InputError for a value a setting does not take."""
     @overload
     def __init__(self, positions: npt.ArrayLike, triangles: npt.ArrayLike, *, max_iterations: int = 1000,
                  tolerance: float = 0.0001, acceleration: str = 'lbfgs', energy: str = 'spokes-and-rims',

@@ -312,7 +312,8 @@ PYBIND11_MODULE(arap, m) {
            "The solver of `mesh` (read_mesh's): its reports name the file and its face count. The settings as "
            "`arap deform` names them: max_iterations (iteration cap of a solve), tolerance (converged within this "
            "fraction of the bounding-box diagonal of the settled shape; 0 runs exactly max_iterations), "
-           "acceleration ('lbfgs', 'none'), energy ('spokes-and-rims', 'spokes', 'elements', 'smoothed-rotations'), "
+           "acceleration ('lbfgs', 'anderson', 'none'), energy ('spokes-and-rims', 'spokes', 'elements', "
+           "'smoothed-rotations'), "
            "rotation_smoothness (α of 'smoothed-rotations', as CGAL's), weights ('cotangent', 'clamped', 'uniform'), "
            "backend ('cholesky', 'lu'); raises InputError for a value a setting does not take.")
       .def(py::init([](const Positions& positions, const Eigen::MatrixXi& elements, int maxIterations, double tolerance,

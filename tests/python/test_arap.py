@@ -64,18 +64,19 @@ def test_gives_the_executables_result_bit_for_bit(tmp_path):
     assert filecmp.cmp(cli_output, python_output, shallow=False)
 
 
-def test_the_smoothed_rotations_give_the_executables_result_bit_for_bit(tmp_path):
+@pytest.mark.parametrize("acceleration", ["none", "lbfgs"])
+def test_the_smoothed_rotations_give_the_executables_result_bit_for_bit(tmp_path, acceleration):
     mesh_path = os.path.join(DATA, "bar.off")
     scene_path = os.path.join(DATA, "bar.json")
     cli_output = tmp_path / "cli.off"
-    settings = ["--energy", "smoothed-rotations", "--rotation-smoothness", "0.05", "--acceleration", "none",
+    settings = ["--energy", "smoothed-rotations", "--rotation-smoothness", "0.05", "--acceleration", acceleration,
                 "--max-iterations", "30", "--tolerance", "0"]
     subprocess.run([EXECUTABLE, "deform", "--scene", scene_path, "-o", str(cli_output), "--quiet"] + settings,
                    check=True)
     scene = arap.read_scene(scene_path)
     mesh = arap.read_mesh(mesh_path)
     solver = arap.Solver(mesh, **{**scene.solver, "energy": "smoothed-rotations", "rotation_smoothness": 0.05,
-                                  "acceleration": "none", "max_iterations": 30, "tolerance": 0})
+                                  "acceleration": acceleration, "max_iterations": 30, "tolerance": 0})
     solver.set_constraints(scene.constraints)
     report = solver.solve()
     assert report.iterations == 30 and report.solver["rotation_smoothness"] == 0.05

@@ -1,6 +1,8 @@
 # The ARAP solver: its options and their table, constraints, weights, rotations, the domain it works on, its state
-# (solver_impl.h) with the local step and right-hand side, the iteration loop, L-BFGS and the settling estimate.
+# (solver_impl.h) with the local step and right-hand side, the iteration loop, L-BFGS, Anderson and the settling
+# estimate.
 add_library(arap_solver OBJECT
+  anderson.cpp
   constraints.cpp
   cotan_weights.cpp
   lbfgs.cpp

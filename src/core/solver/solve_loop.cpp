@@ -1,5 +1,6 @@
-// ArapSolver::solve(): the local/global iteration from the current positions, plain or accelerated by L-BFGS, and
-// the estimate of how far each iterate is from the settled shape, on which "converged" rests.
+// ArapSolver::solve(): the local/global iteration from the current positions, plain or accelerated (by L-BFGS, or by
+// Anderson on the rotations), and the estimate of how far each iterate is from the settled shape, on which
+// "converged" rests.
 
 #include <algorithm>
 #include <array>
@@ -12,6 +13,7 @@
 #include <omp.h>
 #endif
 
+#include "anderson.h"
 #include "arap/errors.h"
 #include "arap/solver.h"
 #include "fixed_order_sum.h"
@@ -25,6 +27,15 @@ namespace {
 // Step pairs the L-BFGS direction remembers: on the hard cases of src/bench/scenes, 8 needed 10-30% fewer iterations
 // to settle than 5, and 12 no fewer than 8.
 constexpr int kLbfgsHistory = 8;
+
+// How much an Anderson step of the smoothed rotations may raise the energy, relative to it, when it shrinks the
+// rotations' residual (see andersonStep): far more than the 1e-9 by which the map's fixed point misses the energy's
+// minimum, far less than the rises of the steps that overshoot early on (1e-4 to 1e-1 on the survey's cases).
+constexpr double kSmoothedRiseAllowed = 1e-6;
+
+// Differences the Anderson mixing remembers: on the survey's bar, cylinder and cactus with the smoothed rotations, 3
+// needed up to 65% more iterations to settle than 6, and 10 or 16 no fewer.
+constexpr int kAndersonHistory = 6;
 
 // Sufficient decrease of the line search (Armijo's constant), and how many times it may halve the step.
 constexpr double kArmijo = 1e-4;
@@ -192,8 +203,12 @@ class SolveLoop {
         positions_(positions),
         freeCount_(static_cast<int>(impl.freeVertices.size())),
         tolerance_(options.tolerance * impl.diagonal),
-        // The smoothed rotations have no accelerated iteration yet (setConstraints warns).
+        // The smoothed rotations are the iteration's state, not a function of x, so L-BFGS, which sees only x and
+        // the energy's gradient there, has nothing to work on: Anderson mixes them instead.
         lbfgs_(options.acceleration == Acceleration::Lbfgs && options.energy != Energy::SmoothedRotations),
+        anderson_(options.acceleration == Acceleration::Anderson ||
+                  (options.acceleration == Acceleration::Lbfgs && options.energy == Energy::SmoothedRotations)),
+        accelerated_(lbfgs_ || anderson_),
         // L-BFGS works on the energy's gradient up to its constant factor, ∇ = Lff·x − b: each edge is fitted by two
         // (spokes, and the smoothed rotations, whose pull does not depend on x) or three (spokes-and-rims) rotations,
         // or once per triangle it lies in (elements), so dE/dx = 4∇, 6∇ or 2∇.
@@ -219,12 +234,18 @@ class SolveLoop {
   // before the first step too), not a plain step of the accelerated iteration (a check, or after a failed
   // direction), not one that backtracked.
   bool timedLikeTheOthers(int iteration, const IterationStats& stats) const {
-    return iteration > 1 && stats.plainStep == !lbfgs_ && stats.backtracks == 0;
+    return iteration > 1 && stats.plainStep == !accelerated_ && stats.backtracks == 0;
   }
   // The plain step from x into trial_ (the global step for the rotations of x), and its energy.
   double plainStep(IterationStats& stats, int iteration);
   // The L-BFGS step from x into trial_, with a backtracking line search, and its energy; nullopt when it fails.
   std::optional<double> acceleratedStep(IterationStats& stats, int iteration);
+  // The Anderson step: the plain step from the mixed rotations, or when that raises both the energy and the
+  // rotations' residual, from the latest rotations with the history forgotten; its energy. Records the rotations it
+  // started from and those it fitted.
+  double andersonStep(IterationStats& stats, int iteration);
+  // The solver's rotations as one array of values (9 per rotation, column-major).
+  double* rotationValues() { return impl_.rotations.data()->data(); }
   // After trial_ became x: the right-hand side and gradient there, and the pair for the history.
   LbfgsHistory::StepSize recordAcceleratedStep(IterationStats& stats);
   // Sets the free rows of the solver's current positions, where the local step reads them.
@@ -239,6 +260,8 @@ class SolveLoop {
   const int freeCount_;
   const double tolerance_;  // Model units.
   const bool lbfgs_;
+  const bool anderson_;
+  const bool accelerated_;
   const double gradientScale_;
 
   Eigen::MatrixX3d x_, trial_;
@@ -247,6 +270,8 @@ class SolveLoop {
   std::optional<LbfgsHistory> history_;
   Eigen::MatrixX3d gradient_, previousGradient_, previousRhs_;
   Eigen::VectorXd direction_;
+  std::optional<AndersonMixing> mixing_;
+  Eigen::VectorXd mixedRotations_;  // The rotations an Anderson step starts from.
   AcceleratedSteps acceleratedSteps_;
   bool checkSettled_ = false;  // Take a plain step next, to measure how far the iterate is from settled.
   // After a check found the iterate not yet settled: check again once the accelerated steps, which shrink with the
@@ -321,6 +346,44 @@ std::optional<double> SolveLoop::acceleratedStep(IterationStats& stats, int iter
   return std::nullopt;
 }
 
+double SolveLoop::andersonStep(IterationStats& stats, int iteration) {
+  const auto values = static_cast<Eigen::Index>(9 * impl_.rotations.size());
+  const Eigen::Map<Eigen::VectorXd> rotations(rotationValues(), values);
+  stats.plainStep = checkSettled_ || mixing_->size() == 0;
+  if (!stats.plainStep) {
+    const auto start = Clock::now();
+    mixing_->propose(rotationValues());
+    stats.globalMs += millisecondsSince(start);
+  }
+  mixedRotations_ = rotations;
+  double energy = plainStep(stats, iteration);
+  // A step that raises the energy is refused, but for the smoothed rotations' slight rises that shrink the residual
+  // G(z) − z: their sweep pulls each rotation with its own weight, so the map's fixed point is not quite the
+  // energy's minimum, and near it the steps towards it raise the energy (by 1e-9 of it on the survey's cactus). The
+  // other energies' sweeps minimize the energy exactly: there a step that raises it may be heading for another
+  // valley (on data/grid.json, one settled at five times the plain iteration's energy).
+  const auto refused = [&] {
+    if (energy <= energy_ + kEnergyRoundOff * std::abs(energy_)) return false;
+    if (options_.energy != Energy::SmoothedRotations || energy > energy_ + kSmoothedRiseAllowed * std::abs(energy_)) {
+      return true;
+    }
+    return !(mixing_->residualSquared(mixedRotations_.data(), rotationValues()) <= mixing_->latestResidualSquared());
+  };
+  if (!stats.plainStep && refused()) {
+    // The plain step from the rotations the last step fitted, which the history holds as its latest output.
+    ++stats.backtracks;
+    stats.plainStep = true;
+    mixing_->latestOutput(rotationValues());
+    mixing_->clear();
+    mixedRotations_ = rotations;
+    energy = plainStep(stats, iteration);
+  }
+  const auto start = Clock::now();
+  mixing_->record(mixedRotations_.data(), rotationValues());
+  stats.globalMs += millisecondsSince(start);
+  return energy;
+}
+
 LbfgsHistory::StepSize SolveLoop::recordAcceleratedStep(IterationStats& stats) {
   previousRhs_.swap(impl_.rhs);
   rightHandSide(stats);
@@ -349,10 +412,18 @@ IterationStats SolveLoop::start() {
     multiplySymmetricMinus(impl_.Lff, x_, impl_.rhs, gradient_);
     work.globalMs += millisecondsSince(start);
   }
+  if (anderson_) mixing_.emplace(kAndersonHistory, static_cast<Eigen::Index>(9 * impl_.rotations.size()));
   return work;
 }
 
 void SolveLoop::step(IterationStats& stats, int iteration) {
+  if (anderson_) {
+    const double newEnergy = andersonStep(stats, iteration);
+    x_.swap(trial_);
+    energy_ = newEnergy;
+    stats.energy = energy_;
+    return;
+  }
   stats.plainStep = !lbfgs_ || checkSettled_ || history_->size() == 0;
   std::optional<double> newEnergy;
   if (!stats.plainStep) newEnergy = acceleratedStep(stats, iteration);
@@ -371,9 +442,9 @@ LbfgsHistory::StepSize SolveLoop::measureStep(IterationStats& stats) {
   const LbfgsHistory::StepSize size =
       lbfgs_ ? recordAcceleratedStep(stats) : sizeOf(x_, trial_, stepParts_, stepLargest_);
   stats.maxStep = size.largestMove;
-  if (lbfgs_ && size.largestMove > kShortestAcceleratedStep * impl_.diagonal) {
-    impl_.settling.observe(history_->rayleighRitzRate());
-  } else if (!lbfgs_ && ++plainSteps_ > 2 && previousStepSquared_ > 0 &&
+  if (accelerated_ && size.largestMove > kShortestAcceleratedStep * impl_.diagonal) {
+    impl_.settling.observe(lbfgs_ ? history_->rayleighRitzRate() : mixing_->contractionRate());
+  } else if (!accelerated_ && ++plainSteps_ > 2 && previousStepSquared_ > 0 &&
              size.largestMove > kShortestPlainStep * impl_.diagonal) {
     impl_.settling.observe(std::sqrt(size.squaredNorm / previousStepSquared_));
   }

@@ -329,11 +329,6 @@ void ArapSolver::setConstraints(const Constraints& constraints, const std::strin
                        "It is meant for flat meshes moved in their plane; spokes-and-rims (the default) keeps a "
                        "curved surface smooth.");
   }
-  if (options_.energy == Energy::SmoothedRotations && options_.acceleration != Acceleration::None) {
-    warnings.push_back(
-        "The smoothed-rotations energy has no accelerated iteration yet, so it runs the plain "
-        "local/global iteration, as CGAL's SRE_ARAP does; it may need many iterations to settle.");
-  }
   warnings.insert(warnings.end(), impl.heldWarnings.begin(), impl.heldWarnings.end());
   impl.constrainedIds = std::move(constrained);
   impl.constrainedTargets = std::move(targets);

@@ -32,7 +32,8 @@ constexpr Names<Energy, 4> kEnergyNames{{{Energy::SpokesAndRims, "spokes-and-rim
                                          {Energy::Spokes, "spokes"},
                                          {Energy::Elements, "elements"},
                                          {Energy::SmoothedRotations, "smoothed-rotations"}}};
-constexpr Names<Acceleration, 2> kAccelerationNames{{{Acceleration::Lbfgs, "lbfgs"}, {Acceleration::None, "none"}}};
+constexpr Names<Acceleration, 3> kAccelerationNames{
+    {{Acceleration::Lbfgs, "lbfgs"}, {Acceleration::Anderson, "anderson"}, {Acceleration::None, "none"}}};
 
 // The shortest decimal text that reads back as exactly `value` ("0.0001", not "0.00010000000000000000479").
 std::string shortestText(double value) {
@@ -155,8 +156,9 @@ const std::vector<SolverSetting>& solverSettings() {
                     "Converged means within this fraction of the bounding-box diagonal of the settled shape (as "
                     "estimated); 0 runs exactly the iteration cap."),
       choiceSetting("acceleration", &SolverOptions::acceleration, kAccelerationNames,
-                    "lbfgs: L-BFGS on the ARAP energy, preconditioned by the factored Laplacian; none: the plain "
-                    "local/global iteration, step for step as libigl and CGAL iterate."),
+                    "lbfgs: L-BFGS on the ARAP energy, preconditioned by the factored Laplacian (for "
+                    "smoothed-rotations, Anderson); anderson: Anderson acceleration of the rotations from step to "
+                    "step; none: the plain local/global iteration, step for step as libigl and CGAL iterate."),
       choiceSetting("energy", &SolverOptions::energy, kEnergyNames,
                     "The rigid cells: spokes-and-rims (every edge of a vertex's triangles, Chao et al. 2010), "
                     "spokes (the vertex's own edges, Sorkine & Alexa 2007), elements (each triangle, with a "
