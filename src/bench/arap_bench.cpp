@@ -4,7 +4,7 @@
 //
 //   arap_bench time CASE [--iterations K] [--repeats R] [--weights W] [--json FILE]
 //   arap_bench export CASE --dir DIR [--iterations K]
-//   arap_bench settle CASE [--within W] [--tolerance T] [--plain-cap N] [--json FILE]
+//   arap_bench settle CASE [--within W] [--tolerance T] [--plain-cap N] [--energy E] [--json FILE]
 //   arap_bench agree CASE_A CASE_B [--iterations K] [--json FILE]
 //
 // CASE is bar:CELLS, solid:CELLS (a volume of tetrahedra), a scene file, a survey .sel or a mesh path (bench_case.h).
@@ -314,6 +314,7 @@ int main(int argc, char** argv) {
   settleCommand->add_option("--plain-cap", settle.plainCap, "Plain iterations before extrapolating")
       ->check(CLI::PositiveNumber);
   settleCommand->add_option("--json", settle.jsonPath, "Where to write every number");
+  settleCommand->add_option("--energy", settle.energy, "The energy (default the peers', spokes)");
 
   arap::bench::CandidateSettings candidates;
   CLI::App* candidatesCommand =

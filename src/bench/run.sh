@@ -346,6 +346,29 @@ echo "shape's handle moved by 1% of the diagonal, the viewer's default settings 
 echo "each settles again to 1e-4."
 echo
 python3 "$root/src/bench/settle_table.py" "$results" "${settle_entries[@]}"
+
+# The smoothed rotations (CGAL's SRE_ARAP, which libigl does not have): our plain iteration against our default
+# acceleration (Anderson's, for this energy), on the survey's cases CGAL's example bends.
+smoothed_entries=()
+echo "== time to settle, smoothed rotations, load average $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+for name in bar cylinder cactus; do
+  spec="$meshes/survey_$name.sel"
+  [[ -f $spec ]] || { echo "   skipping smoothed_$name: $spec does not exist" >&2; continue; }
+  out="$results/smoothed_$name"
+  mkdir -p "$out"
+  rm -f "$out/settle.json"
+  "$bench" settle "$spec" --energy smoothed-rotations --tolerance 5e-5 --plain-cap 30000 --json "$out/settle.json" >&2 ||
+    echo "   arap_bench settle failed on smoothed_$name" >&2
+  smoothed_entries+=("smoothed_$name")
+done
+if ((${#smoothed_entries[@]} > 0)); then
+  echo
+  echo "Time to settle with the smoothed rotations (α = 0.02, cotangent weights), as the table above but for the energy,"
+  echo "against our own plain iteration (CGAL's, step for step): ours is the default acceleration, Anderson's for this"
+  echo "energy. After one W step: the viewer's case with this energy."
+  echo
+  python3 "$root/src/bench/settle_table.py" "$results" "${smoothed_entries[@]}" --without-peer
+fi
 if [[ $quick == 0 ]]; then
   # The ways to settle a hard shape, each on every case of the time-to-settle table.
   echo

@@ -35,9 +35,11 @@ int iterationsAfterOneStep(const BenchCase& benchCase, SolverOptions options, in
 void runSettle(const SettleSettings& settings) {
   const BenchCase benchCase = loadBenchCase(settings.spec);
   const double diagonal = boundingBoxDiagonal(benchCase.rest);
+  SolverOptions energy = peerEnergy();
+  applySolverSetting(energy, "energy", settings.energy);
 
   // The settled shape.
-  SolverOptions referenceOptions = peerEnergy();
+  SolverOptions referenceOptions = energy;
   referenceOptions.tolerance = settings.referenceTolerance;
   referenceOptions.maxIterations = 20000;
   ArapSolver reference = solverOf(benchCase, referenceOptions);
@@ -51,7 +53,7 @@ void runSettle(const SettleSettings& settings) {
   const Positions settled = reference.positions();
 
   // Ours, from nothing, with its own stopping rule.
-  SolverOptions ours = peerEnergy();
+  SolverOptions ours = energy;
   ours.tolerance = settings.tolerance;
   auto start = Clock::now();
   ArapSolver solver = solverOf(benchCase, ours);
@@ -63,7 +65,7 @@ void runSettle(const SettleSettings& settings) {
   for (const IterationStats& stats : report.perIteration) acceleratedIterations += stats.plainStep ? 0 : 1;
 
   // The plain iteration, until within `within` of the settled shape.
-  SolverOptions plainOptions = peerEnergy();
+  SolverOptions plainOptions = energy;
   plainOptions.acceleration = Acceleration::None;
   plainOptions.tolerance = 0;
   plainOptions.maxIterations = settings.plainCap;
@@ -93,6 +95,7 @@ void runSettle(const SettleSettings& settings) {
 
   // One W step in the viewer, with its default settings.
   SolverOptions viewer;
+  if (energy.energy != peerEnergy().energy) viewer.energy = energy.energy;
   viewer.tolerance = settings.tolerance;
   const int stepIterations = iterationsAfterOneStep(benchCase, viewer, 1000);
   viewer.acceleration = Acceleration::None;
@@ -101,6 +104,7 @@ void runSettle(const SettleSettings& settings) {
   const nlohmann::json result = {{"tool", "ours"},
                                  {"case", benchCase.name},
                                  {"source", benchCase.source},
+                                 {"energy", settings.energy},
                                  {"vertices", benchCase.rest.rows()},
                                  {"within", settings.within},
                                  {"tolerance", settings.tolerance},
