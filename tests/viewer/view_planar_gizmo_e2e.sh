@@ -97,26 +97,15 @@ away
 sleep 0.3
 shoot gizmo
 
-# drag X0 Y0 X1 Y1 ...: press at the first point, move through the others (the caller releases).
-drag() {
-  xdotool mousemove --window "$window" "$1" "$2"; sleep 0.2
-  xdotool mousedown 1; sleep 0.1
-  shift 2
-  while (( $# >= 2 )); do xdotool mousemove --window "$window" "$1" "$2"; sleep 0.05; shift 2; done
-}
 # The right arrow (along the screen's x), 60 pixels right of the centre, dragged 50 pixels further.
-drag $((cx + 60)) "$cy" $((cx + 70)) "$cy" $((cx + 90)) "$cy" $((cx + 110)) "$cy"
+press_and_move $((cx + 60)) "$cy" $((cx + 70)) "$cy" $((cx + 90)) "$cy" $((cx + 110)) "$cy"
 xdotool mouseup 1
 away
 wait_idle
-# The ring about the normal (radius 72 pixels) at 45 degrees, swept to 135 degrees; a screenshot before the release.
-points=$(python3 -c "
-import math
-c = ($cx + 50, $cy)  # The group moved 50 pixels right.
-print(' '.join('%d %d' % (round(c[0] + 72 * math.cos(math.radians(a))), round(c[1] - 72 * math.sin(math.radians(a))))
-               for a in range(45, 136, 10)))")
-# shellcheck disable=SC2086
-drag $points
+# The ring about the normal (radius 72 pixels; the group moved 50 pixels right) at 45 degrees, swept to 135 degrees;
+# a screenshot before the release.
+# shellcheck disable=SC2046
+press_and_move $(ring_sweep $((cx + 50)) "$cy" 72 45 135)
 sleep 0.5
 shoot turning
 xdotool mouseup 1

@@ -118,6 +118,24 @@ alive() {
   echo "FAIL: the viewer exited (status $status) after $1."; cat viewer.out viewer.err; exit 1
 }
 
+# press_and_move X0 Y0 X1 Y1 ...: presses the left button at the first point and moves through the others; the
+# caller releases it (xdotool mouseup 1), after a screenshot mid-drag if it wants one.
+press_and_move() {
+  xdotool mousemove --window "$window" "$1" "$2"; sleep 0.2
+  xdotool mousedown 1; sleep 0.1
+  shift 2
+  while (( $# >= 2 )); do xdotool mousemove --window "$window" "$1" "$2"; sleep 0.05; shift 2; done
+}
+
+# ring_sweep CX CY RADIUS FROM TO: the window points every 10 degrees from FROM to TO (counter-clockwise on screen)
+# on the circle of RADIUS pixels about (CX, CY), as "x y x y ...": a drag along a gizmo's ring.
+ring_sweep() {
+  python3 -c "
+import math
+print(' '.join('%d %d' % (round($1 + $3 * math.cos(math.radians(a))), round($2 - $3 * math.sin(math.radians(a))))
+               for a in range($4, $5 + 1, 10)))"
+}
+
 # box_select X0 Y0 X1 Y1: Shift + left-drag from one corner to the other (selects in pin or grab mode).
 box_select() {
   xdotool mousemove --window "$window" "$1" "$2"
