@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The smoothed-rotations energy in the viewer: on data/bar.off, a scene that chooses it (with its own α) opens the
-# viewer; the bottom is pinned, the top grabbed and pushed right with D. The saved scene keeps the energy and α,
+# viewer with the default acceleration (Anderson's, for this energy); the bottom is pinned, the top grabbed and pushed
+# right with D. The saved scene keeps the energy and α,
 # `arap deform --scene` replays the viewer's shape, and the same edit under the spokes energy is another shape, so
 # the energy was the one in effect.
 # Usage: view_smoothed_e2e.sh ARAP_EXECUTABLE WORK_DIR. Exits 77 (CTest: skipped) when Xvfb, xdotool, ImageMagick or
@@ -14,8 +15,7 @@ mesh=$(realpath "$here/../../data/bar.off")
 source "$here/xvfb_session.sh"
 
 cat >smoothed.json <<'SCENE'
-{ "mesh": "bar.off", "solver": { "energy": "smoothed-rotations", "rotation_smoothness": 0.5,
-                                 "acceleration": "none" } }
+{ "mesh": "bar.off", "solver": { "energy": "smoothed-rotations", "rotation_smoothness": 0.5 } }
 SCENE
 start_viewer bar.off --scene smoothed.json -o bar_out.off --stats
 focus_viewer
