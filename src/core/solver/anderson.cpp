@@ -84,17 +84,21 @@ AndersonMixing::AndersonMixing(int capacity, Eigen::Index size)
       gf_(capacity_, capacity_),
       gg_(capacity_, capacity_) {
   order_.reserve(static_cast<std::size_t>(capacity_));
+  residualColumns_.reserve(static_cast<std::size_t>(capacity_));
+  outputColumns_.reserve(static_cast<std::size_t>(capacity_));
 }
 
 void AndersonMixing::clear() {
   order_.clear();
+  residualColumns_.clear();
+  outputColumns_.clear();
   hasLatest_ = false;
 }
 
 void AndersonMixing::record(const double* input, const double* output) {
-  latestResidualSquared_ = residualSquared(input, output);
   const Eigen::Map<const Eigen::VectorXd> z(input, size_), g(output, size_);
   if (!hasLatest_) {
+    latestResidualSquared_ = residualSquared(input, output);
     latestResidual_ = g - z;
     latestOutput_ = g;
     hasLatest_ = true;
@@ -109,6 +113,12 @@ void AndersonMixing::record(const double* input, const double* output) {
     order_.erase(order_.begin());
   }
   order_.push_back(slot);
+  residualColumns_.clear();
+  outputColumns_.clear();
+  for (const int s : order_) {
+    residualColumns_.push_back(residualChanges_.col(s).data());
+    outputColumns_.push_back(outputChanges_.col(s).data());
+  }
   float* df = residualChanges_.col(slot).data();
   float* dg = outputChanges_.col(slot).data();
   const Eigen::Index partCount = (size_ + kPartValues - 1) / kPartValues;
@@ -124,28 +134,28 @@ void AndersonMixing::record(const double* input, const double* output) {
     std::copy(output + begin, output + end, latestOutput_.data() + begin);
   }
 
-  // The new difference's inner products with every remembered one (itself too), in one pass.
+  // The new difference's inner products with every remembered one (itself too), and the squared residual (in the
+  // parts of residualSquared(), so with its bits), in one pass.
   const int count = size();
-  std::vector<const float*> fs, gs;
-  for (const int s : order_) {
-    fs.push_back(residualChanges_.col(s).data());
-    gs.push_back(outputChanges_.col(s).data());
-  }
-  std::vector<double> sums(static_cast<std::size_t>(4 * count));
-  fixedOrderSums(size_, kPartValues, 4 * count, parts_, sums.data(),
+  const float* const* fs = residualColumns_.data();
+  const float* const* gs = outputColumns_.data();
+  sums_.resize(static_cast<std::size_t>(4 * count + 1));
+  fixedOrderSums(size_, kPartValues, 4 * count + 1, parts_, sums_.data(),
                  [&](Eigen::Index, Eigen::Index begin, Eigen::Index end, double* out) {
-                   dotColumns(fs.data(), count, df, begin, end, out);              // ΔF_jᵀ ΔF_new
-                   dotColumns(fs.data(), count, dg, begin, end, out + count);      // ΔF_jᵀ ΔG_new
-                   dotColumns(gs.data(), count, df, begin, end, out + 2 * count);  // ΔG_jᵀ ΔF_new
-                   dotColumns(gs.data(), count, dg, begin, end, out + 3 * count);  // ΔG_jᵀ ΔG_new
+                   dotColumns(fs, count, df, begin, end, out);              // ΔF_jᵀ ΔF_new
+                   dotColumns(fs, count, dg, begin, end, out + count);      // ΔF_jᵀ ΔG_new
+                   dotColumns(gs, count, df, begin, end, out + 2 * count);  // ΔG_jᵀ ΔF_new
+                   dotColumns(gs, count, dg, begin, end, out + 3 * count);  // ΔG_jᵀ ΔG_new
+                   out[4 * count] = squaredDistance(input, output, begin, end);
                  });
   for (int j = 0; j < count; ++j) {
     const int s = order_[j];
-    ff_(slot, s) = ff_(s, slot) = sums[j];
-    gf_(slot, s) = sums[count + j];
-    gf_(s, slot) = sums[2 * count + j];
-    gg_(slot, s) = gg_(s, slot) = sums[3 * count + j];
+    ff_(slot, s) = ff_(s, slot) = sums_[j];
+    gf_(slot, s) = sums_[count + j];
+    gf_(s, slot) = sums_[2 * count + j];
+    gg_(slot, s) = gg_(s, slot) = sums_[3 * count + j];
   }
+  latestResidualSquared_ = sums_[4 * count];
 }
 
 double AndersonMixing::residualSquared(const double* input, const double* output) {
@@ -158,17 +168,12 @@ void AndersonMixing::latestOutput(double* out) const { std::copy(latestOutput_.b
 
 void AndersonMixing::propose(double* next) {
   const int count = size();
-  std::vector<const float*> gs, fs;
-  for (const int s : order_) {
-    fs.push_back(residualChanges_.col(s).data());
-    gs.push_back(outputChanges_.col(s).data());
-  }
   Eigen::VectorXd gamma = Eigen::VectorXd::Zero(count);
   if (count > 0) {
     Eigen::VectorXd projections(count);
     fixedOrderSums(size_, kPartValues, count, parts_, projections.data(),
                    [&](Eigen::Index, Eigen::Index begin, Eigen::Index end, double* out) {
-                     dotColumns(fs.data(), count, latestResidual_.data(), begin, end, out);
+                     dotColumns(residualColumns_.data(), count, latestResidual_.data(), begin, end, out);
                    });
     Eigen::MatrixXd gram(count, count);
     for (int i = 0; i < count; ++i) {
@@ -182,7 +187,7 @@ void AndersonMixing::propose(double* next) {
 #pragma omp parallel for schedule(static) if (size_ >= kParallelThreshold)
   for (Eigen::Index p = 0; p < partCount; ++p) {
     const Eigen::Index begin = p * kPartValues, end = std::min(size_, begin + kPartValues);
-    subtractColumns(latestOutput_.data(), gs.data(), gamma.data(), count, begin, end, next);
+    subtractColumns(latestOutput_.data(), outputColumns_.data(), gamma.data(), count, begin, end, next);
   }
 }
 

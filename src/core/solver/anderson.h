@@ -56,9 +56,10 @@ class AndersonMixing {
   Eigen::VectorXd latestResidual_, latestOutput_;    // f and G(z) of the latest record().
   std::vector<int> order_;                           // The slots of the remembered differences, oldest first.
   Eigen::MatrixXf residualChanges_, outputChanges_;  // size by capacity: ΔF_i and ΔG_i, by slot.
+  std::vector<const float*> residualColumns_, outputColumns_;  // Their columns, in order_'s order.
   // By slot: ff_(i, j) = ΔF_iᵀΔF_j, gf_(i, j) = ΔG_iᵀΔF_j, gg_(i, j) = ΔG_iᵀΔG_j, all of the rounded vectors.
   Eigen::MatrixXd ff_, gf_, gg_;
-  std::vector<double> parts_;  // fixedOrderSums' scratch.
+  std::vector<double> parts_, sums_;  // fixedOrderSums' scratch, and record()'s sums.
 };
 
 }  // namespace arap

@@ -417,16 +417,13 @@ IterationStats SolveLoop::start() {
 }
 
 void SolveLoop::step(IterationStats& stats, int iteration) {
-  if (anderson_) {
-    const double newEnergy = andersonStep(stats, iteration);
-    x_.swap(trial_);
-    energy_ = newEnergy;
-    stats.energy = energy_;
-    return;
-  }
-  stats.plainStep = !lbfgs_ || checkSettled_ || history_->size() == 0;
   std::optional<double> newEnergy;
-  if (!stats.plainStep) newEnergy = acceleratedStep(stats, iteration);
+  if (anderson_) {
+    newEnergy = andersonStep(stats, iteration);
+  } else {
+    stats.plainStep = !lbfgs_ || checkSettled_ || history_->size() == 0;
+    if (!stats.plainStep) newEnergy = acceleratedStep(stats, iteration);
+  }
   if (!newEnergy) {
     // The plain step always descends; when the quasi-Newton direction failed, its history goes.
     if (!stats.plainStep) history_->clear();
