@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -142,6 +143,17 @@ TEST(SettlingOnSharedMeshes, NegativeWeightsUnderTheSpokesEnergyAreCountedInAWar
   EXPECT_TRUE(clamped.warnings().empty());
 }
 
+// The survey's case `name` (survey_NAME.off with its .sel and .def), or nullopt when the shared meshes are absent.
+std::optional<Problem> surveyProblem(const std::string& name) {
+  const auto mesh = test::sharedMeshPath("survey_" + name + ".off");
+  if (!mesh) return std::nullopt;
+  const std::string base = mesh->substr(0, mesh->size() - 4);
+  const LoadedMesh loaded = readMesh(*mesh);
+  const Positions& rest = loaded.mesh.positions;
+  return Problem{"survey_" + name, rest, loaded.mesh.triangles,
+                 readSurveyConstraints(base + ".sel", base + ".def", static_cast<int>(rest.rows()))};
+}
+
 // Hard cases: real meshes on which the plain iteration needs over 1,000 steps (src/bench/scenes, and the survey's
 // cactus). The benchmark's fourth, armadillo_15k_hand, needs 2,700 plain steps of 15K vertices: it is measured by
 // `src/bench/run.sh` (the time-to-settle table), not here, where it would take half a minute.
@@ -155,13 +167,9 @@ std::vector<Problem> hardProblems() {
     const LoadedMesh loaded = readMesh(*mesh);
     problems.push_back({name, loaded.mesh.positions, loaded.mesh.triangles, scene.constraints});
   }
-  const auto cactus = test::sharedMeshPath("survey_cactus.off");
+  const std::optional<Problem> cactus = surveyProblem("cactus");
   if (!cactus) return {};
-  const std::string base = cactus->substr(0, cactus->size() - 4);
-  const LoadedMesh loaded = readMesh(*cactus);
-  const Positions rest = loaded.mesh.positions;
-  problems.push_back({"survey_cactus", rest, loaded.mesh.triangles,
-                      readSurveyConstraints(base + ".sel", base + ".def", static_cast<int>(rest.rows()))});
+  problems.push_back(*cactus);
   return problems;
 }
 
@@ -256,13 +264,9 @@ TEST(SettlingOnSharedMeshes, AConvergedResultIsWithinTwiceItsToleranceOfTheSettl
 // is still low, 0.9946 against the 0.9988 it reaches, for the plain iteration too: its result is 1.3 tolerances
 // away, the accelerated one 2.2.)
 TEST(SettlingOnSharedMeshes, TheSmoothedRotationsSettleWhereThePlainIterationSettles) {
-  const auto cylinder = test::sharedMeshPath("survey_cylinder.off");
+  const std::optional<Problem> cylinder = surveyProblem("cylinder");
   if (!cylinder) GTEST_SKIP() << "../shared/data/meshes is absent; skipping this test.";
-  const std::string base = cylinder->substr(0, cylinder->size() - 4);
-  const LoadedMesh loaded = readMesh(*cylinder);
-  const Problem problem{
-      "survey_cylinder", loaded.mesh.positions, loaded.mesh.triangles,
-      readSurveyConstraints(base + ".sel", base + ".def", static_cast<int>(loaded.mesh.positions.rows()))};
+  const Problem& problem = *cylinder;
   const double diagonal = boundingBoxDiagonal(problem.rest);
   SolverOptions plain;
   plain.energy = Energy::SmoothedRotations;

@@ -35,11 +35,11 @@ int iterationsAfterOneStep(const BenchCase& benchCase, SolverOptions options, in
 void runSettle(const SettleSettings& settings) {
   const BenchCase benchCase = loadBenchCase(settings.spec);
   const double diagonal = boundingBoxDiagonal(benchCase.rest);
-  SolverOptions energy = peerEnergy();
-  applySolverSetting(energy, "energy", settings.energy);
+  SolverOptions base = peerEnergy();  // The peers' settings, but for the energy asked for.
+  applySolverSetting(base, "energy", settings.energy);
 
   // The settled shape.
-  SolverOptions referenceOptions = energy;
+  SolverOptions referenceOptions = base;
   referenceOptions.tolerance = settings.referenceTolerance;
   referenceOptions.maxIterations = 20000;
   ArapSolver reference = solverOf(benchCase, referenceOptions);
@@ -53,7 +53,7 @@ void runSettle(const SettleSettings& settings) {
   const Positions settled = reference.positions();
 
   // Ours, from nothing, with its own stopping rule.
-  SolverOptions ours = energy;
+  SolverOptions ours = base;
   ours.tolerance = settings.tolerance;
   auto start = Clock::now();
   ArapSolver solver = solverOf(benchCase, ours);
@@ -65,7 +65,7 @@ void runSettle(const SettleSettings& settings) {
   for (const IterationStats& stats : report.perIteration) acceleratedIterations += stats.plainStep ? 0 : 1;
 
   // The plain iteration, until within `within` of the settled shape.
-  SolverOptions plainOptions = energy;
+  SolverOptions plainOptions = base;
   plainOptions.acceleration = Acceleration::None;
   plainOptions.tolerance = 0;
   plainOptions.maxIterations = settings.plainCap;
@@ -95,7 +95,7 @@ void runSettle(const SettleSettings& settings) {
 
   // One W step in the viewer, with its default settings.
   SolverOptions viewer;
-  if (energy.energy != peerEnergy().energy) viewer.energy = energy.energy;
+  if (base.energy != peerEnergy().energy) viewer.energy = base.energy;
   viewer.tolerance = settings.tolerance;
   const int stepIterations = iterationsAfterOneStep(benchCase, viewer, 1000);
   viewer.acceleration = Acceleration::None;
